@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.22)
+project(radlab VERSION 0.1.0 LANGUAGES C CXX)
+
+# radlab: an interactive viewer for watching radiosity converge.
+# Every dependency is a Debian 12 package, found with find_package or pkg-config; nothing is
+# vendored. Each folder under src/ is its own library so the dependency order
+#   core <- scene <- {radiosity, raytrace} <- gl <- app
+# is enforced by the linker, not by convention.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RADLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(PkgConfig REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+
+add_subdirectory(src/core)
+add_subdirectory(src/scene)
+add_subdirectory(src/gl)
+add_subdirectory(src/app)
+
+if(RADLAB_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,254 @@
+#!/usr/bin/env python3
+"""Generate radlab's test scenes as glTF 2.0 files (stdlib only, deterministic).
+
+Writes, next to this script:
+  cornell_box.gltf          the measured Cornell box (shared/reference/cornell-box.md), metres
+  furnace.gltf              closed unit cube, inward normals; analytic L = Le/(1-rho) = 2
+  cornell_mirror_glass.gltf Cornell box with a mirror tall block and a glass sphere
+
+Run: python3 assets/make_assets.py
+"""
+import base64
+import json
+import math
+import os
+import struct
+
+MM = 0.001  # the reference data is in millimetres
+
+# Cornell box quads (mm), vertex order as published: normals point into the room.
+LIGHT = [(343.0, 548.7, 227.0), (343.0, 548.7, 332.0), (213.0, 548.7, 332.0), (213.0, 548.7, 227.0)]
+# ^ lowered 0.1 mm below the ceiling (548.8) to avoid coplanar overlap.
+FLOOR = [(552.8, 0, 0), (0, 0, 0), (0, 0, 559.2), (549.6, 0, 559.2)]
+CEILING = [(556.0, 548.8, 0), (556.0, 548.8, 559.2), (0, 548.8, 559.2), (0, 548.8, 0)]
+BACK_WALL = [(549.6, 0, 559.2), (0, 0, 559.2), (0, 548.8, 559.2), (556.0, 548.8, 559.2)]
+GREEN_WALL = [(0, 0, 559.2), (0, 0, 0), (0, 548.8, 0), (0, 548.8, 559.2)]
+RED_WALL = [(552.8, 0, 0), (549.6, 0, 559.2), (556.0, 548.8, 559.2), (556.0, 548.8, 0)]
+SHORT_BLOCK = [  # top first, then four sides; normals point out of the block
+    [(130, 165, 65), (82, 165, 225), (240, 165, 272), (290, 165, 114)],
+    [(290, 0, 114), (290, 165, 114), (240, 165, 272), (240, 0, 272)],
+    [(130, 0, 65), (130, 165, 65), (290, 165, 114), (290, 0, 114)],
+    [(82, 0, 225), (82, 165, 225), (130, 165, 65), (130, 0, 65)],
+    [(240, 0, 272), (240, 165, 272), (82, 165, 225), (82, 0, 225)],
+]
+TALL_BLOCK = [
+    [(423, 330, 247), (265, 330, 296), (314, 330, 456), (472, 330, 406)],
+    [(423, 0, 247), (423, 330, 247), (472, 330, 406), (472, 0, 406)],
+    [(472, 0, 406), (472, 330, 406), (314, 330, 456), (314, 0, 456)],
+    [(314, 0, 456), (314, 330, 456), (265, 330, 296), (265, 0, 296)],
+    [(265, 0, 296), (265, 330, 296), (423, 330, 247), (423, 0, 247)],
+]
+
+# Materials: Mitsuba 3 cornell_box() linear-RGB reflectances.
+def diffuse(name, rgb, **extra):
+    m = {"name": name, "pbrMetallicRoughness": {
+        "baseColorFactor": list(rgb) + [1.0], "metallicFactor": 0.0, "roughnessFactor": 1.0}}
+    m.update(extra)
+    return m
+
+WHITE = diffuse("white", (0.885809, 0.698859, 0.666422))
+RED = diffuse("red", (0.570068, 0.0430135, 0.0443706))
+GREEN = diffuse("green", (0.105421, 0.37798, 0.076425))
+LIGHT_MAT = diffuse("light", (0.78, 0.78, 0.78), emissiveFactor=[1.0, 0.760716, 0.367302],
+                    extensions={"KHR_materials_emissive_strength": {"emissiveStrength": 18.387}})
+MIRROR = {"name": "mirror", "pbrMetallicRoughness": {
+    "baseColorFactor": [0.95, 0.95, 0.95, 1.0], "metallicFactor": 1.0, "roughnessFactor": 0.0}}
+GLASS = {"name": "glass", "pbrMetallicRoughness": {
+    "baseColorFactor": [1.0, 1.0, 1.0, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.0},
+    "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1.0},
+                   "KHR_materials_ior": {"ior": 1.5}}}
+FURNACE = diffuse("furnace", (0.5, 0.5, 0.5), emissiveFactor=[1.0, 1.0, 1.0])
+
+# Vector helpers.
+def sub(a, b): return tuple(x - y for x, y in zip(a, b))
+def dot(a, b): return sum(x * y for x, y in zip(a, b))
+def cross(a, b): return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+def unit(a):
+    n = math.sqrt(dot(a, a))
+    return tuple(x / n + 0.0 for x in a)  # + 0.0 turns -0.0 into 0.0
+def mean(pts): return tuple(sum(c) / len(pts) for c in zip(*pts))
+
+def newell(quad):
+    """Newell normal: well defined for the slightly non-planar red wall."""
+    n = [0.0, 0.0, 0.0]
+    for i, a in enumerate(quad):
+        b = quad[(i + 1) % len(quad)]
+        n[0] += (a[1] - b[1]) * (a[2] + b[2])
+        n[1] += (a[2] - b[2]) * (a[0] + b[0])
+        n[2] += (a[0] - b[0]) * (a[1] + b[1])
+    n = unit(n)
+    if dot(n, cross(sub(quad[1], quad[0]), sub(quad[2], quad[0]))) < 0:
+        n = tuple(-x for x in n)  # keep the right-hand-rule orientation of v0 v1 v2
+    return n
+
+def flat_mesh(quads):
+    """Quads -> (positions, normals, indices); each quad gets its own 4 vertices."""
+    pos, nrm, idx = [], [], []
+    for q in quads:
+        base, n = len(pos), newell(q)
+        pos += q
+        nrm += [n] * 4
+        idx += [base, base + 1, base + 2, base, base + 2, base + 3]
+    return pos, nrm, idx
+
+def sphere_mesh(centre, radius, segments=32, rings=16):
+    """UV sphere, smooth outward normals, triangle fans at the poles (no degenerates)."""
+    dirs = [(0.0, 1.0, 0.0)]
+    for i in range(1, rings):
+        t = math.pi * i / rings
+        for j in range(segments):
+            p = 2 * math.pi * j / segments
+            dirs.append((math.sin(t) * math.cos(p), math.cos(t), math.sin(t) * math.sin(p)))
+    dirs.append((0.0, -1.0, 0.0))
+    ring = lambda i, j: 1 + (i - 1) * segments + j % segments  # vertex of ring i (1..rings-1)
+    south = len(dirs) - 1
+    idx = []
+    for j in range(segments):
+        idx += [0, ring(1, j + 1), ring(1, j)]  # north fan
+        for i in range(1, rings - 1):
+            a, b, c, d = ring(i, j), ring(i, j + 1), ring(i + 1, j + 1), ring(i + 1, j)
+            idx += [a, b, c, a, c, d]
+        idx += [south, ring(rings - 1, j), ring(rings - 1, j + 1)]  # south fan
+    pos = [tuple(c + radius * d for c, d in zip(centre, n)) for n in dirs]
+    for k in range(0, len(idx), 3):  # every triangle must face outward (CCW from outside)
+        a, b, c = (pos[v] for v in idx[k:k + 3])
+        assert dot(cross(sub(b, a), sub(c, a)), sub(mean([a, b, c]), centre)) > 0
+    return pos, dirs, idx
+
+def f32_repr(x):
+    """Shortest decimal that round-trips to the same float32 (so min/max match the data)."""
+    f = struct.unpack("<f", struct.pack("<f", x))[0]
+    for p in range(1, 18):
+        s = float("%.*g" % (p, f))
+        if struct.pack("<f", s) == struct.pack("<f", f):
+            return s
+    return f
+
+class Gltf:
+    def __init__(self):
+        self.blob = bytearray()
+        self.doc = {"asset": {"version": "2.0", "generator": "radlab assets/make_assets.py"},
+                    "scene": 0, "scenes": [{"nodes": []}], "nodes": [], "meshes": [],
+                    "materials": [], "accessors": [], "bufferViews": [], "buffers": []}
+        self.mat_index = {}
+
+    def _view(self, data, target):
+        while len(self.blob) % 4:  # 4-byte alignment for every bufferView
+            self.blob.append(0)
+        self.doc["bufferViews"].append({"buffer": 0, "byteOffset": len(self.blob),
+                                        "byteLength": len(data), "target": target})
+        self.blob += data
+        return len(self.doc["bufferViews"]) - 1
+
+    def _accessor(self, acc):
+        self.doc["accessors"].append(acc)
+        return len(self.doc["accessors"]) - 1
+
+    def _vec3(self, vs, with_bounds):
+        data = b"".join(struct.pack("<3f", *v) for v in vs)
+        acc = {"bufferView": self._view(data, 34962), "componentType": 5126,
+               "count": len(vs), "type": "VEC3"}
+        if with_bounds:
+            acc["min"] = [f32_repr(min(v[k] for v in vs)) for k in range(3)]
+            acc["max"] = [f32_repr(max(v[k] for v in vs)) for k in range(3)]
+        return self._accessor(acc)
+
+    def material(self, mat):
+        if mat["name"] not in self.mat_index:
+            self.mat_index[mat["name"]] = len(self.doc["materials"])
+            self.doc["materials"].append(mat)
+        return self.mat_index[mat["name"]]
+
+    def surface(self, name, mesh, mat):
+        pos, nrm, idx = mesh
+        ibuf = struct.pack("<%dH" % len(idx), *idx)
+        prim = {"attributes": {"POSITION": self._vec3(pos, True), "NORMAL": self._vec3(nrm, False)},
+                "indices": self._accessor({"bufferView": self._view(ibuf, 34963), "componentType": 5123,
+                                           "count": len(idx), "type": "SCALAR"}),
+                "material": self.material(mat), "mode": 4}
+        self.doc["meshes"].append({"name": name, "primitives": [prim]})
+        self._node({"name": name, "mesh": len(self.doc["meshes"]) - 1})
+
+    def camera(self, pos, yfov, rotation=(0.0, 1.0, 0.0, 0.0)):
+        # rotation [0,1,0,0] = 180 deg about +y: local -Z (view direction) becomes world +z.
+        self.doc["cameras"] = [{"type": "perspective", "perspective": {
+            "yfov": yfov, "aspectRatio": 1.0, "znear": 0.01, "zfar": 100.0}}]
+        self._node({"name": "camera", "camera": 0, "rotation": list(rotation),
+                    "translation": list(pos)})
+
+    def _node(self, node):
+        self.doc["nodes"].append(node)
+        self.doc["scenes"][0]["nodes"].append(len(self.doc["nodes"]) - 1)
+
+    def write(self, path):
+        exts = sorted({e for m in self.doc["materials"] for e in m.get("extensions", {})})
+        if exts:
+            self.doc["extensionsUsed"] = exts
+        while len(self.blob) % 4:
+            self.blob.append(0)
+        self.doc["buffers"] = [{"byteLength": len(self.blob), "uri": "data:application/octet-stream;base64,"
+                                + base64.b64encode(bytes(self.blob)).decode("ascii")}]
+        with open(path, "w", newline="\n") as f:
+            json.dump(self.doc, f, indent=1)
+            f.write("\n")
+
+def metres(quad): return [tuple(c * MM for c in v) for v in quad]
+
+def check_cornell():
+    """Room surfaces face the room centre, block faces face out, the light faces down."""
+    centre = (0.278, 0.2744, 0.2796)
+    for q in (FLOOR, CEILING, BACK_WALL, GREEN_WALL, RED_WALL, LIGHT):
+        q = metres(q)
+        assert dot(newell(q), sub(centre, mean(q))) > 0
+    assert newell(LIGHT)[1] < -0.999999
+    for block in (SHORT_BLOCK, TALL_BLOCK):
+        c = mean([v for q in block for v in q])
+        for q in block:
+            assert dot(newell(q), sub(mean(q), c)) > 0
+
+def cornell(g, tall_material):
+    g.surface("light", flat_mesh([metres(LIGHT)]), LIGHT_MAT)
+    g.surface("floor", flat_mesh([metres(FLOOR)]), WHITE)
+    g.surface("ceiling", flat_mesh([metres(CEILING)]), WHITE)
+    g.surface("back_wall", flat_mesh([metres(BACK_WALL)]), WHITE)
+    g.surface("green_wall", flat_mesh([metres(GREEN_WALL)]), GREEN)
+    g.surface("red_wall", flat_mesh([metres(RED_WALL)]), RED)
+    g.surface("short_block", flat_mesh([metres(q) for q in SHORT_BLOCK]), WHITE)
+    g.surface("tall_block", flat_mesh([metres(q) for q in TALL_BLOCK]), tall_material)
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    check_cornell()
+    cam_fov = 2 * math.atan(0.0125 / 0.035)  # 35 mm lens on 25 mm film: 39.3077 deg
+
+    g = Gltf()
+    cornell(g, WHITE)
+    g.camera((0.278, 0.273, -0.800), cam_fov)
+    g.write(os.path.join(here, "cornell_box.gltf"))
+
+    # Furnace: inward normals (right-hand rule), one grey emitter; L = 1/(1-0.5) = 2.
+    cube = {
+        "floor": [(0, 0, 0), (0, 0, 1), (1, 0, 1), (1, 0, 0)],
+        "ceiling": [(0, 1, 0), (1, 1, 0), (1, 1, 1), (0, 1, 1)],
+        "wall_x0": [(0, 0, 0), (0, 1, 0), (0, 1, 1), (0, 0, 1)],
+        "wall_x1": [(1, 0, 0), (1, 0, 1), (1, 1, 1), (1, 1, 0)],
+        "wall_z0": [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)],
+        "wall_z1": [(0, 0, 1), (0, 1, 1), (1, 1, 1), (1, 0, 1)],
+    }
+    g = Gltf()
+    for name, q in cube.items():
+        q = [tuple(float(c) for c in v) for v in q]
+        assert dot(newell(q), sub((0.5, 0.5, 0.5), mean(q))) > 0
+        g.surface(name, flat_mesh([q]), FURNACE)
+    g.camera((0.5, 0.5, 0.05), 1.2)
+    g.write(os.path.join(here, "furnace.gltf"))
+
+    # Mirror tall block plus a glass sphere resting on the short block's top (y = 0.165).
+    g = Gltf()
+    cornell(g, MIRROR)
+    g.surface("glass_sphere", sphere_mesh((0.185, 0.165 + 0.09, 0.169), 0.09), GLASS)
+    g.camera((0.278, 0.273, -0.800), cam_fov)
+    g.write(os.path.join(here, "cornell_mirror_glass.gltf"))
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,19 @@
+# app: the `radlab` command. Parses the command line in one place (cli_options), runs one
+# command, and turns radlab::Error into "error: SUBJECT: what is wrong" and exit 1.
+add_library(radlab_app_lib
+  cli_options.cpp
+  scene_setup.cpp
+  viewer_controls.cpp
+  orbit_camera.cpp
+  render_command.cpp
+  view_command.cpp
+)
+target_link_libraries(radlab_app_lib PUBLIC radlab_gl PRIVATE CLI11::CLI11)
+
+add_executable(radlab main.cpp)
+target_link_libraries(radlab PRIVATE radlab_app_lib)
+# The binary sits at the top of the build folder, where the README's commands look for it.
+set_target_properties(radlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(radlab_app_lib PRIVATE
+  RADLAB_VERSION="${PROJECT_VERSION}"
+  RADLAB_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/assets/cornell_box.gltf")

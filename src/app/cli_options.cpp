@@ -1,0 +1,206 @@
+#include "app/cli_options.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "core/image_io.h"
+
+namespace radlab {
+namespace {
+
+constexpr const char* kFooter = R"(Exit codes: 0 ok; 1 a runtime problem (error: FILE: what is wrong); 2 bad usage;
+3 --compare found a difference over the threshold.
+Images: OUT.png is sRGB 8-bit (tone-mapped); OUT.exr and OUT.pfm hold linear radiance.)";
+
+bool parse_vec3(const std::string& text, glm::vec3* out) {
+  std::istringstream in(text);
+  char c1 = 0, c2 = 0;
+  float x, y, z;
+  if (!(in >> x >> c1 >> y >> c2 >> z) || c1 != ',' || c2 != ',') return false;
+  in >> std::ws;
+  if (!in.eof()) return false;
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) return false;
+  *out = glm::vec3(x, y, z);
+  return true;
+}
+
+bool parse_size(const std::string& text, int* width, int* height) {
+  std::istringstream in(text);
+  char x = 0;
+  int w = 0, h = 0;
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X')) return false;
+  in >> std::ws;
+  if (!in.eof() || w < 1 || h < 1 || w > 16384 || h > 16384) return false;
+  *width = w;
+  *height = h;
+  return true;
+}
+
+// Raw strings from CLI11, checked and converted after parsing so that every message has the
+// same form.
+struct CommonStrings {
+  std::string size, eye, target, tone_map;
+  std::optional<float> fov;
+  float exposure = 0.0f;
+};
+
+void add_common(CLI::App* app, CommonStrings* s, CameraOptions* camera, bool with_size) {
+  if (with_size) app->add_option("--size", s->size, "Image size WxH");
+  app->add_option("--camera", camera->name, "Render through the glTF camera of this name");
+  app->add_option("--eye", s->eye, "Camera position X,Y,Z (with --target)");
+  app->add_option("--target", s->target, "Point the camera looks at X,Y,Z (with --eye)");
+  app->add_option("--fov", s->fov, "Vertical field of view in degrees");
+  app->add_option("--exposure", s->exposure, "Exposure in EV: radiance is scaled by 2^EV");
+  app->add_option("--tone-map", s->tone_map, "clamp (default) or reinhard");
+}
+
+// Returns an error message, or empty when all is well.
+std::string finish_common(const CommonStrings& s, CameraOptions* camera, DisplaySettings* display,
+                          int* width, int* height) {
+  if (!s.size.empty() && !parse_size(s.size, width, height)) {
+    return "--size must be WxH with 1 <= W, H <= 16384, e.g. 512x512";
+  }
+  if (!s.eye.empty()) {
+    glm::vec3 v;
+    if (!parse_vec3(s.eye, &v)) return "--eye must be X,Y,Z";
+    camera->eye = v;
+  }
+  if (!s.target.empty()) {
+    glm::vec3 v;
+    if (!parse_vec3(s.target, &v)) return "--target must be X,Y,Z";
+    camera->target = v;
+  }
+  if (camera->eye.has_value() != camera->target.has_value()) {
+    return "--eye and --target go together";
+  }
+  if (camera->eye && !camera->name.empty()) return "--camera and --eye/--target exclude each other";
+  if (camera->eye && *camera->eye == *camera->target) return "--eye and --target must differ";
+  if (s.fov) {
+    if (!(*s.fov > 0.0f && *s.fov < 179.0f)) return "--fov must be between 0 and 179 degrees";
+    camera->fov_degrees = *s.fov;
+  }
+  if (!std::isfinite(s.exposure) || std::fabs(s.exposure) > 64.0f) {
+    return "--exposure must be a finite EV value between -64 and 64";
+  }
+  display->exposure_ev = s.exposure;
+  if (!s.tone_map.empty() && !parse_tone_map(s.tone_map, &display->tone_map)) {
+    return "--tone-map must be clamp or reinhard";
+  }
+  return "";
+}
+
+ParsedCommandLine usage_error(const std::string& message) {
+  ParsedCommandLine result;
+  result.exit_code = 2;
+  result.output = "error: " + message + "\nRun 'radlab --help' for usage.";
+  return result;
+}
+
+}  // namespace
+
+const char* render_mode_name(RenderMode mode) {
+  switch (mode) {
+    case RenderMode::radiosity:
+      return "radiosity";
+    case RenderMode::raytrace:
+      return "raytrace";
+    case RenderMode::pathtrace:
+      return "pathtrace";
+    case RenderMode::albedo:
+      return "albedo";
+  }
+  return "?";
+}
+
+ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
+  CLI::App app("radlab: watch radiosity converge, and measure how fast and how well it does.",
+               "radlab");
+  app.footer(kFooter);
+  app.set_version_flag("--version", std::string("radlab ") + RADLAB_VERSION);
+  app.require_subcommand(0, 1);
+
+  // `radlab SCENE` is `radlab view SCENE`.
+  ViewOptions view;
+  CommonStrings view_strings;
+  app.add_option("scene", view.scene, "Scene (.gltf or .glb) for the viewer");
+
+  CLI::App* view_cmd = app.add_subcommand("view", "Interactive viewer (the default command)");
+  ViewOptions view_sub;
+  CommonStrings view_sub_strings;
+  view_cmd->add_option("scene", view_sub.scene, "Scene (.gltf or .glb)");
+  add_common(view_cmd, &view_sub_strings, &view_sub.camera, true);
+  view_cmd->add_option("--frames", view_sub.frames, "Quit after this many frames (for tests)")
+      ->check(CLI::NonNegativeNumber);
+  view_cmd->add_option("--screenshot", view_sub.screenshot, "Write the last frame to this PNG");
+
+  CLI::App* render_cmd = app.add_subcommand("render", "Render a headless image (no display)");
+  RenderOptions render;
+  CommonStrings render_strings;
+  std::string mode;
+  render_cmd->add_option("scene", render.scene, "Scene (.gltf or .glb)");
+  render_cmd->add_option("-o,--output", render.output, "Output image: .png, .exr or .pfm")
+      ->required();
+  add_common(render_cmd, &render_strings, &render.camera, true);
+  render_cmd->add_option("--mode", mode, "radiosity|raytrace|pathtrace|albedo");
+  render_cmd->add_option("--compare", render.compare,
+                         "Screenshot test: compare with REF.png|REF.exr; exit 3 and write "
+                         "OUT-diff.png when over the threshold");
+  render_cmd->add_option("--compare-threshold", render.compare_settings.threshold,
+                         "Largest share of differing pixels that still passes (default 0.01)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    ParsedCommandLine result;
+    // Help for the subcommand the user asked about, else for the whole program.
+    const CLI::App* which = &app;
+    for (const CLI::App* sub : app.get_subcommands()) which = sub;
+    result.output = which->help();
+    return result;
+  } catch (const CLI::CallForVersion&) {
+    ParsedCommandLine result;
+    result.output = std::string("radlab ") + RADLAB_VERSION;
+    return result;
+  } catch (const CLI::ParseError& e) {
+    return usage_error(e.what());
+  }
+
+  ParsedCommandLine result;
+  if (render_cmd->parsed()) {
+    std::string problem = finish_common(render_strings, &render.camera, &render.display,
+                                        &render.width, &render.height);
+    if (!problem.empty()) return usage_error(problem);
+    if (!mode.empty()) {
+      if (mode == "albedo") render.mode = RenderMode::albedo;
+      else if (mode == "radiosity" || mode == "raytrace" || mode == "pathtrace") {
+        return usage_error("--mode " + mode + " is not built yet; this build renders --mode albedo");
+      } else {
+        return usage_error("--mode must be radiosity, raytrace, pathtrace or albedo");
+      }
+    }
+    if (!(render.compare_settings.threshold >= 0.0 && render.compare_settings.threshold <= 1.0)) {
+      return usage_error("--compare-threshold must be a share between 0 and 1");
+    }
+    ImageFormat format;
+    if (!image_format_from_path(render.output, &format)) {
+      return usage_error("-o must name a .png, .exr or .pfm file");
+    }
+    if (render.scene.empty()) render.scene = RADLAB_DEFAULT_SCENE;
+    result.command = render;
+  } else {
+    if (view_cmd->parsed()) {
+      view = view_sub;
+      view_strings = view_sub_strings;
+    }
+    std::string problem =
+        finish_common(view_strings, &view.camera, &view.display, &view.width, &view.height);
+    if (!problem.empty()) return usage_error(problem);
+    if (view.scene.empty()) view.scene = RADLAB_DEFAULT_SCENE;
+    result.command = view;
+  }
+  return result;
+}
+
+}  // namespace radlab

@@ -1,0 +1,29 @@
+// radlab: the command-line entry point. Parses once, runs one command, and is the one place
+// where radlab::Error becomes "error: SUBJECT: what is wrong" and exit code 1.
+
+#include <cstdio>
+#include <exception>
+
+#include "app/cli_options.h"
+#include "app/render_command.h"
+#include "app/view_command.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  using namespace radlab;
+  const ParsedCommandLine parsed = parse_command_line(argc, argv);
+  if (std::holds_alternative<std::monostate>(parsed.command)) {
+    std::fprintf(parsed.exit_code == 0 ? stdout : stderr, "%s\n", parsed.output.c_str());
+    return parsed.exit_code;
+  }
+  try {
+    if (const auto* render = std::get_if<RenderOptions>(&parsed.command)) return run_render(*render);
+    return run_view(std::get<ViewOptions>(parsed.command));
+  } catch (const Error& e) {
+    std::fprintf(stderr, "error: %s: %s\n", e.subject().c_str(), e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "error: radlab: out of memory\n");
+    return 1;
+  }
+}

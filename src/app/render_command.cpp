@@ -1,0 +1,80 @@
+#include "app/render_command.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "app/scene_setup.h"
+#include "core/error.h"
+#include "core/image_compare.h"
+#include "core/image_io.h"
+#include "gl/headless_renderer.h"
+#include "scene/albedo_mesh.h"
+
+namespace radlab {
+namespace {
+
+// The reference as the display sees it: PNGs are display values already; linear images go
+// through the same exposure and tone map as the render.
+Image8 load_reference(const std::string& path, const DisplaySettings& display) {
+  ImageFormat format;
+  if (!image_format_from_path(path, &format)) {
+    throw Error(path, "reference must be .png, .exr or .pfm");
+  }
+  if (format == ImageFormat::png) return read_png(path);
+  return to_display(read_linear_image(path), display);
+}
+
+std::string diff_path(const std::string& output) {
+  std::filesystem::path p(output);
+  return (p.parent_path() / (p.stem().string() + "-diff.png")).string();
+}
+
+int compare_with_reference(const RenderOptions& options, const Image8& image) {
+  const Image8 reference = load_reference(options.compare, options.display);
+  const ImageDifference d = compare_images(image, reference, options.compare_settings);
+  if (!d.same_size) {
+    std::fprintf(stderr, "compare: %s is %dx%d, the render is %dx%d: they differ\n",
+                 options.compare.c_str(), reference.width, reference.height, image.width,
+                 image.height);
+    return 3;
+  }
+  const bool match = images_match(d, options.compare_settings);
+  std::printf("compare: %.3f %% of pixels differ by more than %.3f (threshold %.3f %%); "
+              "mean |difference| %.5f, max %.3f: %s\n",
+              100.0 * d.share_differing, options.compare_settings.pixel_tolerance,
+              100.0 * options.compare_settings.threshold, d.mean_abs, d.max_abs,
+              match ? "match" : "DIFFERENT");
+  if (match) return 0;
+  const std::string diff = diff_path(options.output);
+  write_png(diff, difference_image(image, reference, options.compare_settings));
+  std::printf("compare: wrote %s\n", diff.c_str());
+  return 3;
+}
+
+}  // namespace
+
+int run_render(const RenderOptions& options) {
+  const Scene scene = load_scene_for_command(options.scene);
+  const Camera camera = choose_camera(scene, options.camera);
+
+  // Until the radiosity solver lands, the albedo view is the only mode (cli_options refuses
+  // the others), so it is the mesh drawn here.
+  const DisplayMesh mesh = albedo_mesh(scene);
+  ShadingSettings shading;
+  shading.headlight = true;
+
+  HeadlessRenderer renderer;
+  const RenderedFrame frame = renderer.render(mesh, camera, scene_bounds(scene), options.width,
+                                              options.height, shading, options.display);
+  ImageFormat format;
+  image_format_from_path(options.output, &format);  // checked when parsing
+  if (format == ImageFormat::png) write_png(options.output, frame.display);
+  else write_linear_image(options.output, frame.radiance);
+  std::printf("wrote %s (%dx%d, %s, camera '%s')\n", options.output.c_str(), options.width,
+              options.height, render_mode_name(options.mode), camera.name.c_str());
+
+  if (!options.compare.empty()) return compare_with_reference(options, frame.display);
+  return 0;
+}
+
+}  // namespace radlab

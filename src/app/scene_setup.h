@@ -1,0 +1,17 @@
+#pragma once
+
+#include <string>
+
+#include "app/cli_options.h"
+#include "scene/scene.h"
+
+namespace radlab {
+
+// Loads a scene for a command, printing each tolerated oddity as
+// "warning: FILE: what" on stderr. Throws Error on a bad file.
+Scene load_scene_for_command(const std::string& path);
+
+// The camera the options ask for. Throws Error(scene file) for an unknown camera name.
+Camera choose_camera(const Scene& scene, const CameraOptions& options);
+
+}  // namespace radlab

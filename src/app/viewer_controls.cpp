@@ -1,0 +1,62 @@
+#include "app/viewer_controls.h"
+
+namespace radlab {
+namespace {
+
+void handle_key(ViewerControls* c, const InputEvent& e) {
+  if (!e.pressed) return;
+  const bool control = (e.mods & InputEvent::mod_control) != 0;
+  if ((e.key == InputEvent::key_q && control) || e.key == InputEvent::key_escape) c->quit = true;
+  else if (e.key == InputEvent::key_f12) c->screenshot = true;
+  else if (e.key == InputEvent::key_home) orbit_reset(&c->orbit);
+}
+
+void handle_button(ViewerControls* c, const InputEvent& e) {
+  c->cursor_x = e.x;
+  c->cursor_y = e.y;
+  const bool shift = (e.mods & InputEvent::mod_shift) != 0;
+  if (e.key == InputEvent::button_left) {
+    // Shift-left pans, for trackpads and mice without a middle button.
+    if (!e.pressed) c->rotating = c->panning = false;
+    else if (shift) c->panning = true;
+    else c->rotating = true;
+  } else if (e.key == InputEvent::button_middle) {
+    c->panning = e.pressed;
+  }
+}
+
+void handle_motion(ViewerControls* c, const InputEvent& e, int viewport_height) {
+  const auto dx = static_cast<float>(e.x - c->cursor_x);
+  const auto dy = static_cast<float>(e.y - c->cursor_y);
+  c->cursor_x = e.x;
+  c->cursor_y = e.y;
+  if (c->panning) orbit_pan(&c->orbit, dx, dy, viewport_height);
+  else if (c->rotating) orbit_rotate(&c->orbit, dx, dy);
+}
+
+}  // namespace
+
+void handle_input(ViewerControls* controls, const InputEvent& event, int viewport_height) {
+  switch (event.type) {
+    case InputEvent::Type::key:
+      handle_key(controls, event);
+      break;
+    case InputEvent::Type::mouse_button:
+      handle_button(controls, event);
+      break;
+    case InputEvent::Type::mouse_move:
+      handle_motion(controls, event, viewport_height);
+      break;
+    case InputEvent::Type::scroll:
+      orbit_zoom(&controls->orbit, static_cast<float>(event.y));
+      break;
+    case InputEvent::Type::drop:
+      controls->open_paths.insert(controls->open_paths.end(), event.paths.begin(),
+                                  event.paths.end());
+      break;
+    case InputEvent::Type::resize:
+      break;
+  }
+}
+
+}  // namespace radlab

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/orbit_camera.h"
+#include "gl/window.h"
+
+namespace radlab {
+
+// What the viewer's input does, as plain state: the frame loop feeds it events and then acts
+// on the requests it raised. No GL, so tests drive it with synthetic events.
+struct ViewerControls {
+  OrbitCamera orbit;
+  bool rotating = false;
+  bool panning = false;
+  double cursor_x = 0.0, cursor_y = 0.0;
+
+  // Requests for the frame loop, cleared by it once handled.
+  bool quit = false;
+  bool screenshot = false;
+  std::vector<std::string> open_paths;  // dropped files
+};
+
+void handle_input(ViewerControls* controls, const InputEvent& event, int viewport_height);
+
+}  // namespace radlab

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/display_transform.h"
+#include "core/image.h"
+#include "scene/camera.h"
+#include "gl/renderer.h"
+#include "scene/display_mesh.h"
+
+namespace radlab {
+
+class GlContext;
+
+struct RenderedFrame {
+  Image radiance;  // linear, for .exr / .pfm
+  Image8 display;  // sRGB 8-bit, for .png
+};
+
+// The renderer on an OSMesa context: what `radlab render` and the screenshot tests use.
+// Throws Error("OSMesa", ...) when no context can be made.
+class HeadlessRenderer {
+ public:
+  HeadlessRenderer();
+  ~HeadlessRenderer();
+
+  RenderedFrame render(const DisplayMesh& mesh, const Camera& camera, const Bounds& bounds,
+                       int width, int height, const ShadingSettings& shading,
+                       const DisplaySettings& display);
+  std::string context_description() const;
+
+ private:
+  std::unique_ptr<GlContext> context_;
+  std::unique_ptr<Renderer> renderer_;
+};
+
+}  // namespace radlab

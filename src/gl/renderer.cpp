@@ -1,0 +1,118 @@
+#include "gl/renderer.h"
+
+#include <cassert>
+#include <cmath>
+
+#include "gl/gl_api.h"
+#include "gl/render_targets.h"
+#include "gl/shader_program.h"
+
+namespace radlab {
+namespace {
+
+enum Buffer { kPositions, kNormals, kColors, kEmission, kIndices };
+
+template <typename T>
+void upload(GLuint buffer, const std::vector<T>& data) {
+  // Immutable storage would forbid resizing; a scene change re-creates the mesh anyway.
+  glNamedBufferData(buffer, static_cast<GLsizeiptr>(data.size() * sizeof(T)),
+                    data.empty() ? nullptr : data.data(), GL_STATIC_DRAW);
+}
+
+}  // namespace
+
+Renderer::Renderer()
+    : targets_(std::make_unique<RenderTargets>()),
+      scene_program_(std::make_unique<ShaderProgram>("scene.vert", "scene.frag")),
+      display_program_(std::make_unique<ShaderProgram>("fullscreen.vert", "display.frag")) {
+  glCreateBuffers(5, buffers_);
+  glCreateVertexArrays(1, &vertex_array_);
+  glCreateVertexArrays(1, &empty_vertex_array_);
+  for (GLuint attribute = 0; attribute < 4; ++attribute) {
+    glVertexArrayVertexBuffer(vertex_array_, attribute, buffers_[attribute], 0,
+                              sizeof(float) * 3);
+    glVertexArrayAttribFormat(vertex_array_, attribute, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vertex_array_, attribute, attribute);
+    glEnableVertexArrayAttrib(vertex_array_, attribute);
+  }
+  glVertexArrayElementBuffer(vertex_array_, buffers_[kIndices]);
+  RADLAB_CHECK_GL("Renderer::Renderer");
+}
+
+Renderer::~Renderer() {
+  glDeleteVertexArrays(1, &vertex_array_);
+  glDeleteVertexArrays(1, &empty_vertex_array_);
+  glDeleteBuffers(5, buffers_);
+}
+
+void Renderer::set_mesh(const DisplayMesh& mesh) {
+  assert(mesh.normals.size() == mesh.positions.size());
+  assert(mesh.colors.size() == mesh.positions.size());
+  assert(mesh.emission.size() == mesh.positions.size());
+  upload(buffers_[kPositions], mesh.positions);
+  upload(buffers_[kNormals], mesh.normals);
+  upload(buffers_[kColors], mesh.colors);
+  upload(buffers_[kEmission], mesh.emission);
+  upload(buffers_[kIndices], mesh.triangles);
+  vertex_count_ = mesh.positions.size();
+  index_count_ = mesh.triangles.size() * 3;
+  RADLAB_CHECK_GL("Renderer::set_mesh");
+}
+
+void Renderer::set_colors(const std::vector<glm::vec3>& colors) {
+  assert(colors.size() == vertex_count_);
+  glNamedBufferSubData(buffers_[kColors], 0, static_cast<GLsizeiptr>(colors.size() * sizeof(glm::vec3)),
+                       colors.data());
+  RADLAB_CHECK_GL("Renderer::set_colors");
+}
+
+void Renderer::render(const Camera& camera, const Bounds& bounds, int width, int height,
+                      const ShadingSettings& shading, const DisplaySettings& display) {
+  targets_->resize(width, height);
+  glViewport(0, 0, width, height);
+
+  // Pass 1: the scene's radiance. Both faces are drawn: radlab's scenes are often open boxes
+  // seen from outside, and a back face still shows its own colour.
+  glBindFramebuffer(GL_FRAMEBUFFER, targets_->radiance_framebuffer());
+  const float black[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+  const float far_depth = 1.0f;
+  glClearNamedFramebufferfv(targets_->radiance_framebuffer(), GL_COLOR, 0, black);
+  glClearNamedFramebufferfv(targets_->radiance_framebuffer(), GL_DEPTH, 0, &far_depth);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  scene_program_->use();
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  scene_program_->set("u_view_projection",
+                      projection_matrix(camera, aspect, bounds) * view_matrix(camera));
+  scene_program_->set("u_eye", camera.eye);
+  scene_program_->set("u_headlight", shading.headlight ? 1 : 0);
+  glBindVertexArray(vertex_array_);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+  RADLAB_CHECK_GL("scene pass");
+
+  // Pass 2: exposure, tone map and sRGB into the display target.
+  glBindFramebuffer(GL_FRAMEBUFFER, targets_->display_framebuffer());
+  glDisable(GL_DEPTH_TEST);
+  display_program_->use();
+  display_program_->set("u_exposure_scale", std::exp2(display.exposure_ev));
+  display_program_->set("u_tone_map", display.tone_map == ToneMap::reinhard ? 1 : 0);
+  glBindTextureUnit(0, targets_->radiance_texture());
+  glBindVertexArray(empty_vertex_array_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  RADLAB_CHECK_GL("display pass");
+}
+
+void Renderer::present(int window_width, int window_height) const {
+  glBlitNamedFramebuffer(targets_->display_framebuffer(), 0, 0, 0, targets_->width(),
+                         targets_->height(), 0, 0, window_width, window_height,
+                         GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  RADLAB_CHECK_GL("present");
+}
+
+Image Renderer::read_radiance() const { return targets_->read_radiance(); }
+Image8 Renderer::read_display() const { return targets_->read_display(); }
+
+}  // namespace radlab

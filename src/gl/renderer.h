@@ -1,0 +1,56 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/display_transform.h"
+#include "core/image.h"
+#include "scene/camera.h"
+#include "scene/display_mesh.h"
+#include "scene/scene.h"
+
+namespace radlab {
+
+class RenderTargets;
+class ShaderProgram;
+
+struct ShadingSettings {
+  bool headlight = false;  // shade colours by |n·v| (albedo view); off for radiosity
+};
+
+// Draws a DisplayMesh, Gouraud-shaded, through the radiance and display targets. The same code
+// serves the window and headless renders; it needs a current GlContext.
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  void set_mesh(const DisplayMesh& mesh);
+  // Replaces only the per-vertex colours (same vertex count): how a converging solution
+  // reaches the screen without re-uploading geometry.
+  void set_colors(const std::vector<glm::vec3>& colors);
+
+  // One frame into the targets, sized width × height. `bounds` sets the depth range.
+  void render(const Camera& camera, const Bounds& bounds, int width, int height,
+              const ShadingSettings& shading, const DisplaySettings& display);
+
+  // Copies the display target into the default framebuffer (the window), scaled to fit.
+  void present(int window_width, int window_height) const;
+
+  Image read_radiance() const;
+  Image8 read_display() const;
+
+ private:
+  std::unique_ptr<RenderTargets> targets_;
+  std::unique_ptr<ShaderProgram> scene_program_;
+  std::unique_ptr<ShaderProgram> display_program_;
+  unsigned vertex_array_ = 0;
+  unsigned empty_vertex_array_ = 0;  // the full-screen pass draws without attributes
+  unsigned buffers_[5] = {0, 0, 0, 0, 0};  // positions, normals, colours, emission, indices
+  std::size_t vertex_count_ = 0;
+  std::size_t index_count_ = 0;
+};
+
+}  // namespace radlab

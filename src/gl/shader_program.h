@@ -1,0 +1,33 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace radlab {
+
+// The GLSL source of shaders/<name>, embedded at build time; empty when there is none.
+std::string_view embedded_shader(std::string_view name);
+
+// A linked GL program built from shaders/ files. Compile or link failures are programming
+// errors (the shaders ship with the binary), so they abort with the driver's log.
+class ShaderProgram {
+ public:
+  ShaderProgram(std::string_view vertex_file, std::string_view fragment_file);
+  ~ShaderProgram();
+  ShaderProgram(const ShaderProgram&) = delete;
+  ShaderProgram& operator=(const ShaderProgram&) = delete;
+
+  void use() const;
+  void set(const char* name, const glm::mat4& value) const;
+  void set(const char* name, const glm::vec3& value) const;
+  void set(const char* name, float value) const;
+  void set(const char* name, int value) const;
+
+ private:
+  unsigned program_ = 0;
+};
+
+}  // namespace radlab

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace radlab {
+
+// What the GL renderer draws: triangles with per-vertex colours, interpolated (Gouraud).
+// The albedo view fills it from materials; the radiosity view from the solution's vertex
+// radiosities. Colours are linear; the renderer shades
+//   radiance = emission + color × (headlight ? |n·v| : 1).
+struct DisplayMesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<glm::vec3> colors;
+  std::vector<glm::vec3> emission;
+  std::vector<glm::uvec3> triangles;
+};
+
+}  // namespace radlab

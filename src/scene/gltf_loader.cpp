@@ -1,0 +1,427 @@
+#include "scene/gltf_loader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <utility>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+
+#include "scene/gltf_preflight.h"
+#include "scene/gltf_reader.h"
+
+namespace radlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---------------------------------------------------------------------------------------------
+// Step 1: parse with tinygltf, reading external files only from inside the scene's folder.
+
+struct FolderJail {
+  fs::path root;  // canonical
+  std::size_t max_bytes;
+};
+
+bool inside(const FolderJail& jail, const std::string& path, fs::path* resolved) {
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(fs::path(path), ec);
+  if (ec) return false;
+  const fs::path relative = canonical.lexically_relative(jail.root);
+  if (relative.empty() || *relative.begin() == "..") return false;
+  *resolved = canonical;
+  return true;
+}
+
+bool jail_file_exists(const std::string& path, void* user) {
+  fs::path resolved;
+  std::error_code ec;
+  return inside(*static_cast<FolderJail*>(user), path, &resolved) &&
+         fs::is_regular_file(resolved, ec);
+}
+
+// No "~" or environment expansion: a scene names files relative to itself, nothing else.
+std::string jail_expand(const std::string& path, void*) { return path; }
+
+bool jail_read(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+               void* user) {
+  const auto& jail = *static_cast<FolderJail*>(user);
+  fs::path resolved;
+  if (!inside(jail, path, &resolved)) {
+    if (err) *err = "outside the scene's folder";
+    return false;
+  }
+  std::error_code ec;
+  const auto size = fs::file_size(resolved, ec);
+  if (ec || size > jail.max_bytes) {
+    if (err) *err = ec ? "cannot read" : "larger than the file size limit";
+    return false;
+  }
+  std::ifstream in(resolved, std::ios::binary);
+  out->resize(size);
+  in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
+  if (!in) {
+    if (err) *err = "cannot read";
+    return false;
+  }
+  return true;
+}
+
+bool jail_write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
+  return false;
+}
+
+// Textures are not used yet; skipping their decoding keeps image codecs off the attack surface.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                const unsigned char*, int, void*) {
+  return true;
+}
+
+std::string one_line(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  for (std::size_t i = 0; (i = text.find('\n', i)) != std::string::npos;) text.replace(i, 1, "; ");
+  return text;
+}
+
+tinygltf::Model parse_model(const std::string& path, const GltfLoadLimits& limits,
+                            std::vector<std::string>* warnings) {
+  const GltfFileBytes file = preflight_gltf(path, limits.max_file_bytes);
+  std::error_code ec;
+  FolderJail jail{fs::weakly_canonical(fs::absolute(path, ec).parent_path(), ec),
+                  limits.max_file_bytes};
+
+  tinygltf::TinyGLTF parser;
+  parser.SetFsCallbacks(
+      tinygltf::FsCallbacks{jail_file_exists, jail_expand, jail_read, jail_write, &jail});
+  parser.SetImageLoader(skip_image, nullptr);
+
+  tinygltf::Model model;
+  std::string err, warn;
+  const std::string base_dir = jail.root.string();
+  if (file.bytes.size() > 0xFFFFFFFFu) throw Error(path, "file is too large");
+  const auto size = static_cast<unsigned>(file.bytes.size());
+  const bool ok =
+      file.binary
+          ? parser.LoadBinaryFromMemory(&model, &err, &warn, file.bytes.data(), size, base_dir)
+          : parser.LoadASCIIFromString(&model, &err, &warn,
+                                       reinterpret_cast<const char*>(file.bytes.data()), size,
+                                       base_dir);
+  if (!ok) throw Error(path, one_line(err.empty() ? "cannot parse glTF" : err));
+  if (!warn.empty() && warnings) warnings->push_back(one_line(warn));
+  return model;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Step 2: walk the node hierarchy, turning each mesh primitive into a world-space surface.
+
+bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+glm::mat4 local_matrix(const GltfReader& reader, const tinygltf::Node& node,
+                       const std::string& name) {
+  glm::dmat4 m(1.0);
+  if (node.matrix.size() == 16) {
+    m = glm::make_mat4(node.matrix.data());  // both column-major
+  } else {
+    glm::dvec3 t(0.0), s(1.0);
+    glm::dquat r(1.0, 0.0, 0.0, 0.0);
+    if (node.translation.size() == 3) t = glm::make_vec3(node.translation.data());
+    if (node.scale.size() == 3) s = glm::make_vec3(node.scale.data());
+    if (node.rotation.size() == 4) {
+      // glTF stores x, y, z, w; glm's constructor takes w first.
+      r = glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+      const double len = glm::length(r);
+      if (!(len > 1e-12)) reader.fail("node '" + name + "': rotation quaternion is zero or NaN");
+      r /= len;
+    }
+    m = glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s);
+  }
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      if (!std::isfinite(m[c][r])) reader.fail("node '" + name + "': transform is not finite");
+    }
+  }
+  return glm::mat4(m);
+}
+
+std::vector<glm::uvec3> triangles_of(const GltfReader& reader, int mode,
+                                     const std::vector<std::uint32_t>& idx,
+                                     const std::string& what) {
+  std::vector<glm::uvec3> tris;
+  const std::size_t n = idx.size();
+  if (mode == TINYGLTF_MODE_TRIANGLES) {
+    if (n % 3 != 0) reader.warn(what + ": " + std::to_string(n % 3) + " trailing indices ignored");
+    for (std::size_t i = 0; i + 2 < n; i += 3) tris.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
+  } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+    // Every other triangle of a strip is flipped so that all keep the first one's winding.
+    for (std::size_t i = 0; i + 2 < n; ++i) {
+      if (i % 2 == 0) tris.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
+      else tris.emplace_back(idx[i + 1], idx[i], idx[i + 2]);
+    }
+  } else {  // fan
+    for (std::size_t i = 1; i + 1 < n; ++i) tris.emplace_back(idx[0], idx[i], idx[i + 1]);
+  }
+  return tris;
+}
+
+std::vector<glm::vec3> as_vec3(const std::vector<float>& f) {
+  std::vector<glm::vec3> v(f.size() / 3);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = glm::vec3(f[3 * i], f[3 * i + 1], f[3 * i + 2]);
+  return v;
+}
+
+// Drops zero-area triangles, and replaces missing or broken normals by flat ones (glTF 2.0
+// §3.7.2.1: "client implementations MUST calculate flat normals"), which needs every triangle
+// to own its vertices.
+void finish_geometry(const GltfReader& reader, bool has_normals, Surface* s) {
+  std::vector<glm::uvec3> kept;
+  for (const glm::uvec3& t : s->triangles) {
+    const glm::vec3 e1 = s->positions[t.y] - s->positions[t.x];
+    const glm::vec3 e2 = s->positions[t.z] - s->positions[t.x];
+    const float scale = std::max(glm::dot(e1, e1), glm::dot(e2, e2));
+    const glm::vec3 n = glm::cross(e1, e2);
+    // Relative test: a sliver is kept, a triangle with (numerically) collinear corners is not.
+    if (glm::dot(n, n) > 1e-14f * scale * scale && scale > 0.0f) kept.push_back(t);
+  }
+  if (kept.size() != s->triangles.size()) {
+    reader.warn("surface '" + s->name + "': dropped " +
+                std::to_string(s->triangles.size() - kept.size()) + " degenerate triangles");
+  }
+  s->triangles = std::move(kept);
+
+  bool normals_ok = has_normals;
+  for (std::size_t i = 0; normals_ok && i < s->normals.size(); ++i) {
+    const float len = glm::length(s->normals[i]);
+    if (!std::isfinite(len) || len < 1e-6f) normals_ok = false;
+    else s->normals[i] /= len;
+  }
+  if (has_normals && !normals_ok) {
+    reader.warn("surface '" + s->name + "': zero or non-finite normals replaced by flat ones");
+  }
+  if (normals_ok) return;
+
+  Surface flat;
+  for (const glm::uvec3& t : s->triangles) {
+    const glm::vec3 a = s->positions[t.x], b = s->positions[t.y], c = s->positions[t.z];
+    const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+    const auto base = static_cast<unsigned>(flat.positions.size());
+    flat.positions.insert(flat.positions.end(), {a, b, c});
+    flat.normals.insert(flat.normals.end(), {n, n, n});
+    flat.triangles.emplace_back(base, base + 1, base + 2);
+  }
+  s->positions = std::move(flat.positions);
+  s->normals = std::move(flat.normals);
+  s->triangles = std::move(flat.triangles);
+}
+
+struct SceneBuilder {
+  const GltfReader& reader;
+  Scene scene;
+  int default_material_index = -1;
+  std::vector<glm::vec3> camera_forward;  // per scene camera, until the bounds are known
+
+  int material_for(int index, const std::string& what) {
+    if (index >= 0) {
+      if (static_cast<std::size_t>(index) >= reader.model.materials.size()) {
+        reader.fail(what + ": material " + std::to_string(index) + " out of range");
+      }
+      return index;
+    }
+    if (default_material_index < 0) {
+      default_material_index = static_cast<int>(scene.materials.size());
+      scene.materials.push_back(default_material());
+    }
+    return default_material_index;
+  }
+
+  void add_primitive(const tinygltf::Primitive& p, const std::string& name, const glm::mat4& world,
+                     const std::string& what) {
+    if (p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+        p.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+      reader.warn(what + ": primitive mode " + std::to_string(p.mode) +
+                  " (points or lines) has no area; skipped");
+      return;
+    }
+    auto position_it = p.attributes.find("POSITION");
+    if (position_it == p.attributes.end()) reader.fail(what + ": has no POSITION attribute");
+
+    Surface s;
+    s.name = name;
+    s.material = material_for(p.material, what);
+    s.positions = as_vec3(read_float_accessor(reader, position_it->second, 3, what + " POSITION"));
+    for (std::size_t i = 0; i < s.positions.size(); ++i) {
+      if (!finite(s.positions[i])) {
+        reader.fail(what + ": POSITION " + std::to_string(i) + " is not finite (NaN or Inf)");
+      }
+    }
+    const std::size_t vertex_count = s.positions.size();
+
+    auto normal_it = p.attributes.find("NORMAL");
+    const bool has_normals = normal_it != p.attributes.end();
+    if (has_normals) {
+      s.normals = as_vec3(read_float_accessor(reader, normal_it->second, 3, what + " NORMAL"));
+      if (s.normals.size() != vertex_count) {
+        reader.fail(what + ": NORMAL count differs from POSITION count");
+      }
+    }
+
+    std::vector<std::uint32_t> indices;
+    if (p.indices >= 0) {
+      indices = read_index_accessor(reader, p.indices, what + " indices");
+      for (std::size_t i = 0; i < indices.size(); ++i) {
+        if (indices[i] >= vertex_count) {
+          reader.fail(what + ": index " + std::to_string(indices[i]) + " (at " +
+                      std::to_string(i) + ") is past the vertex count " +
+                      std::to_string(vertex_count));
+        }
+      }
+    } else {
+      indices.resize(vertex_count);
+      for (std::size_t i = 0; i < vertex_count; ++i) indices[i] = static_cast<std::uint32_t>(i);
+    }
+    s.triangles = triangles_of(reader, p.mode, indices, what);
+
+    // To world space. A mirroring transform (negative determinant) turns the winding inside
+    // out, so the triangles are flipped back (glTF 2.0 §3.5.2).
+    const glm::mat3 linear(world);
+    const float det = glm::determinant(linear);
+    const glm::mat3 normal_matrix = det != 0.0f ? glm::transpose(glm::inverse(linear)) : linear;
+    for (glm::vec3& v : s.positions) {
+      v = glm::vec3(world * glm::vec4(v, 1.0f));
+      if (!finite(v)) reader.fail(what + ": a world-space position overflows");
+    }
+    for (glm::vec3& n : s.normals) n = normal_matrix * n;
+    if (det < 0.0f) {
+      for (glm::uvec3& t : s.triangles) std::swap(t.y, t.z);
+    }
+
+    finish_geometry(reader, has_normals && det != 0.0f, &s);
+    if (s.triangles.empty()) {
+      reader.warn("surface '" + s.name + "': no triangle with area (zero-scale node?); skipped");
+      return;
+    }
+    if (triangle_count(scene) + s.triangles.size() > reader.limits.max_triangles) {
+      reader.fail("more than " + std::to_string(reader.limits.max_triangles) +
+                  " triangles, over the limit");
+    }
+    scene.surfaces.push_back(std::move(s));
+  }
+
+  void add_node(int index, const glm::mat4& world) {
+    const tinygltf::Node& node = reader.model.nodes[index];
+    const std::string name = node.name.empty() ? "node" + std::to_string(index) : node.name;
+    if (node.mesh >= 0) {
+      if (static_cast<std::size_t>(node.mesh) >= reader.model.meshes.size()) {
+        reader.fail("node '" + name + "': mesh " + std::to_string(node.mesh) + " out of range");
+      }
+      const tinygltf::Mesh& mesh = reader.model.meshes[node.mesh];
+      for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
+        const std::string surface_name =
+            mesh.primitives.size() > 1 ? name + "/" + std::to_string(k) : name;
+        add_primitive(mesh.primitives[k], surface_name, world,
+                      "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(k));
+      }
+    } else if (node.mesh < -1) {
+      reader.fail("node '" + name + "': mesh " + std::to_string(node.mesh) + " out of range");
+    }
+    if (node.camera != -1) {
+      Camera camera;
+      if (read_camera(reader, node.camera, name, world, &camera)) {
+        camera_forward.push_back(camera.target - camera.eye);
+        scene.cameras.push_back(camera);
+      }
+    }
+    Light light;
+    if (read_node_light(reader, node, name, world, &light)) scene.lights.push_back(light);
+  }
+
+  // Depth-first over the node forest without recursion, so a deep or cyclic hierarchy in a
+  // hostile file can neither overflow the stack nor loop.
+  void add_nodes(const std::vector<int>& roots) {
+    const auto& nodes = reader.model.nodes;
+    std::vector<char> visited(nodes.size(), 0);
+    std::vector<std::pair<int, glm::mat4>> stack;
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.emplace_back(*it, glm::mat4(1.0f));
+    while (!stack.empty()) {
+      auto [index, parent] = stack.back();
+      stack.pop_back();
+      if (index < 0 || static_cast<std::size_t>(index) >= nodes.size()) {
+        reader.fail("node " + std::to_string(index) + " out of range");
+      }
+      if (visited[index]) {
+        reader.fail("node " + std::to_string(index) +
+                    " is reached twice (a cycle, or a node with two parents)");
+      }
+      visited[index] = 1;
+      const std::string name =
+          nodes[index].name.empty() ? "node" + std::to_string(index) : nodes[index].name;
+      const glm::mat4 world = parent * local_matrix(reader, nodes[index], name);
+      add_node(index, world);
+      const auto& children = nodes[index].children;
+      for (auto it = children.rbegin(); it != children.rend(); ++it) stack.emplace_back(*it, world);
+    }
+  }
+};
+
+std::vector<int> root_nodes(const GltfReader& reader) {
+  const auto& model = reader.model;
+  if (!model.scenes.empty()) {
+    int which = model.defaultScene;
+    if (which < 0) which = 0;
+    if (static_cast<std::size_t>(which) >= model.scenes.size()) {
+      reader.fail("default scene " + std::to_string(which) + " out of range");
+    }
+    return model.scenes[which].nodes;
+  }
+  // No scenes: every node that is nobody's child is a root.
+  std::vector<char> is_child(model.nodes.size(), 0);
+  for (const auto& n : model.nodes) {
+    for (int c : n.children) {
+      if (c >= 0 && static_cast<std::size_t>(c) < is_child.size()) is_child[c] = 1;
+    }
+  }
+  std::vector<int> roots;
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+    if (!is_child[i]) roots.push_back(static_cast<int>(i));
+  }
+  return roots;
+}
+
+// Appends "#2", "#3", ... to repeated surface names, so every surface has its own.
+void make_names_unique(std::vector<Surface>* surfaces) {
+  std::map<std::string, int> seen;
+  for (Surface& s : *surfaces) {
+    const int n = ++seen[s.name];
+    if (n > 1) s.name += "#" + std::to_string(n);
+  }
+}
+
+}  // namespace
+
+Scene load_gltf(const std::string& path, std::vector<std::string>* warnings,
+                const GltfLoadLimits& limits) {
+  const tinygltf::Model model = parse_model(path, limits, warnings);
+  const GltfReader reader{model, path, warnings, limits};
+
+  SceneBuilder builder{reader, {}, -1, {}};
+  builder.scene.source = path;
+  builder.scene.materials = read_materials(reader);
+  builder.add_nodes(root_nodes(reader));
+  make_names_unique(&builder.scene.surfaces);
+  if (builder.scene.surfaces.empty()) reader.warn("the scene has no surfaces");
+
+  // Cameras look at the depth of the scene's centre, so orbiting turns about the scene.
+  const Bounds bounds = scene_bounds(builder.scene);
+  for (std::size_t i = 0; i < builder.scene.cameras.size(); ++i) {
+    Camera& c = builder.scene.cameras[i];
+    const glm::vec3 forward = builder.camera_forward[i];
+    const float depth = glm::dot(bounds.center() - c.eye, forward);
+    c.target = c.eye + forward * std::max(depth, 0.1f * std::max(bounds.radius(), 1e-6f));
+  }
+  return std::move(builder.scene);
+}
+
+}  // namespace radlab

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace radlab {
+
+// Limits that keep a hostile file from eating the machine.
+struct GltfLoadLimits {
+  std::size_t max_file_bytes = std::size_t{1} << 30;  // the .gltf/.glb and each external buffer
+  std::size_t max_triangles = 20'000'000;
+};
+
+// Loads a .gltf (embedded or external buffers) or .glb file into world-space surfaces.
+// Throws Error naming the file on anything malformed; appends one line per oddity that
+// was tolerated (clamped reflectance, skipped points, dropped degenerate triangles) to warnings.
+Scene load_gltf(const std::string& path, std::vector<std::string>* warnings,
+                const GltfLoadLimits& limits = {});
+
+}  // namespace radlab

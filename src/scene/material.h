@@ -1,0 +1,39 @@
+#pragma once
+
+#include <string>
+
+#include <glm/vec3.hpp>
+
+namespace radlab {
+
+// A surface material, as glTF's metallic-roughness model describes it, plus the diffuse split
+// that radiosity needs.
+struct Material {
+  std::string name;
+  glm::vec3 base_color{1.0f};  // baseColorFactor RGB
+  float metallic = 1.0f;       // glTF defaults
+  float roughness = 1.0f;
+  float transmission = 0.0f;  // KHR_materials_transmission
+  float ior = 1.5f;           // KHR_materials_ior
+  // Emitted radiance in W·sr⁻¹·m⁻²: emissiveFactor × KHR_materials_emissive_strength. Reports
+  // speak of exitance, which is π times this on a Lambertian emitter.
+  glm::vec3 emission{0.0f};
+  // Diffuse reflectance ρ = base_color × (1 − metallic) × (1 − transmission), clamped to
+  // [0, 0.999] so that no closed scene can gain energy.
+  glm::vec3 reflectance{0.0f};
+
+  bool emits() const { return emission.x > 0.0f || emission.y > 0.0f || emission.z > 0.0f; }
+};
+
+constexpr float kMaxReflectance = 0.999f;
+
+// ρ before clamping, as glTF's own model splits the base colour.
+inline glm::vec3 unclamped_diffuse_reflectance(const Material& m) {
+  return m.base_color * (1.0f - m.metallic) * (1.0f - m.transmission);
+}
+
+// What the albedo view shows: everything a surface reflects, diffuse or specular. Metals and
+// glTF's default material (metallic 1) would otherwise look black.
+inline glm::vec3 total_albedo(const Material& m) { return m.base_color * (1.0f - m.transmission); }
+
+}  // namespace radlab

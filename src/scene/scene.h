@@ -1,0 +1,65 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "scene/material.h"
+
+namespace radlab {
+
+// One glTF primitive instanced by one node, in world space. Surfaces are named by their node:
+// `name` (or `node<i>`), `name/<k>` when the mesh has several primitives, and `#2`, `#3` appended
+// to repeated names.
+struct Surface {
+  std::string name;
+  int material = 0;  // index into Scene::materials
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;  // unit length, one per position
+  // Counter-clockwise seen from the side the normals point to (glTF's front face).
+  std::vector<glm::uvec3> triangles;
+};
+
+struct Camera {
+  std::string name;
+  glm::vec3 eye{0.0f};
+  glm::vec3 target{0.0f, 0.0f, -1.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float yfov = 0.8f;  // vertical field of view, radians
+};
+
+struct Light {
+  enum class Type { point, spot, directional };
+  std::string name;
+  Type type = Type::point;
+  glm::vec3 position{0.0f};
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};  // spot and directional lights shine along this
+  glm::vec3 color{1.0f};
+  float intensity = 1.0f;  // candela (point, spot) or lux (directional), as glTF defines
+  float range = 0.0f;      // 0 = infinite
+  float inner_cone = 0.0f;
+  float outer_cone = 0.785398f;  // π/4, glTF's default
+};
+
+struct Bounds {
+  glm::vec3 min{0.0f};
+  glm::vec3 max{0.0f};
+  glm::vec3 center() const { return 0.5f * (min + max); }
+  float radius() const;  // half the diagonal
+};
+
+struct Scene {
+  std::string source;  // the file it came from, for messages
+  std::vector<Material> materials;
+  std::vector<Surface> surfaces;
+  std::vector<Camera> cameras;
+  std::vector<Light> lights;
+};
+
+Bounds scene_bounds(const Scene& scene);
+size_t triangle_count(const Scene& scene);
+// Area-weighted sum over a surface's triangles.
+double surface_area(const Surface& surface);
+
+}  // namespace radlab
