@@ -1,0 +1,51 @@
+# radlab's tests: GoogleTest executables, one per library, run through CTest.
+# Test data lives beside the tests (tests/data, tests/golden); nothing here reads ../shared.
+include(GoogleTest)
+
+set(RADLAB_TEST_DEFINITIONS
+  RADLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  RADLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  RADLAB_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  RADLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+
+function(radlab_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE ${RADLAB_TEST_DEFINITIONS})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+radlab_test(core_test core
+  core/display_transform_test.cpp
+  core/image_compare_test.cpp
+  core/image_io_test.cpp)
+target_link_libraries(core_test PRIVATE radlab_core)
+
+radlab_test(scene_test scene
+  scene/camera_test.cpp
+  scene/gltf_builder.cpp
+  scene/gltf_loader_test.cpp
+  scene/gltf_rejection_test.cpp
+  scene/scene_assets_test.cpp)
+target_link_libraries(scene_test PRIVATE radlab_scene nlohmann_json::nlohmann_json)
+
+radlab_test(gl_test gl
+  gl/headless_render_test.cpp
+  gl/screenshot_test.cpp)
+target_link_libraries(gl_test PRIVATE radlab_gl)
+
+radlab_test(app_test app
+  app/cli_test.cpp
+  app/viewer_controls_test.cpp)
+target_link_libraries(app_test PRIVATE radlab_app_lib)
+target_compile_definitions(app_test PRIVATE RADLAB_BINARY="$<TARGET_FILE:radlab>")
+add_dependencies(app_test radlab)
+
+# The real window, under a virtual X server: it must show what the headless renderer shows.
+add_test(NAME window_under_xvfb
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/window_test.sh $<TARGET_FILE:radlab>
+                 ${CMAKE_CURRENT_BINARY_DIR}/output)
+set_tests_properties(window_under_xvfb PROPERTIES LABELS "app;window" SKIP_RETURN_CODE 77
+                     TIMEOUT 120)

@@ -5,8 +5,8 @@
 
 namespace radlab {
 
-// The albedo view: each vertex coloured by its material's total albedo (what it reflects,
-// diffuse or specular) and emitted radiance. Drawn with a headlight, it shows the scene's shape
+// The albedo view: each vertex coloured by its material's base colour (total_albedo)
+// and emitted radiance. Drawn with a headlight, it shows the scene's shape
 // and materials before any light transport is computed.
 DisplayMesh albedo_mesh(const Scene& scene);
 

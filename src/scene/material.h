@@ -32,8 +32,8 @@ inline glm::vec3 unclamped_diffuse_reflectance(const Material& m) {
   return m.base_color * (1.0f - m.metallic) * (1.0f - m.transmission);
 }
 
-// What the albedo view shows: everything a surface reflects, diffuse or specular. Metals and
-// glTF's default material (metallic 1) would otherwise look black.
-inline glm::vec3 total_albedo(const Material& m) { return m.base_color * (1.0f - m.transmission); }
+// What the albedo view shows: the base colour, whatever share of it is diffuse, specular or
+// transmitted. Mirrors, glass and glTF's default material (metallic 1) would otherwise look black.
+inline glm::vec3 total_albedo(const Material& m) { return m.base_color; }
 
 }  // namespace radlab

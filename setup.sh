@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# radlab's one set-up script, behind the README's two commands:
+#   ./setup.sh view   install what is missing, build (Release), open the viewer on the Cornell box
+#                     (with no display: render it headless to a PNG and say where)
+#   ./setup.sh test   the same set-up, then the whole test suite through CTest
+# Extra arguments after `view` go to `radlab view`.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+# Debian 12 (bookworm) / Ubuntu packages radlab builds and tests with. Nothing is vendored.
+packages=(
+  cmake ninja-build g++ pkg-config python3-glad
+  libglfw3-dev libosmesa6-dev libglm-dev libembree-dev libtinygltf-dev libimgui-dev
+  libgtest-dev nlohmann-json3-dev libstb-dev libcli11-dev libopenexr-dev
+  xvfb xauth
+)
+
+install_missing_packages() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return
+  echo "setup: installing ${missing[*]}"
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "error: setup: need root or sudo to install ${missing[*]}" >&2; exit 1; }
+    sudo=(sudo)
+  fi
+  "${sudo[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+  cmake --build build -j "$(nproc)"
+}
+
+command=${1:-view}
+[ $# -gt 0 ] && shift
+case "$command" in
+  view)
+    install_missing_packages
+    build
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+      exec build/radlab view "$@"
+    fi
+    build/radlab render assets/cornell_box.gltf -o radlab-cornell-box.png
+    echo "setup: no display, so the Cornell box was rendered headless to $PWD/radlab-cornell-box.png"
+    ;;
+  test)
+    install_missing_packages
+    build
+    ctest --test-dir build --output-on-failure -j "$(nproc)"
+    ;;
+  *)
+    echo "usage: ./setup.sh view [radlab view options] | ./setup.sh test" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,144 @@
+// The renderer on OSMesa, checked against exact expectations: emitted radiance reaches the
+// linear target unchanged, the display pass is the CPU display transform, the headlight is
+// |n·v|, depth testing works, and images are the right way up.
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <gtest/gtest.h>
+
+#include "core/display_transform.h"
+#include "core/error.h"
+#include "gl/headless_renderer.h"
+
+namespace radlab {
+namespace {
+
+// A square of half-size `s` in the plane z = `z`, facing +z.
+void add_square(DisplayMesh* mesh, float s, float z, glm::vec3 color, glm::vec3 emission,
+                glm::vec2 center = glm::vec2(0.0f)) {
+  const auto base = static_cast<unsigned>(mesh->positions.size());
+  for (glm::vec2 c : {glm::vec2(-s, -s), glm::vec2(s, -s), glm::vec2(s, s), glm::vec2(-s, s)}) {
+    mesh->positions.emplace_back(center.x + c.x, center.y + c.y, z);
+    mesh->normals.emplace_back(0.0f, 0.0f, 1.0f);
+    mesh->colors.push_back(color);
+    mesh->emission.push_back(emission);
+  }
+  mesh->triangles.emplace_back(base, base + 1, base + 2);
+  mesh->triangles.emplace_back(base, base + 2, base + 3);
+}
+
+Camera looking_down_minus_z(float distance) {
+  Camera camera;
+  camera.eye = glm::vec3(0.0f, 0.0f, distance);
+  camera.target = glm::vec3(0.0f);
+  camera.yfov = glm::radians(40.0f);
+  return camera;
+}
+
+const Bounds kBounds{glm::vec3(-10.0f, -10.0f, -1.0f), glm::vec3(10.0f, 10.0f, 1.0f)};
+
+class HeadlessRenderTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    try {
+      renderer_ = new HeadlessRenderer();
+    } catch (const Error& e) {
+      // Not a skip: the GL tests must run wherever radlab's tests run.
+      FAIL() << "cannot create an OSMesa OpenGL 4.5 core context: " << e.what();
+    }
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    renderer_ = nullptr;
+  }
+  void SetUp() override { ASSERT_NE(renderer_, nullptr) << "no OSMesa context"; }
+
+  static HeadlessRenderer* renderer_;
+};
+HeadlessRenderer* HeadlessRenderTest::renderer_ = nullptr;
+
+TEST_F(HeadlessRenderTest, ContextIsOpenGl45Core) {
+  EXPECT_NE(renderer_->context_description().find("4.5"), std::string::npos)
+      << renderer_->context_description();
+}
+
+TEST_F(HeadlessRenderTest, EmissionReachesTheLinearTargetExactly) {
+  DisplayMesh mesh;
+  const glm::vec3 emission(0.25f, 0.5f, 18.387f);
+  add_square(&mesh, 10.0f, 0.0f, glm::vec3(0.0f), emission);
+  const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 32,
+                                                24, ShadingSettings{}, DisplaySettings{});
+  ASSERT_EQ(frame.radiance.width, 32);
+  ASSERT_EQ(frame.radiance.height, 24);
+  for (const glm::vec3& p : frame.radiance.pixels) ASSERT_EQ(p, emission);
+}
+
+TEST_F(HeadlessRenderTest, DisplayPassIsTheCpuDisplayTransform) {
+  for (ToneMap tone_map : {ToneMap::clamp, ToneMap::reinhard}) {
+    for (float exposure : {-2.0f, 0.0f, 1.5f}) {
+      for (float value : {0.0f, 0.001f, 0.0031308f, 0.01f, 0.05f, 0.18f, 0.5f, 0.9f, 1.0f, 3.0f}) {
+        DisplayMesh mesh;
+        add_square(&mesh, 10.0f, 0.0f, glm::vec3(0.0f), glm::vec3(value, value * 0.5f, 1.0f));
+        const DisplaySettings display{exposure, tone_map};
+        const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds,
+                                                      4, 4, ShadingSettings{}, display);
+        const glm::vec3 expected = display_color(glm::vec3(value, value * 0.5f, 1.0f), display);
+        for (int c = 0; c < 3; ++c) {
+          // GPU pow() may differ from the CPU's in the last bits: one level of 255 at most.
+          EXPECT_NEAR(frame.display.at(1, 2)[c], quantize_unorm8(expected[c]), 1)
+              << "value " << value << " exposure " << exposure << " channel " << c;
+        }
+      }
+    }
+  }
+}
+
+TEST_F(HeadlessRenderTest, HeadlightShadesByCosineToTheEye) {
+  // All four corners of the square see the eye at the same angle, so Gouraud interpolation
+  // gives one exact value: ρ · d / sqrt(2 s² + d²).
+  const float s = 10.0f, d = 5.0f;
+  DisplayMesh mesh;
+  add_square(&mesh, s, 0.0f, glm::vec3(0.5f), glm::vec3(0.0f));
+  const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(d), kBounds, 16, 16,
+                                                ShadingSettings{true}, DisplaySettings{});
+  const float expected = 0.5f * d / std::sqrt(2.0f * s * s + d * d);
+  EXPECT_NEAR(frame.radiance.at(8, 8).x, expected, 1e-5f);
+  EXPECT_NEAR(frame.radiance.at(0, 15).y, expected, 1e-5f);
+}
+
+TEST_F(HeadlessRenderTest, NearerSurfacesHideFartherOnesWhateverTheDrawOrder) {
+  for (bool near_first : {true, false}) {
+    DisplayMesh mesh;
+    const glm::vec3 red(1, 0, 0), green(0, 1, 0);
+    if (near_first) add_square(&mesh, 1.0f, 0.5f, glm::vec3(0.0f), red);
+    add_square(&mesh, 10.0f, -0.5f, glm::vec3(0.0f), green);
+    if (!near_first) add_square(&mesh, 1.0f, 0.5f, glm::vec3(0.0f), red);
+    const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 32,
+                                                  32, ShadingSettings{}, DisplaySettings{});
+    EXPECT_EQ(frame.radiance.at(16, 16), red) << near_first;
+    EXPECT_EQ(frame.radiance.at(1, 1), green) << near_first;
+  }
+}
+
+TEST_F(HeadlessRenderTest, ImagesAreTheRightWayUp) {
+  // An emitter above and to the right of the view axis lands in the top-right of the image.
+  DisplayMesh mesh;
+  add_square(&mesh, 0.5f, 0.0f, glm::vec3(0.0f), glm::vec3(1.0f), glm::vec2(1.0f, 1.0f));
+  const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 32,
+                                                32, ShadingSettings{}, DisplaySettings{});
+  EXPECT_EQ(frame.radiance.at(24, 8), glm::vec3(1.0f));   // top right
+  EXPECT_EQ(frame.radiance.at(8, 24), glm::vec3(0.0f));   // bottom left: background
+  EXPECT_EQ(frame.display.at(24, 8)[0], 255);
+  EXPECT_EQ(frame.display.at(8, 8)[0], 0);
+}
+
+TEST_F(HeadlessRenderTest, AnEmptyMeshRendersBlack) {
+  const RenderedFrame frame = renderer_->render(DisplayMesh{}, looking_down_minus_z(5.0f), kBounds,
+                                                8, 8, ShadingSettings{}, DisplaySettings{});
+  for (const glm::vec3& p : frame.radiance.pixels) EXPECT_EQ(p, glm::vec3(0.0f));
+}
+
+}  // namespace
+}  // namespace radlab
