@@ -2,13 +2,17 @@
 # command, and turns radlab::Error into "error: SUBJECT: what is wrong" and exit 1.
 add_library(radlab_app_lib
   cli_options.cpp
+  radiosity_pipeline.cpp
   scene_setup.cpp
   viewer_controls.cpp
   orbit_camera.cpp
   render_command.cpp
+  solve_command.cpp
   view_command.cpp
 )
-target_link_libraries(radlab_app_lib PUBLIC radlab_gl PRIVATE CLI11::CLI11)
+target_link_libraries(radlab_app_lib
+  PUBLIC radlab_gl radlab_radiosity radlab_raytrace
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(radlab main.cpp)
 target_link_libraries(radlab PRIVATE radlab_app_lib)

@@ -1,6 +1,7 @@
 #include "app/cli_options.h"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
@@ -91,6 +92,83 @@ std::string finish_common(const CommonStrings& s, CameraOptions* camera, Display
   return "";
 }
 
+// Raw strings for the radiosity options, checked after parsing.
+struct RadiosityStrings {
+  std::string method, form_factors, ambient, overshooting;
+  std::optional<float> patch_size;
+  std::optional<int> elements_per_patch, shadow_rays, steps;
+  std::optional<double> tolerance, time_limit;
+};
+
+void add_radiosity(CLI::App* app, RadiosityStrings* s) {
+  app->add_option("--method", s->method, "southwell (default), gauss-seidel, jacobi or direct");
+  app->add_option("--form-factors", s->form_factors,
+                  "raycast (default; Embree shadow rays) or analytic (no occlusion)");
+  app->add_option("--patch-size", s->patch_size,
+                  "Longest patch edge in scene units (default: a fifth of the scene's radius)");
+  app->add_option("--elements-per-patch", s->elements_per_patch,
+                  "Each patch is split into k x k elements (default 2)");
+  app->add_option("--shadow-rays", s->shadow_rays,
+                  "Ray-cast visibility samples per element and patch (default 16)");
+  app->add_option("--steps", s->steps, "Stop after N shots (Southwell) or sweeps");
+  app->add_option("--tolerance", s->tolerance,
+                  "Stop when unshot (or residual) power / emitted power <= X (default 1e-3)");
+  app->add_option("--time-limit", s->time_limit, "Stop after S seconds of the whole solve");
+  app->add_option("--ambient", s->ambient, "on (default) or off: Cohen et al.'s ambient term");
+  app->add_option("--overshooting", s->overshooting, "on or off (default): Southwell overshooting");
+}
+
+bool parse_on_off(const std::string& text, bool* out) {
+  if (text == "on") *out = true;
+  else if (text == "off") *out = false;
+  else return false;
+  return true;
+}
+
+std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
+  if (!s.method.empty() && !parse_solver_method(s.method, &o->solver.method)) {
+    return "--method must be southwell, gauss-seidel, jacobi or direct";
+  }
+  if (s.form_factors == "hemicube") {
+    return "--form-factors hemicube is not built yet; use raycast or analytic";
+  }
+  if (s.form_factors == "analytic") o->form_factors = FormFactorMethod::analytic;
+  else if (!s.form_factors.empty() && s.form_factors != "raycast") {
+    return "--form-factors must be raycast, hemicube or analytic";
+  }
+  if (s.patch_size) {
+    if (!(*s.patch_size > 0.0f && std::isfinite(*s.patch_size))) return "--patch-size must be > 0";
+    o->meshing.patch_size = *s.patch_size;
+  }
+  if (s.elements_per_patch) {
+    if (*s.elements_per_patch < 1 || *s.elements_per_patch > 64) {
+      return "--elements-per-patch must be between 1 and 64";
+    }
+    o->meshing.elements_per_patch = *s.elements_per_patch;
+  }
+  if (s.shadow_rays) {
+    if (*s.shadow_rays < 1 || *s.shadow_rays > 4096) return "--shadow-rays must be between 1 and 4096";
+    o->shadow_rays = *s.shadow_rays;
+  }
+  if (s.steps) {
+    if (*s.steps < 1) return "--steps must be at least 1";
+    o->stop.max_steps = *s.steps;
+  }
+  if (s.tolerance) {
+    if (!(*s.tolerance >= 0.0 && *s.tolerance < 1e6)) return "--tolerance must be >= 0";
+    o->stop.tolerance = *s.tolerance;
+  }
+  if (s.time_limit) {
+    if (!(*s.time_limit > 0.0 && *s.time_limit < 1e9)) return "--time-limit must be > 0 seconds";
+    o->stop.time_limit_s = *s.time_limit;
+  }
+  if (!s.ambient.empty() && !parse_on_off(s.ambient, &o->ambient)) return "--ambient must be on or off";
+  if (!s.overshooting.empty() && !parse_on_off(s.overshooting, &o->solver.overshooting)) {
+    return "--overshooting must be on or off";
+  }
+  return "";
+}
+
 ParsedCommandLine usage_error(const std::string& message) {
   ParsedCommandLine result;
   result.exit_code = 2;
@@ -99,6 +177,10 @@ ParsedCommandLine usage_error(const std::string& message) {
 }
 
 }  // namespace
+
+const char* form_factor_method_name(FormFactorMethod method) {
+  return method == FormFactorMethod::raycast ? "raycast" : "analytic";
+}
 
 const char* render_mode_name(RenderMode mode) {
   switch (mode) {
@@ -149,6 +231,18 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
                          "OUT-diff.png when over the threshold");
   render_cmd->add_option("--compare-threshold", render.compare_settings.threshold,
                          "Largest share of differing pixels that still passes (default 0.01)");
+  RadiosityStrings render_radiosity;
+  add_radiosity(render_cmd, &render_radiosity);
+
+  CLI::App* solve_cmd = app.add_subcommand("solve", "Headless radiosity solve with a JSON report");
+  SolveOptions solve;
+  RadiosityStrings solve_radiosity;
+  solve_cmd->add_option("scene", solve.scene, "Scene (.gltf or .glb)");
+  solve_cmd->add_option("--report", solve.report, "Write the JSON report here")->required();
+  solve_cmd->add_option("--export", solve.export_path,
+                        "Write the meshed scene with baked per-vertex radiance (COLOR_0) as .glb "
+                        "or .gltf");
+  add_radiosity(solve_cmd, &solve_radiosity);
 
   try {
     app.parse(argc, argv);
@@ -172,10 +266,13 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     std::string problem = finish_common(render_strings, &render.camera, &render.display,
                                         &render.width, &render.height);
     if (!problem.empty()) return usage_error(problem);
+    problem = finish_radiosity(render_radiosity, &render.radiosity);
+    if (!problem.empty()) return usage_error(problem);
     if (!mode.empty()) {
       if (mode == "albedo") render.mode = RenderMode::albedo;
-      else if (mode == "radiosity" || mode == "raytrace" || mode == "pathtrace") {
-        return usage_error("--mode " + mode + " is not built yet; this build renders --mode albedo");
+      else if (mode == "radiosity") render.mode = RenderMode::radiosity;
+      else if (mode == "raytrace" || mode == "pathtrace") {
+        return usage_error("--mode " + mode + " is not built yet; use radiosity or albedo");
       } else {
         return usage_error("--mode must be radiosity, raytrace, pathtrace or albedo");
       }
@@ -189,6 +286,15 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     }
     if (render.scene.empty()) render.scene = RADLAB_DEFAULT_SCENE;
     result.command = render;
+  } else if (solve_cmd->parsed()) {
+    const std::string problem = finish_radiosity(solve_radiosity, &solve.radiosity);
+    if (!problem.empty()) return usage_error(problem);
+    if (!solve.export_path.empty()) {
+      const std::string ext = std::filesystem::path(solve.export_path).extension().string();
+      if (ext != ".glb" && ext != ".gltf") return usage_error("--export must name a .glb or .gltf file");
+    }
+    if (solve.scene.empty()) solve.scene = RADLAB_DEFAULT_SCENE;
+    result.command = solve;
   } else {
     if (view_cmd->parsed()) {
       view = view_sub;

@@ -9,6 +9,9 @@
 
 #include "core/display_transform.h"
 #include "core/image_compare.h"
+#include "radiosity/radiosity_mesh.h"
+#include "radiosity/solve_run.h"
+#include "radiosity/solver.h"
 
 namespace radlab {
 
@@ -26,6 +29,21 @@ struct CameraOptions {
 
 enum class RenderMode { radiosity, raytrace, pathtrace, albedo };
 
+enum class FormFactorMethod { raycast, analytic };
+
+// How `solve` and `render --mode radiosity` solve: meshing, form factors, solver, stopping.
+struct RadiosityOptions {
+  MeshingParams meshing;
+  FormFactorMethod form_factors = FormFactorMethod::raycast;
+  int shadow_rays = 16;
+  SolverParams solver;
+  StopCriteria stop;
+  bool ambient = true;
+  std::size_t matrix_memory_budget = std::size_t{4} << 30;  // Jacobi, Gauss–Seidel, direct
+};
+
+const char* form_factor_method_name(FormFactorMethod method);
+
 struct ViewOptions {
   std::string scene;
   CameraOptions camera;
@@ -42,14 +60,22 @@ struct RenderOptions {
   CameraOptions camera;
   int width = 512;
   int height = 512;
-  RenderMode mode = RenderMode::albedo;  // radiosity once the solver lands (issue 3)
+  RenderMode mode = RenderMode::radiosity;
+  RadiosityOptions radiosity;
   DisplaySettings display;
   std::string compare;  // reference image, .png or .exr/.pfm
   CompareSettings compare_settings;
 };
 
+struct SolveOptions {
+  std::string scene;
+  std::string report;       // OUT.json
+  std::string export_path;  // OUT.glb or OUT.gltf: the meshed scene with baked COLOR_0
+  RadiosityOptions radiosity;
+};
+
 struct ParsedCommandLine {
-  std::variant<std::monostate, ViewOptions, RenderOptions> command;
+  std::variant<std::monostate, ViewOptions, RenderOptions, SolveOptions> command;
   int exit_code = 0;   // meaningful when command is monostate: help/version (0), usage (2)
   std::string output;  // what to print for help, version or a usage error
 };

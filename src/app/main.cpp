@@ -6,6 +6,7 @@
 
 #include "app/cli_options.h"
 #include "app/render_command.h"
+#include "app/solve_command.h"
 #include "app/view_command.h"
 #include "core/error.h"
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (const auto* render = std::get_if<RenderOptions>(&parsed.command)) return run_render(*render);
+    if (const auto* solve = std::get_if<SolveOptions>(&parsed.command)) return run_solve(*solve);
     return run_view(std::get<ViewOptions>(parsed.command));
   } catch (const Error& e) {
     std::fprintf(stderr, "error: %s: %s\n", e.subject().c_str(), e.what());

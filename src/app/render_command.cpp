@@ -1,13 +1,16 @@
 #include "app/render_command.h"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
+#include "app/radiosity_pipeline.h"
 #include "app/scene_setup.h"
 #include "core/error.h"
 #include "core/image_compare.h"
 #include "core/image_io.h"
 #include "gl/headless_renderer.h"
+#include "radiosity/radiosity_result.h"
 #include "scene/albedo_mesh.h"
 
 namespace radlab {
@@ -54,14 +57,19 @@ int compare_with_reference(const RenderOptions& options, const Image8& image) {
 }  // namespace
 
 int run_render(const RenderOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
   const Scene scene = load_scene_for_command(options.scene);
   const Camera camera = choose_camera(scene, options.camera);
 
-  // Until the radiosity solver lands, the albedo view is the only mode (cli_options refuses
-  // the others), so it is the mesh drawn here.
-  const DisplayMesh mesh = albedo_mesh(scene);
+  DisplayMesh mesh;
   ShadingSettings shading;
-  shading.headlight = true;
+  if (options.mode == RenderMode::albedo) {
+    mesh = albedo_mesh(scene);
+    shading.headlight = true;
+  } else {
+    const RadiosityOutcome solved = solve_radiosity(scene, options.radiosity, started);
+    mesh = radiosity_display_mesh(solved.mesh, solved.shown);
+  }
 
   HeadlessRenderer renderer;
   const RenderedFrame frame = renderer.render(mesh, camera, scene_bounds(scene), options.width,

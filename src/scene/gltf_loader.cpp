@@ -1,5 +1,6 @@
 #include "scene/gltf_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -84,6 +85,11 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
 std::string one_line(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   for (std::size_t i = 0; (i = text.find('\n', i)) != std::string::npos;) text.replace(i, 1, "; ");
+  // tinygltf quotes a data URI it cannot decode in full, which may be megabytes of base64.
+  for (std::size_t i = 0; (i = text.find("data:", i)) != std::string::npos; i += 5) {
+    const std::size_t end = std::min(text.find_first_of(" ;'\"", text.find(',', i)), text.size());
+    if (end - i > 80) text.replace(i + 60, end - i - 60, "...");
+  }
   return text;
 }
 
@@ -386,6 +392,21 @@ std::vector<int> root_nodes(const GltfReader& reader) {
   std::vector<int> roots;
   for (std::size_t i = 0; i < model.nodes.size(); ++i) {
     if (!is_child[i]) roots.push_back(static_cast<int>(i));
+  }
+  // A node no root reaches hangs in a cycle; it would otherwise vanish without a word.
+  std::vector<char> reached(model.nodes.size(), 0);
+  std::vector<int> stack = roots;
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    if (reached[i]) continue;
+    reached[i] = 1;
+    for (int c : model.nodes[i].children) {
+      if (c >= 0 && static_cast<std::size_t>(c) < reached.size()) stack.push_back(c);
+    }
+  }
+  for (std::size_t i = 0; i < reached.size(); ++i) {
+    if (!reached[i]) reader.fail("node " + std::to_string(i) + " is part of a cycle");
   }
   return roots;
 }

@@ -1,0 +1,66 @@
+#include "app/radiosity_pipeline.h"
+
+#include <cstdio>
+
+#include "core/error.h"
+#include "radiosity/covered_elements.h"
+#include "radiosity/form_factors.h"
+#include "radiosity/radiosity_result.h"
+#include "raytrace/embree_ray_queries.h"
+
+namespace radlab {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+std::string gib(std::size_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f GiB", static_cast<double>(bytes) / (1u << 30));
+  return text;
+}
+
+}  // namespace
+
+RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& options,
+                                 std::chrono::steady_clock::time_point started) {
+  RadiosityOutcome out;
+  const auto mesh_start = std::chrono::steady_clock::now();
+  out.mesh = build_radiosity_mesh(scene, options.meshing);
+  const std::unique_ptr<RayQueries> rays = build_embree_ray_queries(scene);
+  const float radius = scene_bounds(scene).radius();
+  out.covered_elements = mark_covered_elements(&out.mesh, *rays, radius);
+  out.mesh_seconds = seconds_since(mesh_start);
+
+  const std::size_t bytes = solver_matrix_bytes(options.solver.method, out.mesh);
+  if (bytes > options.matrix_memory_budget) {
+    throw Error(scene.source, std::string(solver_method_name(options.solver.method)) + " needs " +
+                                  gib(bytes) + " for " + std::to_string(out.mesh.elements.size()) +
+                                  " elements, over its " + gib(options.matrix_memory_budget) +
+                                  " budget; use --method southwell or a larger --patch-size");
+  }
+  bool emits = false;
+  for (const glm::vec3& e : out.mesh.surface_emission) emits = emits || e != glm::vec3(0.0f);
+  if (!emits) {
+    std::fprintf(stderr, "warning: %s: the scene has no emitter; the radiosity is black\n",
+                 scene.source.c_str());
+  }
+
+  const auto solve_start = std::chrono::steady_clock::now();
+  std::unique_ptr<FormFactors> form_factors;
+  if (options.form_factors == FormFactorMethod::analytic) {
+    form_factors = make_analytic_form_factors(out.mesh);
+  } else {
+    form_factors = make_raycast_form_factors(out.mesh, *rays, RaycastParams{options.shadow_rays, radius});
+  }
+  const std::unique_ptr<Solver> solver = make_solver(out.mesh, *form_factors, options.solver);
+  out.run = run_solver(*solver, out.mesh, options.stop, started);
+  out.solve_seconds = seconds_since(solve_start);
+  out.state = solver->state();
+  out.power = power_balance(out.mesh, out.state);
+  out.shown = shown_radiosity(out.mesh, out.state, options.ambient);
+  return out;
+}
+
+}  // namespace radlab

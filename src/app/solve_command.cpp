@@ -1,0 +1,82 @@
+#include "app/solve_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/radiosity_pipeline.h"
+#include "app/scene_setup.h"
+#include "core/error.h"
+#include "radiosity/radiosity_result.h"
+
+namespace radlab {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json rgb(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+
+// The report is a contract (see the README): fields may be added, never renamed or dropped.
+json make_report(const SolveOptions& options, const Scene& scene, const RadiosityOutcome& out,
+                 double load_s, double total_s) {
+  const RadiosityOptions& r = options.radiosity;
+  json report;
+  report["scene"] = options.scene;
+  report["method"] = solver_method_name(r.solver.method);
+  report["form_factors"] = form_factor_method_name(r.form_factors);
+  report["hemicube_res"] = nullptr;
+  report["ambient"] = r.ambient;
+  report["overshooting"] = r.solver.overshooting;
+  report["patches"] = out.mesh.patches.size();
+  report["elements"] = out.mesh.elements.size();
+  report["covered_elements"] = out.covered_elements;
+  report["iterations"] = out.run.iterations;
+  report["converged"] = out.run.converged;
+  report["stopped_by"] = out.run.stopped_by;
+  report["unshot_fraction"] = out.run.unshot_fraction;
+  report["time_s"] = {{"load", load_s}, {"mesh", out.mesh_seconds}, {"solve", out.solve_seconds},
+                      {"total", total_s}};
+  report["power"] = {{"emitted", rgb(out.power.emitted)}, {"absorbed", rgb(out.power.absorbed)},
+                     {"unshot", rgb(out.power.unshot)}, {"escaped", rgb(out.power.escaped)}};
+  json surfaces = json::array();
+  for (const SurfaceRadiosity& s : surface_radiosity(scene, out.mesh, out.shown)) {
+    surfaces.push_back({{"name", s.name}, {"area", s.area}, {"emission", rgb(s.emission)},
+                        {"reflectance", rgb(s.reflectance)}, {"radiosity", rgb(s.radiosity)},
+                        {"min", rgb(s.min)}, {"max", rgb(s.max)}});
+  }
+  report["surfaces"] = surfaces;
+  json history = json::array();
+  for (const HistoryEntry& h : out.run.history) {
+    history.push_back({{"iteration", h.iteration}, {"time_s", h.time_s},
+                       {"unshot_fraction", h.unshot_fraction}});
+  }
+  report["history"] = history;
+  return report;
+}
+
+}  // namespace
+
+int run_solve(const SolveOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  auto since_start = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  const Scene scene = load_scene_for_command(options.scene);
+  const double load_s = since_start();
+  const RadiosityOutcome out = solve_radiosity(scene, options.radiosity, started);
+
+  const json report = make_report(options, scene, out, load_s, since_start());
+  std::ofstream file(options.report);
+  if (!file) throw Error(options.report, "cannot open for writing");
+  file << report.dump(1) << '\n';
+  if (!file) throw Error(options.report, "write failed");
+  std::printf("wrote %s (%s, %zu elements, %d iterations, unshot %.2g%s)\n",
+              options.report.c_str(), solver_method_name(options.radiosity.solver.method),
+              out.mesh.elements.size(), out.run.iterations, out.run.unshot_fraction,
+              out.run.converged ? "" : ", not converged");
+  return 0;
+}
+
+}  // namespace radlab

@@ -1,0 +1,14 @@
+# radiosity: meshing, form factors and solvers. No GL, no Embree: ray queries come through
+# scene/ray_queries.h, the GPU hemicube plugs in through radiosity/form_factors.h.
+add_library(radlab_radiosity
+  covered_elements.cpp
+  form_factors.cpp
+  gathering_solvers.cpp
+  polygon_form_factor.cpp
+  radiosity_mesh.cpp
+  radiosity_result.cpp
+  solve_run.cpp
+  solver_state.cpp
+  southwell_solver.cpp
+)
+target_link_libraries(radlab_radiosity PUBLIC radlab_scene PRIVATE TBB::tbb Eigen3::Eigen)

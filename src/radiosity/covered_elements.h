@@ -1,0 +1,18 @@
+#pragma once
+
+#include "radiosity/radiosity_mesh.h"
+#include "scene/ray_queries.h"
+
+namespace radlab {
+
+// Marks elements that other geometry covers, so that they neither receive light nor darken
+// their neighbours' vertices (uncorrected, the Cornell ceiling behind its light puts a dark
+// ring around the light). An element is covered when
+//  - something lies just in front of it (within 1e-3 of the scene's radius), as a light
+//    fitted into a ceiling does, or
+//  - every probe ray into its hemisphere hits a back face: it is shut inside a solid, as the
+//    floor under a box standing on it is.
+// Returns the number of covered elements.
+std::size_t mark_covered_elements(RadiosityMesh* mesh, const RayQueries& rays, float scene_radius);
+
+}  // namespace radlab

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <memory>
+#include <span>
+
+#include "radiosity/radiosity_mesh.h"
+#include "scene/ray_queries.h"
+
+namespace radlab {
+
+// The form-factor back end the solvers talk to. F(i → p) is the form factor from element i to
+// patch p, the share of what leaves element i that arrives at p, evaluated at the element's
+// centre. By reciprocity the power that element i receives from p is F(i → p) · B_p · A_i, so
+// shooting and gathering both use it as it is. Covered elements, elements of p itself and
+// elements behind p get 0. Implementations: analytic (no occlusion, for tests), ray-cast
+// (below) and the GPU hemicube (src/gl).
+class FormFactors {
+ public:
+  virtual ~FormFactors() = default;
+  // A column: F(i → patch) for every element i (shooting).
+  virtual void from_patch(int patch, std::span<float> per_element) = 0;
+  // A row: F(element → p) for every patch p (gathering).
+  virtual void to_patches(int element, std::span<float> per_patch) = 0;
+  virtual const char* name() const = 0;
+};
+
+// Lambert's exact point-to-polygon formula with no occlusion at all: exact for convex scenes
+// (a furnace, two plates), wrong wherever something casts a shadow.
+std::unique_ptr<FormFactors> make_analytic_form_factors(const RadiosityMesh& mesh);
+
+struct RaycastParams {
+  int shadow_rays = 16;  // per element–patch pair, stratified over the patch
+  float scene_radius = 1.0f;
+};
+
+// The analytic form factor times the visible fraction of the patch, estimated with shadow rays
+// from the element's centre to stratified jittered points on the patch (Wallace et al. 1989).
+// Deterministic: the jitter is seeded by the pair.
+std::unique_ptr<FormFactors> make_raycast_form_factors(const RadiosityMesh& mesh,
+                                                       const RayQueries& rays,
+                                                       const RaycastParams& params);
+
+}  // namespace radlab

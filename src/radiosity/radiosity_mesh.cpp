@@ -1,0 +1,325 @@
+#include "radiosity/radiosity_mesh.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+namespace radlab {
+namespace {
+
+constexpr float kCreaseCosine = 0.866f;  // cos 30°: sharper edges keep separate vertices
+
+// ---------------------------------------------------------------------------------------------
+// Faces: the input's triangles, with pairs that form planar convex quads merged back.
+
+struct Face {
+  std::array<glm::vec3, 4> corners;
+  int count = 3;
+};
+
+glm::vec3 triangle_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  return glm::normalize(glm::cross(b - a, c - a));
+}
+
+bool convex_quad(const std::array<glm::vec3, 4>& q, const glm::vec3& normal) {
+  for (int i = 0; i < 4; ++i) {
+    const glm::vec3 e0 = q[(i + 1) % 4] - q[i];
+    const glm::vec3 e1 = q[(i + 2) % 4] - q[(i + 1) % 4];
+    if (glm::dot(glm::cross(e0, e1), normal) <= 0.0f) return false;
+  }
+  return true;
+}
+
+// If triangles t0 and t1 share an edge (walked in opposite directions) and together make a
+// planar convex quad, returns it counter-clockwise.
+bool merge_into_quad(const std::array<glm::vec3, 3>& t0, const std::array<glm::vec3, 3>& t1,
+                     std::array<glm::vec3, 4>* quad) {
+  const glm::vec3 n0 = triangle_normal(t0[0], t0[1], t0[2]);
+  const glm::vec3 n1 = triangle_normal(t1[0], t1[1], t1[2]);
+  if (glm::dot(n0, n1) < 0.9999f) return false;
+  for (int i = 0; i < 3; ++i) {
+    const glm::vec3& a = t0[i];
+    const glm::vec3& b = t0[(i + 1) % 3];
+    for (int j = 0; j < 3; ++j) {
+      if (t1[j] == b && t1[(j + 1) % 3] == a) {
+        const glm::vec3& d = t1[(j + 2) % 3];
+        *quad = {a, d, b, t0[(i + 2) % 3]};
+        return convex_quad(*quad, n0);
+      }
+    }
+  }
+  return false;
+}
+
+std::vector<Face> faces_of(const Surface& s) {
+  std::vector<Face> faces;
+  auto corners = [&](std::size_t t) {
+    const glm::uvec3 i = s.triangles[t];
+    return std::array<glm::vec3, 3>{s.positions[i.x], s.positions[i.y], s.positions[i.z]};
+  };
+  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+    const auto t0 = corners(t);
+    Face face;
+    if (t + 1 < s.triangles.size() && merge_into_quad(t0, corners(t + 1), &face.corners)) {
+      face.count = 4;
+      ++t;
+    } else {
+      face.corners = {t0[0], t0[1], t0[2], t0[2]};
+      face.count = 3;
+    }
+    faces.push_back(face);
+  }
+  return faces;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Vertex welding: one vertex for coincident points of one surface, unless a crease divides
+// them.
+
+class VertexWelder {
+ public:
+  VertexWelder(std::vector<glm::vec3>* positions, float tolerance)
+      : positions_(positions), tolerance_(tolerance), cell_(tolerance * 4.0f) {}
+
+  void start_surface() { cells_.clear(); }
+
+  std::uint32_t add(const glm::vec3& p, const glm::vec3& face_normal) {
+    const glm::ivec3 c = cell_of(p);
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = cells_.find(key(c + glm::ivec3(dx, dy, dz)));
+          if (it == cells_.end()) continue;
+          for (const Entry& e : it->second) {
+            if (glm::length((*positions_)[e.vertex] - p) <= tolerance_ &&
+                glm::dot(e.normal, face_normal) >= kCreaseCosine) {
+              return e.vertex;
+            }
+          }
+        }
+      }
+    }
+    const auto index = static_cast<std::uint32_t>(positions_->size());
+    positions_->push_back(p);
+    cells_[key(c)].push_back(Entry{index, face_normal});
+    return index;
+  }
+
+ private:
+  struct Entry {
+    std::uint32_t vertex;
+    glm::vec3 normal;
+  };
+  glm::ivec3 cell_of(const glm::vec3& p) const { return glm::ivec3(glm::floor(p / cell_)); }
+  static std::uint64_t key(const glm::ivec3& c) {
+    const auto h = [](int v) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)); };
+    return h(c.x) * 0x9E3779B97F4A7C15ull ^ h(c.y) * 0xC2B2AE3D27D4EB4Full ^ h(c.z);
+  }
+
+  std::vector<glm::vec3>* positions_;
+  float tolerance_;
+  float cell_;
+  std::unordered_map<std::uint64_t, std::vector<Entry>> cells_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Subdivision.
+
+void finish_element(const RadiosityMesh& mesh, Element* e) {
+  const auto& p = mesh.positions;
+  if (e->vertex_count == 4) {
+    const glm::vec3 a = p[e->vertices[0]], b = p[e->vertices[1]], c = p[e->vertices[2]],
+                    d = p[e->vertices[3]];
+    const glm::vec3 cross = glm::cross(c - a, d - b);
+    e->area = 0.5f * glm::length(cross);
+    e->normal = glm::normalize(cross);
+    e->center = 0.25f * (a + b + c + d);
+  } else {
+    const glm::vec3 a = p[e->vertices[0]], b = p[e->vertices[1]], c = p[e->vertices[2]];
+    const glm::vec3 cross = glm::cross(b - a, c - a);
+    e->area = 0.5f * glm::length(cross);
+    e->normal = glm::normalize(cross);
+    e->center = (a + b + c) / 3.0f;
+  }
+}
+
+int segments(float length, float patch_size) {
+  return std::max(1, static_cast<int>(std::ceil(length / patch_size - 1e-4f)));
+}
+
+glm::vec3 bilinear(const std::array<glm::vec3, 4>& q, float u, float v) {
+  return (1 - u) * (1 - v) * q[0] + u * (1 - v) * q[1] + u * v * q[2] + (1 - u) * v * q[3];
+}
+
+// Elements of one face with the patch (key) each belongs to; patches are made afterwards.
+struct PendingElement {
+  Element element;
+  std::array<glm::vec3, 4> patch_corners;
+  int patch_corner_count;
+  long long patch_key;
+};
+
+void subdivide_quad(const Face& f, float patch_size, int k, VertexWelder* welder,
+                    std::vector<PendingElement>* out) {
+  const auto& q = f.corners;
+  const int nu = segments(std::max(glm::length(q[1] - q[0]), glm::length(q[2] - q[3])), patch_size);
+  const int nv = segments(std::max(glm::length(q[3] - q[0]), glm::length(q[2] - q[1])), patch_size);
+  const int NU = nu * k, NV = nv * k;
+  const glm::vec3 normal = glm::normalize(glm::cross(q[2] - q[0], q[3] - q[1]));
+  std::vector<std::uint32_t> grid((NU + 1) * (NV + 1));
+  for (int j = 0; j <= NV; ++j) {
+    for (int i = 0; i <= NU; ++i) {
+      grid[j * (NU + 1) + i] = welder->add(bilinear(q, float(i) / NU, float(j) / NV), normal);
+    }
+  }
+  for (int j = 0; j < NV; ++j) {
+    for (int i = 0; i < NU; ++i) {
+      PendingElement pe;
+      pe.element.vertex_count = 4;
+      pe.element.vertices = {grid[j * (NU + 1) + i], grid[j * (NU + 1) + i + 1],
+                             grid[(j + 1) * (NU + 1) + i + 1], grid[(j + 1) * (NU + 1) + i]};
+      const int a = i / k, b = j / k;
+      pe.patch_key = static_cast<long long>(b) * nu + a;
+      pe.patch_corners = {bilinear(q, float(a) / nu, float(b) / nv),
+                          bilinear(q, float(a + 1) / nu, float(b) / nv),
+                          bilinear(q, float(a + 1) / nu, float(b + 1) / nv),
+                          bilinear(q, float(a) / nu, float(b + 1) / nv)};
+      pe.patch_corner_count = 4;
+      out->push_back(pe);
+    }
+  }
+}
+
+void subdivide_triangle(const Face& f, int n, int k, VertexWelder* welder,
+                        std::vector<PendingElement>* out) {
+  const glm::vec3 p0 = f.corners[0], e1 = f.corners[1] - p0, e2 = f.corners[2] - p0;
+  const glm::vec3 normal = glm::normalize(glm::cross(e1, e2));
+  const int N = n * k;
+  auto at = [&](float i, float j, int div) { return p0 + (i / div) * e1 + (j / div) * e2; };
+  // Row-major over the triangular grid i + j ≤ N.
+  std::vector<std::uint32_t> grid;
+  std::vector<int> row_start(N + 2);
+  for (int j = 0; j <= N; ++j) {
+    row_start[j] = static_cast<int>(grid.size());
+    for (int i = 0; i + j <= N; ++i) grid.push_back(welder->add(at(float(i), float(j), N), normal));
+  }
+  auto vertex = [&](int i, int j) { return grid[row_start[j] + i]; };
+  auto emit = [&](std::array<glm::ivec2, 3> cell, glm::vec2 centroid) {
+    PendingElement pe;
+    pe.element.vertex_count = 3;
+    for (int c = 0; c < 3; ++c) pe.element.vertices[c] = vertex(cell[c].x, cell[c].y);
+    // The coarse (patch) triangle holding the centroid: upward or downward.
+    const glm::vec2 coarse = centroid / float(k);
+    const int a = static_cast<int>(std::floor(coarse.x)), b = static_cast<int>(std::floor(coarse.y));
+    const bool up = (coarse.x - a) + (coarse.y - b) < 1.0f;
+    pe.patch_key = (static_cast<long long>(b) * (n + 1) + a) * 2 + (up ? 0 : 1);
+    if (up) pe.patch_corners = {at(a, b, n), at(a + 1, b, n), at(a, b + 1, n), at(a, b + 1, n)};
+    else pe.patch_corners = {at(a + 1, b, n), at(a + 1, b + 1, n), at(a, b + 1, n), at(a, b + 1, n)};
+    pe.patch_corner_count = 3;
+    out->push_back(pe);
+  };
+  for (int j = 0; j < N; ++j) {
+    for (int i = 0; i + j < N; ++i) {
+      emit({glm::ivec2(i, j), glm::ivec2(i + 1, j), glm::ivec2(i, j + 1)},
+           glm::vec2(i + 1.0f / 3, j + 1.0f / 3));
+      if (i + j + 1 < N) {
+        emit({glm::ivec2(i + 1, j), glm::ivec2(i + 1, j + 1), glm::ivec2(i, j + 1)},
+             glm::vec2(i + 2.0f / 3, j + 2.0f / 3));
+      }
+    }
+  }
+}
+
+// Groups a face's elements by patch (contiguous, in first-seen order) and appends both.
+void add_face(int surface, std::vector<PendingElement>& pending, RadiosityMesh* mesh) {
+  std::map<long long, std::vector<PendingElement*>> by_patch;
+  std::vector<long long> order;
+  for (PendingElement& pe : pending) {
+    auto& list = by_patch[pe.patch_key];
+    if (list.empty()) order.push_back(pe.patch_key);
+    list.push_back(&pe);
+  }
+  for (long long key : order) {
+    const auto& list = by_patch[key];
+    Patch patch;
+    patch.surface = surface;
+    patch.corners = list.front()->patch_corners;
+    patch.corner_count = list.front()->patch_corner_count;
+    patch.first_element = static_cast<std::uint32_t>(mesh->elements.size());
+    patch.element_count = static_cast<std::uint32_t>(list.size());
+    glm::vec3 weighted_center(0.0f);
+    for (PendingElement* pe : list) {
+      Element e = pe->element;
+      e.surface = surface;
+      e.patch = static_cast<int>(mesh->patches.size());
+      finish_element(*mesh, &e);
+      patch.area += e.area;
+      weighted_center += e.area * e.center;
+      mesh->elements.push_back(e);
+    }
+    const auto& c = patch.corners;
+    patch.normal = patch.corner_count == 4 ? glm::normalize(glm::cross(c[2] - c[0], c[3] - c[1]))
+                                           : triangle_normal(c[0], c[1], c[2]);
+    patch.center = patch.area > 0.0f ? weighted_center / patch.area : c[0];
+    mesh->patches.push_back(patch);
+  }
+}
+
+}  // namespace
+
+float default_patch_size(const Scene& scene) {
+  return std::max(scene_bounds(scene).radius() * 0.2f, 1e-30f);
+}
+
+RadiosityMesh build_radiosity_mesh(const Scene& scene, const MeshingParams& params) {
+  assert(params.elements_per_patch >= 1);
+  const float patch_size = params.patch_size > 0.0f ? params.patch_size : default_patch_size(scene);
+  const int k = params.elements_per_patch;
+  RadiosityMesh mesh;
+  VertexWelder welder(&mesh.positions, std::max(scene_bounds(scene).radius(), 1e-30f) * 1e-6f);
+
+  for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
+    const Surface& surface = scene.surfaces[s];
+    const Material& material = scene.materials[surface.material];
+    mesh.surface_reflectance.push_back(material.reflectance);
+    mesh.surface_emission.push_back(material.emission * std::numbers::pi_v<float>);
+
+    welder.start_surface();
+    const std::vector<Face> faces = faces_of(surface);
+    // One subdivision count for all the surface's triangles, so that shared edges are split
+    // alike and no T-vertex appears between them; unless their sizes differ so much (a mesh
+    // refined in one corner) that the small ones would explode into needless elements.
+    auto longest_edge = [](const Face& f) {
+      return std::max({glm::length(f.corners[1] - f.corners[0]),
+                       glm::length(f.corners[2] - f.corners[1]),
+                       glm::length(f.corners[0] - f.corners[2])});
+    };
+    float longest = 0.0f, shortest = std::numeric_limits<float>::max();
+    for (const Face& f : faces) {
+      if (f.count != 3) continue;
+      longest = std::max(longest, longest_edge(f));
+      shortest = std::min(shortest, longest_edge(f));
+    }
+    const bool uniform = longest <= 4.0f * shortest;
+    for (const Face& f : faces) {
+      std::vector<PendingElement> pending;
+      if (f.count == 4) {
+        subdivide_quad(f, patch_size, k, &welder, &pending);
+      } else {
+        const int n = segments(uniform ? longest : longest_edge(f), patch_size);
+        subdivide_triangle(f, n, k, &welder, &pending);
+      }
+      add_face(static_cast<int>(s), pending, &mesh);
+    }
+  }
+  return mesh;
+}
+
+}  // namespace radlab

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "scene/scene.h"
+
+namespace radlab {
+
+// The two-level mesh of Cohen et al. 1986: surfaces are split into patches, which shoot
+// light, and each patch into elements, which receive it. Elements of one surface share
+// vertices, so Gouraud interpolation of vertex radiosities is continuous across them.
+
+struct Patch {
+  int surface = 0;
+  // The patch polygon (counter-clockwise seen from its front), the shooter in form factors.
+  std::array<glm::vec3, 4> corners{};
+  int corner_count = 4;  // 3 or 4
+  glm::vec3 center{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};
+  float area = 0.0f;
+  std::uint32_t first_element = 0;  // its elements are [first, first + count)
+  std::uint32_t element_count = 0;
+};
+
+struct Element {
+  int patch = 0;
+  int surface = 0;
+  std::array<std::uint32_t, 4> vertices{};  // counter-clockwise; 3 used for triangles
+  int vertex_count = 4;
+  glm::vec3 center{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};
+  float area = 0.0f;
+  // Lies under other geometry (the Cornell ceiling behind its light, a floor under a box):
+  // it receives nothing and stays out of vertex averages and surface means.
+  bool covered = false;
+};
+
+struct RadiosityMesh {
+  std::vector<glm::vec3> positions;  // shared vertices
+  std::vector<Patch> patches;
+  std::vector<Element> elements;
+  // Per scene surface: diffuse reflectance ρ and emitted exitance E = π × glTF radiance.
+  std::vector<glm::vec3> surface_reflectance;
+  std::vector<glm::vec3> surface_emission;
+
+  glm::vec3 reflectance(const Element& e) const { return surface_reflectance[e.surface]; }
+  glm::vec3 emission(const Element& e) const { return surface_emission[e.surface]; }
+};
+
+struct MeshingParams {
+  float patch_size = 0.0f;     // longest patch edge in scene units; 0: a fifth of the bounds' radius
+  int elements_per_patch = 2;  // k: each patch is split into k × k elements
+};
+
+// The patch size that MeshingParams{0} picks for this scene.
+float default_patch_size(const Scene& scene);
+
+// Meshes every surface. Planar convex quads (two triangles sharing an edge, as exporters write
+// quads) stay quads; other triangles are split on a barycentric grid. Vertices are shared
+// within a surface except across creases sharper than 30°.
+RadiosityMesh build_radiosity_mesh(const Scene& scene, const MeshingParams& params);
+
+}  // namespace radlab

@@ -1,0 +1,97 @@
+#include "radiosity/radiosity_result.h"
+
+#include <limits>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+namespace radlab {
+
+std::vector<glm::dvec3> shown_radiosity(const RadiosityMesh& mesh, const SolverState& state,
+                                        bool ambient) {
+  std::vector<glm::dvec3> b = state.radiosity;
+  if (!ambient) return b;
+  const glm::dvec3 a = ambient_exitance(mesh, state);
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (!mesh.elements[i].covered) b[i] += glm::dvec3(mesh.reflectance(mesh.elements[i])) * a;
+  }
+  return b;
+}
+
+std::vector<glm::vec3> vertex_radiosity(const RadiosityMesh& mesh,
+                                        const std::vector<glm::dvec3>& element_radiosity) {
+  const std::size_t n = mesh.positions.size();
+  std::vector<glm::dvec3> sum(n, glm::dvec3(0.0)), covered_sum(n, glm::dvec3(0.0));
+  std::vector<double> weight(n, 0.0), covered_weight(n, 0.0);
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+    const Element& e = mesh.elements[i];
+    for (int v = 0; v < e.vertex_count; ++v) {
+      const std::uint32_t k = e.vertices[v];
+      auto& s = e.covered ? covered_sum[k] : sum[k];
+      auto& w = e.covered ? covered_weight[k] : weight[k];
+      s += element_radiosity[i] * static_cast<double>(e.area);
+      w += e.area;
+    }
+  }
+  std::vector<glm::vec3> result(n, glm::vec3(0.0f));
+  for (std::size_t k = 0; k < n; ++k) {
+    // A vertex with only covered elements around it is hidden; it keeps their mean.
+    if (weight[k] > 0.0) result[k] = glm::vec3(sum[k] / weight[k]);
+    else if (covered_weight[k] > 0.0) result[k] = glm::vec3(covered_sum[k] / covered_weight[k]);
+  }
+  return result;
+}
+
+DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
+                                   const std::vector<glm::dvec3>& element_radiosity) {
+  DisplayMesh d;
+  d.positions = mesh.positions;
+  d.normals.assign(mesh.positions.size(), glm::vec3(0.0f));
+  for (const Element& e : mesh.elements) {
+    for (int v = 0; v < e.vertex_count; ++v) d.normals[e.vertices[v]] += e.normal * e.area;
+    d.triangles.emplace_back(e.vertices[0], e.vertices[1], e.vertices[2]);
+    if (e.vertex_count == 4) d.triangles.emplace_back(e.vertices[0], e.vertices[2], e.vertices[3]);
+  }
+  for (glm::vec3& n : d.normals) {
+    const float len = glm::length(n);
+    n = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
+  d.colors = vertex_radiosity(mesh, element_radiosity);
+  for (glm::vec3& c : d.colors) c /= std::numbers::pi_v<float>;  // exitance → radiance
+  d.emission.assign(mesh.positions.size(), glm::vec3(0.0f));  // already inside B
+  return d;
+}
+
+std::vector<SurfaceRadiosity> surface_radiosity(const Scene& scene, const RadiosityMesh& mesh,
+                                                const std::vector<glm::dvec3>& element_radiosity) {
+  std::vector<SurfaceRadiosity> result(scene.surfaces.size());
+  std::vector<double> visible_area(scene.surfaces.size(), 0.0);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s < result.size(); ++s) {
+    result[s].name = scene.surfaces[s].name;
+    result[s].emission = glm::dvec3(mesh.surface_emission[s]);
+    result[s].reflectance = glm::dvec3(mesh.surface_reflectance[s]);
+    result[s].min = glm::dvec3(inf);
+    result[s].max = glm::dvec3(-inf);
+  }
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+    const Element& e = mesh.elements[i];
+    SurfaceRadiosity& r = result[e.surface];
+    r.area += e.area;
+    if (e.covered) continue;
+    visible_area[e.surface] += e.area;
+    r.radiosity += element_radiosity[i] * static_cast<double>(e.area);
+    r.min = glm::min(r.min, element_radiosity[i]);
+    r.max = glm::max(r.max, element_radiosity[i]);
+  }
+  for (std::size_t s = 0; s < result.size(); ++s) {
+    if (visible_area[s] > 0.0) {
+      result[s].radiosity /= visible_area[s];
+    } else {
+      result[s].min = result[s].max = glm::dvec3(0.0);
+    }
+  }
+  return result;
+}
+
+}  // namespace radlab

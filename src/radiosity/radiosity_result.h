@@ -1,0 +1,41 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "radiosity/radiosity_mesh.h"
+#include "radiosity/solver.h"
+#include "scene/display_mesh.h"
+#include "scene/scene.h"
+
+namespace radlab {
+
+// Element radiosity as shown and reported: B, plus ρ times the ambient exitance when the
+// ambient term is on.
+std::vector<glm::dvec3> shown_radiosity(const RadiosityMesh& mesh, const SolverState& state,
+                                        bool ambient);
+
+// Per-vertex radiosity: the area-weighted mean of the vertex's uncovered elements (vertices
+// are shared only within a surface and across gentle creases, so borders stay sharp).
+std::vector<glm::vec3> vertex_radiosity(const RadiosityMesh& mesh,
+                                        const std::vector<glm::dvec3>& element_radiosity);
+
+// The mesh for the renderer: per-vertex radiance B/π, Gouraud-interpolated.
+DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
+                                   const std::vector<glm::dvec3>& element_radiosity);
+
+struct SurfaceRadiosity {
+  std::string name;
+  double area = 0.0;  // all of it, covered parts included
+  glm::dvec3 emission{0.0};     // exitance
+  glm::dvec3 reflectance{0.0};
+  glm::dvec3 radiosity{0.0};    // area-weighted mean over uncovered elements
+  glm::dvec3 min{0.0}, max{0.0};
+};
+
+std::vector<SurfaceRadiosity> surface_radiosity(const Scene& scene, const RadiosityMesh& mesh,
+                                                const std::vector<glm::dvec3>& element_radiosity);
+
+}  // namespace radlab

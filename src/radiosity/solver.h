@@ -1,0 +1,78 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "radiosity/form_factors.h"
+#include "radiosity/radiosity_mesh.h"
+
+namespace radlab {
+
+enum class SolverMethod { southwell, gauss_seidel, jacobi, direct };
+
+const char* solver_method_name(SolverMethod method);
+bool parse_solver_method(const std::string& text, SolverMethod* method);
+
+struct SolverParams {
+  SolverMethod method = SolverMethod::southwell;
+  // Southwell: shoot more than a patch's unshot radiosity, by ρ times the ambient estimate of
+  // what it will still receive (Feda & Purgathofer 1992); its unshot goes negative and is
+  // paid back as light arrives.
+  bool overshooting = false;
+};
+
+// Everything a solver knows, per element, in exitance (W/m²), RGB, accumulated in double.
+struct SolverState {
+  std::vector<glm::dvec3> radiosity;   // B, without the ambient term
+  std::vector<glm::dvec3> unshot;      // Southwell: ΔB not yet shot; gathering: the residual
+  std::vector<glm::dvec3> irradiance;  // H: what arrived, so B = E + ρH
+  int iterations = 0;                  // shots (Southwell) or sweeps (Jacobi, Gauss–Seidel)
+  glm::dvec3 emitted_power{0.0};       // Σ E·A over uncovered elements
+  glm::dvec3 shot_power{0.0};          // Southwell: Σ of everything shot
+};
+
+// Cohen et al. 1988: the unshot power, spread over the scene as if it had been reflected
+// 1/(1−ρ̄) times, as an exitance that each element shows times its ρ.
+glm::dvec3 ambient_exitance(const RadiosityMesh& mesh, const SolverState& state);
+
+// Σ over elements of |unshot|·A, over the emitted power (summed over channels): the stopping
+// criterion. 0 when nothing is emitted.
+double unshot_fraction(const RadiosityMesh& mesh, const SolverState& state);
+
+struct PowerBalance {
+  glm::dvec3 emitted{0.0}, absorbed{0.0}, escaped{0.0}, unshot{0.0};
+};
+// absorbed + escaped + unshot = emitted, by construction for Southwell and by definition of
+// the residual for the gathering solvers.
+PowerBalance power_balance(const RadiosityMesh& mesh, const SolverState& state);
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  // One shot (Southwell) or one sweep (Jacobi, Gauss–Seidel); the direct solve is one step.
+  virtual void step() = 0;
+  // Nothing left to do (all shot, or solved exactly).
+  virtual bool finished() const = 0;
+  const SolverState& state() const { return state_; }
+
+ protected:
+  SolverState state_;
+};
+
+// Bytes the full-matrix solvers need for this mesh: the element × patch form-factor matrix
+// (Jacobi, Gauss–Seidel) or the element × element system (direct).
+std::size_t solver_matrix_bytes(SolverMethod method, const RadiosityMesh& mesh);
+
+// The solver; the mesh and form factors must outlive it. The full-matrix solvers compute
+// their matrix here.
+std::unique_ptr<Solver> make_solver(const RadiosityMesh& mesh, FormFactors& form_factors,
+                                    const SolverParams& params);
+
+// Internal: initial state B = ΔB = E on uncovered elements.
+SolverState initial_state(const RadiosityMesh& mesh);
+
+}  // namespace radlab

@@ -1,0 +1,100 @@
+#include <cassert>
+#include <cmath>
+
+#include <glm/common.hpp>
+
+#include "radiosity/solver.h"
+
+namespace radlab {
+
+const char* solver_method_name(SolverMethod method) {
+  switch (method) {
+    case SolverMethod::southwell:
+      return "southwell";
+    case SolverMethod::gauss_seidel:
+      return "gauss-seidel";
+    case SolverMethod::jacobi:
+      return "jacobi";
+    case SolverMethod::direct:
+      return "direct";
+  }
+  return "?";
+}
+
+bool parse_solver_method(const std::string& text, SolverMethod* method) {
+  for (SolverMethod m : {SolverMethod::southwell, SolverMethod::gauss_seidel, SolverMethod::jacobi,
+                         SolverMethod::direct}) {
+    if (text == solver_method_name(m)) {
+      *method = m;
+      return true;
+    }
+  }
+  return false;
+}
+
+SolverState initial_state(const RadiosityMesh& mesh) {
+  SolverState s;
+  const std::size_t n = mesh.elements.size();
+  s.radiosity.assign(n, glm::dvec3(0.0));
+  s.unshot.assign(n, glm::dvec3(0.0));
+  s.irradiance.assign(n, glm::dvec3(0.0));
+  for (std::size_t i = 0; i < n; ++i) {
+    const Element& e = mesh.elements[i];
+    const glm::dvec3 emission(mesh.emission(e));
+    s.radiosity[i] = emission;
+    if (e.covered) continue;  // hidden under other geometry: it emits into nothing
+    s.unshot[i] = emission;
+    s.emitted_power += emission * static_cast<double>(e.area);
+  }
+  return s;
+}
+
+glm::dvec3 ambient_exitance(const RadiosityMesh& mesh, const SolverState& state) {
+  glm::dvec3 unshot_power(0.0), reflectance_area(0.0);
+  double area = 0.0;
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+    const Element& e = mesh.elements[i];
+    if (e.covered) continue;
+    unshot_power += state.unshot[i] * static_cast<double>(e.area);
+    reflectance_area += glm::dvec3(mesh.reflectance(e)) * static_cast<double>(e.area);
+    area += e.area;
+  }
+  if (area <= 0.0) return glm::dvec3(0.0);
+  const glm::dvec3 mean_reflectance = reflectance_area / area;
+  const glm::dvec3 interreflection = 1.0 / (1.0 - mean_reflectance);  // ρ̄ ≤ 0.999
+  return interreflection * unshot_power / area;
+}
+
+double unshot_fraction(const RadiosityMesh& mesh, const SolverState& state) {
+  const double emitted = state.emitted_power.x + state.emitted_power.y + state.emitted_power.z;
+  if (emitted <= 0.0) return 0.0;
+  double unshot = 0.0;
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+    const glm::dvec3 u = glm::abs(state.unshot[i]) * static_cast<double>(mesh.elements[i].area);
+    unshot += u.x + u.y + u.z;
+  }
+  return unshot / emitted;
+}
+
+PowerBalance power_balance(const RadiosityMesh& mesh, const SolverState& state) {
+  PowerBalance balance;
+  balance.emitted = state.emitted_power;
+  glm::dvec3 leaving(0.0), arrived(0.0);
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+    const Element& e = mesh.elements[i];
+    if (e.covered) continue;
+    const double a = e.area;
+    const glm::dvec3 rho(mesh.reflectance(e));
+    balance.absorbed += (1.0 - rho) * state.irradiance[i] * a;
+    balance.unshot += state.unshot[i] * a;
+    arrived += state.irradiance[i] * a;
+    leaving += state.radiosity[i] * a;
+  }
+  // Southwell: what was shot and did not arrive escaped (an open scene) or fell on covered
+  // elements. Gathering: what leaves the surfaces and does not arrive on any.
+  const bool shooting = state.shot_power != glm::dvec3(0.0);
+  balance.escaped = (shooting ? state.shot_power : leaving) - arrived;
+  return balance;
+}
+
+}  // namespace radlab

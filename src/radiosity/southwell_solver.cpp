@@ -1,0 +1,102 @@
+// Progressive refinement (Cohen, Chen, Wallace & Greenberg 1988): Southwell iteration on the
+// radiosity system, shooting from the patch with the most unshot power. O(n) memory.
+
+#include <cassert>
+#include <cmath>
+
+#include <glm/common.hpp>
+
+#include "radiosity/solver.h"
+
+namespace radlab {
+namespace {
+
+class SouthwellSolver final : public Solver {
+ public:
+  SouthwellSolver(const RadiosityMesh& mesh, FormFactors& form_factors, const SolverParams& params)
+      : mesh_(mesh), form_factors_(form_factors), params_(params),
+        column_(mesh.elements.size()), patch_unshot_(mesh.patches.size(), glm::dvec3(0.0)) {
+    state_ = initial_state(mesh);
+    for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+      const Element& e = mesh.elements[i];
+      patch_unshot_[e.patch] += state_.unshot[i] * static_cast<double>(e.area);
+    }
+  }
+
+  bool finished() const override { return next_shooter() < 0; }
+
+  void step() override {
+    const int p = next_shooter();
+    if (p < 0) return;
+    const Patch& patch = mesh_.patches[p];
+
+    // Step 1: how much to shoot. The patch's unshot power spread over its area, plus the
+    // overshoot when asked for.
+    glm::dvec3 shoot = patch_unshot_[p] / static_cast<double>(patch.area);
+    glm::dvec3 overshoot(0.0);
+    if (params_.overshooting) {
+      overshoot = glm::dvec3(mesh_.surface_reflectance[patch.surface]) *
+                  ambient_exitance(mesh_, state_);
+      shoot += overshoot;
+    }
+
+    // Step 2: the patch's elements keep only the overshoot, as a debt (negative unshot) that
+    // arriving light pays back. Their B stays: the invariant B = E + ρF(B − ΔB) holds because
+    // B − ΔB, what the patch has shot, grew by exactly what it shoots now.
+    for (std::uint32_t i = patch.first_element; i < patch.first_element + patch.element_count; ++i) {
+      if (!mesh_.elements[i].covered) state_.unshot[i] = -overshoot;
+    }
+    patch_unshot_[p] = -overshoot * static_cast<double>(patch.area);
+    state_.shot_power += shoot * static_cast<double>(patch.area);
+
+    // Step 3: every element receives ρ·F·ΔB and adds it to what it has to shoot.
+    form_factors_.from_patch(p, column_);
+    for (std::size_t i = 0; i < mesh_.elements.size(); ++i) {
+      const float f = column_[i];
+      if (f == 0.0f) continue;
+      const Element& e = mesh_.elements[i];
+      const glm::dvec3 arriving = static_cast<double>(f) * shoot;
+      const glm::dvec3 reflected = glm::dvec3(mesh_.reflectance(e)) * arriving;
+      state_.irradiance[i] += arriving;
+      state_.radiosity[i] += reflected;
+      state_.unshot[i] += reflected;
+      patch_unshot_[e.patch] += reflected * static_cast<double>(e.area);
+    }
+    ++state_.iterations;
+  }
+
+ private:
+  // The patch with the most unshot power (summed over channels, by magnitude: overshooting
+  // makes it negative), or −1 when there is none worth shooting.
+  int next_shooter() const {
+    int best = -1;
+    double best_power = 0.0;
+    for (std::size_t p = 0; p < mesh_.patches.size(); ++p) {
+      if (mesh_.patches[p].area <= 0.0f) continue;  // zero-area patches are never shot
+      const glm::dvec3 u = glm::abs(patch_unshot_[p]);
+      const double power = u.x + u.y + u.z;
+      if (power > best_power) {
+        best_power = power;
+        best = static_cast<int>(p);
+      }
+    }
+    // Below this, what is left is rounding noise.
+    const double emitted = state_.emitted_power.x + state_.emitted_power.y + state_.emitted_power.z;
+    return best_power > emitted * 1e-15 ? best : -1;
+  }
+
+  const RadiosityMesh& mesh_;
+  FormFactors& form_factors_;
+  SolverParams params_;
+  std::vector<float> column_;
+  std::vector<glm::dvec3> patch_unshot_;  // Σ ΔB·A over each patch's uncovered elements
+};
+
+}  // namespace
+
+std::unique_ptr<Solver> make_southwell_solver(const RadiosityMesh& mesh, FormFactors& form_factors,
+                                              const SolverParams& params) {
+  return std::make_unique<SouthwellSolver>(mesh, form_factors, params);
+}
+
+}  // namespace radlab
