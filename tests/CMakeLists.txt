@@ -49,3 +49,10 @@ add_test(NAME window_under_xvfb
                  ${CMAKE_CURRENT_BINARY_DIR}/output)
 set_tests_properties(window_under_xvfb PROPERTIES LABELS "app;window" SKIP_RETURN_CODE 77
                      TIMEOUT 120)
+
+radlab_test(radiosity_test radiosity
+  radiosity/analytic_solutions_test.cpp
+  radiosity/covered_elements_test.cpp
+  radiosity/polygon_form_factor_test.cpp
+  radiosity/radiosity_mesh_test.cpp)
+target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)

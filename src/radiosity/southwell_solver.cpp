@@ -34,11 +34,8 @@ class SouthwellSolver final : public Solver {
     // overshoot when asked for.
     glm::dvec3 shoot = patch_unshot_[p] / static_cast<double>(patch.area);
     glm::dvec3 overshoot(0.0);
-    if (params_.overshooting) {
-      overshoot = glm::dvec3(mesh_.surface_reflectance[patch.surface]) *
-                  ambient_exitance(mesh_, state_);
-      shoot += overshoot;
-    }
+    if (params_.overshooting) overshoot = overshoot_for(p, shoot);
+    shoot += overshoot;
 
     // Step 2: the patch's elements keep only the overshoot, as a debt (negative unshot) that
     // arriving light pays back. Their B stays: the invariant B = E + ρF(B − ΔB) holds because
@@ -66,6 +63,27 @@ class SouthwellSolver final : public Solver {
   }
 
  private:
+  // What patch p can expect to reflect of the light still unshot elsewhere at its next bounce
+  // (Feda & Purgathofer's first-order estimate, with each form factor approximated by the
+  // other patches' share of the area): ρ_p · Σ_q Φ_q / A. Only positive parts count, and a
+  // patch in debt (negative unshot) gets none: overshooting a debt only makes it swing.
+  glm::dvec3 overshoot_for(int p, const glm::dvec3& shoot) const {
+    glm::dvec3 others(0.0);
+    double area = 0.0;
+    for (std::size_t q = 0; q < mesh_.patches.size(); ++q) {
+      const Patch& patch = mesh_.patches[q];
+      area += patch.area;
+      if (static_cast<int>(q) != p) others += glm::max(patch_unshot_[q], glm::dvec3(0.0));
+    }
+    if (area <= 0.0) return glm::dvec3(0.0);
+    glm::dvec3 overshoot =
+        glm::dvec3(mesh_.surface_reflectance[mesh_.patches[p].surface]) * others / area;
+    for (int c = 0; c < 3; ++c) {
+      if (shoot[c] <= 0.0) overshoot[c] = 0.0;
+    }
+    return overshoot;
+  }
+
   // The patch with the most unshot power (summed over channels, by magnitude: overshooting
   // makes it negative), or −1 when there is none worth shooting.
   int next_shooter() const {

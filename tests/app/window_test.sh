@@ -14,5 +14,6 @@ rm -f "$out/window.png" "$out/headless.png" "$out/headless-diff.png"
 xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 320x240 --frames 10 \
   --screenshot "$out/window.png" || { echo "FAILED: the viewer exited with $?"; exit 1; }
 [ -s "$out/window.png" ] || { echo "FAILED: the viewer wrote no screenshot"; exit 1; }
-# Same picture as the headless renderer; --compare exits 3 (and writes a diff) otherwise.
-"$radlab" render --size 320x240 -o "$out/headless.png" --compare "$out/window.png"
+# Same picture as the headless renderer (the viewer shows the albedo view until live
+# refinement lands); --compare exits 3 (and writes a diff) otherwise.
+"$radlab" render --mode albedo --size 320x240 -o "$out/headless.png" --compare "$out/window.png"

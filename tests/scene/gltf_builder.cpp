@@ -5,9 +5,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <gtest/gtest.h>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 namespace radlab::gltf_test {
 namespace fs = std::filesystem;
@@ -113,6 +113,12 @@ int GltfBuilder::add_mesh(const nlohmann::json& primitives, const std::string& n
   if (!name.empty()) mesh["name"] = name;
   doc["meshes"].push_back(mesh);
   return static_cast<int>(doc["meshes"].size()) - 1;
+}
+
+int GltfBuilder::add_mesh_node(const nlohmann::json& primitives, const nlohmann::json& node) {
+  nlohmann::json n = node;
+  n["mesh"] = add_mesh(primitives.is_array() ? primitives : nlohmann::json::array({primitives}));
+  return add_node(n);
 }
 
 int GltfBuilder::add_node(const nlohmann::json& node, bool root) {
@@ -275,7 +281,8 @@ std::string fresh_test_dir() {
 
 void write_file(const std::string& path, const Bytes& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 

@@ -6,11 +6,12 @@
 
 #include <cstdint>
 #include <cstring>
+#include <ostream>
 #include <string>
 #include <vector>
 
-#include <glm/vec3.hpp>
 #include <gtest/gtest.h>
+#include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
 #include "scene/scene.h"
@@ -65,6 +66,9 @@ class GltfBuilder {
   static nlohmann::json primitive(int positions, int indices = -1, int material = -1,
                                   int normals = -1, int mode = kModeTriangles);
   int add_mesh(const nlohmann::json& primitives, const std::string& name = "");
+  // A root node showing a new mesh of these primitives (an array, or one primitive).
+  int add_mesh_node(const nlohmann::json& primitives,
+                    const nlohmann::json& node = nlohmann::json::object());
   // Adds a node, listed in scene 0 when root.
   int add_node(const nlohmann::json& node, bool root = true);
   int add_material(const nlohmann::json& material);
@@ -105,6 +109,11 @@ int GltfBuilder::add_indices(const std::vector<T>& indices) {
 inline const std::vector<glm::vec3> kSquare = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
 inline const std::vector<std::uint16_t> kSquareIndices = {0, 1, 2, 0, 2, 3};
 inline const std::vector<glm::vec3> kSquareNormals(4, glm::vec3(0, 0, 1));
+inline const std::vector<glm::uvec3> kSquareTriangles = {{0, 1, 2}, {0, 2, 3}};
+
+// EXPECT that `haystack` (a string) contains `needle`.
+#define EXPECT_CONTAINS(haystack, needle) \
+  EXPECT_PRED_FORMAT2(::testing::IsSubstring, needle, haystack)
 
 // Test helpers over loaded scenes.
 ::testing::AssertionResult vec3_near(glm::vec3 actual, glm::vec3 expected, float tolerance);
@@ -123,3 +132,13 @@ void write_file(const std::string& path, const std::string& text);
 Bytes read_file(const std::string& path);
 
 }  // namespace radlab::gltf_test
+
+// Readable failure messages for glm vectors in EXPECT_EQ and matchers.
+namespace glm {
+inline void PrintTo(const vec3& v, std::ostream* os) {
+  *os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+}
+inline void PrintTo(const uvec3& v, std::ostream* os) {
+  *os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+}
+}  // namespace glm

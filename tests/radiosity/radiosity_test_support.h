@@ -1,0 +1,57 @@
+#pragma once
+
+#include <chrono>
+#include <memory>
+
+#include "radiosity/covered_elements.h"
+#include "radiosity/form_factors.h"
+#include "radiosity/radiosity_result.h"
+#include "radiosity/solve_run.h"
+#include "raytrace/embree_ray_queries.h"
+
+namespace radlab::testing {
+
+enum class Backend { analytic, raycast };
+
+struct Solved {
+  RadiosityMesh mesh;
+  SolverState state;
+  SolveRun run;
+  PowerBalance power;
+  std::vector<SurfaceRadiosity> surfaces;  // ambient off
+};
+
+// The whole pipeline short of the command line: mesh, covered elements, form factors, solve.
+inline Solved solve_scene(const Scene& scene, const MeshingParams& meshing, SolverMethod method,
+                          Backend backend = Backend::raycast, double tolerance = 1e-7,
+                          bool overshooting = false, int max_steps = 0) {
+  Solved out;
+  out.mesh = build_radiosity_mesh(scene, meshing);
+  const auto rays = build_embree_ray_queries(scene);
+  const float radius = scene_bounds(scene).radius();
+  mark_covered_elements(&out.mesh, *rays, radius);
+  std::unique_ptr<FormFactors> ff = backend == Backend::analytic
+                                        ? make_analytic_form_factors(out.mesh)
+                                        : make_raycast_form_factors(out.mesh, *rays, {16, radius});
+  SolverParams params;
+  params.method = method;
+  params.overshooting = overshooting;
+  auto solver = make_solver(out.mesh, *ff, params);
+  StopCriteria stop;
+  stop.tolerance = tolerance;
+  stop.max_steps = max_steps;
+  out.run = run_solver(*solver, out.mesh, stop, std::chrono::steady_clock::now());
+  out.state = solver->state();
+  out.power = power_balance(out.mesh, out.state);
+  out.surfaces = surface_radiosity(scene, out.mesh, out.state.radiosity);
+  return out;
+}
+
+inline const SurfaceRadiosity& surface(const Solved& s, const std::string& name) {
+  for (const auto& r : s.surfaces) {
+    if (r.name == name) return r;
+  }
+  throw std::runtime_error("no surface " + name);
+}
+
+}  // namespace radlab::testing
