@@ -38,8 +38,9 @@ target_link_libraries(gl_test PRIVATE radlab_gl)
 
 radlab_test(app_test app
   app/cli_test.cpp
+  app/solve_cli_test.cpp
   app/viewer_controls_test.cpp)
-target_link_libraries(app_test PRIVATE radlab_app_lib)
+target_link_libraries(app_test PRIVATE radlab_app_lib nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE RADLAB_BINARY="$<TARGET_FILE:radlab>")
 add_dependencies(app_test radlab)
 

@@ -72,6 +72,10 @@ int run_solve(const SolveOptions& options) {
   if (!file) throw Error(options.report, "cannot open for writing");
   file << report.dump(1) << '\n';
   if (!file) throw Error(options.report, "write failed");
+  if (!options.export_path.empty()) {
+    write_baked_gltf(options.export_path, baked_surfaces(scene, out.mesh, out.shown));
+    std::printf("wrote %s\n", options.export_path.c_str());
+  }
   std::printf("wrote %s (%s, %zu elements, %d iterations, unshot %.2g%s)\n",
               options.report.c_str(), solver_method_name(options.radiosity.solver.method),
               out.mesh.elements.size(), out.run.iterations, out.run.unshot_fraction,

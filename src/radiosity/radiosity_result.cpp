@@ -62,6 +62,32 @@ DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
   return d;
 }
 
+std::vector<BakedSurface> baked_surfaces(const Scene& scene, const RadiosityMesh& mesh,
+                                         const std::vector<glm::dvec3>& element_radiosity) {
+  const DisplayMesh display = radiosity_display_mesh(mesh, element_radiosity);
+  std::vector<BakedSurface> baked(scene.surfaces.size());
+  std::vector<std::int64_t> local(mesh.positions.size(), -1);  // vertex → index in its surface
+  for (std::size_t s = 0; s < baked.size(); ++s) baked[s].name = scene.surfaces[s].name;
+  auto vertex = [&](BakedSurface& b, std::uint32_t v) {
+    if (local[v] < 0) {
+      local[v] = static_cast<std::int64_t>(b.positions.size());
+      b.positions.push_back(display.positions[v]);
+      b.normals.push_back(display.normals[v]);
+      b.colors.push_back(display.colors[v]);
+    }
+    return static_cast<unsigned>(local[v]);
+  };
+  // Vertices are never shared between surfaces, so one map serves them all.
+  for (const Element& e : mesh.elements) {
+    BakedSurface& b = baked[e.surface];
+    const unsigned v0 = vertex(b, e.vertices[0]), v1 = vertex(b, e.vertices[1]),
+                   v2 = vertex(b, e.vertices[2]);
+    b.triangles.emplace_back(v0, v1, v2);
+    if (e.vertex_count == 4) b.triangles.emplace_back(v0, v2, vertex(b, e.vertices[3]));
+  }
+  return baked;
+}
+
 std::vector<SurfaceRadiosity> surface_radiosity(const Scene& scene, const RadiosityMesh& mesh,
                                                 const std::vector<glm::dvec3>& element_radiosity) {
   std::vector<SurfaceRadiosity> result(scene.surfaces.size());

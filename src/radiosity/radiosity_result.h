@@ -8,6 +8,7 @@
 #include "radiosity/radiosity_mesh.h"
 #include "radiosity/solver.h"
 #include "scene/display_mesh.h"
+#include "scene/gltf_writer.h"
 #include "scene/scene.h"
 
 namespace radlab {
@@ -25,6 +26,11 @@ std::vector<glm::vec3> vertex_radiosity(const RadiosityMesh& mesh,
 // The mesh for the renderer: per-vertex radiance B/π, Gouraud-interpolated.
 DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
                                    const std::vector<glm::dvec3>& element_radiosity);
+
+// The solution split back into the scene's surfaces, for `solve --export`: per-vertex radiance
+// B/π, each surface with its own vertices.
+std::vector<BakedSurface> baked_surfaces(const Scene& scene, const RadiosityMesh& mesh,
+                                         const std::vector<glm::dvec3>& element_radiosity);
 
 struct SurfaceRadiosity {
   std::string name;

@@ -7,6 +7,7 @@ add_library(radlab_scene
   gltf_loader.cpp
   gltf_materials.cpp
   gltf_preflight.cpp
+  gltf_writer.cpp
   scene.cpp
 )
 target_link_libraries(radlab_scene

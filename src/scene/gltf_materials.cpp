@@ -169,9 +169,15 @@ bool read_node_light(const GltfReader& reader, const tinygltf::Node& node,
   light->range = static_cast<float>(g.range);
   light->inner_cone = static_cast<float>(g.spot.innerConeAngle);
   light->outer_cone = static_cast<float>(g.spot.outerConeAngle);
-  if (!finite(light->color) || !std::isfinite(light->intensity) || light->intensity < 0.0f ||
-      glm::any(glm::lessThan(light->color, glm::vec3(0.0f)))) {
-    reader.fail("light '" + light->name + "': colour and intensity must be finite and >= 0");
+  if (!finite(light->color) || !std::isfinite(light->intensity)) {
+    reader.fail("light '" + light->name + "': colour and intensity must be finite");
+  }
+  // Like negative emission: clamped with a warning, so an exporter's sign slip costs a light,
+  // not the whole file.
+  if (light->intensity < 0.0f || glm::any(glm::lessThan(light->color, glm::vec3(0.0f)))) {
+    reader.warn("light '" + light->name + "': negative colour or intensity clamped to 0");
+    light->intensity = std::max(light->intensity, 0.0f);
+    light->color = glm::max(light->color, glm::vec3(0.0f));
   }
   light->position = glm::vec3(world[3]);
   const glm::vec3 direction = glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f);

@@ -29,8 +29,8 @@ std::vector<unsigned char> read_file(const std::string& path, std::size_t max_by
   const std::streamoff size = in.tellg();
   if (size < 0) throw Error(path, "cannot read file");
   if (static_cast<std::uint64_t>(size) > max_bytes) {
-    throw Error(path, "file is larger than the " + std::to_string(max_bytes >> 20) +
-                               " MiB limit");
+    throw Error(path, "file of " + std::to_string(size) + " bytes is over the limit of " +
+                          std::to_string(max_bytes) + " bytes");
   }
   std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
   in.seekg(0);
@@ -157,7 +157,7 @@ GltfFileBytes preflight_gltf(const std::string& path, std::size_t max_file_bytes
     json_text = std::string_view(reinterpret_cast<const char*>(file.bytes.data()),
                                  file.bytes.size());
     const std::size_t first = json_text.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
-    if (first == std::string_view::npos || json_text[first] != '{') {
+    if (first == std::string_view::npos || (json_text[first] != '{' && json_text[first] != '[')) {
       throw Error(path, "not a glTF file (neither JSON nor a .glb container)");
     }
   }
@@ -168,7 +168,7 @@ GltfFileBytes preflight_gltf(const std::string& path, std::size_t max_file_bytes
   } catch (const nlohmann::json::exception& e) {
     throw Error(path, "invalid JSON: " + shorten_json_error(e.what()));
   }
-  if (!doc.is_object()) throw Error(path, "not a glTF file (top level is not an object)");
+  if (!doc.is_object()) throw Error(path, "not a glTF file (its JSON is not an object)");
 
   auto asset = doc.find("asset");
   if (asset == doc.end() || !asset->is_object()) {

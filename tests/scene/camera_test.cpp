@@ -241,5 +241,17 @@ TEST_F(GltfCameraTest, PunctualLightsArePlacedByTheirNodesToo) {
   EXPECT_FLOAT_EQ(s.outer_cone, 0.6f);
 }
 
+TEST_F(GltfCameraTest, NegativeLightColourOrIntensityIsClampedWithAWarning) {
+  const int light = b_.add_light({{"name", "odd"}, {"type", "point"}, {"color", {1.0, -0.5, 0.25}},
+                                  {"intensity", -3.0}});
+  b_.add_node({{"extensions", {{"KHR_lights_punctual", {{"light", light}}}}}});
+  const Scene scene = load();
+  ASSERT_EQ(scene.lights.size(), 1u);
+  EXPECT_EQ(scene.lights[0].intensity, 0.0f);
+  EXPECT_EQ(scene.lights[0].color, glm::vec3(1.0f, 0.0f, 0.25f));
+  ASSERT_EQ(warnings_.size(), 1u) << gltf_test::joined(warnings_);
+  EXPECT_CONTAINS(warnings_[0], "clamped");
+}
+
 }  // namespace
 }  // namespace radlab

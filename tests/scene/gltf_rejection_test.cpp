@@ -91,7 +91,7 @@ TEST_F(GltfRejectionTest, TextThatIsNotGltf) {
   gltf_test::write_file(path("readme.gltf"), std::string("This is not a scene.\n"));
   expect_rejected(path("readme.gltf"), "not a glTF file");
   gltf_test::write_file(path("array.gltf"), std::string(" [1, 2, 3]"));
-  expect_rejected(path("array.gltf"), "not a glTF file");
+  expect_rejected(path("array.gltf"), "its JSON is not an object");
 }
 
 TEST_F(GltfRejectionTest, TruncatedJson) {
@@ -329,7 +329,7 @@ TEST_F(GltfRejectionTest, LimitsAreEnforced) {
   const std::string file = square_scene().write_embedded(path("square.gltf"));
   GltfLoadLimits small_file;
   small_file.max_file_bytes = 100;
-  expect_rejected(file, "limit", small_file);
+  expect_rejected(file, "over the limit of 100 bytes", small_file);
   GltfLoadLimits one_triangle;
   one_triangle.max_triangles = 1;
   expect_rejected(file, "over the limit", one_triangle);

@@ -1,0 +1,202 @@
+// `radlab solve` and `radlab render --mode radiosity` as scripts see them: the JSON report's
+// fields (a contract), its numbers against the physics, exit codes.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/image_io.h"
+#include "test_output.h"
+
+namespace radlab {
+namespace {
+
+struct CommandRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+CommandRun run_radlab(const std::string& arguments) {
+  const std::string command = "env -u DISPLAY " RADLAB_BINARY " " + arguments + " 2>&1";
+  CommandRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  while (pipe && std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
+  const int status = pipe ? pclose(pipe) : -1;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+nlohmann::json read_json(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+const std::string kCornell = RADLAB_ASSETS_DIR "/cornell_box.gltf";
+const std::string kFurnace = RADLAB_ASSETS_DIR "/furnace.gltf";
+
+TEST(SolveCli, ReportHasEveryContractField) {
+  const auto dir = testing::fresh_output_dir();
+  const auto report = dir / "r.json";
+  const CommandRun run = run_radlab("solve " + kCornell + " --report " + report.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json r = read_json(report);
+  for (const char* key : {"scene", "method", "form_factors", "hemicube_res", "ambient", "patches",
+                          "elements", "iterations", "converged", "unshot_fraction", "time_s",
+                          "power", "surfaces", "history"}) {
+    EXPECT_TRUE(r.contains(key)) << key;
+  }
+  EXPECT_EQ(r["method"], "southwell");
+  EXPECT_EQ(r["form_factors"], "raycast");
+  EXPECT_TRUE(r["hemicube_res"].is_null());
+  EXPECT_EQ(r["ambient"], true);
+  EXPECT_TRUE(r["converged"].get<bool>());
+  EXPECT_LE(r["unshot_fraction"].get<double>(), 1e-3);
+  for (const char* key : {"load", "mesh", "solve", "total"}) EXPECT_GE(r["time_s"][key].get<double>(), 0.0);
+  for (const char* key : {"emitted", "absorbed", "unshot"}) EXPECT_EQ(r["power"][key].size(), 3u);
+  ASSERT_EQ(r["surfaces"].size(), 8u);
+  const auto& light = r["surfaces"][0];
+  EXPECT_EQ(light["name"], "light");
+  for (const char* key : {"area", "emission", "reflectance", "radiosity", "min", "max"}) {
+    EXPECT_TRUE(light.contains(key)) << key;
+  }
+  // Emission is exitance: π × the glTF radiance 18.387.
+  EXPECT_NEAR(light["emission"][0].get<double>(), std::numbers::pi * 18.387, 1e-3);
+  ASSERT_FALSE(r["history"].empty());
+  EXPECT_EQ(r["history"].back()["iteration"], r["iterations"]);
+  EXPECT_NEAR(r["history"].back()["unshot_fraction"].get<double>(), r["unshot_fraction"].get<double>(), 1e-12);
+}
+
+TEST(SolveCli, FurnaceReportsEmissionOverOneMinusReflectance) {
+  // assets/furnace.gltf: ρ = 0.5, emitted radiance 1, so B = π/(1 − 0.5) everywhere.
+  const auto dir = testing::fresh_output_dir();
+  for (const char* method : {"southwell", "gauss-seidel", "jacobi", "direct"}) {
+    const auto report = dir / (std::string(method) + ".json");
+    const CommandRun run = run_radlab("solve " + kFurnace + " --report " + report.string() +
+                                      " --method " + method + " --ambient off --tolerance 1e-7");
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const nlohmann::json r = read_json(report);
+    EXPECT_EQ(r["method"], method);
+    ASSERT_EQ(r["surfaces"].size(), 6u);
+    for (const auto& s : r["surfaces"]) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(s["radiosity"][c].get<double>() / (2.0 * std::numbers::pi), 1.0, 1e-3)
+            << method << " " << s["name"];
+      }
+    }
+    // Closed: nothing escapes, what is emitted is absorbed.
+    EXPECT_NEAR(r["power"]["absorbed"][0].get<double>() / r["power"]["emitted"][0].get<double>(),
+                1.0, 1e-5);
+  }
+}
+
+TEST(SolveCli, StepsAndTimeLimitStopEarly) {
+  const auto dir = testing::fresh_output_dir();
+  const auto report = dir / "r.json";
+  ASSERT_EQ(run_radlab("solve " + kCornell + " --report " + report.string() + " --steps 7").exit_code, 0);
+  nlohmann::json r = read_json(report);
+  EXPECT_EQ(r["iterations"], 7);
+  EXPECT_FALSE(r["converged"].get<bool>());
+  EXPECT_EQ(r["stopped_by"], "steps");
+  ASSERT_EQ(run_radlab("solve " + kCornell + " --report " + report.string() +
+                       " --time-limit 0.05 --tolerance 0")
+                .exit_code,
+            0);
+  r = read_json(report);
+  EXPECT_EQ(r["stopped_by"], "time");
+  EXPECT_LT(r["time_s"]["total"].get<double>(), 1.0);
+}
+
+TEST(SolveCli, SceneWithoutEmitterIsBlackAndExitsZero) {
+  const auto dir = testing::fresh_output_dir();
+  const auto report = dir / "r.json";
+  const CommandRun run = run_radlab("solve " RADLAB_TEST_DATA_DIR "/Box.gltf --report " + report.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("no emitter"), std::string::npos) << run.output;
+  const nlohmann::json r = read_json(report);
+  for (const auto& s : r["surfaces"]) EXPECT_EQ(s["radiosity"][0].get<double>(), 0.0);
+}
+
+TEST(SolveCli, FullMatrixSolversRefuseAboveTheirMemoryBudget) {
+  const auto dir = testing::fresh_output_dir();
+  // 20k+ elements: the direct solve would need gigabytes for its dense system.
+  const CommandRun run = run_radlab("solve " + kCornell + " --report " + (dir / "r.json").string() +
+                                    " --method direct --patch-size 0.01 --elements-per-patch 2");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("budget"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "r.json"));
+}
+
+TEST(SolveCli, BadOptionsExitTwo) {
+  for (const char* args : {"solve", "solve --report r.json --method magic",
+                           "solve --report r.json --patch-size -1",
+                           "solve --report r.json --elements-per-patch 0",
+                           "solve --report r.json --ambient maybe",
+                           "solve --report r.json --export out.obj",
+                           "solve --report r.json --form-factors hemicube"}) {
+    const CommandRun run = run_radlab(args);
+    EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.output;
+  }
+}
+
+TEST(SolveCli, ExportWritesGltfThatRadlabReadsBack) {
+  const auto dir = testing::fresh_output_dir();
+  for (const char* name : {"baked.glb", "baked.gltf"}) {
+    const auto out = dir / name;
+    const CommandRun run = run_radlab("solve " + kCornell + " --report " + (dir / "r.json").string() +
+                                      " --export " + out.string());
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    // It loads again, with the same surfaces.
+    const CommandRun again = run_radlab("render " + out.string() + " --mode albedo -o " +
+                                        (dir / "again.png").string() + " --size 32x32");
+    EXPECT_EQ(again.exit_code, 0) << again.output;
+    std::ifstream in(out, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(bytes.find("COLOR_0"), std::string::npos);
+    EXPECT_NE(bytes.find("KHR_materials_unlit"), std::string::npos);
+  }
+}
+
+TEST(RenderRadiosity, IsTheDefaultModeAndShowsTheLightAtItsRadiance) {
+  const auto dir = testing::fresh_output_dir();
+  const auto out = dir / "cornell.exr";
+  const CommandRun run = run_radlab("render " + kCornell + " -o " + out.string() + " --size 64x64");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("radiosity"), std::string::npos);
+  const Image image = read_linear_image(out.string());
+  float brightest = 0.0f;
+  for (const glm::vec3& p : image.pixels) brightest = std::max(brightest, p.x);
+  // The light shows B/π = (E + ρH)/π: its emitted radiance 18.387 plus a little reflected.
+  EXPECT_GT(brightest, 18.387f);
+  EXPECT_LT(brightest, 18.387f * 1.1f);
+}
+
+TEST(RenderRadiosity, CornellBoxMatchesGoldenThroughCompare) {
+  // The screenshot test as a user's CI would run it: `render --compare`, exit 0 or 3.
+  const auto dir = testing::fresh_output_dir();
+  const std::string golden = RADLAB_GOLDEN_DIR "/cornell_box_radiosity_128.png";
+  const std::string out = (dir / "cornell.png").string();
+  if (std::getenv("RADLAB_UPDATE_GOLDEN")) {
+    ASSERT_EQ(run_radlab("render " + kCornell + " -o " + golden + " --size 128x128").exit_code, 0);
+    GTEST_SKIP() << "wrote " << golden;
+  }
+  const CommandRun run =
+      run_radlab("render " + kCornell + " -o " + out + " --size 128x128 --compare " + golden);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  // And a different solution (one shot only) is caught.
+  const CommandRun early = run_radlab("render " + kCornell + " -o " + out +
+                                      " --size 128x128 --steps 1 --ambient off --compare " + golden);
+  EXPECT_EQ(early.exit_code, 3) << early.output;
+}
+
+}  // namespace
+}  // namespace radlab
