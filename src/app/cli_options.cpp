@@ -11,7 +11,8 @@
 namespace radlab {
 namespace {
 
-constexpr const char* kFooter = R"(Exit codes: 0 ok; 1 a runtime problem (error: FILE: what is wrong); 2 bad usage;
+constexpr const char* kFooter =
+    R"(Exit codes: 0 ok; 1 a runtime problem (error: FILE: what is wrong); 2 bad usage;
 3 --compare found a difference over the threshold.
 Images: OUT.png is sRGB 8-bit (tone-mapped); OUT.exr and OUT.pfm hold linear radiance.)";
 
@@ -119,9 +120,12 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
 }
 
 bool parse_on_off(const std::string& text, bool* out) {
-  if (text == "on") *out = true;
-  else if (text == "off") *out = false;
-  else return false;
+  if (text == "on")
+    *out = true;
+  else if (text == "off")
+    *out = false;
+  else
+    return false;
   return true;
 }
 
@@ -132,7 +136,8 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
   if (s.form_factors == "hemicube") {
     return "--form-factors hemicube is not built yet; use raycast or analytic";
   }
-  if (s.form_factors == "analytic") o->form_factors = FormFactorMethod::analytic;
+  if (s.form_factors == "analytic")
+    o->form_factors = FormFactorMethod::analytic;
   else if (!s.form_factors.empty() && s.form_factors != "raycast") {
     return "--form-factors must be raycast, hemicube or analytic";
   }
@@ -147,7 +152,8 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     o->meshing.elements_per_patch = *s.elements_per_patch;
   }
   if (s.shadow_rays) {
-    if (*s.shadow_rays < 1 || *s.shadow_rays > 4096) return "--shadow-rays must be between 1 and 4096";
+    if (*s.shadow_rays < 1 || *s.shadow_rays > 4096)
+      return "--shadow-rays must be between 1 and 4096";
     o->shadow_rays = *s.shadow_rays;
   }
   if (s.steps) {
@@ -162,7 +168,8 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     if (!(*s.time_limit > 0.0 && *s.time_limit < 1e9)) return "--time-limit must be > 0 seconds";
     o->stop.time_limit_s = *s.time_limit;
   }
-  if (!s.ambient.empty() && !parse_on_off(s.ambient, &o->ambient)) return "--ambient must be on or off";
+  if (!s.ambient.empty() && !parse_on_off(s.ambient, &o->ambient))
+    return "--ambient must be on or off";
   if (!s.overshooting.empty() && !parse_on_off(s.overshooting, &o->solver.overshooting)) {
     return "--overshooting must be on or off";
   }
@@ -269,8 +276,10 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     problem = finish_radiosity(render_radiosity, &render.radiosity);
     if (!problem.empty()) return usage_error(problem);
     if (!mode.empty()) {
-      if (mode == "albedo") render.mode = RenderMode::albedo;
-      else if (mode == "radiosity") render.mode = RenderMode::radiosity;
+      if (mode == "albedo")
+        render.mode = RenderMode::albedo;
+      else if (mode == "radiosity")
+        render.mode = RenderMode::radiosity;
       else if (mode == "raytrace" || mode == "pathtrace") {
         return usage_error("--mode " + mode + " is not built yet; use radiosity or albedo");
       } else {
@@ -291,7 +300,8 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     if (!problem.empty()) return usage_error(problem);
     if (!solve.export_path.empty()) {
       const std::string ext = std::filesystem::path(solve.export_path).extension().string();
-      if (ext != ".glb" && ext != ".gltf") return usage_error("--export must name a .glb or .gltf file");
+      if (ext != ".glb" && ext != ".gltf")
+        return usage_error("--export must name a .glb or .gltf file");
     }
     if (solve.scene.empty()) solve.scene = RADLAB_DEFAULT_SCENE;
     result.command = solve;

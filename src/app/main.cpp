@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
     return parsed.exit_code;
   }
   try {
-    if (const auto* render = std::get_if<RenderOptions>(&parsed.command)) return run_render(*render);
+    if (const auto* render = std::get_if<RenderOptions>(&parsed.command))
+      return run_render(*render);
     if (const auto* solve = std::get_if<SolveOptions>(&parsed.command)) return run_solve(*solve);
     return run_view(std::get<ViewOptions>(parsed.command));
   } catch (const Error& e) {

@@ -36,8 +36,7 @@ OrbitCamera make_orbit_camera(const Camera& camera) {
 
 Camera orbit_view(const OrbitCamera& orbit) {
   const glm::vec3 side = glm::cross(orbit.up, orbit.reference);
-  const glm::vec3 horizontal =
-      std::cos(orbit.yaw) * orbit.reference + std::sin(orbit.yaw) * side;
+  const glm::vec3 horizontal = std::cos(orbit.yaw) * orbit.reference + std::sin(orbit.yaw) * side;
   const glm::vec3 dir = std::cos(orbit.pitch) * horizontal + std::sin(orbit.pitch) * orbit.up;
   Camera camera = orbit.home;
   camera.target = orbit.pivot;

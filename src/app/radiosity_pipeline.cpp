@@ -52,7 +52,8 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
   if (options.form_factors == FormFactorMethod::analytic) {
     form_factors = make_analytic_form_factors(out.mesh);
   } else {
-    form_factors = make_raycast_form_factors(out.mesh, *rays, RaycastParams{options.shadow_rays, radius});
+    form_factors =
+        make_raycast_form_factors(out.mesh, *rays, RaycastParams{options.shadow_rays, radius});
   }
   const std::unique_ptr<Solver> solver = make_solver(out.mesh, *form_factors, options.solver);
   out.run = run_solver(*solver, out.mesh, options.stop, started);

@@ -42,11 +42,12 @@ int compare_with_reference(const RenderOptions& options, const Image8& image) {
     return 3;
   }
   const bool match = images_match(d, options.compare_settings);
-  std::printf("compare: %.3f %% of pixels differ by more than %.3f (threshold %.3f %%); "
-              "mean |difference| %.5f, max %.3f: %s\n",
-              100.0 * d.share_differing, options.compare_settings.pixel_tolerance,
-              100.0 * options.compare_settings.threshold, d.mean_abs, d.max_abs,
-              match ? "match" : "DIFFERENT");
+  std::printf(
+      "compare: %.3f %% of pixels differ by more than %.3f (threshold %.3f %%); "
+      "mean |difference| %.5f, max %.3f: %s\n",
+      100.0 * d.share_differing, options.compare_settings.pixel_tolerance,
+      100.0 * options.compare_settings.threshold, d.mean_abs, d.max_abs,
+      match ? "match" : "DIFFERENT");
   if (match) return 0;
   const std::string diff = diff_path(options.output);
   write_png(diff, difference_image(image, reference, options.compare_settings));
@@ -76,8 +77,10 @@ int run_render(const RenderOptions& options) {
                                               options.height, shading, options.display);
   ImageFormat format;
   image_format_from_path(options.output, &format);  // checked when parsing
-  if (format == ImageFormat::png) write_png(options.output, frame.display);
-  else write_linear_image(options.output, frame.radiance);
+  if (format == ImageFormat::png)
+    write_png(options.output, frame.display);
+  else
+    write_linear_image(options.output, frame.radiance);
   std::printf("wrote %s (%dx%d, %s, camera '%s')\n", options.output.c_str(), options.width,
               options.height, render_mode_name(options.mode), camera.name.c_str());
 

@@ -13,7 +13,8 @@ namespace radlab {
 Scene load_scene_for_command(const std::string& path) {
   std::vector<std::string> warnings;
   Scene scene = load_gltf(path, &warnings);
-  for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
+  for (const std::string& w : warnings)
+    std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
   return scene;
 }
 
@@ -24,8 +25,8 @@ Camera choose_camera(const Scene& scene, const CameraOptions& options) {
     if (!named) {
       std::string known;
       for (const Camera& c : scene.cameras) known += (known.empty() ? "" : ", ") + c.name;
-      throw Error(scene.source, "no camera named '" + options.name + "' (cameras: " +
-                                    (known.empty() ? "none" : known) + ")");
+      throw Error(scene.source, "no camera named '" + options.name +
+                                    "' (cameras: " + (known.empty() ? "none" : known) + ")");
     }
     camera = *named;
   } else if (options.eye) {

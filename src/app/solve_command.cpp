@@ -36,21 +36,29 @@ json make_report(const SolveOptions& options, const Scene& scene, const Radiosit
   report["converged"] = out.run.converged;
   report["stopped_by"] = out.run.stopped_by;
   report["unshot_fraction"] = out.run.unshot_fraction;
-  report["time_s"] = {{"load", load_s}, {"mesh", out.mesh_seconds}, {"solve", out.solve_seconds},
+  report["time_s"] = {{"load", load_s},
+                      {"mesh", out.mesh_seconds},
+                      {"solve", out.solve_seconds},
                       {"total", total_s}};
-  report["power"] = {{"emitted", rgb(out.power.emitted)}, {"absorbed", rgb(out.power.absorbed)},
-                     {"unshot", rgb(out.power.unshot)}, {"escaped", rgb(out.power.escaped)}};
+  report["power"] = {{"emitted", rgb(out.power.emitted)},
+                     {"absorbed", rgb(out.power.absorbed)},
+                     {"unshot", rgb(out.power.unshot)},
+                     {"escaped", rgb(out.power.escaped)}};
   json surfaces = json::array();
   for (const SurfaceRadiosity& s : surface_radiosity(scene, out.mesh, out.shown)) {
-    surfaces.push_back({{"name", s.name}, {"area", s.area}, {"emission", rgb(s.emission)},
-                        {"reflectance", rgb(s.reflectance)}, {"radiosity", rgb(s.radiosity)},
-                        {"min", rgb(s.min)}, {"max", rgb(s.max)}});
+    surfaces.push_back({{"name", s.name},
+                        {"area", s.area},
+                        {"emission", rgb(s.emission)},
+                        {"reflectance", rgb(s.reflectance)},
+                        {"radiosity", rgb(s.radiosity)},
+                        {"min", rgb(s.min)},
+                        {"max", rgb(s.max)}});
   }
   report["surfaces"] = surfaces;
   json history = json::array();
   for (const HistoryEntry& h : out.run.history) {
-    history.push_back({{"iteration", h.iteration}, {"time_s", h.time_s},
-                       {"unshot_fraction", h.unshot_fraction}});
+    history.push_back(
+        {{"iteration", h.iteration}, {"time_s", h.time_s}, {"unshot_fraction", h.unshot_fraction}});
   }
   report["history"] = history;
   return report;
@@ -76,9 +84,9 @@ int run_solve(const SolveOptions& options) {
     write_baked_gltf(options.export_path, baked_surfaces(scene, out.mesh, out.shown));
     std::printf("wrote %s\n", options.export_path.c_str());
   }
-  std::printf("wrote %s (%s, %zu elements, %d iterations, unshot %.2g%s)\n",
-              options.report.c_str(), solver_method_name(options.radiosity.solver.method),
-              out.mesh.elements.size(), out.run.iterations, out.run.unshot_fraction,
+  std::printf("wrote %s (%s, %zu elements, %d iterations, unshot %.2g%s)\n", options.report.c_str(),
+              solver_method_name(options.radiosity.solver.method), out.mesh.elements.size(),
+              out.run.iterations, out.run.unshot_fraction,
               out.run.converged ? "" : ", not converged");
   return 0;
 }

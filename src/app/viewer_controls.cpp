@@ -6,9 +6,12 @@ namespace {
 void handle_key(ViewerControls* c, const InputEvent& e) {
   if (!e.pressed) return;
   const bool control = (e.mods & InputEvent::mod_control) != 0;
-  if ((e.key == InputEvent::key_q && control) || e.key == InputEvent::key_escape) c->quit = true;
-  else if (e.key == InputEvent::key_f12) c->screenshot = true;
-  else if (e.key == InputEvent::key_home) orbit_reset(&c->orbit);
+  if ((e.key == InputEvent::key_q && control) || e.key == InputEvent::key_escape)
+    c->quit = true;
+  else if (e.key == InputEvent::key_f12)
+    c->screenshot = true;
+  else if (e.key == InputEvent::key_home)
+    orbit_reset(&c->orbit);
 }
 
 void handle_button(ViewerControls* c, const InputEvent& e) {
@@ -17,9 +20,12 @@ void handle_button(ViewerControls* c, const InputEvent& e) {
   const bool shift = (e.mods & InputEvent::mod_shift) != 0;
   if (e.key == InputEvent::button_left) {
     // Shift-left pans, for trackpads and mice without a middle button.
-    if (!e.pressed) c->rotating = c->panning = false;
-    else if (shift) c->panning = true;
-    else c->rotating = true;
+    if (!e.pressed)
+      c->rotating = c->panning = false;
+    else if (shift)
+      c->panning = true;
+    else
+      c->rotating = true;
   } else if (e.key == InputEvent::button_middle) {
     c->panning = e.pressed;
   }
@@ -30,8 +36,10 @@ void handle_motion(ViewerControls* c, const InputEvent& e, int viewport_height) 
   const auto dy = static_cast<float>(e.y - c->cursor_y);
   c->cursor_x = e.x;
   c->cursor_y = e.y;
-  if (c->panning) orbit_pan(&c->orbit, dx, dy, viewport_height);
-  else if (c->rotating) orbit_rotate(&c->orbit, dx, dy);
+  if (c->panning)
+    orbit_pan(&c->orbit, dx, dy, viewport_height);
+  else if (c->rotating)
+    orbit_rotate(&c->orbit, dx, dy);
 }
 
 }  // namespace

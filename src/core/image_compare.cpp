@@ -12,8 +12,8 @@ int channel_difference(const std::uint8_t* a, const std::uint8_t* b, int c) {
 }
 
 int pixel_difference(const std::uint8_t* a, const std::uint8_t* b) {
-  return std::max({channel_difference(a, b, 0), channel_difference(a, b, 1),
-                   channel_difference(a, b, 2)});
+  return std::max(
+      {channel_difference(a, b, 0), channel_difference(a, b, 1), channel_difference(a, b, 2)});
 }
 
 }  // namespace

@@ -19,8 +19,8 @@ struct CompareSettings {
 
 struct ImageDifference {
   bool same_size = false;
-  double mean_abs = 0.0;      // mean over pixels and channels, display units
-  double max_abs = 0.0;       // largest channel difference, display units
+  double mean_abs = 0.0;  // mean over pixels and channels, display units
+  double max_abs = 0.0;   // largest channel difference, display units
   double share_differing = 1.0;
 };
 

@@ -127,10 +127,14 @@ Image read_pfm(const std::string& path) {
 
 bool image_format_from_path(const std::string& path, ImageFormat* format) {
   const std::string ext = lowercase_extension(path);
-  if (ext == "png") *format = ImageFormat::png;
-  else if (ext == "exr") *format = ImageFormat::exr;
-  else if (ext == "pfm") *format = ImageFormat::pfm;
-  else return false;
+  if (ext == "png")
+    *format = ImageFormat::png;
+  else if (ext == "exr")
+    *format = ImageFormat::exr;
+  else if (ext == "pfm")
+    *format = ImageFormat::pfm;
+  else
+    return false;
   return true;
 }
 
@@ -156,8 +160,10 @@ void write_linear_image(const std::string& path, const Image& image) {
   if (!image_format_from_path(path, &format) || format == ImageFormat::png) {
     throw Error(path, "a linear image must be .exr or .pfm");
   }
-  if (format == ImageFormat::exr) write_exr(path, image);
-  else write_pfm(path, image);
+  if (format == ImageFormat::exr)
+    write_exr(path, image);
+  else
+    write_pfm(path, image);
 }
 
 Image read_linear_image(const std::string& path) {

@@ -50,8 +50,7 @@ class OsMesaContext final : public GlContext {
       throw Error("OSMesa", "cannot create an OpenGL 4.5 core context (is libosmesa6 installed?)");
     }
     make_current();
-    const int version =
-        gladLoadGL(reinterpret_cast<GLADloadfunc>(&OSMesaGetProcAddress));
+    const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(&OSMesaGetProcAddress));
     if (version == 0 || GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 45) {
       OSMesaDestroyContext(context_);
       throw Error("OSMesa", "the context does not provide OpenGL 4.5 core");

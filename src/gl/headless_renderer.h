@@ -5,8 +5,8 @@
 
 #include "core/display_transform.h"
 #include "core/image.h"
-#include "scene/camera.h"
 #include "gl/renderer.h"
+#include "scene/camera.h"
 #include "scene/display_mesh.h"
 
 namespace radlab {

@@ -63,8 +63,8 @@ Image8 RenderTargets::read_display() const {
   Image8 image(width_, height_);
   std::vector<std::uint8_t> rgb(image.rgb.size());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glGetTextureImage(display_texture_, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                    static_cast<GLsizei>(rgb.size()), rgb.data());
+  glGetTextureImage(display_texture_, 0, GL_RGB, GL_UNSIGNED_BYTE, static_cast<GLsizei>(rgb.size()),
+                    rgb.data());
   const size_t row = static_cast<size_t>(width_) * 3;
   for (int y = 0; y < height_; ++y) {
     std::memcpy(&image.rgb[static_cast<size_t>(height_ - 1 - y) * row], &rgb[y * row], row);

@@ -29,8 +29,7 @@ Renderer::Renderer()
   glCreateVertexArrays(1, &vertex_array_);
   glCreateVertexArrays(1, &empty_vertex_array_);
   for (GLuint attribute = 0; attribute < 4; ++attribute) {
-    glVertexArrayVertexBuffer(vertex_array_, attribute, buffers_[attribute], 0,
-                              sizeof(float) * 3);
+    glVertexArrayVertexBuffer(vertex_array_, attribute, buffers_[attribute], 0, sizeof(float) * 3);
     glVertexArrayAttribFormat(vertex_array_, attribute, 3, GL_FLOAT, GL_FALSE, 0);
     glVertexArrayAttribBinding(vertex_array_, attribute, attribute);
     glEnableVertexArrayAttrib(vertex_array_, attribute);
@@ -61,8 +60,8 @@ void Renderer::set_mesh(const DisplayMesh& mesh) {
 
 void Renderer::set_colors(const std::vector<glm::vec3>& colors) {
   assert(colors.size() == vertex_count_);
-  glNamedBufferSubData(buffers_[kColors], 0, static_cast<GLsizeiptr>(colors.size() * sizeof(glm::vec3)),
-                       colors.data());
+  glNamedBufferSubData(buffers_[kColors], 0,
+                       static_cast<GLsizeiptr>(colors.size() * sizeof(glm::vec3)), colors.data());
   RADLAB_CHECK_GL("Renderer::set_colors");
 }
 
@@ -107,8 +106,8 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int width, int
 
 void Renderer::present(int window_width, int window_height) const {
   glBlitNamedFramebuffer(targets_->display_framebuffer(), 0, 0, 0, targets_->width(),
-                         targets_->height(), 0, 0, window_width, window_height,
-                         GL_COLOR_BUFFER_BIT, GL_NEAREST);
+                         targets_->height(), 0, 0, window_width, window_height, GL_COLOR_BUFFER_BIT,
+                         GL_NEAREST);
   RADLAB_CHECK_GL("present");
 }
 

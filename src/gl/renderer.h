@@ -47,7 +47,7 @@ class Renderer {
   std::unique_ptr<ShaderProgram> scene_program_;
   std::unique_ptr<ShaderProgram> display_program_;
   unsigned vertex_array_ = 0;
-  unsigned empty_vertex_array_ = 0;  // the full-screen pass draws without attributes
+  unsigned empty_vertex_array_ = 0;        // the full-screen pass draws without attributes
   unsigned buffers_[5] = {0, 0, 0, 0, 0};  // positions, normals, colours, emission, indices
   std::size_t vertex_count_ = 0;
   std::size_t index_count_ = 0;

@@ -16,7 +16,9 @@ struct Window::Impl {
 
 namespace {
 
-Window::Impl& impl_of(GLFWwindow* w) { return *static_cast<Window::Impl*>(glfwGetWindowUserPointer(w)); }
+Window::Impl& impl_of(GLFWwindow* w) {
+  return *static_cast<Window::Impl*>(glfwGetWindowUserPointer(w));
+}
 
 void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   if (action == GLFW_REPEAT && key != GLFW_KEY_N) return;  // N may auto-repeat (step, step...)
@@ -123,7 +125,9 @@ std::vector<InputEvent> Window::poll_events() {
 }
 
 void Window::swap_buffers() { glfwSwapBuffers(impl_->window); }
-void Window::set_title(const std::string& title) { glfwSetWindowTitle(impl_->window, title.c_str()); }
+void Window::set_title(const std::string& title) {
+  glfwSetWindowTitle(impl_->window, title.c_str());
+}
 
 int Window::framebuffer_width() const {
   int w = 0, h = 0;

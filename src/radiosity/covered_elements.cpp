@@ -33,7 +33,7 @@ bool covered(const Element& e, const RayQueries& rays, float offset, float conta
     }
     RayHit hit;
     if (!rays.intersect(origin, dir, 0.0f, 1e30f, &hit)) return false;  // sees the sky
-    if (glm::dot(hit.geometric_normal, dir) < 0.0f) return false;      // sees a front face
+    if (glm::dot(hit.geometric_normal, dir) < 0.0f) return false;       // sees a front face
   }
   return true;
 }

@@ -3,8 +3,8 @@
 #include <cassert>
 #include <cmath>
 
-#include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
+#include <glm/geometric.hpp>
 
 #include "radiosity/polygon_form_factor.h"
 

@@ -22,7 +22,8 @@ struct FormFactorMatrix {
   std::vector<float> values;
 
   FormFactorMatrix(const RadiosityMesh& mesh, FormFactors& form_factors)
-      : elements(mesh.elements.size()), patches(mesh.patches.size()),
+      : elements(mesh.elements.size()),
+        patches(mesh.patches.size()),
         values(elements * patches, 0.0f) {
     std::vector<float> column(elements);
     for (std::size_t p = 0; p < patches; ++p) {
@@ -40,7 +41,8 @@ std::vector<glm::dvec3> patch_radiosity(const RadiosityMesh& mesh,
   for (std::size_t p = 0; p < mesh.patches.size(); ++p) {
     const Patch& patch = mesh.patches[p];
     double area = 0.0;
-    for (std::uint32_t i = patch.first_element; i < patch.first_element + patch.element_count; ++i) {
+    for (std::uint32_t i = patch.first_element; i < patch.first_element + patch.element_count;
+         ++i) {
       if (mesh.elements[i].covered) continue;
       b[p] += radiosity[i] * static_cast<double>(mesh.elements[i].area);
       area += mesh.elements[i].area;
@@ -50,7 +52,8 @@ std::vector<glm::dvec3> patch_radiosity(const RadiosityMesh& mesh,
   return b;
 }
 
-glm::dvec3 gather(const FormFactorMatrix& f, std::size_t i, const std::vector<glm::dvec3>& patch_b) {
+glm::dvec3 gather(const FormFactorMatrix& f, std::size_t i,
+                  const std::vector<glm::dvec3>& patch_b) {
   glm::dvec3 h(0.0);
   const float* row = f.row(i);
   for (std::size_t p = 0; p < f.patches; ++p) h += static_cast<double>(row[p]) * patch_b[p];
@@ -68,8 +71,10 @@ class GatheringSolver : public Solver {
   bool finished() const override { return false; }
 
   void step() override {
-    if (gauss_seidel_) sweep_gauss_seidel();
-    else sweep_jacobi();
+    if (gauss_seidel_)
+      sweep_gauss_seidel();
+    else
+      sweep_jacobi();
     update_residual();
     ++state_.iterations;
   }
@@ -97,7 +102,8 @@ class GatheringSolver : public Solver {
       if (e.covered) continue;
       const glm::dvec3 b = glm::dvec3(mesh_.emission(e)) +
                            glm::dvec3(mesh_.reflectance(e)) * gather(matrix_, i, patch_b);
-      patch_b[e.patch] += (b - state_.radiosity[i]) * static_cast<double>(e.area) / patch_area[e.patch];
+      patch_b[e.patch] +=
+          (b - state_.radiosity[i]) * static_cast<double>(e.area) / patch_area[e.patch];
       state_.radiosity[i] = b;
     }
   }

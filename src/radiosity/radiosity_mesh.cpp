@@ -217,11 +217,14 @@ void subdivide_triangle(const Face& f, int n, int k, VertexWelder* welder,
     for (int c = 0; c < 3; ++c) pe.element.vertices[c] = vertex(cell[c].x, cell[c].y);
     // The coarse (patch) triangle holding the centroid: upward or downward.
     const glm::vec2 coarse = centroid / float(k);
-    const int a = static_cast<int>(std::floor(coarse.x)), b = static_cast<int>(std::floor(coarse.y));
+    const int a = static_cast<int>(std::floor(coarse.x)),
+              b = static_cast<int>(std::floor(coarse.y));
     const bool up = (coarse.x - a) + (coarse.y - b) < 1.0f;
     pe.patch_key = (static_cast<long long>(b) * (n + 1) + a) * 2 + (up ? 0 : 1);
-    if (up) pe.patch_corners = {at(a, b, n), at(a + 1, b, n), at(a, b + 1, n), at(a, b + 1, n)};
-    else pe.patch_corners = {at(a + 1, b, n), at(a + 1, b + 1, n), at(a, b + 1, n), at(a, b + 1, n)};
+    if (up)
+      pe.patch_corners = {at(a, b, n), at(a + 1, b, n), at(a, b + 1, n), at(a, b + 1, n)};
+    else
+      pe.patch_corners = {at(a + 1, b, n), at(a + 1, b + 1, n), at(a, b + 1, n), at(a, b + 1, n)};
     pe.patch_corner_count = 3;
     out->push_back(pe);
   };

@@ -52,7 +52,7 @@ struct RadiosityMesh {
 };
 
 struct MeshingParams {
-  float patch_size = 0.0f;     // longest patch edge in scene units; 0: a fifth of the bounds' radius
+  float patch_size = 0.0f;  // longest patch edge in scene units; 0: a fifth of the bounds' radius
   int elements_per_patch = 2;  // k: each patch is split into k × k elements
 };
 

@@ -36,8 +36,10 @@ std::vector<glm::vec3> vertex_radiosity(const RadiosityMesh& mesh,
   std::vector<glm::vec3> result(n, glm::vec3(0.0f));
   for (std::size_t k = 0; k < n; ++k) {
     // A vertex with only covered elements around it is hidden; it keeps their mean.
-    if (weight[k] > 0.0) result[k] = glm::vec3(sum[k] / weight[k]);
-    else if (covered_weight[k] > 0.0) result[k] = glm::vec3(covered_sum[k] / covered_weight[k]);
+    if (weight[k] > 0.0)
+      result[k] = glm::vec3(sum[k] / weight[k]);
+    else if (covered_weight[k] > 0.0)
+      result[k] = glm::vec3(covered_sum[k] / covered_weight[k]);
   }
   return result;
 }
@@ -58,7 +60,7 @@ DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
   }
   d.colors = vertex_radiosity(mesh, element_radiosity);
   for (glm::vec3& c : d.colors) c /= std::numbers::pi_v<float>;  // exitance → radiance
-  d.emission.assign(mesh.positions.size(), glm::vec3(0.0f));  // already inside B
+  d.emission.assign(mesh.positions.size(), glm::vec3(0.0f));     // already inside B
   return d;
 }
 

@@ -34,10 +34,10 @@ std::vector<BakedSurface> baked_surfaces(const Scene& scene, const RadiosityMesh
 
 struct SurfaceRadiosity {
   std::string name;
-  double area = 0.0;  // all of it, covered parts included
-  glm::dvec3 emission{0.0};     // exitance
+  double area = 0.0;         // all of it, covered parts included
+  glm::dvec3 emission{0.0};  // exitance
   glm::dvec3 reflectance{0.0};
-  glm::dvec3 radiosity{0.0};    // area-weighted mean over uncovered elements
+  glm::dvec3 radiosity{0.0};  // area-weighted mean over uncovered elements
   glm::dvec3 min{0.0}, max{0.0};
 };
 

@@ -14,8 +14,11 @@ namespace {
 class SouthwellSolver final : public Solver {
  public:
   SouthwellSolver(const RadiosityMesh& mesh, FormFactors& form_factors, const SolverParams& params)
-      : mesh_(mesh), form_factors_(form_factors), params_(params),
-        column_(mesh.elements.size()), patch_unshot_(mesh.patches.size(), glm::dvec3(0.0)) {
+      : mesh_(mesh),
+        form_factors_(form_factors),
+        params_(params),
+        column_(mesh.elements.size()),
+        patch_unshot_(mesh.patches.size(), glm::dvec3(0.0)) {
     state_ = initial_state(mesh);
     for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
       const Element& e = mesh.elements[i];
@@ -40,7 +43,8 @@ class SouthwellSolver final : public Solver {
     // Step 2: the patch's elements keep only the overshoot, as a debt (negative unshot) that
     // arriving light pays back. Their B stays: the invariant B = E + ρF(B − ΔB) holds because
     // B − ΔB, what the patch has shot, grew by exactly what it shoots now.
-    for (std::uint32_t i = patch.first_element; i < patch.first_element + patch.element_count; ++i) {
+    for (std::uint32_t i = patch.first_element; i < patch.first_element + patch.element_count;
+         ++i) {
       if (!mesh_.elements[i].covered) state_.unshot[i] = -overshoot;
     }
     patch_unshot_[p] = -overshoot * static_cast<double>(patch.area);

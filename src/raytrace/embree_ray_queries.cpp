@@ -27,14 +27,15 @@ class EmbreeRayQueries final : public RayQueries {
     for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
       const Surface& surface = scene.surfaces[s];
       RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-          geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(float) * 3,
-          surface.positions.size()));
+      auto* vertices = static_cast<float*>(
+          rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                  sizeof(float) * 3, surface.positions.size()));
       std::memcpy(vertices, surface.positions.data(), sizeof(float) * 3 * surface.positions.size());
-      auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-          geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, sizeof(unsigned) * 3,
-          surface.triangles.size()));
-      std::memcpy(indices, surface.triangles.data(), sizeof(unsigned) * 3 * surface.triangles.size());
+      auto* indices = static_cast<unsigned*>(
+          rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                  sizeof(unsigned) * 3, surface.triangles.size()));
+      std::memcpy(indices, surface.triangles.data(),
+                  sizeof(unsigned) * 3 * surface.triangles.size());
       rtcCommitGeometry(geometry);
       rtcAttachGeometryByID(scene_handle_, geometry, static_cast<unsigned>(s));
       rtcReleaseGeometry(geometry);

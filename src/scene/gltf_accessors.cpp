@@ -161,15 +161,16 @@ void apply_sparse(const GltfReader& reader, const tinygltf::Accessor& accessor, 
       checked_elements(reader, sparse.values.bufferView, std::max(0, sparse.values.byteOffset),
                        sparse.count, value_bytes, value_bytes, what + " sparse values");
   for (int i = 0; i < sparse.count; ++i) {
-    const std::uint32_t target = decode_index(indices + i * index_bytes, sparse.indices.componentType);
+    const std::uint32_t target =
+        decode_index(indices + i * index_bytes, sparse.indices.componentType);
     if (target >= accessor.count) {
       reader.fail(what + ": sparse index " + std::to_string(target) + " is past the count " +
                   std::to_string(accessor.count));
     }
     for (int c = 0; c < components; ++c) {
-      (*values)[std::size_t{target} * components + c] =
-          decode_component(substitutes + i * value_bytes + c * component_bytes(accessor.componentType),
-                           accessor.componentType, accessor.normalized);
+      (*values)[std::size_t{target} * components + c] = decode_component(
+          substitutes + i * value_bytes + c * component_bytes(accessor.componentType),
+          accessor.componentType, accessor.normalized);
     }
   }
 }
@@ -184,7 +185,8 @@ std::vector<float> read_float_accessor(const GltfReader& reader, int index, int 
     reader.fail(where + ": expected " + std::to_string(components) + " components");
   }
   const int bytes = component_bytes(accessor.componentType);
-  if (bytes == 0) reader.fail(where + ": unknown componentType " + std::to_string(accessor.componentType));
+  if (bytes == 0)
+    reader.fail(where + ": unknown componentType " + std::to_string(accessor.componentType));
 
   std::vector<float> values(accessor.count * components, 0.0f);
   // An accessor without a buffer view is all zeros until sparse substitution fills it in.
@@ -204,8 +206,8 @@ std::vector<float> read_float_accessor(const GltfReader& reader, int index, int 
                                                  accessor.count, element, stride, where);
     for (std::size_t i = 0; i < accessor.count; ++i) {
       for (int c = 0; c < components; ++c) {
-        values[i * components + c] =
-            decode_component(data + i * stride + c * bytes, accessor.componentType, accessor.normalized);
+        values[i * components + c] = decode_component(data + i * stride + c * bytes,
+                                                      accessor.componentType, accessor.normalized);
       }
     }
   } else if (!accessor.sparse.isSparse) {
@@ -241,7 +243,8 @@ std::vector<std::uint32_t> read_index_accessor(const GltfReader& reader, int ind
   const unsigned char* data = checked_elements(reader, accessor.bufferView, accessor.byteOffset,
                                                accessor.count, bytes, stride, where);
   std::vector<std::uint32_t> indices(accessor.count);
-  for (std::size_t i = 0; i < accessor.count; ++i) indices[i] = decode_index(data + i * stride, type);
+  for (std::size_t i = 0; i < accessor.count; ++i)
+    indices[i] = decode_index(data + i * stride, type);
   return indices;
 }
 

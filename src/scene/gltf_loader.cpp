@@ -164,8 +164,10 @@ std::vector<glm::uvec3> triangles_of(const GltfReader& reader, int mode,
   } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
     // Every other triangle of a strip is flipped so that all keep the first one's winding.
     for (std::size_t i = 0; i + 2 < n; ++i) {
-      if (i % 2 == 0) tris.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
-      else tris.emplace_back(idx[i + 1], idx[i], idx[i + 2]);
+      if (i % 2 == 0)
+        tris.emplace_back(idx[i], idx[i + 1], idx[i + 2]);
+      else
+        tris.emplace_back(idx[i + 1], idx[i], idx[i + 2]);
     }
   } else {  // fan
     for (std::size_t i = 1; i + 1 < n; ++i) tris.emplace_back(idx[0], idx[i], idx[i + 1]);
@@ -201,8 +203,10 @@ void finish_geometry(const GltfReader& reader, bool has_normals, Surface* s) {
   bool normals_ok = has_normals;
   for (std::size_t i = 0; normals_ok && i < s->normals.size(); ++i) {
     const float len = glm::length(s->normals[i]);
-    if (!std::isfinite(len) || len < 1e-6f) normals_ok = false;
-    else s->normals[i] /= len;
+    if (!std::isfinite(len) || len < 1e-6f)
+      normals_ok = false;
+    else
+      s->normals[i] /= len;
   }
   if (has_normals && !normals_ok) {
     reader.warn("surface '" + s->name + "': zero or non-finite normals replaced by flat ones");
@@ -279,9 +283,8 @@ struct SceneBuilder {
       indices = read_index_accessor(reader, p.indices, what + " indices");
       for (std::size_t i = 0; i < indices.size(); ++i) {
         if (indices[i] >= vertex_count) {
-          reader.fail(what + ": index " + std::to_string(indices[i]) + " (at " +
-                      std::to_string(i) + ") is past the vertex count " +
-                      std::to_string(vertex_count));
+          reader.fail(what + ": index " + std::to_string(indices[i]) + " (at " + std::to_string(i) +
+                      ") is past the vertex count " + std::to_string(vertex_count));
         }
       }
     } else {
@@ -350,7 +353,8 @@ struct SceneBuilder {
     const auto& nodes = reader.model.nodes;
     std::vector<char> visited(nodes.size(), 0);
     std::vector<std::pair<int, glm::mat4>> stack;
-    for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.emplace_back(*it, glm::mat4(1.0f));
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it)
+      stack.emplace_back(*it, glm::mat4(1.0f));
     while (!stack.empty()) {
       auto [index, parent] = stack.back();
       stack.pop_back();

@@ -78,7 +78,8 @@ std::vector<Material> read_materials(const GltfReader& reader) {
     m.name = g.name.empty() ? "material" + std::to_string(i) : g.name;
     const auto& pbr = g.pbrMetallicRoughness;
     m.base_color = rgb_of(pbr.baseColorFactor, glm::vec3(1.0f));
-    if (!finite(m.base_color)) reader.fail("material '" + m.name + "': baseColorFactor is not finite");
+    if (!finite(m.base_color))
+      reader.fail("material '" + m.name + "': baseColorFactor is not finite");
     if (glm::any(glm::lessThan(m.base_color, glm::vec3(0.0f)))) {
       reader.warn("material '" + m.name + "': negative baseColorFactor clamped to 0");
       m.base_color = glm::max(m.base_color, glm::vec3(0.0f));
@@ -97,8 +98,8 @@ std::vector<Material> read_materials(const GltfReader& reader) {
       m.ior = static_cast<float>(ior);
     }
 
-    const double strength = extension_number(g.extensions, "KHR_materials_emissive_strength",
-                                             "emissiveStrength", 1.0);
+    const double strength =
+        extension_number(g.extensions, "KHR_materials_emissive_strength", "emissiveStrength", 1.0);
     m.emission = rgb_of(g.emissiveFactor, glm::vec3(0.0f)) * static_cast<float>(strength);
     if (!finite(m.emission)) reader.fail("material '" + m.name + "': emission is not finite");
     finish_material(reader, &m);
@@ -157,9 +158,12 @@ bool read_node_light(const GltfReader& reader, const tinygltf::Node& node,
   }
   const tinygltf::Light& g = lights[index];
   light->name = !g.name.empty() ? g.name : node_name;
-  if (g.type == "point") light->type = Light::Type::point;
-  else if (g.type == "spot") light->type = Light::Type::spot;
-  else if (g.type == "directional") light->type = Light::Type::directional;
+  if (g.type == "point")
+    light->type = Light::Type::point;
+  else if (g.type == "spot")
+    light->type = Light::Type::spot;
+  else if (g.type == "directional")
+    light->type = Light::Type::directional;
   else {
     reader.warn("light '" + light->name + "': unknown type '" + g.type + "'; skipped");
     return false;

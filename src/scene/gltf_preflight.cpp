@@ -42,18 +42,18 @@ std::vector<unsigned char> read_file(const std::string& path, std::size_t max_by
 // The JSON chunk of a .glb, after checking that the container's header tells the truth.
 std::string_view glb_json_chunk(const std::string& path, const std::vector<unsigned char>& b) {
   if (b.size() < kGlbHeaderBytes + kChunkHeaderBytes) {
-    throw Error(path, "truncated .glb: " + std::to_string(b.size()) +
-                               " bytes is shorter than its header");
+    throw Error(
+        path, "truncated .glb: " + std::to_string(b.size()) + " bytes is shorter than its header");
   }
   const std::uint32_t version = read_u32(&b[4]);
   const std::uint32_t length = read_u32(&b[8]);
   if (version != 2) {
-    throw Error(path, ".glb container version " + std::to_string(version) +
-                               " is not supported (need 2)");
+    throw Error(path,
+                ".glb container version " + std::to_string(version) + " is not supported (need 2)");
   }
   if (length > b.size()) {
     throw Error(path, "truncated .glb: header says " + std::to_string(length) +
-                               " bytes, file has " + std::to_string(b.size()));
+                          " bytes, file has " + std::to_string(b.size()));
   }
   if (length < kGlbHeaderBytes + kChunkHeaderBytes) {
     throw Error(path, ".glb header length " + std::to_string(length) + " is too small");
@@ -63,14 +63,14 @@ std::string_view glb_json_chunk(const std::string& path, const std::vector<unsig
   if (json_type != kChunkJson) throw Error(path, ".glb first chunk is not JSON");
   if (json_length > length - kGlbHeaderBytes - kChunkHeaderBytes) {
     throw Error(path, "truncated .glb: JSON chunk of " + std::to_string(json_length) +
-                               " bytes overruns the file");
+                          " bytes overruns the file");
   }
   const std::size_t bin_offset = kGlbHeaderBytes + kChunkHeaderBytes + json_length;
   if (bin_offset + kChunkHeaderBytes <= length) {
     const std::uint32_t bin_length = read_u32(&b[bin_offset]);
     if (bin_length > length - bin_offset - kChunkHeaderBytes) {
       throw Error(path, "truncated .glb: BIN chunk of " + std::to_string(bin_length) +
-                                 " bytes overruns the file");
+                            " bytes overruns the file");
     }
   }
   return std::string_view(reinterpret_cast<const char*>(&b[20]), json_length);
@@ -114,9 +114,9 @@ void check_uris(const std::string& path, const nlohmann::json& doc, const char* 
 }  // namespace
 
 const std::vector<std::string>& supported_gltf_extensions() {
-  static const std::vector<std::string> names = {
-      "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_transmission",
-      "KHR_materials_ior"};
+  static const std::vector<std::string> names = {"KHR_lights_punctual",
+                                                 "KHR_materials_emissive_strength",
+                                                 "KHR_materials_transmission", "KHR_materials_ior"};
   return names;
 }
 
@@ -154,8 +154,8 @@ GltfFileBytes preflight_gltf(const std::string& path, std::size_t max_file_bytes
     file.binary = true;
     json_text = glb_json_chunk(path, file.bytes);
   } else {
-    json_text = std::string_view(reinterpret_cast<const char*>(file.bytes.data()),
-                                 file.bytes.size());
+    json_text =
+        std::string_view(reinterpret_cast<const char*>(file.bytes.data()), file.bytes.size());
     const std::size_t first = json_text.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
     if (first == std::string_view::npos || (json_text[first] != '{' && json_text[first] != '[')) {
       throw Error(path, "not a glTF file (neither JSON nor a .glb container)");
@@ -179,8 +179,8 @@ GltfFileBytes preflight_gltf(const std::string& path, std::size_t max_file_bytes
     throw Error(path, "missing required 'asset.version'");
   }
   if (version->get<std::string>().rfind("2.", 0) != 0) {
-    throw Error(path, "glTF version " + version->get<std::string>() +
-                               " is not supported (need 2.x)");
+    throw Error(path,
+                "glTF version " + version->get<std::string>() + " is not supported (need 2.x)");
   }
 
   auto required = doc.find("extensionsRequired");

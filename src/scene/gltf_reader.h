@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include <glm/mat4x4.hpp>
 #include <tiny_gltf.h>
+#include <glm/mat4x4.hpp>
 
 #include "core/error.h"
 #include "scene/gltf_loader.h"

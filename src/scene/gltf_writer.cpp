@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <limits>
 
-#include <glm/common.hpp>
 #include <tiny_gltf.h>
+#include <glm/common.hpp>
 
 #include "core/error.h"
 

@@ -8,8 +8,8 @@ namespace radlab {
 
 struct RayHit {
   float t = 0.0f;
-  int surface = -1;   // index into Scene::surfaces
-  int triangle = -1;  // index into that surface's triangles
+  int surface = -1;                  // index into Scene::surfaces
+  int triangle = -1;                 // index into that surface's triangles
   glm::vec3 geometric_normal{0.0f};  // unit, on the side the triangle's winding calls front
 };
 

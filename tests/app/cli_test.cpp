@@ -23,7 +23,8 @@ struct CommandRun {
 
 CommandRun run_radlab(const std::string& arguments) {
   // No display: render must never need one.
-  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " RADLAB_BINARY " " + arguments + " 2>&1";
+  const std::string command =
+      "env -u DISPLAY -u WAYLAND_DISPLAY " RADLAB_BINARY " " + arguments + " 2>&1";
   CommandRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
@@ -49,11 +50,11 @@ TEST(Cli, HelpAndVersionExitZero) {
 }
 
 TEST(Cli, BadUsageExitsTwo) {
-  for (const char* args : {"render", "render -o x.jpg", "render -o x.png --size 0x4",
-                           "render -o x.png --size big", "render -o x.png --eye 1,2,3",
-                           "render -o x.png --mode fancy", "render -o x.png --no-such-flag",
-                           "render -o x.png --compare-threshold 2", "render -o x.png --tone-map aces",
-                           "frobnicate a b"}) {
+  for (const char* args :
+       {"render", "render -o x.jpg", "render -o x.png --size 0x4", "render -o x.png --size big",
+        "render -o x.png --eye 1,2,3", "render -o x.png --mode fancy",
+        "render -o x.png --no-such-flag", "render -o x.png --compare-threshold 2",
+        "render -o x.png --tone-map aces", "frobnicate a b"}) {
     const CommandRun run = run_radlab(args);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.output;
     EXPECT_EQ(run.output.rfind("error: ", 0), 0u) << args << "\n" << run.output;
@@ -106,7 +107,8 @@ TEST(Cli, BadScenesGiveOneLineErrorsAndExitOne) {
 
 TEST(Cli, UnknownCameraIsARuntimeError) {
   const auto dir = testing::fresh_output_dir();
-  const CommandRun run = run_radlab("render " + kCornell + " --camera nope -o " + (dir / "x.png").string());
+  const CommandRun run =
+      run_radlab("render " + kCornell + " --camera nope -o " + (dir / "x.png").string());
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.output.find("no camera named 'nope' (cameras: camera)"), std::string::npos)
       << run.output;
@@ -118,31 +120,36 @@ TEST(Cli, CompareExitsZeroOnMatchAndThreeWithADiffImageOtherwise) {
   ASSERT_EQ(run_radlab("render " + kCornell + " -o " + ref + " --size 64x64").exit_code, 0);
 
   const std::string same = (dir / "same.png").string();
-  const CommandRun match = run_radlab("render " + kCornell + " -o " + same + " --size 64x64 --compare " + ref);
+  const CommandRun match =
+      run_radlab("render " + kCornell + " -o " + same + " --size 64x64 --compare " + ref);
   EXPECT_EQ(match.exit_code, 0) << match.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "same-diff.png"));
 
   // Two stops brighter is a real difference.
   const std::string bright = (dir / "bright.png").string();
   const CommandRun differ = run_radlab("render " + kCornell + " -o " + bright +
-                                " --size 64x64 --exposure 2 --compare " + ref);
+                                       " --size 64x64 --exposure 2 --compare " + ref);
   EXPECT_EQ(differ.exit_code, 3) << differ.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "bright-diff.png"));
   // ... unless the threshold lets every pixel differ.
-  const CommandRun lenient = run_radlab("render " + kCornell + " -o " + bright +
-                                 " --size 64x64 --exposure 2 --compare " + ref +
-                                 " --compare-threshold 1");
+  const CommandRun lenient =
+      run_radlab("render " + kCornell + " -o " + bright + " --size 64x64 --exposure 2 --compare " +
+                 ref + " --compare-threshold 1");
   EXPECT_EQ(lenient.exit_code, 0) << lenient.output;
 
   // A linear reference is compared after the same display transform.
   const std::string exr = (dir / "ref.exr").string();
   ASSERT_EQ(run_radlab("render " + kCornell + " -o " + exr + " --size 64x64").exit_code, 0);
-  EXPECT_EQ(run_radlab("render " + kCornell + " -o " + same + " --size 64x64 --compare " + exr).exit_code, 0);
+  EXPECT_EQ(
+      run_radlab("render " + kCornell + " -o " + same + " --size 64x64 --compare " + exr).exit_code,
+      0);
 
-  const CommandRun wrong_size = run_radlab("render " + kCornell + " -o " + same + " --size 32x64 --compare " + ref);
+  const CommandRun wrong_size =
+      run_radlab("render " + kCornell + " -o " + same + " --size 32x64 --compare " + ref);
   EXPECT_EQ(wrong_size.exit_code, 3);
 
-  const CommandRun missing = run_radlab("render " + kCornell + " -o " + same + " --compare " + (dir / "none.png").string());
+  const CommandRun missing = run_radlab("render " + kCornell + " -o " + same + " --compare " +
+                                        (dir / "none.png").string());
   EXPECT_EQ(missing.exit_code, 1);
 }
 

@@ -5,8 +5,8 @@
 
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -50,9 +50,9 @@ TEST(SolveCli, ReportHasEveryContractField) {
   const CommandRun run = run_radlab("solve " + kCornell + " --report " + report.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json r = read_json(report);
-  for (const char* key : {"scene", "method", "form_factors", "hemicube_res", "ambient", "patches",
-                          "elements", "iterations", "converged", "unshot_fraction", "time_s",
-                          "power", "surfaces", "history"}) {
+  for (const char* key :
+       {"scene", "method", "form_factors", "hemicube_res", "ambient", "patches", "elements",
+        "iterations", "converged", "unshot_fraction", "time_s", "power", "surfaces", "history"}) {
     EXPECT_TRUE(r.contains(key)) << key;
   }
   EXPECT_EQ(r["method"], "southwell");
@@ -61,7 +61,8 @@ TEST(SolveCli, ReportHasEveryContractField) {
   EXPECT_EQ(r["ambient"], true);
   EXPECT_TRUE(r["converged"].get<bool>());
   EXPECT_LE(r["unshot_fraction"].get<double>(), 1e-3);
-  for (const char* key : {"load", "mesh", "solve", "total"}) EXPECT_GE(r["time_s"][key].get<double>(), 0.0);
+  for (const char* key : {"load", "mesh", "solve", "total"})
+    EXPECT_GE(r["time_s"][key].get<double>(), 0.0);
   for (const char* key : {"emitted", "absorbed", "unshot"}) EXPECT_EQ(r["power"][key].size(), 3u);
   ASSERT_EQ(r["surfaces"].size(), 8u);
   const auto& light = r["surfaces"][0];
@@ -73,7 +74,8 @@ TEST(SolveCli, ReportHasEveryContractField) {
   EXPECT_NEAR(light["emission"][0].get<double>(), std::numbers::pi * 18.387, 1e-3);
   ASSERT_FALSE(r["history"].empty());
   EXPECT_EQ(r["history"].back()["iteration"], r["iterations"]);
-  EXPECT_NEAR(r["history"].back()["unshot_fraction"].get<double>(), r["unshot_fraction"].get<double>(), 1e-12);
+  EXPECT_NEAR(r["history"].back()["unshot_fraction"].get<double>(),
+              r["unshot_fraction"].get<double>(), 1e-12);
 }
 
 TEST(SolveCli, FurnaceReportsEmissionOverOneMinusReflectance) {
@@ -102,7 +104,8 @@ TEST(SolveCli, FurnaceReportsEmissionOverOneMinusReflectance) {
 TEST(SolveCli, StepsAndTimeLimitStopEarly) {
   const auto dir = testing::fresh_output_dir();
   const auto report = dir / "r.json";
-  ASSERT_EQ(run_radlab("solve " + kCornell + " --report " + report.string() + " --steps 7").exit_code, 0);
+  ASSERT_EQ(
+      run_radlab("solve " + kCornell + " --report " + report.string() + " --steps 7").exit_code, 0);
   nlohmann::json r = read_json(report);
   EXPECT_EQ(r["iterations"], 7);
   EXPECT_FALSE(r["converged"].get<bool>());
@@ -119,7 +122,8 @@ TEST(SolveCli, StepsAndTimeLimitStopEarly) {
 TEST(SolveCli, SceneWithoutEmitterIsBlackAndExitsZero) {
   const auto dir = testing::fresh_output_dir();
   const auto report = dir / "r.json";
-  const CommandRun run = run_radlab("solve " RADLAB_TEST_DATA_DIR "/Box.gltf --report " + report.string());
+  const CommandRun run =
+      run_radlab("solve " RADLAB_TEST_DATA_DIR "/Box.gltf --report " + report.string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("no emitter"), std::string::npos) << run.output;
   const nlohmann::json r = read_json(report);
@@ -137,12 +141,11 @@ TEST(SolveCli, FullMatrixSolversRefuseAboveTheirMemoryBudget) {
 }
 
 TEST(SolveCli, BadOptionsExitTwo) {
-  for (const char* args : {"solve", "solve --report r.json --method magic",
-                           "solve --report r.json --patch-size -1",
-                           "solve --report r.json --elements-per-patch 0",
-                           "solve --report r.json --ambient maybe",
-                           "solve --report r.json --export out.obj",
-                           "solve --report r.json --form-factors hemicube"}) {
+  for (const char* args :
+       {"solve", "solve --report r.json --method magic", "solve --report r.json --patch-size -1",
+        "solve --report r.json --elements-per-patch 0", "solve --report r.json --ambient maybe",
+        "solve --report r.json --export out.obj",
+        "solve --report r.json --form-factors hemicube"}) {
     const CommandRun run = run_radlab(args);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.output;
   }
@@ -152,8 +155,8 @@ TEST(SolveCli, ExportWritesGltfThatRadlabReadsBack) {
   const auto dir = testing::fresh_output_dir();
   for (const char* name : {"baked.glb", "baked.gltf"}) {
     const auto out = dir / name;
-    const CommandRun run = run_radlab("solve " + kCornell + " --report " + (dir / "r.json").string() +
-                                      " --export " + out.string());
+    const CommandRun run = run_radlab("solve " + kCornell + " --report " +
+                                      (dir / "r.json").string() + " --export " + out.string());
     ASSERT_EQ(run.exit_code, 0) << run.output;
     // It loads again, with the same surfaces.
     const CommandRun again = run_radlab("render " + out.string() + " --mode albedo -o " +
@@ -193,8 +196,9 @@ TEST(RenderRadiosity, CornellBoxMatchesGoldenThroughCompare) {
       run_radlab("render " + kCornell + " -o " + out + " --size 128x128 --compare " + golden);
   EXPECT_EQ(run.exit_code, 0) << run.output;
   // And a different solution (one shot only) is caught.
-  const CommandRun early = run_radlab("render " + kCornell + " -o " + out +
-                                      " --size 128x128 --steps 1 --ambient off --compare " + golden);
+  const CommandRun early =
+      run_radlab("render " + kCornell + " -o " + out +
+                 " --size 128x128 --steps 1 --ambient off --compare " + golden);
   EXPECT_EQ(early.exit_code, 3) << early.output;
 }
 

@@ -1,7 +1,7 @@
 #include "app/viewer_controls.h"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 namespace radlab {
 namespace {

@@ -22,7 +22,8 @@ Image ramp(int w, int h) {
 TEST(ImageIo, PngRoundTripsExactly) {
   const auto dir = testing::fresh_output_dir();
   Image8 image(5, 3);
-  for (std::size_t i = 0; i < image.rgb.size(); ++i) image.rgb[i] = static_cast<std::uint8_t>(i * 7);
+  for (std::size_t i = 0; i < image.rgb.size(); ++i)
+    image.rgb[i] = static_cast<std::uint8_t>(i * 7);
   const std::string path = (dir / "a.png").string();
   write_png(path, image);
   const Image8 back = read_png(path);
@@ -86,7 +87,8 @@ TEST(ImageIo, ErrorsNameTheFile) {
   std::ofstream(garbage) << "not a png";
   EXPECT_THROW(read_png(garbage), Error);
   const std::string truncated = (dir / "short.pfm").string();
-  std::ofstream(truncated) << "PF\n4 4\n-1.0\n" << "abc";
+  std::ofstream(truncated) << "PF\n4 4\n-1.0\n"
+                           << "abc";
   EXPECT_THROW(read_linear_image(truncated), Error);
   EXPECT_THROW(write_png((dir / "no/such/folder/x.png").string(), Image8(1, 1)), Error);
 }

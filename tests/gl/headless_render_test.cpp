@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
-#include <gtest/gtest.h>
 
 #include "core/display_transform.h"
 #include "core/error.h"
@@ -68,8 +68,8 @@ TEST_F(HeadlessRenderTest, EmissionReachesTheLinearTargetExactly) {
   DisplayMesh mesh;
   const glm::vec3 emission(0.25f, 0.5f, 18.387f);
   add_square(&mesh, 10.0f, 0.0f, glm::vec3(0.0f), emission);
-  const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 32,
-                                                24, ShadingSettings{}, DisplaySettings{});
+  const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 32, 24,
+                                                ShadingSettings{}, DisplaySettings{});
   ASSERT_EQ(frame.radiance.width, 32);
   ASSERT_EQ(frame.radiance.height, 24);
   for (const glm::vec3& p : frame.radiance.pixels) ASSERT_EQ(p, emission);
@@ -82,8 +82,8 @@ TEST_F(HeadlessRenderTest, DisplayPassIsTheCpuDisplayTransform) {
         DisplayMesh mesh;
         add_square(&mesh, 10.0f, 0.0f, glm::vec3(0.0f), glm::vec3(value, value * 0.5f, 1.0f));
         const DisplaySettings display{exposure, tone_map};
-        const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds,
-                                                      4, 4, ShadingSettings{}, display);
+        const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 4,
+                                                      4, ShadingSettings{}, display);
         const glm::vec3 expected = display_color(glm::vec3(value, value * 0.5f, 1.0f), display);
         for (int c = 0; c < 3; ++c) {
           // GPU pow() may differ from the CPU's in the last bits: one level of 255 at most.
@@ -115,8 +115,8 @@ TEST_F(HeadlessRenderTest, NearerSurfacesHideFartherOnesWhateverTheDrawOrder) {
     if (near_first) add_square(&mesh, 1.0f, 0.5f, glm::vec3(0.0f), red);
     add_square(&mesh, 10.0f, -0.5f, glm::vec3(0.0f), green);
     if (!near_first) add_square(&mesh, 1.0f, 0.5f, glm::vec3(0.0f), red);
-    const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 32,
-                                                  32, ShadingSettings{}, DisplaySettings{});
+    const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 32, 32,
+                                                  ShadingSettings{}, DisplaySettings{});
     EXPECT_EQ(frame.radiance.at(16, 16), red) << near_first;
     EXPECT_EQ(frame.radiance.at(1, 1), green) << near_first;
   }
@@ -126,10 +126,10 @@ TEST_F(HeadlessRenderTest, ImagesAreTheRightWayUp) {
   // An emitter above and to the right of the view axis lands in the top-right of the image.
   DisplayMesh mesh;
   add_square(&mesh, 0.5f, 0.0f, glm::vec3(0.0f), glm::vec3(1.0f), glm::vec2(1.0f, 1.0f));
-  const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 32,
-                                                32, ShadingSettings{}, DisplaySettings{});
-  EXPECT_EQ(frame.radiance.at(24, 8), glm::vec3(1.0f));   // top right
-  EXPECT_EQ(frame.radiance.at(8, 24), glm::vec3(0.0f));   // bottom left: background
+  const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 32, 32,
+                                                ShadingSettings{}, DisplaySettings{});
+  EXPECT_EQ(frame.radiance.at(24, 8), glm::vec3(1.0f));  // top right
+  EXPECT_EQ(frame.radiance.at(8, 24), glm::vec3(0.0f));  // bottom left: background
   EXPECT_EQ(frame.display.at(24, 8)[0], 255);
   EXPECT_EQ(frame.display.at(8, 8)[0], 0);
 }

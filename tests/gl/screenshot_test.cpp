@@ -59,7 +59,8 @@ TEST_P(ScreenshotTest, AlbedoViewMatchesGolden) {
   if (!images_match(d, settings)) {
     const auto dir = testing::fresh_output_dir();
     write_png((dir / "render.png").string(), frame.display);
-    if (d.same_size) write_png((dir / "diff.png").string(), difference_image(frame.display, reference, settings));
+    if (d.same_size)
+      write_png((dir / "diff.png").string(), difference_image(frame.display, reference, settings));
     ADD_FAILURE() << c.scene << ": " << 100.0 * d.share_differing
                   << " % of pixels differ (render and diff in " << dir << ")";
   }
@@ -73,13 +74,15 @@ TEST_P(ScreenshotTest, AlbedoViewMatchesGolden) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, ScreenshotTest,
-    ::testing::Values(ScreenshotCase{RADLAB_ASSETS_DIR "/cornell_box.gltf", "cornell_box_albedo_128.png"},
+    ::testing::Values(ScreenshotCase{RADLAB_ASSETS_DIR "/cornell_box.gltf",
+                                     "cornell_box_albedo_128.png"},
                       ScreenshotCase{RADLAB_ASSETS_DIR "/cornell_mirror_glass.gltf",
                                      "cornell_mirror_glass_albedo_128.png"},
                       ScreenshotCase{RADLAB_TEST_DATA_DIR "/Box.gltf", "box_albedo_128.png"}),
     [](const ::testing::TestParamInfo<ScreenshotCase>& info) {
       std::string name = std::filesystem::path(info.param.golden).stem().string();
-      for (char& ch : name) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      for (char& ch : name)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
       return name;
     });
 

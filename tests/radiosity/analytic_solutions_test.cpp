@@ -57,7 +57,8 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) {
       std::string name = solver_method_name(std::get<0>(info.param));
       name += "_rho" + std::to_string(static_cast<int>(std::get<1>(info.param) * 100));
-      for (char& c : name) if (c == '-') c = '_';
+      for (char& c : name)
+        if (c == '-') c = '_';
       return name;
     });
 
@@ -77,7 +78,7 @@ double receiver_form_factor(const Scene& scene, SolverMethod method) {
 Scene two_surfaces() {
   Scene scene;
   add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));  // 0: black emitter
-  add_material(&scene, glm::vec3(0.5f));                    // 1: receiver
+  add_material(&scene, glm::vec3(0.5f));                   // 1: receiver
   return scene;
 }
 
@@ -92,8 +93,8 @@ TEST(ViewFactors, ParallelOpposedRectangles) {
                     X * std::atan(X) - Y * std::atan(Y));
   Scene scene = two_surfaces();
   const float fa = a, fb = b, fc = c;
-  add_quad(&scene, "receiver", 1, {0, 0, 0}, {fa, 0, 0}, {fa, fb, 0}, {0, fb, 0});      // faces +z
-  add_quad(&scene, "emitter", 0, {0, 0, fc}, {0, fb, fc}, {fa, fb, fc}, {fa, 0, fc});   // faces −z
+  add_quad(&scene, "receiver", 1, {0, 0, 0}, {fa, 0, 0}, {fa, fb, 0}, {0, fb, 0});     // faces +z
+  add_quad(&scene, "emitter", 0, {0, 0, fc}, {0, fb, fc}, {fa, fb, fc}, {fa, 0, fc});  // faces −z
   for (SolverMethod method : kIterative) {
     EXPECT_NEAR(receiver_form_factor(scene, method) / f, 1.0, 0.01) << solver_method_name(method);
   }
@@ -151,7 +152,8 @@ TEST(IntegratingCube, TotalRadiosityIsEmittedPowerOverOneMinusReflectance) {
     const int wall = add_material(&scene, glm::vec3(rho));
     const int lamp = add_material(&scene, glm::vec3(rho), glm::vec3(10.0f));
     add_closed_box(&scene, wall, 2.0f, lamp);
-    const auto solved = solve_scene(scene, {0.5f, 2}, SolverMethod::southwell, Backend::raycast, 1e-6);
+    const auto solved =
+        solve_scene(scene, {0.5f, 2}, SolverMethod::southwell, Backend::raycast, 1e-6);
     double total = 0.0;
     for (const auto& s : solved.surfaces) total += s.radiosity.x * s.area;
     const double emitted = solved.power.emitted.x;
@@ -165,7 +167,8 @@ TEST(IntegratingCube, TotalRadiosityIsEmittedPowerOverOneMinusReflectance) {
 TEST(Reciprocity, AreaTimesFormFactorIsSymmetric) {
   Scene scene = two_surfaces();
   add_quad(&scene, "a", 1, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
-  add_quad(&scene, "b", 1, {0.3f, 0, 0.5f}, {0.3f, 0.8f, 0.9f}, {1.3f, 0.8f, 0.9f}, {1.3f, 0, 0.5f});
+  add_quad(&scene, "b", 1, {0.3f, 0, 0.5f}, {0.3f, 0.8f, 0.9f}, {1.3f, 0.8f, 0.9f},
+           {1.3f, 0, 0.5f});
   RadiosityMesh mesh = build_radiosity_mesh(scene, {1.0f, 16});  // one patch each
   ASSERT_EQ(mesh.patches.size(), 2u);
   auto ff = make_analytic_form_factors(mesh);
@@ -175,8 +178,10 @@ TEST(Reciprocity, AreaTimesFormFactorIsSymmetric) {
   double a_fab = 0.0, b_fba = 0.0;  // A_a F(a → b) and A_b F(b → a), by quadrature
   for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
     const Element& e = mesh.elements[i];
-    if (e.patch == 0) a_fab += e.area * to_b[i];
-    else b_fba += e.area * to_a[i];
+    if (e.patch == 0)
+      a_fab += e.area * to_b[i];
+    else
+      b_fba += e.area * to_a[i];
   }
   ASSERT_GT(a_fab, 0.01);
   EXPECT_NEAR(a_fab / b_fba, 1.0, 0.002);
@@ -224,7 +229,8 @@ TEST(Solvers, AgreeOnTheCornellBoxLikeScene) {
         for (int c = 0; c < 3; ++c) {
           ASSERT_NEAR(s.state.radiosity[i][c], reference.state.radiosity[i][c],
                       1e-5 * (1.0 + reference.state.radiosity[i][c]))
-              << solver_method_name(method) << (overshooting ? " overshooting" : "") << " element " << i;
+              << solver_method_name(method) << (overshooting ? " overshooting" : "") << " element "
+              << i;
         }
       }
     }
@@ -236,8 +242,10 @@ TEST(Solvers, OvershootingNeedsFewerShotsInABrightRoom) {
   const int m = add_material(&scene, glm::vec3(0.9f));
   const int lamp = add_material(&scene, glm::vec3(0.9f), glm::vec3(1.0f));
   add_closed_box(&scene, m, 1.0f, lamp);
-  const auto plain = solve_scene(scene, {0.25f, 1}, SolverMethod::southwell, Backend::analytic, 1e-4);
-  const auto over = solve_scene(scene, {0.25f, 1}, SolverMethod::southwell, Backend::analytic, 1e-4, true);
+  const auto plain =
+      solve_scene(scene, {0.25f, 1}, SolverMethod::southwell, Backend::analytic, 1e-4);
+  const auto over =
+      solve_scene(scene, {0.25f, 1}, SolverMethod::southwell, Backend::analytic, 1e-4, true);
   ASSERT_TRUE(plain.run.converged);
   ASSERT_TRUE(over.run.converged);
   EXPECT_LT(over.run.iterations, plain.run.iterations);
@@ -260,9 +268,10 @@ TEST(Solvers, AmbientTermBringsAnEarlyStopCloserToTheAnswer) {
   const int m = add_material(&scene, glm::vec3(0.8f));
   const int lamp = add_material(&scene, glm::vec3(0.8f), glm::vec3(1.0f));
   add_closed_box(&scene, m, 1.0f, lamp);
-  const auto converged = solve_scene(scene, {0.25f, 1}, SolverMethod::southwell, Backend::analytic, 1e-8);
-  const auto early = solve_scene(scene, {0.25f, 1}, SolverMethod::southwell, Backend::analytic, 0.0,
-                                 false, 10);
+  const auto converged =
+      solve_scene(scene, {0.25f, 1}, SolverMethod::southwell, Backend::analytic, 1e-8);
+  const auto early =
+      solve_scene(scene, {0.25f, 1}, SolverMethod::southwell, Backend::analytic, 0.0, false, 10);
   const auto with_ambient = shown_radiosity(early.mesh, early.state, true);
   double error_plain = 0.0, error_ambient = 0.0;
   for (std::size_t i = 0; i < with_ambient.size(); ++i) {

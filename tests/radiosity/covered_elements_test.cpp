@@ -28,8 +28,8 @@ TEST(CoveredElements, CornellCeilingBehindTheLightAndFloorUnderTheBlocks) {
   int ceiling_covered = 0, floor_covered = 0, other_covered = 0;
   for (const Element& e : mesh.elements) {
     // The light spans x ∈ [0.213, 0.343], z ∈ [0.227, 0.332].
-    const bool above_light = e.center.x > 0.213f && e.center.x < 0.343f && e.center.z > 0.227f &&
-                             e.center.z < 0.332f;
+    const bool above_light =
+        e.center.x > 0.213f && e.center.x < 0.343f && e.center.z > 0.227f && e.center.z < 0.332f;
     if (e.surface == ceiling) {
       EXPECT_EQ(e.covered, above_light) << e.center.x << " " << e.center.z;
       ceiling_covered += e.covered;

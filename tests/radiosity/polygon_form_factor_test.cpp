@@ -38,14 +38,16 @@ TEST(PointToPolygon, MatchesParallelRectangleAtItsCorner) {
   for (double c : {0.01, 0.3, 1.0, 7.0}) {
     // The rectangle [0,a]×[0,b] at height c, facing down at the point (0,0,0) looking up.
     const double a = 1.0, b = 2.0;
-    const double f = ff({0, 0, 0}, {0, 0, 1}, {{0, 0, c}, {0, b, c}, {a, b, c}, {a, 0, c}}, {0, 0, -1});
+    const double f =
+        ff({0, 0, 0}, {0, 0, 1}, {{0, 0, c}, {0, b, c}, {a, b, c}, {a, 0, c}}, {0, 0, -1});
     EXPECT_NEAR(f / corner_rectangle(a, b, c), 1.0, 1e-12) << c;
   }
 }
 
 TEST(PointToPolygon, CentredSquareIsFourCorners) {
   const double h = 0.5;
-  const double f = ff({0, 0, 0}, {0, 0, 1}, {{-1, -1, h}, {-1, 1, h}, {1, 1, h}, {1, -1, h}}, {0, 0, -1});
+  const double f =
+      ff({0, 0, 0}, {0, 0, 1}, {{-1, -1, h}, {-1, 1, h}, {1, 1, h}, {1, -1, h}}, {0, 0, -1});
   EXPECT_NEAR(f, 4 * corner_rectangle(1, 1, h), 1e-12);
 }
 
@@ -68,7 +70,8 @@ TEST(PointToPolygon, MatchesPerpendicularRectangle) {
   // The point at the origin facing +z; the rectangle in the plane y = c, x ∈ [0, a],
   // z ∈ [0, b], facing −y towards the point.
   const double a = 1.5, b = 0.7, c = 0.4;
-  const double f = ff({0, 0, 0}, {0, 0, 1}, {{0, c, 0}, {0, c, b}, {a, c, b}, {a, c, 0}}, {0, -1, 0});
+  const double f =
+      ff({0, 0, 0}, {0, 0, 1}, {{0, c, 0}, {0, c, b}, {a, c, b}, {a, c, 0}}, {0, -1, 0});
   EXPECT_NEAR(f / perpendicular_corner(a, b, c), 1.0, 1e-12);
 }
 
@@ -94,15 +97,16 @@ TEST(PointToPolygon, ClipsToTheReceiversHemisphere) {
   // A vertical square straddling the receiver's tangent plane: only the upper half counts,
   // which is the perpendicular-rectangle form factor of that half.
   const double c = 0.5;
-  const double full = ff({0, 0, 0}, {0, 0, 1}, {{0, c, -1}, {0, c, 1}, {1, c, 1}, {1, c, -1}}, {0, -1, 0});
+  const double full =
+      ff({0, 0, 0}, {0, 0, 1}, {{0, c, -1}, {0, c, 1}, {1, c, 1}, {1, c, -1}}, {0, -1, 0});
   EXPECT_NEAR(full, perpendicular_corner(1, 1, c), 1e-12);
 }
 
 TEST(PointToPolygon, AnInfinitePlaneJustAboveIsAlmostOne) {
   // Where the hemicube's point sampling breaks down, the contour formula stays exact.
   const double L = 1e4;
-  const double f = ff({0, 0, 0}, {0, 0, 1}, {{-L, -L, 1e-3}, {-L, L, 1e-3}, {L, L, 1e-3}, {L, -L, 1e-3}},
-                      {0, 0, -1});
+  const double f = ff({0, 0, 0}, {0, 0, 1},
+                      {{-L, -L, 1e-3}, {-L, L, 1e-3}, {L, L, 1e-3}, {L, -L, 1e-3}}, {0, 0, -1});
   EXPECT_NEAR(f, 4 * corner_rectangle(L, L, 1e-3), 1e-12);
   EXPECT_GT(f, 0.999999);
   EXPECT_LE(f, 1.0);

@@ -3,8 +3,8 @@
 #include <numbers>
 #include <set>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "radiosity_test_scenes.h"
 
@@ -27,8 +27,8 @@ TEST(RadiosityMesh, QuadsStayQuadsOnASharedGrid) {
   const int m = add_material(&scene, glm::vec3(0.5f));
   add_quad(&scene, "square", m, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
   const RadiosityMesh mesh = build_radiosity_mesh(scene, {0.25f, 2});
-  EXPECT_EQ(mesh.patches.size(), 16u);  // 4 × 4 patches of 0.25
-  EXPECT_EQ(mesh.elements.size(), 64u);  // 2 × 2 elements each
+  EXPECT_EQ(mesh.patches.size(), 16u);    // 4 × 4 patches of 0.25
+  EXPECT_EQ(mesh.elements.size(), 64u);   // 2 × 2 elements each
   EXPECT_EQ(mesh.positions.size(), 81u);  // a 9 × 9 grid: every interior vertex shared
   for (const Patch& p : mesh.patches) {
     EXPECT_EQ(p.corner_count, 4);

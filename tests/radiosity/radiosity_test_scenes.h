@@ -40,8 +40,8 @@ inline void add_quad(Scene* scene, const std::string& name, int material, glm::v
 
 // A disk of radius r centred at `center` in the plane z = center.z, facing +z or −z, as a
 // polygon of `sides` sides whose area equals πr² (so the form factor's area is exact).
-inline void add_disk(Scene* scene, const std::string& name, int material, glm::vec3 center,
-                     float r, bool facing_up, int sides = 96) {
+inline void add_disk(Scene* scene, const std::string& name, int material, glm::vec3 center, float r,
+                     bool facing_up, int sides = 96) {
   const double pi = std::numbers::pi;
   const double scale = std::sqrt(2.0 * pi / (sides * std::sin(2.0 * pi / sides)));
   Surface s;
@@ -68,11 +68,11 @@ inline void add_closed_box(Scene* scene, int material, float size, int emitting_
       p101(s, 0, s), p011(0, s, s), p111(s, s, s);
   add_quad(scene, "floor", material, p000, p001, p101, p100);  // normal +y
   add_quad(scene, "ceiling", emitting_material >= 0 ? emitting_material : material, p010, p110,
-           p111, p011);                                         // normal −y
-  add_quad(scene, "x0", material, p000, p010, p011, p001);      // normal +x
-  add_quad(scene, "x1", material, p100, p101, p111, p110);      // normal −x
-  add_quad(scene, "z0", material, p000, p100, p110, p010);      // normal +z
-  add_quad(scene, "z1", material, p001, p011, p111, p101);      // normal −z
+           p111, p011);                                     // normal −y
+  add_quad(scene, "x0", material, p000, p010, p011, p001);  // normal +x
+  add_quad(scene, "x1", material, p100, p101, p111, p110);  // normal −x
+  add_quad(scene, "z0", material, p000, p100, p110, p010);  // normal +z
+  add_quad(scene, "z1", material, p001, p011, p111, p101);  // normal −z
 }
 
 }  // namespace radlab::testing

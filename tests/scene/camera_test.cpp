@@ -242,8 +242,8 @@ TEST_F(GltfCameraTest, PunctualLightsArePlacedByTheirNodesToo) {
 }
 
 TEST_F(GltfCameraTest, NegativeLightColourOrIntensityIsClampedWithAWarning) {
-  const int light = b_.add_light({{"name", "odd"}, {"type", "point"}, {"color", {1.0, -0.5, 0.25}},
-                                  {"intensity", -3.0}});
+  const int light = b_.add_light(
+      {{"name", "odd"}, {"type", "point"}, {"color", {1.0, -0.5, 0.25}}, {"intensity", -3.0}});
   b_.add_node({{"extensions", {{"KHR_lights_punctual", {{"light", light}}}}}});
   const Scene scene = load();
   ASSERT_EQ(scene.lights.size(), 1u);
