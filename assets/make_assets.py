@@ -58,6 +58,9 @@ GLASS = {"name": "glass", "pbrMetallicRoughness": {
     "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1.0},
                    "KHR_materials_ior": {"ior": 1.5}}}
 FURNACE = diffuse("furnace", (0.5, 0.5, 0.5), emissiveFactor=[1.0, 1.0, 1.0])
+# Parallel plates: a black emitter and a receiver of rho = 0.5 (B = rho * E * F, Howell C-11).
+BLACK_EMITTER = diffuse("emitter", (0.0, 0.0, 0.0), emissiveFactor=[1.0, 1.0, 1.0])
+HALF_GREY = diffuse("receiver", (0.5, 0.5, 0.5))
 
 # Vector helpers.
 def sub(a, b): return tuple(x - y for x, y in zip(a, b))
@@ -249,6 +252,20 @@ def main():
     g.surface("glass_sphere", sphere_mesh((0.185, 0.165 + 0.09, 0.169), 0.09), GLASS)
     g.camera((0.278, 0.273, -0.800), cam_fov)
     g.write(os.path.join(here, "cornell_mirror_glass.gltf"))
+
+    parallel_plates(here)
+
+def parallel_plates(here):
+    # Unit squares one unit apart, facing each other: F = 0.1998243 (Howell C-11, X = Y = 1),
+    # so the receiver's exitance is 0.5 * pi * F (the emitter's radiance is 1).
+    g = Gltf()
+    g.surface("receiver", flat_mesh([[(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (1.0, 1.0, 0.0), (0.0, 1.0, 0.0)]]),
+              HALF_GREY)
+    g.surface("emitter", flat_mesh([[(0.0, 0.0, 1.0), (0.0, 1.0, 1.0), (1.0, 1.0, 1.0), (1.0, 0.0, 1.0)]]),
+              BLACK_EMITTER)
+    g.camera((0.5, -1.5, 0.5), 1.0, rotation=(math.sqrt(0.5), 0.0, 0.0, math.sqrt(0.5)))
+    g.write(os.path.join(here, "parallel_plates.gltf"))
+
 
 if __name__ == "__main__":
     main()

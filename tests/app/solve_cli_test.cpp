@@ -101,6 +101,25 @@ TEST(SolveCli, FurnaceReportsEmissionOverOneMinusReflectance) {
   }
 }
 
+TEST(SolveCli, ParallelPlatesReportRhoTimesEmissionTimesFormFactor) {
+  // assets/parallel_plates.gltf: unit squares one apart; Howell C-11 with X = Y = 1.
+  const double x = 1.0;
+  const double f = 2.0 / (std::numbers::pi * x * x) *
+                   (std::log((1 + x * x) / std::sqrt(1 + 2 * x * x)) +
+                    2 * x * std::sqrt(1 + x * x) * std::atan(x / std::sqrt(1 + x * x)) -
+                    2 * x * std::atan(x));
+  const auto dir = testing::fresh_output_dir();
+  const auto report = dir / "r.json";
+  const CommandRun run = run_radlab("solve " RADLAB_ASSETS_DIR "/parallel_plates.gltf --report " +
+                                    report.string() + " --ambient off --patch-size 0.125");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json r = read_json(report);
+  ASSERT_EQ(r["surfaces"][0]["name"], "receiver");
+  const double e = r["surfaces"][1]["emission"][0].get<double>();
+  EXPECT_NEAR(e, std::numbers::pi, 1e-5);
+  EXPECT_NEAR(r["surfaces"][0]["radiosity"][0].get<double>() / (0.5 * e * f), 1.0, 0.01);
+}
+
 TEST(SolveCli, StepsAndTimeLimitStopEarly) {
   const auto dir = testing::fresh_output_dir();
   const auto report = dir / "r.json";
