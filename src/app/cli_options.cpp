@@ -97,14 +97,20 @@ std::string finish_common(const CommonStrings& s, CameraOptions* camera, Display
 struct RadiosityStrings {
   std::string method, form_factors, ambient, overshooting;
   std::optional<float> patch_size;
-  std::optional<int> elements_per_patch, shadow_rays, steps;
+  std::optional<int> elements_per_patch, shadow_rays, steps, hemicube_res;
+  bool hemicube_jitter = false;
   std::optional<double> tolerance, time_limit;
 };
 
 void add_radiosity(CLI::App* app, RadiosityStrings* s) {
   app->add_option("--method", s->method, "southwell (default), gauss-seidel, jacobi or direct");
   app->add_option("--form-factors", s->form_factors,
-                  "raycast (default; Embree shadow rays) or analytic (no occlusion)");
+                  "raycast (default; Embree shadow rays), hemicube (OpenGL) or analytic (no "
+                  "occlusion)");
+  app->add_option("--hemicube-res", s->hemicube_res,
+                  "Hemicube resolution: cells across the top face, 16-1024, even (default 256)");
+  app->add_flag("--hemicube-jitter", s->hemicube_jitter,
+                "Rotate each hemicube about the normal at random, against aliasing");
   app->add_option("--patch-size", s->patch_size,
                   "Longest patch edge in scene units (default: a fifth of the scene's radius)");
   app->add_option("--elements-per-patch", s->elements_per_patch,
@@ -134,11 +140,10 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     return "--method must be southwell, gauss-seidel, jacobi or direct";
   }
   if (s.form_factors == "hemicube") {
-    return "--form-factors hemicube is not built yet; use raycast or analytic";
-  }
-  if (s.form_factors == "analytic")
+    o->form_factors = FormFactorMethod::hemicube;
+  } else if (s.form_factors == "analytic") {
     o->form_factors = FormFactorMethod::analytic;
-  else if (!s.form_factors.empty() && s.form_factors != "raycast") {
+  } else if (!s.form_factors.empty() && s.form_factors != "raycast") {
     return "--form-factors must be raycast, hemicube or analytic";
   }
   if (s.patch_size) {
@@ -151,6 +156,13 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     }
     o->meshing.elements_per_patch = *s.elements_per_patch;
   }
+  if (s.hemicube_res) {
+    if (*s.hemicube_res < 16 || *s.hemicube_res > 1024 || *s.hemicube_res % 2 != 0) {
+      return "--hemicube-res must be an even number from 16 to 1024";
+    }
+    o->hemicube_resolution = *s.hemicube_res;
+  }
+  o->hemicube_jitter = s.hemicube_jitter;
   if (s.shadow_rays) {
     if (*s.shadow_rays < 1 || *s.shadow_rays > 4096)
       return "--shadow-rays must be between 1 and 4096";
@@ -186,7 +198,15 @@ ParsedCommandLine usage_error(const std::string& message) {
 }  // namespace
 
 const char* form_factor_method_name(FormFactorMethod method) {
-  return method == FormFactorMethod::raycast ? "raycast" : "analytic";
+  switch (method) {
+    case FormFactorMethod::hemicube:
+      return "hemicube";
+    case FormFactorMethod::raycast:
+      return "raycast";
+    case FormFactorMethod::analytic:
+      return "analytic";
+  }
+  return "?";
 }
 
 const char* render_mode_name(RenderMode mode) {

@@ -29,13 +29,15 @@ struct CameraOptions {
 
 enum class RenderMode { radiosity, raytrace, pathtrace, albedo };
 
-enum class FormFactorMethod { raycast, analytic };
+enum class FormFactorMethod { hemicube, raycast, analytic };
 
 // How `solve` and `render --mode radiosity` solve: meshing, form factors, solver, stopping.
 struct RadiosityOptions {
   MeshingParams meshing;
   FormFactorMethod form_factors = FormFactorMethod::raycast;
   int shadow_rays = 16;
+  int hemicube_resolution = 256;
+  bool hemicube_jitter = false;
   SolverParams solver;
   StopCriteria stop;
   bool ambient = true;

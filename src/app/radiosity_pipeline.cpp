@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "gl/gl_context.h"
+#include "gl/hemicube_form_factors.h"
 #include "radiosity/covered_elements.h"
 #include "radiosity/form_factors.h"
 #include "radiosity/radiosity_result.h"
@@ -48,8 +50,13 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
   }
 
   const auto solve_start = std::chrono::steady_clock::now();
+  std::unique_ptr<GlContext> context;  // the hemicube's, unless the caller has one current
   std::unique_ptr<FormFactors> form_factors;
-  if (options.form_factors == FormFactorMethod::analytic) {
+  if (options.form_factors == FormFactorMethod::hemicube) {
+    if (!gl_context_is_current()) context = create_headless_context();
+    form_factors = make_hemicube_form_factors(
+        out.mesh, HemicubeParams{options.hemicube_resolution, options.hemicube_jitter, radius});
+  } else if (options.form_factors == FormFactorMethod::analytic) {
     form_factors = make_analytic_form_factors(out.mesh);
   } else {
     form_factors =
@@ -61,6 +68,7 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
   out.state = solver->state();
   out.power = power_balance(out.mesh, out.state);
   out.shown = shown_radiosity(out.mesh, out.state, options.ambient);
+  form_factors.reset();  // its GL objects go before the context
   return out;
 }
 

@@ -26,7 +26,9 @@ json make_report(const SolveOptions& options, const Scene& scene, const Radiosit
   report["scene"] = options.scene;
   report["method"] = solver_method_name(r.solver.method);
   report["form_factors"] = form_factor_method_name(r.form_factors);
-  report["hemicube_res"] = nullptr;
+  report["hemicube_res"] =
+      r.form_factors == FormFactorMethod::hemicube ? json(r.hemicube_resolution) : json(nullptr);
+  report["hemicube_jitter"] = r.form_factors == FormFactorMethod::hemicube && r.hemicube_jitter;
   report["ambient"] = r.ambient;
   report["overshooting"] = r.solver.overshooting;
   report["patches"] = out.mesh.patches.size();

@@ -34,6 +34,7 @@ add_custom_command(
 add_library(radlab_gl
   gl_context.cpp
   headless_renderer.cpp
+  hemicube_form_factors.cpp
   render_targets.cpp
   renderer.cpp
   shader_program.cpp
@@ -42,5 +43,5 @@ add_library(radlab_gl
 )
 target_include_directories(radlab_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radlab_gl
-  PUBLIC radlab_scene
+  PUBLIC radlab_scene radlab_radiosity
   PRIVATE radlab_glad glfw PkgConfig::OSMesa ${CMAKE_DL_LIBS})

@@ -11,6 +11,9 @@
 #include <cstdlib>
 #include <vector>
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
 #include "core/error.h"
 
 namespace radlab {
@@ -73,5 +76,9 @@ class OsMesaContext final : public GlContext {
 }  // namespace
 
 std::unique_ptr<GlContext> create_headless_context() { return std::make_unique<OsMesaContext>(); }
+
+bool gl_context_is_current() {
+  return OSMesaGetCurrentContext() != nullptr || glfwGetCurrentContext() != nullptr;
+}
 
 }  // namespace radlab

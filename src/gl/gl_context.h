@@ -21,4 +21,8 @@ class GlContext {
 // Throws Error("OSMesa", ...) when no 4.5 core context can be made.
 std::unique_ptr<GlContext> create_headless_context();
 
+// Whether some OpenGL context is current on this thread (through glad's table, so after a
+// context of either kind was made).
+bool gl_context_is_current();
+
 }  // namespace radlab

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <initializer_list>
 #include <string>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -34,25 +35,33 @@ GLuint compile(GLenum stage, std::string_view file) {
   return shader;
 }
 
-}  // namespace
-
-ShaderProgram::ShaderProgram(std::string_view vertex_file, std::string_view fragment_file) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_file);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_file);
-  program_ = glCreateProgram();
-  glAttachShader(program_, vs);
-  glAttachShader(program_, fs);
-  glLinkProgram(program_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
+// Links the compiled stages into a program and releases them.
+GLuint link(std::initializer_list<GLuint> shaders, const std::string& what) {
+  const GLuint program = glCreateProgram();
+  for (GLuint s : shaders) glAttachShader(program, s);
+  glLinkProgram(program);
+  for (GLuint s : shaders) glDeleteShader(s);
   GLint ok = GL_FALSE;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
   if (!ok) {
     char log[4096];
-    glGetProgramInfoLog(program_, sizeof log, nullptr, log);
-    die("cannot link " + std::string(vertex_file) + " + " + std::string(fragment_file), log);
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    die("cannot link " + what, log);
   }
+  return program;
 }
+
+}  // namespace
+
+ShaderProgram::ShaderProgram(std::string_view vertex_file, std::string_view fragment_file)
+    : program_(
+          link({compile(GL_VERTEX_SHADER, vertex_file), compile(GL_FRAGMENT_SHADER, fragment_file)},
+               std::string(vertex_file) + " + " + std::string(fragment_file))) {}
+
+ShaderProgram::ShaderProgram(std::string_view compute_file)
+    : program_(link({compile(GL_COMPUTE_SHADER, compute_file)}, std::string(compute_file))) {}
+
+unsigned ShaderProgram::id() const { return program_; }
 
 ShaderProgram::~ShaderProgram() { glDeleteProgram(program_); }
 
@@ -67,6 +76,9 @@ void ShaderProgram::set(const char* name, const glm::vec3& value) const {
 }
 void ShaderProgram::set(const char* name, float value) const {
   glProgramUniform1f(program_, glGetUniformLocation(program_, name), value);
+}
+void ShaderProgram::set(const char* name, const glm::ivec2& value) const {
+  glProgramUniform2i(program_, glGetUniformLocation(program_, name), value.x, value.y);
 }
 void ShaderProgram::set(const char* name, int value) const {
   glProgramUniform1i(program_, glGetUniformLocation(program_, name), value);

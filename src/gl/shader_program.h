@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace radlab {
@@ -16,15 +17,19 @@ std::string_view embedded_shader(std::string_view name);
 class ShaderProgram {
  public:
   ShaderProgram(std::string_view vertex_file, std::string_view fragment_file);
+  // A compute program.
+  explicit ShaderProgram(std::string_view compute_file);
   ~ShaderProgram();
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;
 
   void use() const;
+  unsigned id() const;
   void set(const char* name, const glm::mat4& value) const;
   void set(const char* name, const glm::vec3& value) const;
   void set(const char* name, float value) const;
   void set(const char* name, int value) const;
+  void set(const char* name, const glm::ivec2& value) const;
 
  private:
   unsigned program_ = 0;

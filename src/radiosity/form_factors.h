@@ -22,6 +22,9 @@ class FormFactors {
   // A row: F(element → p) for every patch p (gathering).
   virtual void to_patches(int element, std::span<float> per_patch) = 0;
   virtual const char* name() const = 0;
+  // Whether rows are the back end's natural (accurate) unit, so that the full-matrix solvers
+  // build their matrix from rows: a hemicube at each element's centre sees F(i → p) directly.
+  virtual bool prefers_rows() const { return false; }
 };
 
 // Lambert's exact point-to-polygon formula with no occlusion at all: exact for convex scenes

@@ -16,7 +16,8 @@ std::unique_ptr<Solver> make_southwell_solver(const RadiosityMesh& mesh, FormFac
 
 namespace {
 
-// F(i → p), row-major, filled a column (one shooting patch) at a time.
+// F(i → p), row-major, filled a column (one shooting patch) at a time, or a row at a time
+// when the back end prefers rows.
 struct FormFactorMatrix {
   std::size_t elements = 0, patches = 0;
   std::vector<float> values;
@@ -25,6 +26,14 @@ struct FormFactorMatrix {
       : elements(mesh.elements.size()),
         patches(mesh.patches.size()),
         values(elements * patches, 0.0f) {
+    if (form_factors.prefers_rows()) {
+      for (std::size_t i = 0; i < elements; ++i) {
+        if (mesh.elements[i].covered) continue;
+        form_factors.to_patches(static_cast<int>(i),
+                                std::span<float>(&values[i * patches], patches));
+      }
+      return;
+    }
     std::vector<float> column(elements);
     for (std::size_t p = 0; p < patches; ++p) {
       form_factors.from_patch(static_cast<int>(p), column);

@@ -1,0 +1,264 @@
+#include "gl/hemicube_form_factors.h"
+
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+
+#include "gl/gl_api.h"
+#include "gl/shader_program.h"
+
+namespace radlab {
+namespace {
+
+constexpr double kFixedOne = 2147483648.0;  // 2^31: a whole hemicube in fixed point
+
+// Unit vectors completing `n` to an orthonormal basis (Duff et al. 2017).
+void basis(const glm::vec3& n, glm::vec3* t, glm::vec3* b) {
+  const float sign = std::copysign(1.0f, n.z);
+  const float a = -1.0f / (sign + n.z);
+  const float c = n.x * n.y * a;
+  *t = glm::vec3(1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x);
+  *b = glm::vec3(c, sign + n.y * n.y * a, -n.y);
+}
+
+class HemicubeFormFactors final : public FormFactors {
+ public:
+  HemicubeFormFactors(const RadiosityMesh& mesh, const HemicubeParams& params)
+      : mesh_(mesh),
+        params_(params),
+        n_(params.resolution),
+        draw_("hemicube.vert", "hemicube.frag"),
+        reduce_("hemicube_reduce.comp"),
+        rng_(20261213u) {
+    assert(n_ >= 16 && n_ % 2 == 0);
+    create_geometry();
+    create_targets();
+    RADLAB_CHECK_GL("HemicubeFormFactors");
+  }
+
+  ~HemicubeFormFactors() override {
+    glDeleteVertexArrays(2, vertex_arrays_);
+    glDeleteBuffers(3, vertex_buffers_);
+    glDeleteBuffers(2, sum_and_weight_buffers_);
+    glDeleteFramebuffers(1, &framebuffer_);
+    glDeleteTextures(1, &id_texture_);
+    glDeleteRenderbuffers(1, &depth_);
+  }
+
+  const char* name() const override { return "hemicube"; }
+  bool prefers_rows() const override { return true; }
+
+  void from_patch(int patch, std::span<float> out) override {
+    assert(out.size() == mesh_.elements.size());
+    const Patch& p = mesh_.patches[patch];
+    const std::vector<std::uint32_t>& sums = render(p.center, p.normal, kElements);
+    // The hemicube measures F(patch → element); the solvers want F(element → patch), which
+    // reciprocity gives: F(i → p) = F(p → i) · A_p / A_i.
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const Element& e = mesh_.elements[i];
+      out[i] = (e.covered || e.patch == patch || e.area <= 0.0f)
+                   ? 0.0f
+                   : static_cast<float>(sums[i] / kFixedOne * p.area / e.area);
+    }
+  }
+
+  void to_patches(int element, std::span<float> out) override {
+    assert(out.size() == mesh_.patches.size());
+    const Element& e = mesh_.elements[element];
+    const std::vector<std::uint32_t>& sums = render(e.center, e.normal, kPatches);
+    for (std::size_t p = 0; p < out.size(); ++p) {
+      out[p] = (e.covered || static_cast<int>(p) == e.patch)
+                   ? 0.0f
+                   : static_cast<float>(sums[p] / kFixedOne);
+    }
+  }
+
+ private:
+  enum Receivers { kElements = 0, kPatches = 1 };
+
+  // Every uncovered element's triangles, with element ids and with patch ids.
+  void create_geometry() {
+    std::vector<glm::vec3> positions;
+    std::vector<std::uint32_t> element_ids, patch_ids;
+    auto corner = [&](const Element& e, int v, std::uint32_t index) {
+      positions.push_back(mesh_.positions[e.vertices[v]]);
+      element_ids.push_back(index + 1);
+      patch_ids.push_back(static_cast<std::uint32_t>(e.patch) + 1);
+    };
+    for (std::uint32_t i = 0; i < mesh_.elements.size(); ++i) {
+      const Element& e = mesh_.elements[i];
+      if (e.covered || e.area <= 0.0f) continue;  // hidden under other geometry anyway
+      for (int v : {0, 1, 2}) corner(e, v, i);
+      if (e.vertex_count == 4) {
+        for (int v : {0, 2, 3}) corner(e, v, i);
+      }
+    }
+    vertex_count_ = static_cast<GLsizei>(positions.size());
+    glCreateBuffers(3, vertex_buffers_);
+    glNamedBufferStorage(vertex_buffers_[0], positions.size() * sizeof(glm::vec3), positions.data(),
+                         0);
+    glNamedBufferStorage(vertex_buffers_[1], element_ids.size() * 4, element_ids.data(), 0);
+    glNamedBufferStorage(vertex_buffers_[2], patch_ids.size() * 4, patch_ids.data(), 0);
+    glCreateVertexArrays(2, vertex_arrays_);
+    for (int r = 0; r < 2; ++r) {
+      const GLuint vao = vertex_arrays_[r];
+      glVertexArrayVertexBuffer(vao, 0, vertex_buffers_[0], 0, sizeof(glm::vec3));
+      glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+      glVertexArrayAttribBinding(vao, 0, 0);
+      glEnableVertexArrayAttrib(vao, 0);
+      glVertexArrayVertexBuffer(vao, 1, vertex_buffers_[1 + r], 0, sizeof(std::uint32_t));
+      glVertexArrayAttribIFormat(vao, 1, 1, GL_UNSIGNED_INT, 0);
+      glVertexArrayAttribBinding(vao, 1, 1);
+      glEnableVertexArrayAttrib(vao, 1);
+    }
+  }
+
+  void create_targets() {
+    glCreateTextures(GL_TEXTURE_2D, 1, &id_texture_);
+    glTextureStorage2D(id_texture_, 1, GL_R32UI, n_, 3 * n_);
+    glCreateRenderbuffers(1, &depth_);
+    glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT32F, n_, 3 * n_);
+    glCreateFramebuffers(1, &framebuffer_);
+    glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT0, id_texture_, 0);
+    glNamedFramebufferRenderbuffer(framebuffer_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    assert(glCheckNamedFramebufferStatus(framebuffer_, GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+
+    const std::vector<double> weights = hemicube_delta_form_factors(n_);
+    std::vector<std::uint32_t> fixed(weights.size());
+    for (std::size_t i = 0; i < weights.size(); ++i) {
+      fixed[i] = static_cast<std::uint32_t>(std::llround(weights[i] * kFixedOne));
+    }
+    glCreateBuffers(2, sum_and_weight_buffers_);
+    glNamedBufferStorage(sum_and_weight_buffers_[1], fixed.size() * 4, fixed.data(), 0);
+    const std::size_t receivers = std::max(mesh_.elements.size(), mesh_.patches.size());
+    glNamedBufferStorage(sum_and_weight_buffers_[0], std::max<std::size_t>(receivers, 1) * 4,
+                         nullptr, GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+    sums_.resize(receivers);
+  }
+
+  // Renders the five faces from just above `center` and returns the summed delta form factor
+  // of every receiver, in fixed point.
+  const std::vector<std::uint32_t>& render(const glm::vec3& center, const glm::vec3& normal,
+                                           Receivers receivers) {
+    glm::vec3 t, b;
+    basis(normal, &t, &b);
+    if (params_.jitter) {
+      const float angle = std::uniform_real_distribution<float>(0.0f, 6.2831853f)(rng_);
+      const glm::vec3 t2 = std::cos(angle) * t + std::sin(angle) * b;
+      b = glm::cross(normal, t2);
+      t = t2;
+    }
+    // Lifted off the surface so that its own plane is never hit, by far less than any gap
+    // between touching surfaces worth resolving.
+    const float lift = params_.scene_radius * 1e-4f;
+    const float near_plane = 0.5f * lift;
+    const float far_plane = params_.scene_radius * 2.5f;
+    const glm::vec3 eye = center + lift * normal;
+
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    const GLuint zero[4] = {0, 0, 0, 0};
+    const float far_depth = 1.0f;
+    glClearNamedFramebufferuiv(framebuffer_, GL_COLOR, 0, zero);
+    glClearNamedFramebufferfv(framebuffer_, GL_DEPTH, 0, &far_depth);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    draw_.use();
+    glBindVertexArray(vertex_arrays_[receivers]);
+
+    const glm::mat4 top =
+        glm::frustum(-near_plane, near_plane, -near_plane, near_plane, near_plane, far_plane);
+    const glm::mat4 side =
+        glm::frustum(-near_plane, near_plane, 0.0f, near_plane, near_plane, far_plane);
+    struct Face {
+      glm::vec3 axis, up;
+      const glm::mat4* projection;
+      GLint y;
+      GLsizei height;
+    };
+    const Face faces[5] = {{normal, b, &top, 0, n_},
+                           {t, normal, &side, n_, n_ / 2},
+                           {-t, normal, &side, n_ + n_ / 2, n_ / 2},
+                           {b, normal, &side, 2 * n_, n_ / 2},
+                           {-b, normal, &side, 2 * n_ + n_ / 2, n_ / 2}};
+    for (const Face& f : faces) {
+      glViewport(0, f.y, n_, f.height);
+      draw_.set("u_view_projection", *f.projection * glm::lookAt(eye, eye + f.axis, f.up));
+      glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    RADLAB_CHECK_GL("hemicube faces");
+
+    // The reduction: Σ ΔF per id, on the GPU.
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
+    glClearNamedBufferData(sum_and_weight_buffers_[0], GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                           zero);
+    reduce_.use();
+    reduce_.set("u_size", glm::ivec2(n_, 3 * n_));
+    glBindImageTexture(0, id_texture_, 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, sum_and_weight_buffers_[1]);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sum_and_weight_buffers_[0]);
+    glDispatchCompute((n_ + 15) / 16, (3 * n_ + 15) / 16, 1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    glGetNamedBufferSubData(sum_and_weight_buffers_[0], 0, sums_.size() * 4, sums_.data());
+    RADLAB_CHECK_GL("hemicube reduction");
+    return sums_;
+  }
+
+  const RadiosityMesh& mesh_;
+  HemicubeParams params_;
+  int n_;
+  ShaderProgram draw_;
+  ShaderProgram reduce_;
+  std::mt19937 rng_;
+  GLuint vertex_arrays_[2] = {0, 0};
+  GLuint vertex_buffers_[3] = {0, 0, 0};  // positions, element ids, patch ids
+  GLsizei vertex_count_ = 0;
+  GLuint framebuffer_ = 0, id_texture_ = 0, depth_ = 0;
+  GLuint sum_and_weight_buffers_[2] = {0, 0};
+  std::vector<std::uint32_t> sums_;
+};
+
+}  // namespace
+
+std::vector<double> hemicube_delta_form_factors(int n) {
+  assert(n >= 2 && n % 2 == 0);
+  std::vector<double> w(static_cast<std::size_t>(n) * 3 * n, 0.0);
+  const double cell = 2.0 / n;  // face coordinates run over [−1, 1]
+  const double area = cell * cell;
+  double total = 0.0;
+  // Top face: ΔF = ΔA / (π (x² + y² + 1)²).
+  for (int y = 0; y < n; ++y) {
+    for (int x = 0; x < n; ++x) {
+      const double u = (x + 0.5) * cell - 1.0, v = (y + 0.5) * cell - 1.0;
+      const double d = u * u + v * v + 1.0;
+      total += w[static_cast<std::size_t>(y) * n + x] = area / (std::numbers::pi * d * d);
+    }
+  }
+  // Side faces: ΔF = z ΔA / (π (y² + z² + 1)²), z the height above the horizon.
+  for (int face = 0; face < 4; ++face) {
+    for (int y = 0; y < n / 2; ++y) {
+      for (int x = 0; x < n; ++x) {
+        const double u = (x + 0.5) * cell - 1.0, z = (y + 0.5) * cell;
+        const double d = u * u + z * z + 1.0;
+        const std::size_t row = static_cast<std::size_t>(n) + face * (n / 2) + y;
+        total += w[row * n + x] = z * area / (std::numbers::pi * d * d);
+      }
+    }
+  }
+  for (double& v : w) v /= total;
+  return w;
+}
+
+std::unique_ptr<FormFactors> make_hemicube_form_factors(const RadiosityMesh& mesh,
+                                                        const HemicubeParams& params) {
+  return std::make_unique<HemicubeFormFactors>(mesh, params);
+}
+
+}  // namespace radlab

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <memory>
+
+#include "radiosity/form_factors.h"
+#include "radiosity/radiosity_mesh.h"
+
+namespace radlab {
+
+struct HemicubeParams {
+  int resolution = 256;  // cells along the full top face (16–1024); sides are N × N/2
+  bool jitter = false;   // rotate the hemicube about the normal at random for every view
+  float scene_radius = 1.0f;
+};
+
+// Form factors from hemicubes rendered with OpenGL (Cohen & Greenberg 1985): from the centre
+// of a shooting patch (or, for matrix rows, of a receiving element), the scene's receivers are
+// drawn with their ids into an R32UI buffer over the five faces; a compute shader sums each
+// cell's delta form factor per id and one value per receiver is read back. Needs a current
+// OpenGL 4.5 context for its whole life (OSMesa headless, or the viewer's window).
+std::unique_ptr<FormFactors> make_hemicube_form_factors(const RadiosityMesh& mesh,
+                                                        const HemicubeParams& params);
+
+// The delta form factors of one hemicube, normalised to sum to 1, in the atlas layout the
+// renderer uses: the top face (N × N) in rows [0, N), then the four half side faces (N × N/2)
+// stacked above it, each with its horizon at its bottom row. Row-major, N wide, 3N tall.
+std::vector<double> hemicube_delta_form_factors(int resolution);
+
+}  // namespace radlab

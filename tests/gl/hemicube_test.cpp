@@ -1,0 +1,197 @@
+// The GPU hemicube back end against exact answers: its delta form factors, the furnace, and
+// Howell's view factors through the whole pipeline (looser than the ray-cast back end, as the
+// hemicube samples from the patch centre and aliases).
+
+#include "gl/hemicube_form_factors.h"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "gl/gl_context.h"
+#include "radiosity/covered_elements.h"
+#include "radiosity/radiosity_result.h"
+#include "radiosity/radiosity_test_scenes.h"
+#include "radiosity/solve_run.h"
+#include "raytrace/embree_ray_queries.h"
+
+namespace radlab {
+namespace {
+
+using testing::add_closed_box;
+using testing::add_disk;
+using testing::add_material;
+using testing::add_quad;
+
+constexpr double kPi = std::numbers::pi;
+
+class HemicubeTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    try {
+      context_ = create_headless_context().release();
+    } catch (const Error& e) {
+      FAIL() << "cannot create an OSMesa OpenGL 4.5 core context: " << e.what();
+    }
+  }
+  static void TearDownTestSuite() {
+    delete context_;
+    context_ = nullptr;
+  }
+  void SetUp() override { ASSERT_NE(context_, nullptr); }
+
+  struct Solved {
+    RadiosityMesh mesh;
+    SolverState state;
+    std::vector<SurfaceRadiosity> surfaces;
+  };
+
+  static Solved solve(const Scene& scene, const MeshingParams& meshing, SolverMethod method,
+                      int resolution, double tolerance = 1e-6) {
+    Solved out;
+    out.mesh = build_radiosity_mesh(scene, meshing);
+    const auto rays = build_embree_ray_queries(scene);
+    const float radius = scene_bounds(scene).radius();
+    mark_covered_elements(&out.mesh, *rays, radius);
+    auto ff = make_hemicube_form_factors(out.mesh, HemicubeParams{resolution, false, radius});
+    SolverParams params;
+    params.method = method;
+    auto solver = make_solver(out.mesh, *ff, params);
+    StopCriteria stop;
+    stop.tolerance = tolerance;
+    run_solver(*solver, out.mesh, stop, std::chrono::steady_clock::now());
+    out.state = solver->state();
+    out.surfaces = surface_radiosity(scene, out.mesh, out.state.radiosity);
+    return out;
+  }
+
+  static double receiver_form_factor(const Scene& scene, SolverMethod method, int resolution) {
+    const Solved s = solve(scene, {0.125f, 2}, method, resolution);
+    double e = 0.0, b = 0.0;
+    for (const auto& r : s.surfaces) {
+      if (r.name == "emitter") e = r.emission.x;
+      if (r.name == "receiver") b = r.radiosity.x;
+    }
+    return b / (0.5 * e);
+  }
+
+  static Scene two_surfaces() {
+    Scene scene;
+    add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));
+    add_material(&scene, glm::vec3(0.5f));
+    return scene;
+  }
+
+  static GlContext* context_;
+};
+GlContext* HemicubeTest::context_ = nullptr;
+
+TEST(HemicubeWeights, SumToOneWithTheTopFaceHoldingItsExactShare) {
+  // The top face is a 2 × 2 square at distance 1: F = 4 · F_corner(1, 1, 1) (Howell B-3).
+  const double corner = 2.0 * (1 / std::sqrt(2.0)) * std::atan(1 / std::sqrt(2.0)) / (2 * kPi);
+  for (int n : {64, 512}) {
+    const std::vector<double> w = hemicube_delta_form_factors(n);
+    ASSERT_EQ(w.size(), static_cast<std::size_t>(3 * n * n));
+    double total = 0.0, top = 0.0;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      total += w[i];
+      if (i < static_cast<std::size_t>(n * n)) top += w[i];
+    }
+    EXPECT_NEAR(total, 1.0, 1e-12);
+    EXPECT_NEAR(top, 4 * corner, n == 512 ? 1e-5 : 2e-4) << n;
+  }
+}
+
+TEST_F(HemicubeTest, FurnaceWithinHalfAPercent) {
+  Scene scene;
+  const float rho = 0.6f;
+  const int m = add_material(&scene, glm::vec3(rho), glm::vec3(1.0f));
+  add_closed_box(&scene, m, 1.0f);
+  const double expected = kPi / (1.0 - rho);
+  // Gathering: a hemicube at each element's centre sees the whole closed box, so every
+  // element's row sums to 1 and every element is right.
+  const Solved gathered = solve(scene, {0.5f, 2}, SolverMethod::gauss_seidel, 512);
+  for (std::size_t i = 0; i < gathered.mesh.elements.size(); ++i) {
+    EXPECT_NEAR(gathered.state.radiosity[i].x / expected, 1.0, 0.005) << "element " << i;
+  }
+  // Shooting: F(i → p) comes from the patch's hemicube by reciprocity, which conserves the
+  // energy (each surface's mean is right) but not each element next to a corner, where the
+  // point-sampling assumption fails (near-field error, see the closing note of issue 4).
+  const Solved shot = solve(scene, {0.5f, 2}, SolverMethod::southwell, 512);
+  for (const SurfaceRadiosity& s : shot.surfaces) {
+    EXPECT_NEAR(s.radiosity.x / expected, 1.0, 0.005) << s.name;
+  }
+}
+
+TEST_F(HemicubeTest, ParallelOpposedRectanglesWithinTwoPercent) {
+  const double a = 1.0, b = 0.5, c = 0.4;
+  const double X = a / c, Y = b / c;
+  const double f = 2.0 / (kPi * X * Y) *
+                   (std::log(std::sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y))) +
+                    X * std::sqrt(1 + Y * Y) * std::atan(X / std::sqrt(1 + Y * Y)) +
+                    Y * std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) -
+                    X * std::atan(X) - Y * std::atan(Y));
+  Scene scene = two_surfaces();
+  add_quad(&scene, "receiver", 1, {0, 0, 0}, {1, 0, 0}, {1, 0.5f, 0}, {0, 0.5f, 0});
+  add_quad(&scene, "emitter", 0, {0, 0, 0.4f}, {0, 0.5f, 0.4f}, {1, 0.5f, 0.4f}, {1, 0, 0.4f});
+  for (SolverMethod method : {SolverMethod::southwell, SolverMethod::gauss_seidel}) {
+    EXPECT_NEAR(receiver_form_factor(scene, method, 512) / f, 1.0, 0.02)
+        << solver_method_name(method);
+  }
+}
+
+TEST_F(HemicubeTest, PerpendicularRectanglesWithinTwoPercent) {
+  const double W = 0.6, H = 0.8;
+  const double a = (1 + W * W) * (1 + H * H) / (1 + W * W + H * H);
+  const double b = W * W * (1 + W * W + H * H) / ((1 + W * W) * (W * W + H * H));
+  const double c = H * H * (1 + H * H + W * W) / ((1 + H * H) * (H * H + W * W));
+  const double f = 1.0 / (kPi * W) *
+                   (W * std::atan(1 / W) + H * std::atan(1 / H) -
+                    std::sqrt(H * H + W * W) * std::atan(1 / std::sqrt(H * H + W * W)) +
+                    0.25 * std::log(a * std::pow(b, W * W) * std::pow(c, H * H)));
+  Scene scene = two_surfaces();
+  add_quad(&scene, "receiver", 1, {0, 0, 0}, {1, 0, 0}, {1, 0.6f, 0}, {0, 0.6f, 0});
+  add_quad(&scene, "emitter", 0, {0, 0, 0}, {0, 0, 0.8f}, {1, 0, 0.8f}, {1, 0, 0});
+  EXPECT_NEAR(receiver_form_factor(scene, SolverMethod::southwell, 512) / f, 1.0, 0.02);
+}
+
+TEST_F(HemicubeTest, CoaxialDisksWithinTwoPercent) {
+  const double r1 = 0.5, r2 = 0.3, h = 0.4;
+  const double R1 = r1 / h, R2 = r2 / h;
+  const double X = 1 + (1 + R2 * R2) / (R1 * R1);
+  const double f = 0.5 * (X - std::sqrt(X * X - 4 * (R2 / R1) * (R2 / R1)));
+  Scene scene = two_surfaces();
+  add_disk(&scene, "receiver", 1, {0, 0, 0}, r1, true, 48);
+  add_disk(&scene, "emitter", 0, {0, 0, static_cast<float>(h)}, r2, false, 48);
+  EXPECT_NEAR(receiver_form_factor(scene, SolverMethod::southwell, 512) / f, 1.0, 0.02);
+}
+
+TEST_F(HemicubeTest, AgreesWithRaycastOnTheCornellBox) {
+  // Occlusion included: the two back ends see the same shadows (within the hemicube's own
+  // sampling error) on every surface's mean.
+  Scene scene;
+  const int white = add_material(&scene, glm::vec3(0.7f));
+  const int lamp = add_material(&scene, glm::vec3(0.5f), glm::vec3(5.0f));
+  add_closed_box(&scene, white, 1.0f, lamp);
+  add_quad(&scene, "panel", white, {0.3f, 0.5f, 0.3f}, {0.3f, 0.5f, 0.7f}, {0.7f, 0.5f, 0.7f},
+           {0.7f, 0.5f, 0.3f});
+  const Solved hemi = solve(scene, {0.25f, 2}, SolverMethod::southwell, 256, 1e-4);
+  RadiosityMesh mesh = build_radiosity_mesh(scene, {0.25f, 2});
+  const auto rays = build_embree_ray_queries(scene);
+  mark_covered_elements(&mesh, *rays, scene_bounds(scene).radius());
+  auto ray_ff = make_raycast_form_factors(mesh, *rays, {64, scene_bounds(scene).radius()});
+  auto solver = make_solver(mesh, *ray_ff, SolverParams{});
+  StopCriteria stop;
+  stop.tolerance = 1e-4;
+  run_solver(*solver, mesh, stop, std::chrono::steady_clock::now());
+  const auto ray = surface_radiosity(scene, mesh, solver->state().radiosity);
+  for (std::size_t s = 0; s < ray.size(); ++s) {
+    EXPECT_NEAR(hemi.surfaces[s].radiosity.x / ray[s].radiosity.x, 1.0, 0.03) << ray[s].name;
+  }
+}
+
+}  // namespace
+}  // namespace radlab
