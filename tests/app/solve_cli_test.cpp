@@ -104,10 +104,10 @@ TEST(SolveCli, FurnaceReportsEmissionOverOneMinusReflectance) {
 TEST(SolveCli, ParallelPlatesReportRhoTimesEmissionTimesFormFactor) {
   // assets/parallel_plates.gltf: unit squares one apart; Howell C-11 with X = Y = 1.
   const double x = 1.0;
-  const double f = 2.0 / (std::numbers::pi * x * x) *
-                   (std::log((1 + x * x) / std::sqrt(1 + 2 * x * x)) +
-                    2 * x * std::sqrt(1 + x * x) * std::atan(x / std::sqrt(1 + x * x)) -
-                    2 * x * std::atan(x));
+  const double f =
+      2.0 / (std::numbers::pi * x * x) *
+      (std::log((1 + x * x) / std::sqrt(1 + 2 * x * x)) +
+       2 * x * std::sqrt(1 + x * x) * std::atan(x / std::sqrt(1 + x * x)) - 2 * x * std::atan(x));
   const auto dir = testing::fresh_output_dir();
   const auto report = dir / "r.json";
   const CommandRun run = run_radlab("solve " RADLAB_ASSETS_DIR "/parallel_plates.gltf --report " +
@@ -163,8 +163,8 @@ TEST(SolveCli, BadOptionsExitTwo) {
   for (const char* args :
        {"solve", "solve --report r.json --method magic", "solve --report r.json --patch-size -1",
         "solve --report r.json --elements-per-patch 0", "solve --report r.json --ambient maybe",
-        "solve --report r.json --export out.obj",
-        "solve --report r.json --form-factors hemicube"}) {
+        "solve --report r.json --export out.obj", "solve --report r.json --form-factors voodoo",
+        "solve --report r.json --hemicube-res 17", "solve --report r.json --hemicube-res 2048"}) {
     const CommandRun run = run_radlab(args);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.output;
   }
