@@ -266,6 +266,15 @@ def parallel_plates(here):
     g.camera((0.5, -1.5, 0.5), 1.0, rotation=(math.sqrt(0.5), 0.0, 0.0, math.sqrt(0.5)))
     g.write(os.path.join(here, "parallel_plates.gltf"))
 
+    # Perpendicular unit squares sharing an edge: F = 0.2000438 (Howell C-14, H = W = 1).
+    g = Gltf()
+    g.surface("receiver", flat_mesh([[(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (1.0, 1.0, 0.0), (0.0, 1.0, 0.0)]]),
+              HALF_GREY)
+    g.surface("emitter", flat_mesh([[(0.0, 0.0, 0.0), (0.0, 0.0, 1.0), (1.0, 0.0, 1.0), (1.0, 0.0, 0.0)]]),
+              BLACK_EMITTER)
+    g.camera((0.5, 2.5, 2.5), 1.0, rotation=(-0.3826834, 0.0, 0.0, 0.9238795))
+    g.write(os.path.join(here, "perpendicular_plates.gltf"))
+
 
 if __name__ == "__main__":
     main()
