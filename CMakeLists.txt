@@ -16,8 +16,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(RADLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RADLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(RADLAB_SANITIZE)
+  # Every finding is fatal, so a test that trips a sanitizer fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(glm CONFIG REQUIRED)

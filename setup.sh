@@ -2,7 +2,8 @@
 # radlab's one set-up script, behind the README's two commands:
 #   ./setup.sh view   install what is missing, build (Release), open the viewer on the Cornell box
 #                     (with no display: render it headless to a PNG and say where)
-#   ./setup.sh test   the same set-up, then the whole test suite through CTest
+#   ./setup.sh test   the same set-up, then the whole test suite through CTest: the Release
+#                     build, then again under AddressSanitizer + UndefinedBehaviorSanitizer
 # Extra arguments after `view` go to `radlab view`.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -52,6 +53,11 @@ case "$command" in
     install_missing_packages
     build
     ctest --test-dir build --output-on-failure -j "$(nproc)"
+    # The same tests under ASan + UBSan (every finding fatal; Mesa's own leaks suppressed in
+    # tests/lsan.supp).
+    cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRADLAB_SANITIZE=ON
+    cmake --build build-sanitize -j "$(nproc)"
+    ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
     ;;
   *)
     echo "usage: ./setup.sh view [radlab view options] | ./setup.sh test" >&2

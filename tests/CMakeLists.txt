@@ -9,12 +9,18 @@ set(RADLAB_TEST_DEFINITIONS
   RADLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
+# Under RADLAB_SANITIZE, Mesa's own allocations kept until exit are suppressed (lsan.supp);
+# the environment reaches the radlab processes that the CLI tests start, too.
+set(RADLAB_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
+    "UBSAN_OPTIONS=print_stacktrace=1")
+
 function(radlab_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ${RADLAB_TEST_DEFINITIONS})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${RADLAB_TEST_ENVIRONMENT}"
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 radlab_test(core_test core
@@ -49,8 +55,11 @@ add_dependencies(app_test radlab)
 add_test(NAME window_under_xvfb
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/window_test.sh $<TARGET_FILE:radlab>
                  ${CMAKE_CURRENT_BINARY_DIR}/output)
+# GLX unloads its Mesa driver before LeakSanitizer looks, so the driver's leftovers show up
+# as "<unknown module>", which no suppression can name: leak checking is off for this one
+# test (address and undefined-behaviour checks stay on).
 set_tests_properties(window_under_xvfb PROPERTIES LABELS "app;window" SKIP_RETURN_CODE 77
-                     TIMEOUT 120)
+                     TIMEOUT 120 ENVIRONMENT "${RADLAB_TEST_ENVIRONMENT};ASAN_OPTIONS=detect_leaks=0")
 
 radlab_test(radiosity_test radiosity
   radiosity/analytic_solutions_test.cpp
