@@ -45,6 +45,7 @@ target_link_libraries(gl_test PRIVATE radlab_gl radlab_raytrace)
 
 radlab_test(app_test app
   app/cli_test.cpp
+  app/progressive_session_test.cpp
   app/solve_cli_test.cpp
   app/viewer_controls_test.cpp)
 target_link_libraries(app_test PRIVATE radlab_app_lib nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@ add_library(radlab_app_lib
   scene_setup.cpp
   viewer_controls.cpp
   orbit_camera.cpp
+  progressive_session.cpp
   render_command.cpp
   solve_command.cpp
   view_command.cpp

@@ -243,6 +243,10 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
   view_cmd->add_option("--frames", view_sub.frames, "Quit after this many frames (for tests)")
       ->check(CLI::NonNegativeNumber);
   view_cmd->add_option("--screenshot", view_sub.screenshot, "Write the last frame to this PNG");
+  view_cmd->add_flag("--until-converged", view_sub.until_converged,
+                     "With --frames: keep refining past N frames until the solve converges");
+  RadiosityStrings view_radiosity;
+  add_radiosity(view_cmd, &view_radiosity);
 
   CLI::App* render_cmd = app.add_subcommand("render", "Render a headless image (no display)");
   RenderOptions render;
@@ -333,6 +337,10 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     std::string problem =
         finish_common(view_strings, &view.camera, &view.display, &view.width, &view.height);
     if (!problem.empty()) return usage_error(problem);
+    if (view_cmd->parsed()) {
+      problem = finish_radiosity(view_radiosity, &view.radiosity);
+      if (!problem.empty()) return usage_error(problem);
+    }
     if (view.scene.empty()) view.scene = RADLAB_DEFAULT_SCENE;
     result.command = view;
   }

@@ -52,8 +52,10 @@ struct ViewOptions {
   int width = 1024;
   int height = 768;
   DisplaySettings display;
-  int frames = 0;          // quit after this many frames (0: run until closed); for tests
-  std::string screenshot;  // write the last frame here on exit
+  RadiosityOptions radiosity;
+  int frames = 0;                // quit after this many frames (0: run until closed); for tests
+  bool until_converged = false;  // with frames: keep going until the solve has converged
+  std::string screenshot;        // write the last frame here on exit
 };
 
 struct RenderOptions {

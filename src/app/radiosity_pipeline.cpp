@@ -25,6 +25,21 @@ std::string gib(std::size_t bytes) {
 
 }  // namespace
 
+std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const RayQueries& rays,
+                                               const RadiosityOptions& options,
+                                               float scene_radius) {
+  switch (options.form_factors) {
+    case FormFactorMethod::hemicube:
+      return make_hemicube_form_factors(
+          mesh, HemicubeParams{options.hemicube_resolution, options.hemicube_jitter, scene_radius});
+    case FormFactorMethod::analytic:
+      return make_analytic_form_factors(mesh);
+    case FormFactorMethod::raycast:
+      break;
+  }
+  return make_raycast_form_factors(mesh, rays, RaycastParams{options.shadow_rays, scene_radius});
+}
+
 RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& options,
                                  std::chrono::steady_clock::time_point started) {
   RadiosityOutcome out;
@@ -51,17 +66,10 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
 
   const auto solve_start = std::chrono::steady_clock::now();
   std::unique_ptr<GlContext> context;  // the hemicube's, unless the caller has one current
-  std::unique_ptr<FormFactors> form_factors;
-  if (options.form_factors == FormFactorMethod::hemicube) {
-    if (!gl_context_is_current()) context = create_headless_context();
-    form_factors = make_hemicube_form_factors(
-        out.mesh, HemicubeParams{options.hemicube_resolution, options.hemicube_jitter, radius});
-  } else if (options.form_factors == FormFactorMethod::analytic) {
-    form_factors = make_analytic_form_factors(out.mesh);
-  } else {
-    form_factors =
-        make_raycast_form_factors(out.mesh, *rays, RaycastParams{options.shadow_rays, radius});
+  if (options.form_factors == FormFactorMethod::hemicube && !gl_context_is_current()) {
+    context = create_headless_context();
   }
+  std::unique_ptr<FormFactors> form_factors = make_form_factors(out.mesh, *rays, options, radius);
   const std::unique_ptr<Solver> solver = make_solver(out.mesh, *form_factors, options.solver);
   out.run = run_solver(*solver, out.mesh, options.stop, started);
   out.solve_seconds = seconds_since(solve_start);

@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "app/cli_options.h"
+#include "radiosity/form_factors.h"
 #include "radiosity/radiosity_mesh.h"
 #include "radiosity/solve_run.h"
 #include "radiosity/solver.h"
@@ -23,6 +25,10 @@ struct RadiosityOutcome {
   double mesh_seconds = 0.0;   // meshing, ray-query structure, covered elements
   double solve_seconds = 0.0;  // form factors and iterations
 };
+
+// The form-factor back end the options ask for. The hemicube needs a current GL context.
+std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const RayQueries& rays,
+                                               const RadiosityOptions& options, float scene_radius);
 
 // Mesh, form factors and solve, as the options say. Throws Error(scene file) when a
 // full-matrix solver would exceed its memory budget. Prints a warning for a scene without

@@ -6,12 +6,34 @@ namespace {
 void handle_key(ViewerControls* c, const InputEvent& e) {
   if (!e.pressed) return;
   const bool control = (e.mods & InputEvent::mod_control) != 0;
-  if ((e.key == InputEvent::key_q && control) || e.key == InputEvent::key_escape)
-    c->quit = true;
-  else if (e.key == InputEvent::key_f12)
-    c->screenshot = true;
-  else if (e.key == InputEvent::key_home)
-    orbit_reset(&c->orbit);
+  switch (e.key) {
+    case InputEvent::key_q:
+      c->quit = c->quit || control;
+      break;
+    case InputEvent::key_escape:
+      c->quit = true;
+      break;
+    case InputEvent::key_f12:
+      c->screenshot = true;
+      break;
+    case InputEvent::key_home:
+      orbit_reset(&c->orbit);
+      break;
+    case InputEvent::key_space:
+      c->toggle_running = true;
+      break;
+    case InputEvent::key_n:
+      c->step = true;
+      break;
+    case InputEvent::key_backspace:
+      c->reset = true;
+      break;
+    case InputEvent::key_r:
+      c->raytrace = true;
+      break;
+    default:
+      break;
+  }
 }
 
 void handle_button(ViewerControls* c, const InputEvent& e) {

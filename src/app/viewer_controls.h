@@ -19,6 +19,10 @@ struct ViewerControls {
   // Requests for the frame loop, cleared by it once handled.
   bool quit = false;
   bool screenshot = false;
+  bool toggle_running = false;          // Space
+  bool step = false;                    // N
+  bool reset = false;                   // Backspace
+  bool raytrace = false;                // R
   std::vector<std::string> open_paths;  // dropped files
 };
 

@@ -108,6 +108,14 @@ TEST(ViewerControls, KeysRaiseRequests) {
   EXPECT_TRUE(controls.quit);
   handle_input(&controls, key(InputEvent::key_f12), 600);
   EXPECT_TRUE(controls.screenshot);
+  handle_input(&controls, key(InputEvent::key_space), 600);
+  EXPECT_TRUE(controls.toggle_running);
+  handle_input(&controls, key(InputEvent::key_n), 600);
+  EXPECT_TRUE(controls.step);
+  handle_input(&controls, key(InputEvent::key_backspace), 600);
+  EXPECT_TRUE(controls.reset);
+  handle_input(&controls, key(InputEvent::key_r), 600);
+  EXPECT_TRUE(controls.raytrace);
   InputEvent drop;
   drop.type = InputEvent::Type::drop;
   drop.paths = {"a.gltf", "b.glb"};

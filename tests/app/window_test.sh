@@ -11,9 +11,16 @@ if ! command -v xvfb-run >/dev/null 2>&1; then
 fi
 mkdir -p "$out"
 rm -f "$out/window.png" "$out/headless.png" "$out/headless-diff.png"
-xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 320x240 --frames 10 \
+xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 320x240 --frames 3 --until-converged \
   --screenshot "$out/window.png" || { echo "FAILED: the viewer exited with $?"; exit 1; }
 [ -s "$out/window.png" ] || { echo "FAILED: the viewer wrote no screenshot"; exit 1; }
-# Same picture as the headless renderer (the viewer shows the albedo view until live
-# refinement lands); --compare exits 3 (and writes a diff) otherwise.
-"$radlab" render --mode albedo --size 320x240 -o "$out/headless.png" --compare "$out/window.png"
+# Once converged, the window shows the same solution, drawn the same way, as the headless
+# renderer; --compare exits 3 (and writes a diff) otherwise.
+"$radlab" render --size 320x240 -o "$out/headless.png" --compare "$out/window.png"
+[ $? -eq 0 ] || exit 1
+# And the picture changes as it converges: after its first frame the window differs.
+xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 320x240 --frames 1 --steps 20 \
+  --screenshot "$out/window-early.png" >/dev/null || { echo "FAILED: the viewer exited with $?"; exit 1; }
+"$radlab" render --size 320x240 -o "$out/headless.png" --compare "$out/window-early.png" >/dev/null
+if [ $? -ne 3 ]; then echo "FAILED: the first frame already looks converged"; exit 1; fi
+echo "window: converged picture matches headless, early picture differs"

@@ -1,0 +1,57 @@
+// The viewer's frame logic without a window: budgeted stepping, pause, single steps, reset.
+
+#include "app/progressive_session.h"
+
+#include <gtest/gtest.h>
+
+#include "scene/gltf_loader.h"
+
+namespace radlab {
+namespace {
+
+class ProgressiveSessionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::vector<std::string> warnings;
+    scene_ = load_gltf(RADLAB_ASSETS_DIR "/cornell_box.gltf", &warnings);
+  }
+  Scene scene_;
+};
+
+TEST_F(ProgressiveSessionTest, AdvanceStopsAtItsBudgetAndEventuallyConverges) {
+  ProgressiveSession session(scene_, RadiosityOptions{});
+  EXPECT_EQ(session.steps(), 0);
+  // A zero budget still makes progress: one step a frame at least.
+  EXPECT_EQ(session.advance(0.0), 1);
+  EXPECT_EQ(session.advance(0.0, 5), 1);
+  EXPECT_EQ(session.advance(10.0, 5), 5);
+  EXPECT_EQ(session.steps(), 7);
+  const double early = session.unshot_fraction();
+  int frames = 0;
+  while (!session.converged() && frames < 100000) {
+    session.advance(0.005);
+    ++frames;
+  }
+  EXPECT_TRUE(session.converged());
+  EXPECT_LT(session.unshot_fraction(), early);
+  EXPECT_LE(session.unshot_fraction(), 1e-3);
+  EXPECT_EQ(session.advance(1.0), 0) << "nothing left to do once converged";
+}
+
+TEST_F(ProgressiveSessionTest, PauseStepAndReset) {
+  ProgressiveSession session(scene_, RadiosityOptions{});
+  session.set_running(false);
+  EXPECT_EQ(session.advance(1.0), 0);
+  session.step_once();
+  EXPECT_EQ(session.steps(), 1);
+  const std::vector<glm::vec3> after_one = session.vertex_radiance();
+  session.set_running(true);
+  session.advance(10.0, 50);
+  EXPECT_NE(session.vertex_radiance(), after_one);
+  session.reset();
+  EXPECT_EQ(session.steps(), 0);
+  EXPECT_EQ(session.display_mesh().colors.size(), after_one.size());
+}
+
+}  // namespace
+}  // namespace radlab
