@@ -90,12 +90,19 @@ class HemicubeFormFactors final : public FormFactors {
       element_ids.push_back(index + 1);
       patch_ids.push_back(static_cast<std::uint32_t>(e.patch) + 1);
     };
-    for (std::uint32_t i = 0; i < mesh_.elements.size(); ++i) {
-      const Element& e = mesh_.elements[i];
-      if (e.covered || e.area <= 0.0f) continue;  // hidden under other geometry anyway
-      for (int v : {0, 1, 2}) corner(e, v, i);
-      if (e.vertex_count == 4) {
-        for (int v : {0, 2, 3}) corner(e, v, i);
+    // Emitters last, so they can be drawn without the depth offset that the others get: where
+    // a light lies in a ceiling's plane (the official Cornell data) the light wins, instead of
+    // speckling.
+    for (bool emitters : {false, true}) {
+      if (emitters) first_emitter_vertex_ = static_cast<GLsizei>(positions.size());
+      for (std::uint32_t i = 0; i < mesh_.elements.size(); ++i) {
+        const Element& e = mesh_.elements[i];
+        if (e.covered || e.area <= 0.0f) continue;  // hidden under other geometry anyway
+        if ((mesh_.emission(e) != glm::vec3(0.0f)) != emitters) continue;
+        for (int v : {0, 1, 2}) corner(e, v, i);
+        if (e.vertex_count == 4) {
+          for (int v : {0, 2, 3}) corner(e, v, i);
+        }
       }
     }
     vertex_count_ = static_cast<GLsizei>(positions.size());
@@ -190,7 +197,11 @@ class HemicubeFormFactors final : public FormFactors {
     for (const Face& f : faces) {
       glViewport(0, f.y, n_, f.height);
       draw_.set("u_view_projection", *f.projection * glm::lookAt(eye, eye + f.axis, f.up));
-      glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(1.0f, 2.0f);  // away from the eye: coplanar emitters drawn next win
+      glDrawArrays(GL_TRIANGLES, 0, first_emitter_vertex_);
+      glDisable(GL_POLYGON_OFFSET_FILL);
+      glDrawArrays(GL_TRIANGLES, first_emitter_vertex_, vertex_count_ - first_emitter_vertex_);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     RADLAB_CHECK_GL("hemicube faces");
@@ -220,6 +231,7 @@ class HemicubeFormFactors final : public FormFactors {
   GLuint vertex_arrays_[2] = {0, 0};
   GLuint vertex_buffers_[3] = {0, 0, 0};  // positions, element ids, patch ids
   GLsizei vertex_count_ = 0;
+  GLsizei first_emitter_vertex_ = 0;
   GLuint framebuffer_ = 0, id_texture_ = 0, depth_ = 0;
   GLuint sum_and_weight_buffers_[2] = {0, 0};
   std::vector<std::uint32_t> sums_;

@@ -1,6 +1,7 @@
 #include "radiosity/covered_elements.h"
 
 #include <cmath>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -16,9 +17,35 @@ void basis(const glm::vec3& n, glm::vec3* t, glm::vec3* b) {
   *b = glm::vec3(c, sign + n.y * n.y * a, -n.y);
 }
 
-bool covered(const Element& e, const RayQueries& rays, float offset, float contact) {
+bool emits(const RadiosityMesh& mesh, int surface) {
+  return mesh.surface_emission[surface] != glm::vec3(0.0f);
+}
+
+// Another surface lying on the element: parallel to it and in front of it within `contact`,
+// or exactly in its plane facing the same way (the official Cornell light in the ceiling).
+// Of two coincident surfaces the emitter is on top, else the later one in the file, so that
+// exactly one of them is covered.
+bool lies_on(const Element& e, const RadiosityMesh& mesh, const RayQueries& rays, float coincident,
+             float contact, std::vector<RayHit>* hits) {
+  rays.all_hits(e.center - contact * e.normal, e.normal, 0.0f, 2.0f * contact, hits);
+  for (const RayHit& h : *hits) {
+    if (h.surface == e.surface) continue;
+    const float facing = glm::dot(h.geometric_normal, e.normal);
+    if (std::fabs(facing) < 0.999f) continue;  // not parallel: it crosses, it does not cover
+    const float height = h.t - contact;        // above the element's plane
+    if (height > coincident) return true;
+    if (height >= -coincident && facing > 0.0f) {
+      const bool other_emits = emits(mesh, h.surface), self_emits = emits(mesh, e.surface);
+      if (other_emits != self_emits ? other_emits : h.surface > e.surface) return true;
+    }
+  }
+  return false;
+}
+
+bool covered(const Element& e, const RadiosityMesh& mesh, const RayQueries& rays, float offset,
+             float contact, std::vector<RayHit>* hits) {
+  if (lies_on(e, mesh, rays, offset, contact, hits)) return true;
   const glm::vec3 origin = e.center + offset * e.normal;
-  if (rays.occluded(origin, e.normal, 0.0f, contact)) return true;
 
   glm::vec3 t, b;
   basis(e.normal, &t, &b);
@@ -44,8 +71,9 @@ std::size_t mark_covered_elements(RadiosityMesh* mesh, const RayQueries& rays, f
   const float offset = scene_radius * 1e-5f;  // off the element's own plane
   const float contact = scene_radius * 1e-3f;
   std::size_t count = 0;
+  std::vector<RayHit> hits;
   for (Element& e : mesh->elements) {
-    e.covered = e.area > 0.0f && covered(e, rays, offset, contact);
+    e.covered = e.area > 0.0f && covered(e, *mesh, rays, offset, contact, &hits);
     count += e.covered ? 1 : 0;
   }
   return count;

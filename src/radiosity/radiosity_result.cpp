@@ -51,6 +51,8 @@ DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
   d.normals.assign(mesh.positions.size(), glm::vec3(0.0f));
   for (const Element& e : mesh.elements) {
     for (int v = 0; v < e.vertex_count; ++v) d.normals[e.vertices[v]] += e.normal * e.area;
+    // Covered elements lie under other geometry: drawn, they could only z-fight with it.
+    if (e.covered) continue;
     d.triangles.emplace_back(e.vertices[0], e.vertices[1], e.vertices[2]);
     if (e.vertex_count == 4) d.triangles.emplace_back(e.vertices[0], e.vertices[2], e.vertices[3]);
   }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -25,6 +26,10 @@ class RayQueries {
   // The nearest hit in (t_min, t_max), if any.
   virtual bool intersect(const glm::vec3& origin, const glm::vec3& direction, float t_min,
                          float t_max, RayHit* hit) const = 0;
+  // Every surface crossed in (t_min, t_max), coincident ones included (which the nearest hit
+  // cannot tell apart), in no particular order, each triangle once.
+  virtual void all_hits(const glm::vec3& origin, const glm::vec3& direction, float t_min,
+                        float t_max, std::vector<RayHit>* hits) const = 0;
 };
 
 }  // namespace radlab

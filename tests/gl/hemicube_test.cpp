@@ -4,6 +4,7 @@
 
 #include "gl/hemicube_form_factors.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -17,6 +18,7 @@
 #include "radiosity/radiosity_test_scenes.h"
 #include "radiosity/solve_run.h"
 #include "raytrace/embree_ray_queries.h"
+#include "scene/gltf_loader.h"
 
 namespace radlab {
 namespace {
@@ -190,6 +192,57 @@ TEST_F(HemicubeTest, AgreesWithRaycastOnTheCornellBox) {
   const auto ray = surface_radiosity(scene, mesh, solver->state().radiosity);
   for (std::size_t s = 0; s < ray.size(); ++s) {
     EXPECT_NEAR(hemi.surfaces[s].radiosity.x / ray[s].radiosity.x, 1.0, 0.03) << ray[s].name;
+  }
+}
+
+TEST_F(HemicubeTest, ExactCoplanarCornellLightNeitherSpecklesNorLeaks) {
+  // The official Cornell light lies in the ceiling's plane. Z-fighting in the id buffer would
+  // scatter outliers over the light and the ceiling around it; a leak would let the ceiling
+  // see through the light. Compared with the light lowered by 0.1 mm, every element changes
+  // alike (the two scenes differ by about 1 % in total, for both back ends: the lowered light
+  // hides the part of the ceiling patches above it), and the surface means agree with the
+  // ray-cast back end on the same exact scene.
+  std::vector<std::string> warnings;
+  Scene lowered = load_gltf(RADLAB_ASSETS_DIR "/cornell_box.gltf", &warnings);
+  Scene exact = lowered;
+  for (Surface& s : exact.surfaces) {
+    if (s.name != "light") continue;
+    for (glm::vec3& p : s.positions) p.y = 0.5488f;
+  }
+  const Solved a = solve(lowered, {0.1f, 2}, SolverMethod::southwell, 128, 1e-3);
+  const Solved b = solve(exact, {0.1f, 2}, SolverMethod::southwell, 128, 1e-3);
+  ASSERT_EQ(a.mesh.elements.size(), b.mesh.elements.size());
+  // Speckle would show on the light and the ceiling around it; elsewhere the hemicube's own
+  // aliasing at resolution 128 moves small elements by a few per cent when the light moves.
+  std::vector<double> ratios;
+  std::vector<bool> near_light;
+  for (std::size_t i = 0; i < a.mesh.elements.size(); ++i) {
+    if (a.mesh.elements[i].covered || b.mesh.elements[i].covered) continue;
+    ratios.push_back(b.state.radiosity[i].x / a.state.radiosity[i].x);
+    const std::string& name = lowered.surfaces[a.mesh.elements[i].surface].name;
+    near_light.push_back(name == "light" || name == "ceiling");
+  }
+  std::vector<double> sorted = ratios;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  EXPECT_NEAR(median, 1.0, 0.03);
+  for (std::size_t k = 0; k < ratios.size(); ++k) {
+    EXPECT_NEAR(ratios[k], median, near_light[k] ? 0.04 : 0.1) << "an outlier: element " << k;
+  }
+
+  RadiosityMesh mesh = build_radiosity_mesh(exact, {0.1f, 2});
+  const auto rays = build_embree_ray_queries(exact);
+  const float radius = scene_bounds(exact).radius();
+  mark_covered_elements(&mesh, *rays, radius);
+  auto ray_ff = make_raycast_form_factors(mesh, *rays, {16, radius});
+  auto solver = make_solver(mesh, *ray_ff, SolverParams{});
+  StopCriteria stop;
+  stop.tolerance = 1e-3;
+  run_solver(*solver, mesh, stop, std::chrono::steady_clock::now());
+  const auto ray = surface_radiosity(exact, mesh, solver->state().radiosity);
+  for (std::size_t s = 0; s < ray.size(); ++s) {
+    // A leak would light the ceiling directly, far beyond the near-field error allowed here.
+    EXPECT_NEAR(b.surfaces[s].radiosity.x / ray[s].radiosity.x, 1.0, 0.05) << ray[s].name;
   }
 }
 

@@ -46,6 +46,29 @@ TEST(CoveredElements, CornellCeilingBehindTheLightAndFloorUnderTheBlocks) {
   EXPECT_EQ(other_covered, 0);
 }
 
+TEST(CoveredElements, TheExactCoplanarCornellLightCoversTheCeilingAndNotItself) {
+  // The official data: the light lies exactly in the ceiling's plane (y = 0.5488), both
+  // facing down. Exactly one of the two may be covered, and it must be the ceiling.
+  std::vector<std::string> warnings;
+  Scene scene = load_gltf(RADLAB_ASSETS_DIR "/cornell_box.gltf", &warnings);
+  const int light = surface_index(scene, "light");
+  const int ceiling = surface_index(scene, "ceiling");
+  for (glm::vec3& p : scene.surfaces[light].positions) p.y = 0.5488f;
+  RadiosityMesh mesh = build_radiosity_mesh(scene, {0.02f, 1});
+  const auto rays = build_embree_ray_queries(scene);
+  mark_covered_elements(&mesh, *rays, scene_bounds(scene).radius());
+  int ceiling_covered = 0;
+  for (const Element& e : mesh.elements) {
+    if (e.surface == light) EXPECT_FALSE(e.covered);
+    if (e.surface != ceiling) continue;
+    const bool above_light =
+        e.center.x > 0.213f && e.center.x < 0.343f && e.center.z > 0.227f && e.center.z < 0.332f;
+    EXPECT_EQ(e.covered, above_light) << e.center.x << " " << e.center.z;
+    ceiling_covered += e.covered;
+  }
+  EXPECT_GT(ceiling_covered, 20);
+}
+
 TEST(CoveredElements, NothingIsCoveredInsideAnEmptyBox) {
   Scene scene;
   const int m = testing::add_material(&scene, glm::vec3(0.5f));
