@@ -66,5 +66,6 @@ radlab_test(radiosity_test radiosity
   radiosity/analytic_solutions_test.cpp
   radiosity/covered_elements_test.cpp
   radiosity/polygon_form_factor_test.cpp
+  radiosity/punctual_lights_test.cpp
   radiosity/radiosity_mesh_test.cpp)
 target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)

@@ -44,10 +44,9 @@ class HemicubeFormFactors final : public FormFactors {
   ~HemicubeFormFactors() override {
     glDeleteVertexArrays(2, vertex_arrays_);
     glDeleteBuffers(3, vertex_buffers_);
-    glDeleteBuffers(2, sum_and_weight_buffers_);
-    glDeleteFramebuffers(1, &framebuffer_);
-    glDeleteTextures(1, &id_texture_);
-    glDeleteRenderbuffers(1, &depth_);
+    glDeleteBuffers(1, &sums_buffer_);
+    release(&hemicube_);
+    if (cube_.framebuffer != 0) release(&cube_);
   }
 
   const char* name() const override { return "hemicube"; }
@@ -64,6 +63,17 @@ class HemicubeFormFactors final : public FormFactors {
       out[i] = (e.covered || e.patch == patch || e.area <= 0.0f)
                    ? 0.0f
                    : static_cast<float>(sums[i] / kFixedOne * p.area / e.area);
+    }
+  }
+
+  void from_point(const glm::vec3& position, std::span<float> out) override {
+    assert(out.size() == mesh_.elements.size());
+    const std::vector<std::uint32_t>& sums = render_cube(position);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const Element& e = mesh_.elements[i];
+      out[i] = (e.covered || e.area <= 0.0f)
+                   ? 0.0f
+                   : static_cast<float>(sums[i] / kFixedOne * 4.0 * std::numbers::pi / e.area);
     }
   }
 
@@ -125,28 +135,54 @@ class HemicubeFormFactors final : public FormFactors {
     }
   }
 
-  void create_targets() {
-    glCreateTextures(GL_TEXTURE_2D, 1, &id_texture_);
-    glTextureStorage2D(id_texture_, 1, GL_R32UI, n_, 3 * n_);
-    glCreateRenderbuffers(1, &depth_);
-    glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT32F, n_, 3 * n_);
-    glCreateFramebuffers(1, &framebuffer_);
-    glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT0, id_texture_, 0);
-    glNamedFramebufferRenderbuffer(framebuffer_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-    assert(glCheckNamedFramebufferStatus(framebuffer_, GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+  // An id atlas with its depth buffer and the fixed-point weight of every cell.
+  struct Atlas {
+    GLuint framebuffer = 0, ids = 0, depth = 0, weights = 0;
+    int height = 0;
+  };
 
-    const std::vector<double> weights = hemicube_delta_form_factors(n_);
+  static Atlas create_atlas(int width, const std::vector<double>& weights) {
+    Atlas a;
+    a.height = static_cast<int>(weights.size() / width);
+    glCreateTextures(GL_TEXTURE_2D, 1, &a.ids);
+    glTextureStorage2D(a.ids, 1, GL_R32UI, width, a.height);
+    glCreateRenderbuffers(1, &a.depth);
+    glNamedRenderbufferStorage(a.depth, GL_DEPTH_COMPONENT32F, width, a.height);
+    glCreateFramebuffers(1, &a.framebuffer);
+    glNamedFramebufferTexture(a.framebuffer, GL_COLOR_ATTACHMENT0, a.ids, 0);
+    glNamedFramebufferRenderbuffer(a.framebuffer, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, a.depth);
+    assert(glCheckNamedFramebufferStatus(a.framebuffer, GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
     std::vector<std::uint32_t> fixed(weights.size());
     for (std::size_t i = 0; i < weights.size(); ++i) {
       fixed[i] = static_cast<std::uint32_t>(std::llround(weights[i] * kFixedOne));
     }
-    glCreateBuffers(2, sum_and_weight_buffers_);
-    glNamedBufferStorage(sum_and_weight_buffers_[1], fixed.size() * 4, fixed.data(), 0);
+    glCreateBuffers(1, &a.weights);
+    glNamedBufferStorage(a.weights, fixed.size() * 4, fixed.data(), 0);
+    return a;
+  }
+
+  static void release(Atlas* a) {
+    glDeleteFramebuffers(1, &a->framebuffer);
+    glDeleteTextures(1, &a->ids);
+    glDeleteRenderbuffers(1, &a->depth);
+    glDeleteBuffers(1, &a->weights);
+  }
+
+  void create_targets() {
+    hemicube_ = create_atlas(n_, hemicube_delta_form_factors(n_));
     const std::size_t receivers = std::max(mesh_.elements.size(), mesh_.patches.size());
-    glNamedBufferStorage(sum_and_weight_buffers_[0], std::max<std::size_t>(receivers, 1) * 4,
-                         nullptr, GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+    glCreateBuffers(1, &sums_buffer_);
+    glNamedBufferStorage(sums_buffer_, std::max<std::size_t>(receivers, 1) * 4, nullptr,
+                         GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
     sums_.resize(receivers);
   }
+
+  struct Face {
+    glm::vec3 axis, up;
+    glm::mat4 projection;
+    GLint y;
+    GLsizei height;
+  };
 
   // Renders the five faces from just above `center` and returns the summed delta form factor
   // of every receiver, in fixed point.
@@ -163,40 +199,49 @@ class HemicubeFormFactors final : public FormFactors {
     // Lifted off the surface so that its own plane is never hit, by far less than any gap
     // between touching surfaces worth resolving.
     const float lift = params_.scene_radius * 1e-4f;
-    const float near_plane = 0.5f * lift;
+    const float d = 0.5f * lift;  // the near plane
     const float far_plane = params_.scene_radius * 2.5f;
-    const glm::vec3 eye = center + lift * normal;
+    const glm::mat4 top = glm::frustum(-d, d, -d, d, d, far_plane);
+    const glm::mat4 side = glm::frustum(-d, d, 0.0f, d, d, far_plane);
+    const int h = n_ / 2;
+    const Face faces[5] = {{normal, b, top, 0, n_},
+                           {t, normal, side, n_, h},
+                           {-t, normal, side, n_ + h, h},
+                           {b, normal, side, 2 * n_, h},
+                           {-b, normal, side, 2 * n_ + h, h}};
+    return draw_and_reduce(hemicube_, center + lift * normal, faces, receivers);
+  }
 
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+  // Six full faces around a point light: the solid angle (over 4π) each receiver subtends.
+  const std::vector<std::uint32_t>& render_cube(const glm::vec3& eye) {
+    if (cube_.framebuffer == 0) cube_ = create_atlas(n_, cube_solid_angles(n_));
+    const float d = params_.scene_radius * 5e-5f;
+    const glm::mat4 full = glm::frustum(-d, d, -d, d, d, params_.scene_radius * 2.5f);
+    const glm::vec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+    const Face faces[6] = {{x, y, full, 0, n_},       {-x, y, full, n_, n_},
+                           {z, y, full, 2 * n_, n_},  {-z, y, full, 3 * n_, n_},
+                           {y, -z, full, 4 * n_, n_}, {-y, z, full, 5 * n_, n_}};
+    return draw_and_reduce(cube_, eye, faces, kElements);
+  }
+
+  template <std::size_t kFaces>
+  const std::vector<std::uint32_t>& draw_and_reduce(const Atlas& atlas, const glm::vec3& eye,
+                                                    const Face (&faces)[kFaces],
+                                                    Receivers receivers) {
+    glBindFramebuffer(GL_FRAMEBUFFER, atlas.framebuffer);
     const GLuint zero[4] = {0, 0, 0, 0};
     const float far_depth = 1.0f;
-    glClearNamedFramebufferuiv(framebuffer_, GL_COLOR, 0, zero);
-    glClearNamedFramebufferfv(framebuffer_, GL_DEPTH, 0, &far_depth);
+    glClearNamedFramebufferuiv(atlas.framebuffer, GL_COLOR, 0, zero);
+    glClearNamedFramebufferfv(atlas.framebuffer, GL_DEPTH, 0, &far_depth);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     draw_.use();
     glBindVertexArray(vertex_arrays_[receivers]);
-
-    const glm::mat4 top =
-        glm::frustum(-near_plane, near_plane, -near_plane, near_plane, near_plane, far_plane);
-    const glm::mat4 side =
-        glm::frustum(-near_plane, near_plane, 0.0f, near_plane, near_plane, far_plane);
-    struct Face {
-      glm::vec3 axis, up;
-      const glm::mat4* projection;
-      GLint y;
-      GLsizei height;
-    };
-    const Face faces[5] = {{normal, b, &top, 0, n_},
-                           {t, normal, &side, n_, n_ / 2},
-                           {-t, normal, &side, n_ + n_ / 2, n_ / 2},
-                           {b, normal, &side, 2 * n_, n_ / 2},
-                           {-b, normal, &side, 2 * n_ + n_ / 2, n_ / 2}};
     for (const Face& f : faces) {
       glViewport(0, f.y, n_, f.height);
-      draw_.set("u_view_projection", *f.projection * glm::lookAt(eye, eye + f.axis, f.up));
+      draw_.set("u_view_projection", f.projection * glm::lookAt(eye, eye + f.axis, f.up));
       glEnable(GL_POLYGON_OFFSET_FILL);
       glPolygonOffset(1.0f, 2.0f);  // away from the eye: coplanar emitters drawn next win
       glDrawArrays(GL_TRIANGLES, 0, first_emitter_vertex_);
@@ -208,16 +253,15 @@ class HemicubeFormFactors final : public FormFactors {
 
     // The reduction: Σ ΔF per id, on the GPU.
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
-    glClearNamedBufferData(sum_and_weight_buffers_[0], GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT,
-                           zero);
+    glClearNamedBufferData(sums_buffer_, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, zero);
     reduce_.use();
-    reduce_.set("u_size", glm::ivec2(n_, 3 * n_));
-    glBindImageTexture(0, id_texture_, 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, sum_and_weight_buffers_[1]);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sum_and_weight_buffers_[0]);
-    glDispatchCompute((n_ + 15) / 16, (3 * n_ + 15) / 16, 1);
+    reduce_.set("u_size", glm::ivec2(n_, atlas.height));
+    glBindImageTexture(0, atlas.ids, 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, atlas.weights);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sums_buffer_);
+    glDispatchCompute((n_ + 15) / 16, (atlas.height + 15) / 16, 1);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    glGetNamedBufferSubData(sum_and_weight_buffers_[0], 0, sums_.size() * 4, sums_.data());
+    glGetNamedBufferSubData(sums_buffer_, 0, sums_.size() * 4, sums_.data());
     RADLAB_CHECK_GL("hemicube reduction");
     return sums_;
   }
@@ -232,8 +276,9 @@ class HemicubeFormFactors final : public FormFactors {
   GLuint vertex_buffers_[3] = {0, 0, 0};  // positions, element ids, patch ids
   GLsizei vertex_count_ = 0;
   GLsizei first_emitter_vertex_ = 0;
-  GLuint framebuffer_ = 0, id_texture_ = 0, depth_ = 0;
-  GLuint sum_and_weight_buffers_[2] = {0, 0};
+  Atlas hemicube_;
+  Atlas cube_;  // made when a point light first shoots
+  GLuint sums_buffer_ = 0;
   std::vector<std::uint32_t> sums_;
 };
 
@@ -261,6 +306,25 @@ std::vector<double> hemicube_delta_form_factors(int n) {
         const double d = u * u + z * z + 1.0;
         const std::size_t row = static_cast<std::size_t>(n) + face * (n / 2) + y;
         total += w[row * n + x] = z * area / (std::numbers::pi * d * d);
+      }
+    }
+  }
+  for (double& v : w) v /= total;
+  return w;
+}
+
+std::vector<double> cube_solid_angles(int n) {
+  std::vector<double> w(static_cast<std::size_t>(n) * 6 * n, 0.0);
+  const double cell = 2.0 / n;
+  double total = 0.0;
+  for (int face = 0; face < 6; ++face) {
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        // dω = ΔA / (x² + y² + 1)^{3/2} on a face at distance 1.
+        const double u = (x + 0.5) * cell - 1.0, v = (y + 0.5) * cell - 1.0;
+        const double d = u * u + v * v + 1.0;
+        const std::size_t row = static_cast<std::size_t>(face) * n + y;
+        total += w[row * n + x] = cell * cell / (d * std::sqrt(d));
       }
     }
   }

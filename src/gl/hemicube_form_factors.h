@@ -26,4 +26,8 @@ std::unique_ptr<FormFactors> make_hemicube_form_factors(const RadiosityMesh& mes
 // stacked above it, each with its horizon at its bottom row. Row-major, N wide, 3N tall.
 std::vector<double> hemicube_delta_form_factors(int resolution);
 
+// The solid angles of a full cube's cells around a point light, normalised to sum to 1 (of
+// 4π): six N × N faces stacked, row-major, N wide, 6N tall.
+std::vector<double> cube_solid_angles(int resolution);
+
 }  // namespace radlab

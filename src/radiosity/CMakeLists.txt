@@ -5,6 +5,7 @@ add_library(radlab_radiosity
   form_factors.cpp
   gathering_solvers.cpp
   polygon_form_factor.cpp
+  punctual_lights.cpp
   radiosity_mesh.cpp
   radiosity_result.cpp
   solve_run.cpp

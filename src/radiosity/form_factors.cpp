@@ -43,8 +43,22 @@ class AnalyticFormFactors : public FormFactors {
 
   const char* name() const override { return "analytic"; }
 
+  void from_point(const glm::vec3& position, std::span<float> out) override {
+    assert(out.size() == mesh_.elements.size());
+    tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t i) {
+      const Element& e = mesh_.elements[i];
+      const glm::vec3 to_light = position - e.center;
+      const float d2 = glm::dot(to_light, to_light);
+      const float cosine = glm::dot(e.normal, to_light) / std::sqrt(d2);
+      out[i] = (e.covered || cosine <= 0.0f || d2 <= 0.0f)
+                   ? 0.0f
+                   : cosine / d2 * point_visibility(e, position);
+    });
+  }
+
  protected:
   virtual double factor(const Element& e, const Patch& p) const { return analytic(mesh_, e, p); }
+  virtual float point_visibility(const Element&, const glm::vec3&) const { return 1.0f; }
   const RadiosityMesh& mesh_;
 };
 
@@ -71,6 +85,12 @@ class RaycastFormFactors final : public AnalyticFormFactors {
   const char* name() const override { return "raycast"; }
 
  private:
+  // One shadow ray: a point source casts hard shadows.
+  float point_visibility(const Element& e, const glm::vec3& position) const override {
+    const glm::vec3 origin = e.center + params_.scene_radius * 1e-5f * e.normal;
+    return rays_.occluded(origin, position - origin, 0.0f, 0.9999f) ? 0.0f : 1.0f;
+  }
+
   double factor(const Element& e, const Patch& p) const override {
     const double unoccluded = analytic(mesh_, e, p);
     if (unoccluded == 0.0) return 0.0;

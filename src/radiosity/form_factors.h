@@ -21,6 +21,9 @@ class FormFactors {
   virtual void from_patch(int patch, std::span<float> per_element) = 0;
   // A row: F(element → p) for every patch p (gathering).
   virtual void to_patches(int element, std::span<float> per_patch) = 0;
+  // For a point source: the solid angle each element subtends from `position`, over its area
+  // (≈ cos θ / r² where visible, sr/m²), so that intensity × this is the irradiance.
+  virtual void from_point(const glm::vec3& position, std::span<float> per_element) = 0;
   virtual const char* name() const = 0;
   // Whether rows are the back end's natural (accurate) unit, so that the full-matrix solvers
   // build their matrix from rows: a hemicube at each element's centre sees F(i → p) directly.

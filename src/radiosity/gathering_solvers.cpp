@@ -69,11 +69,24 @@ glm::dvec3 gather(const FormFactorMatrix& f, std::size_t i,
   return h;
 }
 
+// H = H_direct + F·B_patch and the residual E + ρH − B, the gathering solvers' "unshot".
+void update_irradiance_and_residual(const RadiosityMesh& mesh, const FormFactorMatrix& matrix,
+                                    SolverState* state) {
+  const std::vector<glm::dvec3> patch_b = patch_radiosity(mesh, state->radiosity);
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+    const Element& e = mesh.elements[i];
+    if (e.covered) continue;
+    state->irradiance[i] = state->direct_irradiance[i] + gather(matrix, i, patch_b);
+    state->unshot[i] = glm::dvec3(mesh.emission(e)) +
+                       glm::dvec3(mesh.reflectance(e)) * state->irradiance[i] - state->radiosity[i];
+  }
+}
+
 class GatheringSolver : public Solver {
  public:
   GatheringSolver(const RadiosityMesh& mesh, FormFactors& form_factors, bool gauss_seidel)
       : mesh_(mesh), matrix_(mesh, form_factors), gauss_seidel_(gauss_seidel) {
-    state_ = initial_state(mesh);
+    state_ = initial_state(mesh, form_factors);
     update_residual();
   }
 
@@ -89,7 +102,7 @@ class GatheringSolver : public Solver {
   }
 
  private:
-  // B ← E + ρH, with H from the previous sweep's B (kept by update_residual).
+  // B ← E + ρH, with H (direct light included) from the previous sweep's B.
   void sweep_jacobi() {
     for (std::size_t i = 0; i < mesh_.elements.size(); ++i) {
       const Element& e = mesh_.elements[i];
@@ -109,7 +122,7 @@ class GatheringSolver : public Solver {
     for (std::size_t i = 0; i < mesh_.elements.size(); ++i) {
       const Element& e = mesh_.elements[i];
       if (e.covered) continue;
-      const glm::dvec3 b = glm::dvec3(mesh_.emission(e)) +
+      const glm::dvec3 b = source_radiosity(mesh_, state_, i) +
                            glm::dvec3(mesh_.reflectance(e)) * gather(matrix_, i, patch_b);
       patch_b[e.patch] +=
           (b - state_.radiosity[i]) * static_cast<double>(e.area) / patch_area[e.patch];
@@ -117,18 +130,7 @@ class GatheringSolver : public Solver {
     }
   }
 
-  // H = F·B_patch and the residual E + ρH − B, the gathering solvers' "unshot".
-  void update_residual() {
-    const std::vector<glm::dvec3> patch_b = patch_radiosity(mesh_, state_.radiosity);
-    for (std::size_t i = 0; i < mesh_.elements.size(); ++i) {
-      const Element& e = mesh_.elements[i];
-      if (e.covered) continue;
-      state_.irradiance[i] = gather(matrix_, i, patch_b);
-      state_.unshot[i] = glm::dvec3(mesh_.emission(e)) +
-                         glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i] -
-                         state_.radiosity[i];
-    }
-  }
+  void update_residual() { update_irradiance_and_residual(mesh_, matrix_, &state_); }
 
   const RadiosityMesh& mesh_;
   FormFactorMatrix matrix_;
@@ -141,7 +143,7 @@ class DirectSolver final : public Solver {
  public:
   DirectSolver(const RadiosityMesh& mesh, FormFactors& form_factors)
       : mesh_(mesh), matrix_(mesh, form_factors) {
-    state_ = initial_state(mesh);
+    state_ = initial_state(mesh, form_factors);
   }
 
   bool finished() const override { return solved_; }
@@ -158,7 +160,7 @@ class DirectSolver final : public Solver {
       Eigen::VectorXd rhs(n);
       for (std::size_t i = 0; i < n; ++i) {
         const Element& e = mesh_.elements[i];
-        rhs(i) = mesh_.emission(e)[c];
+        rhs(i) = e.covered ? mesh_.emission(e)[c] : source_radiosity(mesh_, state_, i)[c];
         if (e.covered) continue;
         const double rho = mesh_.reflectance(e)[c];
         const float* row = matrix_.row(i);
@@ -172,15 +174,7 @@ class DirectSolver final : public Solver {
       for (std::size_t i = 0; i < n; ++i) state_.radiosity[i][c] = b(i);
     }
     // Residual and irradiance of the exact solution, for the report and the power balance.
-    const std::vector<glm::dvec3> patch_b = patch_radiosity(mesh_, state_.radiosity);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Element& e = mesh_.elements[i];
-      if (e.covered) continue;
-      state_.irradiance[i] = gather(matrix_, i, patch_b);
-      state_.unshot[i] = glm::dvec3(mesh_.emission(e)) +
-                         glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i] -
-                         state_.radiosity[i];
-    }
+    update_irradiance_and_residual(mesh_, matrix_, &state_);
     state_.iterations = 1;
     solved_ = true;
   }

@@ -288,6 +288,9 @@ RadiosityMesh build_radiosity_mesh(const Scene& scene, const MeshingParams& para
   RadiosityMesh mesh;
   VertexWelder welder(&mesh.positions, std::max(scene_bounds(scene).radius(), 1e-30f) * 1e-6f);
 
+  for (const Light& light : scene.lights) {
+    if (light.type != Light::Type::directional) mesh.lights.push_back(light);
+  }
   for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
     const Surface& surface = scene.surfaces[s];
     const Material& material = scene.materials[surface.material];

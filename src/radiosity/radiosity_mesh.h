@@ -46,6 +46,8 @@ struct RadiosityMesh {
   // Per scene surface: diffuse reflectance ρ and emitted exitance E = π × glTF radiance.
   std::vector<glm::vec3> surface_reflectance;
   std::vector<glm::vec3> surface_emission;
+  // The scene's point and spot lights (directional lights do not take part in radiosity).
+  std::vector<Light> lights;
 
   glm::vec3 reflectance(const Element& e) const { return surface_reflectance[e.surface]; }
   glm::vec3 emission(const Element& e) const { return surface_emission[e.surface]; }

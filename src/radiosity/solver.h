@@ -30,9 +30,13 @@ struct SolverState {
   std::vector<glm::dvec3> radiosity;   // B, without the ambient term
   std::vector<glm::dvec3> unshot;      // Southwell: ΔB not yet shot; gathering: the residual
   std::vector<glm::dvec3> irradiance;  // H: what arrived, so B = E + ρH
-  int iterations = 0;                  // shots (Southwell) or sweeps (Jacobi, Gauss–Seidel)
-  glm::dvec3 emitted_power{0.0};       // Σ E·A over uncovered elements
-  glm::dvec3 shot_power{0.0};          // Southwell: Σ of everything shot
+  // What the point and spot lights deliver directly; shot before the first step.
+  std::vector<glm::dvec3> direct_irradiance;
+  int iterations = 0;             // shots (Southwell) or sweeps (Jacobi, Gauss–Seidel)
+  glm::dvec3 emitted_power{0.0};  // Σ E·A over uncovered elements, plus the lights' power
+  glm::dvec3 light_power{0.0};    // of the point and spot lights alone
+  glm::dvec3 shot_power{0.0};     // Southwell: Σ of everything shot, lights included
+  bool shooting = false;          // Southwell (else a gathering or direct solve)
 };
 
 // Cohen et al. 1988: the unshot power, spread over the scene as if it had been reflected
@@ -72,7 +76,11 @@ std::size_t solver_matrix_bytes(SolverMethod method, const RadiosityMesh& mesh);
 std::unique_ptr<Solver> make_solver(const RadiosityMesh& mesh, FormFactors& form_factors,
                                     const SolverParams& params);
 
-// Internal: initial state B = ΔB = E on uncovered elements.
-SolverState initial_state(const RadiosityMesh& mesh);
+// Internal: the state before the first step. The lights are shot (their direct irradiance
+// H_d through FormFactors::from_point), so B = ΔB = E + ρH_d on uncovered elements.
+SolverState initial_state(const RadiosityMesh& mesh, FormFactors& form_factors);
+
+// Internal: what an element emits, counting the lights' direct light it reflects: E + ρH_d.
+glm::dvec3 source_radiosity(const RadiosityMesh& mesh, const SolverState& state, std::size_t i);
 
 }  // namespace radlab

@@ -3,7 +3,10 @@
 
 #include <glm/common.hpp>
 
+#include "radiosity/punctual_lights.h"
 #include "radiosity/solver.h"
+
+#include <glm/geometric.hpp>
 
 namespace radlab {
 
@@ -32,21 +35,46 @@ bool parse_solver_method(const std::string& text, SolverMethod* method) {
   return false;
 }
 
-SolverState initial_state(const RadiosityMesh& mesh) {
+SolverState initial_state(const RadiosityMesh& mesh, FormFactors& form_factors) {
   SolverState s;
   const std::size_t n = mesh.elements.size();
   s.radiosity.assign(n, glm::dvec3(0.0));
   s.unshot.assign(n, glm::dvec3(0.0));
   s.irradiance.assign(n, glm::dvec3(0.0));
+  s.direct_irradiance.assign(n, glm::dvec3(0.0));
+
+  // The point and spot lights first: irradiance = colour × intensity × falloffs × Ω/A.
+  std::vector<float> solid_angle(n);
+  for (const Light& light : mesh.lights) {
+    const glm::dvec3 intensity = glm::dvec3(light.color) * static_cast<double>(light.intensity);
+    s.light_power += intensity * emitting_solid_angle(light);
+    form_factors.from_point(light.position, solid_angle);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (solid_angle[i] == 0.0f) continue;
+      const glm::vec3 offset = mesh.elements[i].center - light.position;
+      const double falloff =
+          spot_attenuation(light, offset) * range_window(light, glm::length(offset));
+      s.direct_irradiance[i] += intensity * falloff * static_cast<double>(solid_angle[i]);
+    }
+  }
+  s.emitted_power = s.light_power;
+
   for (std::size_t i = 0; i < n; ++i) {
     const Element& e = mesh.elements[i];
-    const glm::dvec3 emission(mesh.emission(e));
-    s.radiosity[i] = emission;
+    s.radiosity[i] = glm::dvec3(mesh.emission(e));
     if (e.covered) continue;  // hidden under other geometry: it emits into nothing
-    s.unshot[i] = emission;
-    s.emitted_power += emission * static_cast<double>(e.area);
+    s.emitted_power += glm::dvec3(mesh.emission(e)) * static_cast<double>(e.area);
+    s.radiosity[i] = source_radiosity(mesh, s, i);
+    s.unshot[i] = s.radiosity[i];
+    s.irradiance[i] = s.direct_irradiance[i];
   }
   return s;
+}
+
+glm::dvec3 source_radiosity(const RadiosityMesh& mesh, const SolverState& state, std::size_t i) {
+  const Element& e = mesh.elements[i];
+  return glm::dvec3(mesh.emission(e)) +
+         glm::dvec3(mesh.reflectance(e)) * state.direct_irradiance[i];
 }
 
 glm::dvec3 ambient_exitance(const RadiosityMesh& mesh, const SolverState& state) {
@@ -92,8 +120,7 @@ PowerBalance power_balance(const RadiosityMesh& mesh, const SolverState& state) 
   }
   // Southwell: what was shot and did not arrive escaped (an open scene) or fell on covered
   // elements. Gathering: what leaves the surfaces and does not arrive on any.
-  const bool shooting = state.shot_power != glm::dvec3(0.0);
-  balance.escaped = (shooting ? state.shot_power : leaving) - arrived;
+  balance.escaped = (state.shooting ? state.shot_power : leaving + state.light_power) - arrived;
   return balance;
 }
 

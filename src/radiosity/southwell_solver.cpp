@@ -19,7 +19,9 @@ class SouthwellSolver final : public Solver {
         params_(params),
         column_(mesh.elements.size()),
         patch_unshot_(mesh.patches.size(), glm::dvec3(0.0)) {
-    state_ = initial_state(mesh);
+    state_ = initial_state(mesh, form_factors);
+    state_.shooting = true;
+    state_.shot_power = state_.light_power;  // the lights were shot in initial_state
     for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
       const Element& e = mesh.elements[i];
       patch_unshot_[e.patch] += state_.unshot[i] * static_cast<double>(e.area);

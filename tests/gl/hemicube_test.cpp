@@ -246,5 +246,32 @@ TEST_F(HemicubeTest, ExactCoplanarCornellLightNeitherSpecklesNorLeaks) {
   }
 }
 
+TEST_F(HemicubeTest, PointLightsShootWithAFullCube) {
+  // B = ρ I cos θ / r² under a point light, from the six faces' solid angles.
+  Scene scene;
+  const int m = add_material(&scene, glm::vec3(0.5f));
+  add_quad(&scene, "floor", m, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+  Light light;
+  light.position = glm::vec3(0.1f, -0.2f, 0.7f);
+  light.intensity = 2.0f;
+  scene.lights.push_back(light);
+  // Each element is a raster of cube cells: at resolution 256 its edge cells alias by up to
+  // ±9 % on these 0.125 m elements, the mean stays exact; at 1024 every element is close.
+  for (int resolution : {256, 1024}) {
+    const Solved s = solve(scene, {0.25f, 2}, SolverMethod::southwell, resolution);
+    double got = 0.0, want = 0.0;
+    for (std::size_t i = 0; i < s.mesh.elements.size(); ++i) {
+      const glm::vec3 to_light = light.position - s.mesh.elements[i].center;
+      const double r = glm::length(to_light);
+      const double expected = 0.5 * 2.0 * (to_light.z / r) / (r * r);
+      got += s.state.radiosity[i].x * s.mesh.elements[i].area;
+      want += expected * s.mesh.elements[i].area;
+      EXPECT_NEAR(s.state.radiosity[i].x / expected, 1.0, resolution == 1024 ? 0.03 : 0.12)
+          << "element " << i << " at resolution " << resolution;
+    }
+    EXPECT_NEAR(got / want, 1.0, 0.005) << resolution;
+  }
+}
+
 }  // namespace
 }  // namespace radlab
