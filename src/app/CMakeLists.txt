@@ -1,6 +1,7 @@
 # app: the `radlab` command. Parses the command line in one place (cli_options), runs one
 # command, and turns radlab::Error into "error: SUBJECT: what is wrong" and exit 1.
 add_library(radlab_app_lib
+  bench_command.cpp
   cli_options.cpp
   radiosity_pipeline.cpp
   scene_setup.cpp

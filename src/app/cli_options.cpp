@@ -275,6 +275,15 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
                         "or .gltf");
   add_radiosity(solve_cmd, &solve_radiosity);
 
+  CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks: hemicube shots per second");
+  BenchOptions bench;
+  bench_cmd->add_option("scenes", bench.scenes, "Scenes (default: the Cornell box)");
+  bench_cmd->add_option("--out", bench.out, "Folder for results (hemicube.csv, report.md)")
+      ->required();
+  bench_cmd
+      ->add_option("--shots", bench.shots, "Hemicube shots timed per configuration (default 40)")
+      ->check(CLI::Range(1, 100000));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -319,6 +328,9 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     }
     if (render.scene.empty()) render.scene = RADLAB_DEFAULT_SCENE;
     result.command = render;
+  } else if (bench_cmd->parsed()) {
+    if (bench.scenes.empty()) bench.scenes.push_back(RADLAB_DEFAULT_SCENE);
+    result.command = bench;
   } else if (solve_cmd->parsed()) {
     const std::string problem = finish_radiosity(solve_radiosity, &solve.radiosity);
     if (!problem.empty()) return usage_error(problem);

@@ -78,8 +78,14 @@ struct SolveOptions {
   RadiosityOptions radiosity;
 };
 
+struct BenchOptions {
+  std::vector<std::string> scenes;  // default: the Cornell box
+  std::string out;                  // DIR for results
+  int shots = 40;                   // hemicube shots timed per configuration
+};
+
 struct ParsedCommandLine {
-  std::variant<std::monostate, ViewOptions, RenderOptions, SolveOptions> command;
+  std::variant<std::monostate, ViewOptions, RenderOptions, SolveOptions, BenchOptions> command;
   int exit_code = 0;   // meaningful when command is monostate: help/version (0), usage (2)
   std::string output;  // what to print for help, version or a usage error
 };

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "app/bench_command.h"
 #include "app/cli_options.h"
 #include "app/render_command.h"
 #include "app/solve_command.h"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
     if (const auto* render = std::get_if<RenderOptions>(&parsed.command))
       return run_render(*render);
     if (const auto* solve = std::get_if<SolveOptions>(&parsed.command)) return run_solve(*solve);
+    if (const auto* bench = std::get_if<BenchOptions>(&parsed.command)) return run_bench(*bench);
     return run_view(std::get<ViewOptions>(parsed.command));
   } catch (const Error& e) {
     std::fprintf(stderr, "error: %s: %s\n", e.subject().c_str(), e.what());

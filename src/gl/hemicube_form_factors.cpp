@@ -1,6 +1,7 @@
 #include "gl/hemicube_form_factors.h"
 
 #include <cassert>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -75,6 +76,12 @@ class HemicubeFormFactors final : public FormFactors {
                    ? 0.0f
                    : static_cast<float>(sums[i] / kFixedOne * 4.0 * std::numbers::pi / e.area);
     }
+  }
+
+  // The rasteriser's limit for a shot: the five faces drawn and their ids read back.
+  void draw_and_read_ids(int patch) {
+    const Patch& p = mesh_.patches[patch];
+    render(p.center, p.normal, kElements, /*reduce=*/false);
   }
 
   void to_patches(int element, std::span<float> out) override {
@@ -187,7 +194,7 @@ class HemicubeFormFactors final : public FormFactors {
   // Renders the five faces from just above `center` and returns the summed delta form factor
   // of every receiver, in fixed point.
   const std::vector<std::uint32_t>& render(const glm::vec3& center, const glm::vec3& normal,
-                                           Receivers receivers) {
+                                           Receivers receivers, bool reduce = true) {
     glm::vec3 t, b;
     basis(normal, &t, &b);
     if (params_.jitter) {
@@ -209,7 +216,7 @@ class HemicubeFormFactors final : public FormFactors {
                            {-t, normal, side, n_ + h, h},
                            {b, normal, side, 2 * n_, h},
                            {-b, normal, side, 2 * n_ + h, h}};
-    return draw_and_reduce(hemicube_, center + lift * normal, faces, receivers);
+    return draw_and_reduce(hemicube_, center + lift * normal, faces, receivers, reduce);
   }
 
   // Six full faces around a point light: the solid angle (over 4π) each receiver subtends.
@@ -227,7 +234,7 @@ class HemicubeFormFactors final : public FormFactors {
   template <std::size_t kFaces>
   const std::vector<std::uint32_t>& draw_and_reduce(const Atlas& atlas, const glm::vec3& eye,
                                                     const Face (&faces)[kFaces],
-                                                    Receivers receivers) {
+                                                    Receivers receivers, bool reduce = true) {
     glBindFramebuffer(GL_FRAMEBUFFER, atlas.framebuffer);
     const GLuint zero[4] = {0, 0, 0, 0};
     const float far_depth = 1.0f;
@@ -251,6 +258,13 @@ class HemicubeFormFactors final : public FormFactors {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     RADLAB_CHECK_GL("hemicube faces");
 
+    if (!reduce) {
+      // The benchmark's bare loop: the whole id buffer back to the CPU, summed nowhere.
+      ids_.resize(static_cast<std::size_t>(n_) * atlas.height);
+      glGetTextureImage(atlas.ids, 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                        static_cast<GLsizei>(ids_.size() * 4), ids_.data());
+      return ids_;
+    }
     // The reduction: Σ ΔF per id, on the GPU.
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
     glClearNamedBufferData(sums_buffer_, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, zero);
@@ -259,7 +273,8 @@ class HemicubeFormFactors final : public FormFactors {
     glBindImageTexture(0, atlas.ids, 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, atlas.weights);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sums_buffer_);
-    glDispatchCompute((n_ + 15) / 16, (atlas.height + 15) / 16, 1);
+    constexpr int kStrip = 16, kGroup = 8;  // as in shaders/hemicube_reduce.comp
+    glDispatchCompute((n_ / kStrip + kGroup - 1) / kGroup, (atlas.height + kGroup - 1) / kGroup, 1);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     glGetNamedBufferSubData(sums_buffer_, 0, sums_.size() * 4, sums_.data());
     RADLAB_CHECK_GL("hemicube reduction");
@@ -280,6 +295,7 @@ class HemicubeFormFactors final : public FormFactors {
   Atlas cube_;  // made when a point light first shoots
   GLuint sums_buffer_ = 0;
   std::vector<std::uint32_t> sums_;
+  std::vector<std::uint32_t> ids_;
 };
 
 }  // namespace
@@ -330,6 +346,25 @@ std::vector<double> cube_solid_angles(int n) {
   }
   for (double& v : w) v /= total;
   return w;
+}
+
+HemicubeSpeed measure_hemicube_speed(const RadiosityMesh& mesh, const HemicubeParams& params,
+                                     int shots) {
+  HemicubeFormFactors hemicube(mesh, params);
+  std::vector<float> column(mesh.elements.size());
+  using clock = std::chrono::steady_clock;
+  auto rate = [&](auto&& shot) {
+    shot(0);  // warm-up: shader compilation and first allocations stay out of the timing
+    glFinish();
+    const auto start = clock::now();
+    for (int k = 0; k < shots; ++k) shot(static_cast<int>((k * 7919u) % mesh.patches.size()));
+    glFinish();
+    return shots / std::chrono::duration<double>(clock::now() - start).count();
+  };
+  HemicubeSpeed speed;
+  speed.bare_loop_per_second = rate([&](int p) { hemicube.draw_and_read_ids(p); });
+  speed.shots_per_second = rate([&](int p) { hemicube.from_patch(p, column); });
+  return speed;
 }
 
 std::unique_ptr<FormFactors> make_hemicube_form_factors(const RadiosityMesh& mesh,

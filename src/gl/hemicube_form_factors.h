@@ -21,6 +21,16 @@ struct HemicubeParams {
 std::unique_ptr<FormFactors> make_hemicube_form_factors(const RadiosityMesh& mesh,
                                                         const HemicubeParams& params);
 
+// Shots per second from random patches, with the real path (five faces, the GPU reduction,
+// one value per element read back) and with the bare loop that only draws the five faces and
+// reads the whole id buffer back: the rasteriser's limit. Needs a current context.
+struct HemicubeSpeed {
+  double shots_per_second = 0.0;
+  double bare_loop_per_second = 0.0;
+};
+HemicubeSpeed measure_hemicube_speed(const RadiosityMesh& mesh, const HemicubeParams& params,
+                                     int shots);
+
 // The delta form factors of one hemicube, normalised to sum to 1, in the atlas layout the
 // renderer uses: the top face (N × N) in rows [0, N), then the four half side faces (N × N/2)
 // stacked above it, each with its horizon at its bottom row. Row-major, N wide, 3N tall.

@@ -221,5 +221,23 @@ TEST(RenderRadiosity, CornellBoxMatchesGoldenThroughCompare) {
   EXPECT_EQ(early.exit_code, 3) << early.output;
 }
 
+TEST(BenchCli, HemicubeSuiteWritesItsTables) {
+  const auto dir = testing::fresh_output_dir();
+  const CommandRun run = run_radlab("bench --out " + (dir / "bench").string() + " --shots 1");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream csv(dir / "bench" / "hemicube.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "scene,elements,patches,resolution,shots_per_s,bare_loop_per_s,ratio");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) {
+    ++rows;
+    EXPECT_NE(line.find("cornell_box.gltf"), std::string::npos) << line;
+  }
+  EXPECT_EQ(rows, 6);  // about 5k and 20k elements, resolutions 128, 256, 512
+  EXPECT_TRUE(std::filesystem::exists(dir / "bench" / "report.md"));
+  EXPECT_EQ(run_radlab("bench").exit_code, 2);  // --out is required
+}
+
 }  // namespace
 }  // namespace radlab

@@ -1,0 +1,110 @@
+#include "app/bench_command.h"
+
+#include <unistd.h>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "app/scene_setup.h"
+#include "core/error.h"
+#include "gl/gl_context.h"
+#include "gl/hemicube_form_factors.h"
+#include "radiosity/covered_elements.h"
+#include "radiosity/radiosity_mesh.h"
+#include "raytrace/embree_ray_queries.h"
+
+namespace radlab {
+namespace {
+
+struct HemicubeRow {
+  std::string scene;
+  std::size_t elements = 0, patches = 0;
+  int resolution = 0;
+  HemicubeSpeed speed;
+};
+
+// A mesh of about `target` elements: element count goes as 1/L².
+RadiosityMesh mesh_near(const Scene& scene, std::size_t target) {
+  MeshingParams params;
+  params.patch_size = default_patch_size(scene);
+  RadiosityMesh mesh = build_radiosity_mesh(scene, params);
+  params.patch_size *=
+      static_cast<float>(std::sqrt(static_cast<double>(mesh.elements.size()) / target));
+  return build_radiosity_mesh(scene, params);
+}
+
+// The hemicube suite (issue 4): shots per second on the real path against the bare loop that
+// only draws the five faces and reads the ids back.
+std::vector<HemicubeRow> hemicube_suite(const BenchOptions& options) {
+  const auto context = create_headless_context();
+  std::vector<HemicubeRow> rows;
+  const bool progress = isatty(STDERR_FILENO);
+  for (const std::string& path : options.scenes) {
+    const Scene scene = load_scene_for_command(path);
+    const auto rays = build_embree_ray_queries(scene);
+    const float radius = scene_bounds(scene).radius();
+    for (std::size_t target : {std::size_t{5000}, std::size_t{20000}}) {
+      RadiosityMesh mesh = mesh_near(scene, target);
+      mark_covered_elements(&mesh, *rays, radius);
+      for (int resolution : {128, 256, 512}) {
+        if (progress) {
+          std::fprintf(stderr, "\rbench: hemicube %zu elements, resolution %d   ",
+                       mesh.elements.size(), resolution);
+        }
+        HemicubeRow row;
+        row.scene = path;
+        row.elements = mesh.elements.size();
+        row.patches = mesh.patches.size();
+        row.resolution = resolution;
+        row.speed =
+            measure_hemicube_speed(mesh, HemicubeParams{resolution, false, radius}, options.shots);
+        rows.push_back(row);
+      }
+    }
+  }
+  if (progress) std::fprintf(stderr, "\r%60s\r", "");
+  return rows;
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw Error(path.string(), "cannot write");
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& options) {
+  std::error_code ec;
+  std::filesystem::create_directories(options.out, ec);
+  if (ec) throw Error(options.out, "cannot create the output folder: " + ec.message());
+
+  const std::vector<HemicubeRow> rows = hemicube_suite(options);
+  std::string csv = "scene,elements,patches,resolution,shots_per_s,bare_loop_per_s,ratio\n";
+  std::string md =
+      "# radlab bench\n\n## Hemicube shots per second\n\nThe real path (five faces, GPU "
+      "reduction, one value per element read back) against the bare loop that draws the five "
+      "faces and reads the whole id buffer back. Goal: ratio >= 0.9.\n\n"
+      "| scene | elements | patches | resolution | shots/s | bare loop/s | ratio |\n"
+      "|---|---|---|---|---|---|---|\n";
+  char line[512];
+  for (const HemicubeRow& r : rows) {
+    const double ratio = r.speed.shots_per_second / r.speed.bare_loop_per_second;
+    std::snprintf(line, sizeof line, "%s,%zu,%zu,%d,%.2f,%.2f,%.3f\n", r.scene.c_str(), r.elements,
+                  r.patches, r.resolution, r.speed.shots_per_second, r.speed.bare_loop_per_second,
+                  ratio);
+    csv += line;
+    std::snprintf(line, sizeof line, "| %s | %zu | %zu | %d | %.1f | %.1f | %.2f |\n",
+                  std::filesystem::path(r.scene).filename().c_str(), r.elements, r.patches,
+                  r.resolution, r.speed.shots_per_second, r.speed.bare_loop_per_second, ratio);
+    md += line;
+    std::fputs(line, stdout);
+  }
+  write_text(std::filesystem::path(options.out) / "hemicube.csv", csv);
+  write_text(std::filesystem::path(options.out) / "report.md", md);
+  std::printf("wrote %s/hemicube.csv and %s/report.md\n", options.out.c_str(), options.out.c_str());
+  return 0;
+}
+
+}  // namespace radlab
