@@ -105,7 +105,7 @@ struct RadiosityStrings {
 void add_radiosity(CLI::App* app, RadiosityStrings* s) {
   app->add_option("--method", s->method, "southwell (default), gauss-seidel, jacobi or direct");
   app->add_option("--form-factors", s->form_factors,
-                  "raycast (default; Embree shadow rays), hemicube (OpenGL) or analytic (no "
+                  "hemicube (default; OpenGL), raycast (Embree shadow rays) or analytic (no "
                   "occlusion)");
   app->add_option("--hemicube-res", s->hemicube_res,
                   "Hemicube resolution: cells across the top face, 16-1024, even (default 256)");
@@ -143,7 +143,9 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     o->form_factors = FormFactorMethod::hemicube;
   } else if (s.form_factors == "analytic") {
     o->form_factors = FormFactorMethod::analytic;
-  } else if (!s.form_factors.empty() && s.form_factors != "raycast") {
+  } else if (s.form_factors == "raycast") {
+    o->form_factors = FormFactorMethod::raycast;
+  } else if (!s.form_factors.empty()) {
     return "--form-factors must be raycast, hemicube or analytic";
   }
   if (s.patch_size) {

@@ -34,7 +34,7 @@ enum class FormFactorMethod { hemicube, raycast, analytic };
 // How `solve` and `render --mode radiosity` solve: meshing, form factors, solver, stopping.
 struct RadiosityOptions {
   MeshingParams meshing;
-  FormFactorMethod form_factors = FormFactorMethod::raycast;
+  FormFactorMethod form_factors = FormFactorMethod::hemicube;
   int shadow_rays = 16;
   int hemicube_resolution = 256;
   bool hemicube_jitter = false;

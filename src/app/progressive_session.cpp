@@ -16,6 +16,9 @@ ProgressiveSession::ProgressiveSession(const Scene& scene, const RadiosityOption
   rays_ = build_embree_ray_queries(scene);
   const float radius = scene_bounds(scene).radius();
   mark_covered_elements(&mesh_, *rays_, radius);
+  if (options.form_factors == FormFactorMethod::hemicube && !gl_context_is_current()) {
+    context_ = create_headless_context();
+  }
   form_factors_ = make_form_factors(mesh_, *rays_, options, radius);
   reset();
 }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "app/cli_options.h"
+#include "gl/gl_context.h"
 #include "radiosity/form_factors.h"
 #include "radiosity/radiosity_mesh.h"
 #include "radiosity/solver.h"
@@ -15,8 +16,8 @@ namespace radlab {
 
 // Progressive refinement as the viewer runs it: the solver advances inside the frame loop for
 // at most a time budget per frame, so the window stays responsive while the picture converges.
-// No GL here (the hemicube, when chosen, uses whatever context is current), so the frame
-// logic is tested without a window.
+// The hemicube draws in whatever context is current (the viewer's window), or in a headless
+// one of its own, so the frame logic is tested without a window.
 class ProgressiveSession {
  public:
   ProgressiveSession(const Scene& scene, const RadiosityOptions& options);
@@ -42,6 +43,9 @@ class ProgressiveSession {
  private:
   const Scene& scene_;
   RadiosityOptions options_;
+  // The hemicube's own context when none was current (tests, scripts); declared before the
+  // form factors so that it outlives their GL objects.
+  std::unique_ptr<GlContext> context_;
   RadiosityMesh mesh_;
   std::unique_ptr<RayQueries> rays_;
   std::unique_ptr<FormFactors> form_factors_;

@@ -56,8 +56,8 @@ TEST(SolveCli, ReportHasEveryContractField) {
     EXPECT_TRUE(r.contains(key)) << key;
   }
   EXPECT_EQ(r["method"], "southwell");
-  EXPECT_EQ(r["form_factors"], "raycast");
-  EXPECT_TRUE(r["hemicube_res"].is_null());
+  EXPECT_EQ(r["form_factors"], "hemicube");  // the default
+  EXPECT_EQ(r["hemicube_res"], 256);
   EXPECT_EQ(r["ambient"], true);
   EXPECT_TRUE(r["converged"].get<bool>());
   EXPECT_LE(r["unshot_fraction"].get<double>(), 1e-3);
@@ -118,6 +118,18 @@ TEST(SolveCli, ParallelPlatesReportRhoTimesEmissionTimesFormFactor) {
   const double e = r["surfaces"][1]["emission"][0].get<double>();
   EXPECT_NEAR(e, std::numbers::pi, 1e-5);
   EXPECT_NEAR(r["surfaces"][0]["radiosity"][0].get<double>() / (0.5 * e * f), 1.0, 0.01);
+}
+
+TEST(SolveCli, RaycastReportsNoHemicubeResolution) {
+  const auto dir = testing::fresh_output_dir();
+  const auto report = dir / "r.json";
+  ASSERT_EQ(run_radlab("solve " + kFurnace + " --report " + report.string() +
+                       " --form-factors raycast --hemicube-res 64")
+                .exit_code,
+            0);
+  const nlohmann::json r = read_json(report);
+  EXPECT_EQ(r["form_factors"], "raycast");
+  EXPECT_TRUE(r["hemicube_res"].is_null());
 }
 
 TEST(SolveCli, StepsAndTimeLimitStopEarly) {
