@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/image_io.h"
+#include "radiosity/howell_view_factors.h"
 #include "test_output.h"
 
 namespace radlab {
@@ -103,11 +104,7 @@ TEST(SolveCli, FurnaceReportsEmissionOverOneMinusReflectance) {
 
 TEST(SolveCli, ParallelPlatesReportRhoTimesEmissionTimesFormFactor) {
   // assets/parallel_plates.gltf: unit squares one apart; Howell C-11 with X = Y = 1.
-  const double x = 1.0;
-  const double f =
-      2.0 / (std::numbers::pi * x * x) *
-      (std::log((1 + x * x) / std::sqrt(1 + 2 * x * x)) +
-       2 * x * std::sqrt(1 + x * x) * std::atan(x / std::sqrt(1 + x * x)) - 2 * x * std::atan(x));
+  const double f = testing::parallel_rectangles(1.0, 1.0, 1.0);
   const auto dir = testing::fresh_output_dir();
   const auto report = dir / "r.json";
   const CommandRun run = run_radlab("solve " RADLAB_ASSETS_DIR "/parallel_plates.gltf --report " +

@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "gl/gl_context.h"
 #include "radiosity/covered_elements.h"
+#include "radiosity/howell_view_factors.h"
 #include "radiosity/radiosity_result.h"
 #include "radiosity/radiosity_test_scenes.h"
 #include "radiosity/solve_run.h"
@@ -68,6 +69,22 @@ class HemicubeTest : public ::testing::Test {
     out.state = solver->state();
     out.surfaces = surface_radiosity(scene, out.mesh, out.state.radiosity);
     return out;
+  }
+
+  // The same scene through the ray-cast back end, for comparison.
+  static std::vector<SurfaceRadiosity> raycast_surfaces(const Scene& scene,
+                                                        const MeshingParams& meshing,
+                                                        int shadow_rays, double tolerance) {
+    RadiosityMesh mesh = build_radiosity_mesh(scene, meshing);
+    const auto rays = build_embree_ray_queries(scene);
+    const float radius = scene_bounds(scene).radius();
+    mark_covered_elements(&mesh, *rays, radius);
+    auto ff = make_raycast_form_factors(mesh, *rays, {shadow_rays, radius});
+    auto solver = make_solver(mesh, *ff, SolverParams{});
+    StopCriteria stop;
+    stop.tolerance = tolerance;
+    run_solver(*solver, mesh, stop, std::chrono::steady_clock::now());
+    return surface_radiosity(scene, mesh, solver->state().radiosity);
   }
 
   static double receiver_form_factor(const Scene& scene, SolverMethod method, int resolution) {
@@ -130,12 +147,7 @@ TEST_F(HemicubeTest, FurnaceWithinHalfAPercent) {
 
 TEST_F(HemicubeTest, ParallelOpposedRectanglesWithinTwoPercent) {
   const double a = 1.0, b = 0.5, c = 0.4;
-  const double X = a / c, Y = b / c;
-  const double f = 2.0 / (kPi * X * Y) *
-                   (std::log(std::sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y))) +
-                    X * std::sqrt(1 + Y * Y) * std::atan(X / std::sqrt(1 + Y * Y)) +
-                    Y * std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) -
-                    X * std::atan(X) - Y * std::atan(Y));
+  const double f = testing::parallel_rectangles(a, b, c);
   Scene scene = two_surfaces();
   add_quad(&scene, "receiver", 1, {0, 0, 0}, {1, 0, 0}, {1, 0.5f, 0}, {0, 0.5f, 0});
   add_quad(&scene, "emitter", 0, {0, 0, 0.4f}, {0, 0.5f, 0.4f}, {1, 0.5f, 0.4f}, {1, 0, 0.4f});
@@ -146,14 +158,7 @@ TEST_F(HemicubeTest, ParallelOpposedRectanglesWithinTwoPercent) {
 }
 
 TEST_F(HemicubeTest, PerpendicularRectanglesWithinTwoPercent) {
-  const double W = 0.6, H = 0.8;
-  const double a = (1 + W * W) * (1 + H * H) / (1 + W * W + H * H);
-  const double b = W * W * (1 + W * W + H * H) / ((1 + W * W) * (W * W + H * H));
-  const double c = H * H * (1 + H * H + W * W) / ((1 + H * H) * (H * H + W * W));
-  const double f = 1.0 / (kPi * W) *
-                   (W * std::atan(1 / W) + H * std::atan(1 / H) -
-                    std::sqrt(H * H + W * W) * std::atan(1 / std::sqrt(H * H + W * W)) +
-                    0.25 * std::log(a * std::pow(b, W * W) * std::pow(c, H * H)));
+  const double f = testing::perpendicular_rectangles(1.0, 0.6, 0.8);
   Scene scene = two_surfaces();
   add_quad(&scene, "receiver", 1, {0, 0, 0}, {1, 0, 0}, {1, 0.6f, 0}, {0, 0.6f, 0});
   add_quad(&scene, "emitter", 0, {0, 0, 0}, {0, 0, 0.8f}, {1, 0, 0.8f}, {1, 0, 0});
@@ -162,9 +167,7 @@ TEST_F(HemicubeTest, PerpendicularRectanglesWithinTwoPercent) {
 
 TEST_F(HemicubeTest, CoaxialDisksWithinTwoPercent) {
   const double r1 = 0.5, r2 = 0.3, h = 0.4;
-  const double R1 = r1 / h, R2 = r2 / h;
-  const double X = 1 + (1 + R2 * R2) / (R1 * R1);
-  const double f = 0.5 * (X - std::sqrt(X * X - 4 * (R2 / R1) * (R2 / R1)));
+  const double f = testing::coaxial_disks(r1, r2, h);
   Scene scene = two_surfaces();
   add_disk(&scene, "receiver", 1, {0, 0, 0}, r1, true, 48);
   add_disk(&scene, "emitter", 0, {0, 0, static_cast<float>(h)}, r2, false, 48);
@@ -181,15 +184,7 @@ TEST_F(HemicubeTest, AgreesWithRaycastOnTheCornellBox) {
   add_quad(&scene, "panel", white, {0.3f, 0.5f, 0.3f}, {0.3f, 0.5f, 0.7f}, {0.7f, 0.5f, 0.7f},
            {0.7f, 0.5f, 0.3f});
   const Solved hemi = solve(scene, {0.25f, 2}, SolverMethod::southwell, 256, 1e-4);
-  RadiosityMesh mesh = build_radiosity_mesh(scene, {0.25f, 2});
-  const auto rays = build_embree_ray_queries(scene);
-  mark_covered_elements(&mesh, *rays, scene_bounds(scene).radius());
-  auto ray_ff = make_raycast_form_factors(mesh, *rays, {64, scene_bounds(scene).radius()});
-  auto solver = make_solver(mesh, *ray_ff, SolverParams{});
-  StopCriteria stop;
-  stop.tolerance = 1e-4;
-  run_solver(*solver, mesh, stop, std::chrono::steady_clock::now());
-  const auto ray = surface_radiosity(scene, mesh, solver->state().radiosity);
+  const auto ray = raycast_surfaces(scene, {0.25f, 2}, 64, 1e-4);
   for (std::size_t s = 0; s < ray.size(); ++s) {
     EXPECT_NEAR(hemi.surfaces[s].radiosity.x / ray[s].radiosity.x, 1.0, 0.03) << ray[s].name;
   }
@@ -230,16 +225,7 @@ TEST_F(HemicubeTest, ExactCoplanarCornellLightNeitherSpecklesNorLeaks) {
     EXPECT_NEAR(ratios[k], median, near_light[k] ? 0.04 : 0.1) << "an outlier: element " << k;
   }
 
-  RadiosityMesh mesh = build_radiosity_mesh(exact, {0.1f, 2});
-  const auto rays = build_embree_ray_queries(exact);
-  const float radius = scene_bounds(exact).radius();
-  mark_covered_elements(&mesh, *rays, radius);
-  auto ray_ff = make_raycast_form_factors(mesh, *rays, {16, radius});
-  auto solver = make_solver(mesh, *ray_ff, SolverParams{});
-  StopCriteria stop;
-  stop.tolerance = 1e-3;
-  run_solver(*solver, mesh, stop, std::chrono::steady_clock::now());
-  const auto ray = surface_radiosity(exact, mesh, solver->state().radiosity);
+  const auto ray = raycast_surfaces(exact, {0.1f, 2}, 16, 1e-3);
   for (std::size_t s = 0; s < ray.size(); ++s) {
     // A leak would light the ceiling directly, far beyond the near-field error allowed here.
     EXPECT_NEAR(b.surfaces[s].radiosity.x / ray[s].radiosity.x, 1.0, 0.05) << ray[s].name;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "howell_view_factors.h"
 #include "radiosity_test_scenes.h"
 #include "radiosity_test_support.h"
 
@@ -85,12 +86,7 @@ Scene two_surfaces() {
 TEST(ViewFactors, ParallelOpposedRectangles) {
   // Howell C-11: rectangles a × b, directly opposed at distance c.
   const double a = 1.0, b = 0.5, c = 0.4;
-  const double X = a / c, Y = b / c;
-  const double f = 2.0 / (kPi * X * Y) *
-                   (std::log(std::sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y))) +
-                    X * std::sqrt(1 + Y * Y) * std::atan(X / std::sqrt(1 + Y * Y)) +
-                    Y * std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) -
-                    X * std::atan(X) - Y * std::atan(Y));
+  const double f = testing::parallel_rectangles(a, b, c);
   Scene scene = two_surfaces();
   const float fa = a, fb = b, fc = c;
   add_quad(&scene, "receiver", 1, {0, 0, 0}, {fa, 0, 0}, {fa, fb, 0}, {0, fb, 0});     // faces +z
@@ -104,14 +100,7 @@ TEST(ViewFactors, PerpendicularRectanglesWithACommonEdge) {
   // Howell C-14: receiver w × l in the plane z = 0, emitter h × l in the plane y = 0, sharing
   // the edge of length l along x. H = h/l, W = w/l.
   const double l = 1.0, w = 0.6, h = 0.8;
-  const double H = h / l, W = w / l;
-  const double a = (1 + W * W) * (1 + H * H) / (1 + W * W + H * H);
-  const double b = W * W * (1 + W * W + H * H) / ((1 + W * W) * (W * W + H * H));
-  const double c = H * H * (1 + H * H + W * W) / ((1 + H * H) * (H * H + W * W));
-  const double f = 1.0 / (kPi * W) *
-                   (W * std::atan(1 / W) + H * std::atan(1 / H) -
-                    std::sqrt(H * H + W * W) * std::atan(1 / std::sqrt(H * H + W * W)) +
-                    0.25 * std::log(a * std::pow(b, W * W) * std::pow(c, H * H)));
+  const double f = testing::perpendicular_rectangles(l, w, h);
   Scene scene = two_surfaces();
   const float fl = l, fw = w, fh = h;
   add_quad(&scene, "receiver", 1, {0, 0, 0}, {fl, 0, 0}, {fl, fw, 0}, {0, fw, 0});  // faces +z
@@ -124,9 +113,7 @@ TEST(ViewFactors, PerpendicularRectanglesWithACommonEdge) {
 TEST(ViewFactors, CoaxialParallelDisks) {
   // Howell C-41: receiver radius r1, emitter radius r2, distance h.
   const double r1 = 0.5, r2 = 0.3, h = 0.4;
-  const double R1 = r1 / h, R2 = r2 / h;
-  const double X = 1 + (1 + R2 * R2) / (R1 * R1);
-  const double f = 0.5 * (X - std::sqrt(X * X - 4 * (R2 / R1) * (R2 / R1)));
+  const double f = testing::coaxial_disks(r1, r2, h);
   Scene scene = two_surfaces();
   add_disk(&scene, "receiver", 1, {0, 0, 0}, r1, true);
   add_disk(&scene, "emitter", 0, {0, 0, static_cast<float>(h)}, r2, false);
@@ -136,7 +123,7 @@ TEST(ViewFactors, CoaxialParallelDisks) {
 TEST(ViewFactors, DifferentialAreaToADisk) {
   // Howell B-13: a small area on the axis of a parallel disk, F = r²/(h² + r²).
   const double r = 0.5, h = 0.7;
-  const double f = r * r / (h * h + r * r);
+  const double f = testing::point_to_disk(r, h);
   Scene scene = two_surfaces();
   const float s = 0.01f;
   add_quad(&scene, "receiver", 1, {-s, -s, 0}, {s, -s, 0}, {s, s, 0}, {-s, s, 0});
