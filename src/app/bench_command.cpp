@@ -28,9 +28,8 @@ struct HemicubeRow {
 RadiosityMesh mesh_near(const Scene& scene, std::size_t target) {
   MeshingParams params;
   params.patch_size = default_patch_size(scene);
-  RadiosityMesh mesh = build_radiosity_mesh(scene, params);
   params.patch_size *=
-      static_cast<float>(std::sqrt(static_cast<double>(mesh.elements.size()) / target));
+      static_cast<float>(std::sqrt(estimate_element_count(scene, params) / target));
   return build_radiosity_mesh(scene, params);
 }
 

@@ -34,7 +34,8 @@ bool parse_size(const std::string& text, int* width, int* height) {
   int w = 0, h = 0;
   if (!(in >> w >> x >> h) || (x != 'x' && x != 'X')) return false;
   in >> std::ws;
-  if (!in.eof() || w < 1 || h < 1 || w > 16384 || h > 16384) return false;
+  // 8192² pixels of RGB float still fit one GL read-back (under 2^31 bytes).
+  if (!in.eof() || w < 1 || h < 1 || w > 8192 || h > 8192) return false;
   *width = w;
   *height = h;
   return true;
@@ -62,7 +63,7 @@ void add_common(CLI::App* app, CommonStrings* s, CameraOptions* camera, bool wit
 std::string finish_common(const CommonStrings& s, CameraOptions* camera, DisplaySettings* display,
                           int* width, int* height) {
   if (!s.size.empty() && !parse_size(s.size, width, height)) {
-    return "--size must be WxH with 1 <= W, H <= 16384, e.g. 512x512";
+    return "--size must be WxH with 1 <= W, H <= 8192, e.g. 512x512";
   }
   if (!s.eye.empty()) {
     glm::vec3 v;
@@ -186,6 +187,13 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     return "--ambient must be on or off";
   if (!s.overshooting.empty() && !parse_on_off(s.overshooting, &o->solver.overshooting)) {
     return "--overshooting must be on or off";
+  }
+  // Jacobi and Gauss–Seidel never finish by themselves: a zero tolerance needs another stop.
+  const bool gathering =
+      o->solver.method == SolverMethod::jacobi || o->solver.method == SolverMethod::gauss_seidel;
+  if (gathering && o->stop.tolerance <= 0.0 && o->stop.max_steps == 0 &&
+      o->stop.time_limit_s <= 0.0) {
+    return "--tolerance 0 with jacobi or gauss-seidel needs --steps or --time-limit";
   }
   return "";
 }

@@ -42,6 +42,7 @@ struct RadiosityOptions {
   StopCriteria stop;
   bool ambient = true;
   std::size_t matrix_memory_budget = std::size_t{4} << 30;  // Jacobi, Gauss–Seidel, direct
+  std::size_t max_elements = 4'000'000;                     // about 1 GB of mesh
 };
 
 const char* form_factor_method_name(FormFactorMethod method);

@@ -12,7 +12,7 @@ namespace radlab {
 
 ProgressiveSession::ProgressiveSession(const Scene& scene, const RadiosityOptions& options)
     : scene_(scene), options_(options) {
-  mesh_ = build_radiosity_mesh(scene, options.meshing);
+  mesh_ = build_mesh_within_limits(scene, options);
   rays_ = build_embree_ray_queries(scene);
   const float radius = scene_bounds(scene).radius();
   mark_covered_elements(&mesh_, *rays_, radius);

@@ -25,6 +25,19 @@ std::string gib(std::size_t bytes) {
 
 }  // namespace
 
+RadiosityMesh build_mesh_within_limits(const Scene& scene, const RadiosityOptions& options) {
+  const double elements = estimate_element_count(scene, options.meshing);
+  if (elements > static_cast<double>(options.max_elements)) {
+    char count[32];
+    std::snprintf(count, sizeof count, "%.3g", elements);
+    throw Error(scene.source, std::string("meshing would make ") + count +
+                                  " elements, over the limit of " +
+                                  std::to_string(options.max_elements) +
+                                  "; use a larger --patch-size or fewer --elements-per-patch");
+  }
+  return build_radiosity_mesh(scene, options.meshing);
+}
+
 std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const RayQueries& rays,
                                                const RadiosityOptions& options,
                                                float scene_radius) {
@@ -44,7 +57,7 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
                                  std::chrono::steady_clock::time_point started) {
   RadiosityOutcome out;
   const auto mesh_start = std::chrono::steady_clock::now();
-  out.mesh = build_radiosity_mesh(scene, options.meshing);
+  out.mesh = build_mesh_within_limits(scene, options);
   const std::unique_ptr<RayQueries> rays = build_embree_ray_queries(scene);
   const float radius = scene_bounds(scene).radius();
   out.covered_elements = mark_covered_elements(&out.mesh, *rays, radius);

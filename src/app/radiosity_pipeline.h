@@ -26,6 +26,10 @@ struct RadiosityOutcome {
   double solve_seconds = 0.0;  // form factors and iterations
 };
 
+// The mesh the options ask for. Throws Error(scene file) when it would have more elements than
+// options.max_elements.
+RadiosityMesh build_mesh_within_limits(const Scene& scene, const RadiosityOptions& options);
+
 // The form-factor back end the options ask for. The hemicube needs a current GL context.
 std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const RayQueries& rays,
                                                const RadiosityOptions& options, float scene_radius);

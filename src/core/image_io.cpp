@@ -109,7 +109,8 @@ Image read_pfm(const std::string& path) {
   double scale = 0;
   in >> magic >> width >> height >> scale;
   if (!in || magic != "PF") throw Error(path, "not a colour PFM file");
-  if (width <= 0 || height <= 0 || width * height > (1LL << 28)) {
+  if (width <= 0 || height <= 0 || width > (1LL << 28) || height > (1LL << 28) ||
+      width * height > (1LL << 28)) {
     throw Error(path, "PFM image size is out of range");
   }
   if (scale >= 0) throw Error(path, "big-endian PFM is not supported");

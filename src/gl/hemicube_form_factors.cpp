@@ -3,9 +3,11 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
+#include <glm/common.hpp>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
@@ -39,6 +41,12 @@ class HemicubeFormFactors final : public FormFactors {
     assert(n_ >= 16 && n_ % 2 == 0);
     create_geometry();
     create_targets();
+    lo_ = glm::vec3(std::numeric_limits<float>::max());
+    hi_ = glm::vec3(std::numeric_limits<float>::lowest());
+    for (const glm::vec3& v : mesh.positions) {
+      lo_ = glm::min(lo_, v);
+      hi_ = glm::max(hi_, v);
+    }
     RADLAB_CHECK_GL("HemicubeFormFactors");
   }
 
@@ -56,7 +64,7 @@ class HemicubeFormFactors final : public FormFactors {
   void from_patch(int patch, std::span<float> out) override {
     assert(out.size() == mesh_.elements.size());
     const Patch& p = mesh_.patches[patch];
-    const std::vector<std::uint32_t>& sums = render(p.center, p.normal, kElements);
+    const std::vector<std::uint32_t>& sums = render(shooting_center(p), p.normal, kElements);
     // The hemicube measures F(patch → element); the solvers want F(element → patch), which
     // reciprocity gives: F(i → p) = F(p → i) · A_p / A_i.
     for (std::size_t i = 0; i < out.size(); ++i) {
@@ -78,10 +86,24 @@ class HemicubeFormFactors final : public FormFactors {
     }
   }
 
+  // Where a patch shoots from: the centre of its uncovered part, so that a patch half under a
+  // box or a light does not look out from inside it (and lose all it shoots).
+  glm::vec3 shooting_center(const Patch& p) const {
+    glm::vec3 sum(0.0f);
+    float area = 0.0f;
+    for (std::uint32_t i = p.first_element; i < p.first_element + p.element_count; ++i) {
+      const Element& e = mesh_.elements[i];
+      if (e.covered) continue;
+      sum += e.area * e.center;
+      area += e.area;
+    }
+    return area > 0.0f ? sum / area : p.center;
+  }
+
   // The rasteriser's limit for a shot: the five faces drawn and their ids read back.
   void draw_and_read_ids(int patch) {
     const Patch& p = mesh_.patches[patch];
-    render(p.center, p.normal, kElements, /*reduce=*/false);
+    render(shooting_center(p), p.normal, kElements, /*reduce=*/false);
   }
 
   void to_patches(int element, std::span<float> out) override {
@@ -222,8 +244,15 @@ class HemicubeFormFactors final : public FormFactors {
   // Six full faces around a point light: the solid angle (over 4π) each receiver subtends.
   const std::vector<std::uint32_t>& render_cube(const glm::vec3& eye) {
     if (cube_.framebuffer == 0) cube_ = create_atlas(n_, cube_solid_angles(n_));
+    // A light may stand outside the surfaces' bounds: the far plane reaches their far corner.
+    float far_plane = 0.0f;
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec3 corner((c & 1) ? hi_.x : lo_.x, (c & 2) ? hi_.y : lo_.y,
+                             (c & 4) ? hi_.z : lo_.z);
+      far_plane = std::max(far_plane, glm::length(corner - eye));
+    }
     const float d = params_.scene_radius * 5e-5f;
-    const glm::mat4 full = glm::frustum(-d, d, -d, d, d, params_.scene_radius * 2.5f);
+    const glm::mat4 full = glm::frustum(-d, d, -d, d, d, std::max(far_plane * 1.01f, 2.0f * d));
     const glm::vec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
     const Face faces[6] = {{x, y, full, 0, n_},       {-x, y, full, n_, n_},
                            {z, y, full, 2 * n_, n_},  {-z, y, full, 3 * n_, n_},
@@ -274,7 +303,8 @@ class HemicubeFormFactors final : public FormFactors {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, atlas.weights);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sums_buffer_);
     constexpr int kStrip = 16, kGroup = 8;  // as in shaders/hemicube_reduce.comp
-    glDispatchCompute((n_ / kStrip + kGroup - 1) / kGroup, (atlas.height + kGroup - 1) / kGroup, 1);
+    glDispatchCompute((n_ + kStrip * kGroup - 1) / (kStrip * kGroup),
+                      (atlas.height + kGroup - 1) / kGroup, 1);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     glGetNamedBufferSubData(sums_buffer_, 0, sums_.size() * 4, sums_.data());
     RADLAB_CHECK_GL("hemicube reduction");
@@ -291,6 +321,7 @@ class HemicubeFormFactors final : public FormFactors {
   GLuint vertex_buffers_[3] = {0, 0, 0};  // positions, element ids, patch ids
   GLsizei vertex_count_ = 0;
   GLsizei first_emitter_vertex_ = 0;
+  glm::vec3 lo_{0.0f}, hi_{0.0f};  // the receivers' bounds
   Atlas hemicube_;
   Atlas cube_;  // made when a point light first shoots
   GLuint sums_buffer_ = 0;

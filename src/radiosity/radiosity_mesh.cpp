@@ -150,8 +150,11 @@ void finish_element(const RadiosityMesh& mesh, Element* e) {
   }
 }
 
-int segments(float length, float patch_size) {
-  return std::max(1, static_cast<int>(std::ceil(length / patch_size - 1e-4f)));
+// Patches along an edge; clamped far above any count that could be built, so that the element
+// estimate below stays finite for absurd patch sizes.
+long long segments(float length, float patch_size) {
+  const double n = std::ceil(static_cast<double>(length) / patch_size - 1e-4);
+  return static_cast<long long>(std::clamp(n, 1.0, 1e9));
 }
 
 glm::vec3 bilinear(const std::array<glm::vec3, 4>& q, float u, float v) {
@@ -166,11 +169,9 @@ struct PendingElement {
   long long patch_key;
 };
 
-void subdivide_quad(const Face& f, float patch_size, int k, VertexWelder* welder,
+void subdivide_quad(const Face& f, int nu, int nv, int k, VertexWelder* welder,
                     std::vector<PendingElement>* out) {
   const auto& q = f.corners;
-  const int nu = segments(std::max(glm::length(q[1] - q[0]), glm::length(q[2] - q[3])), patch_size);
-  const int nv = segments(std::max(glm::length(q[3] - q[0]), glm::length(q[2] - q[1])), patch_size);
   const int NU = nu * k, NV = nv * k;
   const glm::vec3 normal = glm::normalize(glm::cross(q[2] - q[0], q[3] - q[1]));
   std::vector<std::uint32_t> grid((NU + 1) * (NV + 1));
@@ -275,7 +276,62 @@ void add_face(int surface, std::vector<PendingElement>& pending, RadiosityMesh* 
   }
 }
 
+// How one surface is split: patches along each face's two directions (a triangle's n × n
+// barycentric grid has n² patches).
+struct PlannedFace {
+  Face face;
+  long long nu = 1, nv = 1;
+};
+
+std::vector<PlannedFace> plan_surface(const Surface& surface, float patch_size) {
+  const std::vector<Face> faces = faces_of(surface);
+  // One subdivision count for all the surface's triangles, so that shared edges are split
+  // alike and no T-vertex appears between them; unless their sizes differ so much (a mesh
+  // refined in one corner) that the small ones would explode into needless elements.
+  auto longest_edge = [](const Face& f) {
+    return std::max({glm::length(f.corners[1] - f.corners[0]),
+                     glm::length(f.corners[2] - f.corners[1]),
+                     glm::length(f.corners[0] - f.corners[2])});
+  };
+  float longest = 0.0f, shortest = std::numeric_limits<float>::max();
+  for (const Face& f : faces) {
+    if (f.count != 3) continue;
+    longest = std::max(longest, longest_edge(f));
+    shortest = std::min(shortest, longest_edge(f));
+  }
+  const bool uniform = longest <= 4.0f * shortest;
+  std::vector<PlannedFace> plan;
+  for (const Face& f : faces) {
+    PlannedFace p{f};
+    const auto& q = f.corners;
+    if (f.count == 4) {
+      p.nu = segments(std::max(glm::length(q[1] - q[0]), glm::length(q[2] - q[3])), patch_size);
+      p.nv = segments(std::max(glm::length(q[3] - q[0]), glm::length(q[2] - q[1])), patch_size);
+    } else {
+      p.nu = p.nv = segments(uniform ? longest : longest_edge(f), patch_size);
+    }
+    plan.push_back(p);
+  }
+  return plan;
+}
+
+float effective_patch_size(const Scene& scene, const MeshingParams& params) {
+  return params.patch_size > 0.0f ? params.patch_size : default_patch_size(scene);
+}
+
 }  // namespace
+
+double estimate_element_count(const Scene& scene, const MeshingParams& params) {
+  const float patch_size = effective_patch_size(scene, params);
+  const double k2 = static_cast<double>(params.elements_per_patch) * params.elements_per_patch;
+  double count = 0.0;
+  for (const Surface& surface : scene.surfaces) {
+    for (const PlannedFace& p : plan_surface(surface, patch_size)) {
+      count += static_cast<double>(p.nu) * static_cast<double>(p.nv) * k2;
+    }
+  }
+  return count;
+}
 
 float default_patch_size(const Scene& scene) {
   return std::max(scene_bounds(scene).radius() * 0.2f, 1e-30f);
@@ -283,7 +339,9 @@ float default_patch_size(const Scene& scene) {
 
 RadiosityMesh build_radiosity_mesh(const Scene& scene, const MeshingParams& params) {
   assert(params.elements_per_patch >= 1);
-  const float patch_size = params.patch_size > 0.0f ? params.patch_size : default_patch_size(scene);
+  // Callers check estimate_element_count against their limit first (the app does).
+  assert(estimate_element_count(scene, params) < 2e9);
+  const float patch_size = effective_patch_size(scene, params);
   const int k = params.elements_per_patch;
   RadiosityMesh mesh;
   VertexWelder welder(&mesh.positions, std::max(scene_bounds(scene).radius(), 1e-30f) * 1e-6f);
@@ -298,29 +356,13 @@ RadiosityMesh build_radiosity_mesh(const Scene& scene, const MeshingParams& para
     mesh.surface_emission.push_back(material.emission * std::numbers::pi_v<float>);
 
     welder.start_surface();
-    const std::vector<Face> faces = faces_of(surface);
-    // One subdivision count for all the surface's triangles, so that shared edges are split
-    // alike and no T-vertex appears between them; unless their sizes differ so much (a mesh
-    // refined in one corner) that the small ones would explode into needless elements.
-    auto longest_edge = [](const Face& f) {
-      return std::max({glm::length(f.corners[1] - f.corners[0]),
-                       glm::length(f.corners[2] - f.corners[1]),
-                       glm::length(f.corners[0] - f.corners[2])});
-    };
-    float longest = 0.0f, shortest = std::numeric_limits<float>::max();
-    for (const Face& f : faces) {
-      if (f.count != 3) continue;
-      longest = std::max(longest, longest_edge(f));
-      shortest = std::min(shortest, longest_edge(f));
-    }
-    const bool uniform = longest <= 4.0f * shortest;
-    for (const Face& f : faces) {
+    for (const PlannedFace& p : plan_surface(surface, patch_size)) {
       std::vector<PendingElement> pending;
-      if (f.count == 4) {
-        subdivide_quad(f, patch_size, k, &welder, &pending);
+      if (p.face.count == 4) {
+        subdivide_quad(p.face, static_cast<int>(p.nu), static_cast<int>(p.nv), k, &welder,
+                       &pending);
       } else {
-        const int n = segments(uniform ? longest : longest_edge(f), patch_size);
-        subdivide_triangle(f, n, k, &welder, &pending);
+        subdivide_triangle(p.face, static_cast<int>(p.nu), k, &welder, &pending);
       }
       add_face(static_cast<int>(s), pending, &mesh);
     }

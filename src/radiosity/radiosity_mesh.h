@@ -61,6 +61,10 @@ struct MeshingParams {
 // The patch size that MeshingParams{0} picks for this scene.
 float default_patch_size(const Scene& scene);
 
+// How many elements build_radiosity_mesh would make, computed without making them (and
+// without overflowing for absurd patch sizes), so callers can refuse first.
+double estimate_element_count(const Scene& scene, const MeshingParams& params);
+
 // Meshes every surface. Planar convex quads (two triangles sharing an edge, as exporters write
 // quads) stay quads; other triangles are split on a barycentric grid. Vertices are shared
 // within a surface except across creases sharper than 30°.

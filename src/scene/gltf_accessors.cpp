@@ -104,16 +104,21 @@ const unsigned char* checked_elements(const GltfReader& reader, int view_index,
                 std::to_string(view.buffer) + ", out of range");
   }
   const tinygltf::Buffer& buffer = model.buffers[view.buffer];
-  const std::uint64_t view_end = std::uint64_t{view.byteOffset} + view.byteLength;
-  if (view_end > buffer.data.size()) {
+  // Each bound is checked before it is added to another, so no sum can wrap around 2^64
+  // (tinygltf accepts any 64-bit byteOffset).
+  const std::uint64_t size = buffer.data.size();
+  const bool view_fits = view.byteOffset <= size && view.byteLength <= size - view.byteOffset;
+  const std::uint64_t view_end = view_fits ? view.byteOffset + view.byteLength : size + 1;
+  if (!view_fits) {
     reader.fail(what + ": bufferView " + std::to_string(view_index) + " (bytes " +
                 std::to_string(view.byteOffset) + ".." + std::to_string(view_end) +
                 ") overruns buffer " + std::to_string(view.buffer) + " of " +
                 std::to_string(buffer.data.size()) + " bytes");
   }
-  // count ≥ 1 here, and every factor is bounded well below 2^64 / 2 by file-size limits,
-  // except count and stride themselves, which are checked against the view first.
-  if (count > view.byteLength || stride > view.byteLength + element_bytes) {
+  // count ≥ 1 here. With offset, count, stride and element size each at most the view's
+  // length (itself below the 1 GiB file limit), the end below cannot overflow.
+  if (offset > view.byteLength || element_bytes > view.byteLength || count > view.byteLength ||
+      stride > view.byteLength + element_bytes) {
     reader.fail(what + ": " + std::to_string(count) + " elements overrun bufferView " +
                 std::to_string(view_index) + " of " + std::to_string(view.byteLength) + " bytes");
   }

@@ -192,7 +192,10 @@ void finish_geometry(const GltfReader& reader, bool has_normals, Surface* s) {
     const float scale = std::max(glm::dot(e1, e1), glm::dot(e2, e2));
     const glm::vec3 n = glm::cross(e1, e2);
     // Relative test: a sliver is kept, a triangle with (numerically) collinear corners is not.
-    if (glm::dot(n, n) > 1e-14f * scale * scale && scale > 0.0f) kept.push_back(t);
+    // Non-finite (coordinates near the float limit) counts as degenerate too.
+    if (std::isfinite(glm::dot(n, n)) && glm::dot(n, n) > 1e-14f * scale * scale && scale > 0.0f) {
+      kept.push_back(t);
+    }
   }
   if (kept.size() != s->triangles.size()) {
     reader.warn("surface '" + s->name + "': dropped " +

@@ -151,7 +151,9 @@ bool read_node_light(const GltfReader& reader, const tinygltf::Node& node,
     return false;
   }
   const tinygltf::Value& index_value = ext->second.Get("light");
-  const int index = index_value.IsNumber() ? static_cast<int>(index_value.GetNumberAsDouble()) : -1;
+  // Range-checked as a double first: casting 1e300 to int is undefined.
+  const double raw = index_value.IsNumber() ? index_value.GetNumberAsDouble() : -1.0;
+  const int index = raw >= 0.0 && raw < 1e9 ? static_cast<int>(raw) : -1;
   const auto& lights = reader.model.lights;
   if (index < 0 || static_cast<std::size_t>(index) >= lights.size()) {
     reader.fail("node '" + node_name + "': light " + std::to_string(index) + " out of range");

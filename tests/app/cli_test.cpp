@@ -52,9 +52,10 @@ TEST(Cli, HelpAndVersionExitZero) {
 TEST(Cli, BadUsageExitsTwo) {
   for (const char* args :
        {"render", "render -o x.jpg", "render -o x.png --size 0x4", "render -o x.png --size big",
-        "render -o x.png --eye 1,2,3", "render -o x.png --mode fancy",
-        "render -o x.png --no-such-flag", "render -o x.png --compare-threshold 2",
-        "render -o x.png --tone-map aces", "frobnicate a b"}) {
+        "render -o x.png --size 9000x10", "render -o x.png --eye 1,2,3",
+        "render -o x.png --mode fancy", "render -o x.png --no-such-flag",
+        "render -o x.png --compare-threshold 2", "render -o x.png --tone-map aces",
+        "frobnicate a b"}) {
     const CommandRun run = run_radlab(args);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.output;
     EXPECT_EQ(run.output.rfind("error: ", 0), 0u) << args << "\n" << run.output;

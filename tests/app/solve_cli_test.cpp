@@ -129,6 +129,15 @@ TEST(SolveCli, RaycastReportsNoHemicubeResolution) {
   EXPECT_TRUE(r["hemicube_res"].is_null());
 }
 
+TEST(SolveCli, AbsurdPatchSizesAreRefusedBeforeMeshing) {
+  const auto dir = testing::fresh_output_dir();
+  const CommandRun run = run_radlab("solve " + kCornell + " --report " + (dir / "r.json").string() +
+                                    " --patch-size 1e-5");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("over the limit"), std::string::npos) << run.output;
+  EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+}
+
 TEST(SolveCli, StepsAndTimeLimitStopEarly) {
   const auto dir = testing::fresh_output_dir();
   const auto report = dir / "r.json";
@@ -173,7 +182,8 @@ TEST(SolveCli, BadOptionsExitTwo) {
        {"solve", "solve --report r.json --method magic", "solve --report r.json --patch-size -1",
         "solve --report r.json --elements-per-patch 0", "solve --report r.json --ambient maybe",
         "solve --report r.json --export out.obj", "solve --report r.json --form-factors voodoo",
-        "solve --report r.json --hemicube-res 17", "solve --report r.json --hemicube-res 2048"}) {
+        "solve --report r.json --hemicube-res 17", "solve --report r.json --hemicube-res 2048",
+        "solve --report r.json --method jacobi --tolerance 0"}) {
     const CommandRun run = run_radlab(args);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.output;
   }

@@ -259,5 +259,37 @@ TEST_F(HemicubeTest, PointLightsShootWithAFullCube) {
   }
 }
 
+TEST_F(HemicubeTest, EveryCellIsSummedAtAnyEvenResolution) {
+  // 130 is not a multiple of the reduction's 128-cell tiles: the last columns must count too,
+  // or the rows of a closed box would sum to less than 1.
+  Scene scene;
+  const int m = add_material(&scene, glm::vec3(0.6f), glm::vec3(1.0f));
+  add_closed_box(&scene, m, 1.0f);
+  const Solved s = solve(scene, {0.5f, 1}, SolverMethod::gauss_seidel, 130);
+  for (std::size_t i = 0; i < s.mesh.elements.size(); ++i) {
+    EXPECT_NEAR(s.state.radiosity[i].x / (kPi / 0.4), 1.0, 0.005) << "element " << i;
+  }
+}
+
+TEST_F(HemicubeTest, ALightFarOutsideTheSurfacesStillReachesThem) {
+  Scene scene;
+  const int m = add_material(&scene, glm::vec3(0.5f));
+  add_quad(&scene, "floor", m, {-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0},
+           {-0.5f, 0.5f, 0});
+  Light light;
+  light.position = glm::vec3(0.0f, 0.0f, 4.0f);  // about 6 bounding radii away
+  light.intensity = 16.0f;
+  scene.lights.push_back(light);
+  const Solved s = solve(scene, {0.5f, 1}, SolverMethod::southwell, 256);
+  double got = 0.0, want = 0.0;
+  for (std::size_t i = 0; i < s.mesh.elements.size(); ++i) {
+    const glm::vec3 to_light = light.position - s.mesh.elements[i].center;
+    const double r = glm::length(to_light);
+    got += s.state.radiosity[i].x;
+    want += 0.5 * 16.0 * (to_light.z / r) / (r * r);
+  }
+  EXPECT_NEAR(got / want, 1.0, 0.02);
+}
+
 }  // namespace
 }  // namespace radlab

@@ -173,6 +173,13 @@ const Breakage kBreakages[] = {
      "overrun bufferView"},
     {"AccessorOffsetOverrunsItsBufferView",
      [](GltfBuilder* b) { b->doc["accessors"][0]["byteOffset"] = 8; }, "overrun bufferView"},
+    // Offsets near 2^64 would wrap the end-of-range sums around to small numbers.
+    {"AccessorOffsetWrapsAround",
+     [](GltfBuilder* b) { b->doc["accessors"][0]["byteOffset"] = 18446744073709551612ull; },
+     "overrun bufferView"},
+    {"BufferViewOffsetWrapsAround",
+     [](GltfBuilder* b) { b->doc["bufferViews"][0]["byteOffset"] = 18446744073709551608ull; },
+     "overruns buffer"},
     {"BufferViewOverrunsItsBuffer",
      [](GltfBuilder* b) { b->doc["bufferViews"][1]["byteLength"] = 400; }, "overruns buffer"},
     {"AccessorIndexOutOfRange",
