@@ -55,6 +55,7 @@ void Renderer::set_mesh(const DisplayMesh& mesh) {
   upload(buffers_[kIndices], mesh.triangles);
   vertex_count_ = mesh.positions.size();
   index_count_ = mesh.triangles.size() * 3;
+  recessed_index_count_ = mesh.recessed_triangles * 3;
   RADLAB_CHECK_GL("Renderer::set_mesh");
 }
 
@@ -88,7 +89,16 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int width, int
   scene_program_->set("u_eye", camera.eye);
   scene_program_->set("u_headlight", shading.headlight ? 1 : 0);
   glBindVertexArray(vertex_array_);
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+  if (recessed_index_count_ > 0) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 2.0f);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(recessed_index_count_), GL_UNSIGNED_INT,
+                   nullptr);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_ - recessed_index_count_),
+                 GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(recessed_index_count_ * sizeof(std::uint32_t)));
   RADLAB_CHECK_GL("scene pass");
 
   // Pass 2: exposure, tone map and sRGB into the display target.

@@ -51,6 +51,7 @@ class Renderer {
   unsigned buffers_[5] = {0, 0, 0, 0, 0};  // positions, normals, colours, emission, indices
   std::size_t vertex_count_ = 0;
   std::size_t index_count_ = 0;
+  std::size_t recessed_index_count_ = 0;
 };
 
 }  // namespace radlab

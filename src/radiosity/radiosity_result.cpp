@@ -51,10 +51,17 @@ DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
   d.normals.assign(mesh.positions.size(), glm::vec3(0.0f));
   for (const Element& e : mesh.elements) {
     for (int v = 0; v < e.vertex_count; ++v) d.normals[e.vertices[v]] += e.normal * e.area;
-    // Covered elements lie under other geometry: drawn, they could only z-fight with it.
-    if (e.covered) continue;
-    d.triangles.emplace_back(e.vertices[0], e.vertices[1], e.vertices[2]);
-    if (e.vertex_count == 4) d.triangles.emplace_back(e.vertices[0], e.vertices[2], e.vertices[3]);
+  }
+  // Covered elements first, recessed: they still fill the floor to the edge of a box standing
+  // on it, but lose every depth tie with what covers them (no speckle under a coplanar light).
+  for (bool covered : {true, false}) {
+    for (const Element& e : mesh.elements) {
+      if (e.covered != covered) continue;
+      d.triangles.emplace_back(e.vertices[0], e.vertices[1], e.vertices[2]);
+      if (e.vertex_count == 4)
+        d.triangles.emplace_back(e.vertices[0], e.vertices[2], e.vertices[3]);
+    }
+    if (covered) d.recessed_triangles = d.triangles.size();
   }
   for (glm::vec3& n : d.normals) {
     const float len = glm::length(n);

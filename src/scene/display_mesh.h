@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -16,6 +17,9 @@ struct DisplayMesh {
   std::vector<glm::vec3> colors;
   std::vector<glm::vec3> emission;
   std::vector<glm::uvec3> triangles;
+  // The first this many triangles are drawn pushed back in depth (glPolygonOffset), so that
+  // anything coplanar with them wins: surfaces lying under others.
+  std::size_t recessed_triangles = 0;
 };
 
 }  // namespace radlab

@@ -221,6 +221,21 @@ TEST(RenderRadiosity, IsTheDefaultModeAndShowsTheLightAtItsRadiance) {
   EXPECT_LT(brightest, 18.387f * 1.1f);
 }
 
+TEST(RenderRadiosity, TheRoomHasNoHoles) {
+  // Covered elements (the floor under the blocks) must still be drawn: dropping them leaves
+  // background showing through where their squares reach past a block's footprint.
+  const auto dir = testing::fresh_output_dir();
+  const auto out = dir / "cornell.exr";
+  ASSERT_EQ(run_radlab("render " + kCornell + " -o " + out.string() + " --size 256x256").exit_code,
+            0);
+  const Image image = read_linear_image(out.string());
+  int holes = 0;
+  for (int y = 13; y < 243; ++y) {
+    for (int x = 13; x < 243; ++x) holes += image.at(x, y) == glm::vec3(0.0f);
+  }
+  EXPECT_EQ(holes, 0);
+}
+
 TEST(RenderRadiosity, CornellBoxMatchesGoldenThroughCompare) {
   // The screenshot test as a user's CI would run it: `render --compare`, exit 0 or 3.
   const auto dir = testing::fresh_output_dir();
