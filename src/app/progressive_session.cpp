@@ -4,22 +4,17 @@
 #include <numbers>
 
 #include "app/radiosity_pipeline.h"
-#include "radiosity/covered_elements.h"
 #include "radiosity/radiosity_result.h"
-#include "raytrace/embree_ray_queries.h"
 
 namespace radlab {
 
 ProgressiveSession::ProgressiveSession(const Scene& scene, const RadiosityOptions& options)
     : scene_(scene), options_(options) {
-  mesh_ = build_mesh_within_limits(scene, options);
-  rays_ = build_embree_ray_queries(scene);
-  const float radius = scene_bounds(scene).radius();
-  mark_covered_elements(&mesh_, *rays_, radius);
-  if (options.form_factors == FormFactorMethod::hemicube && !gl_context_is_current()) {
-    context_ = create_headless_context();
-  }
-  form_factors_ = make_form_factors(mesh_, *rays_, options, radius);
+  PreparedRadiosity prepared = prepare_radiosity(scene, options);
+  mesh_ = std::move(prepared.mesh);
+  rays_ = std::move(prepared.rays);
+  context_ = context_for_form_factors(options);
+  form_factors_ = make_form_factors(mesh_, *rays_, options, prepared.scene_radius);
   reset();
 }
 

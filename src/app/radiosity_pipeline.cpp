@@ -25,7 +25,7 @@ std::string gib(std::size_t bytes) {
 
 }  // namespace
 
-RadiosityMesh build_mesh_within_limits(const Scene& scene, const RadiosityOptions& options) {
+PreparedRadiosity prepare_radiosity(const Scene& scene, const RadiosityOptions& options) {
   const double elements = estimate_element_count(scene, options.meshing);
   if (elements > static_cast<double>(options.max_elements)) {
     char count[32];
@@ -35,7 +35,31 @@ RadiosityMesh build_mesh_within_limits(const Scene& scene, const RadiosityOption
                                   std::to_string(options.max_elements) +
                                   "; use a larger --patch-size or fewer --elements-per-patch");
   }
-  return build_radiosity_mesh(scene, options.meshing);
+  PreparedRadiosity out;
+  out.mesh = build_radiosity_mesh(scene, options.meshing);
+  out.rays = build_embree_ray_queries(scene);
+  out.scene_radius = scene_bounds(scene).radius();
+  out.covered_elements = mark_covered_elements(&out.mesh, *out.rays, out.scene_radius);
+
+  const std::size_t bytes = solver_matrix_bytes(options.solver.method, out.mesh);
+  if (bytes > options.matrix_memory_budget) {
+    throw Error(scene.source, std::string(solver_method_name(options.solver.method)) + " needs " +
+                                  gib(bytes) + " for " + std::to_string(out.mesh.elements.size()) +
+                                  " elements, over its " + gib(options.matrix_memory_budget) +
+                                  " budget; use --method southwell or a larger --patch-size");
+  }
+  bool emits = !out.mesh.lights.empty();
+  for (const glm::vec3& e : out.mesh.surface_emission) emits = emits || e != glm::vec3(0.0f);
+  if (!emits) {
+    std::fprintf(stderr, "warning: %s: the scene has no emitter; the radiosity is black\n",
+                 scene.source.c_str());
+  }
+  return out;
+}
+
+std::unique_ptr<GlContext> context_for_form_factors(const RadiosityOptions& options) {
+  if (options.form_factors != FormFactorMethod::hemicube || gl_context_is_current()) return nullptr;
+  return create_headless_context();
 }
 
 std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const RayQueries& rays,
@@ -57,39 +81,22 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
                                  std::chrono::steady_clock::time_point started) {
   RadiosityOutcome out;
   const auto mesh_start = std::chrono::steady_clock::now();
-  out.mesh = build_mesh_within_limits(scene, options);
-  const std::unique_ptr<RayQueries> rays = build_embree_ray_queries(scene);
-  const float radius = scene_bounds(scene).radius();
-  out.covered_elements = mark_covered_elements(&out.mesh, *rays, radius);
+  PreparedRadiosity prepared = prepare_radiosity(scene, options);
+  out.covered_elements = prepared.covered_elements;
   out.mesh_seconds = seconds_since(mesh_start);
-
-  const std::size_t bytes = solver_matrix_bytes(options.solver.method, out.mesh);
-  if (bytes > options.matrix_memory_budget) {
-    throw Error(scene.source, std::string(solver_method_name(options.solver.method)) + " needs " +
-                                  gib(bytes) + " for " + std::to_string(out.mesh.elements.size()) +
-                                  " elements, over its " + gib(options.matrix_memory_budget) +
-                                  " budget; use --method southwell or a larger --patch-size");
-  }
-  bool emits = false;
-  for (const glm::vec3& e : out.mesh.surface_emission) emits = emits || e != glm::vec3(0.0f);
-  if (!emits) {
-    std::fprintf(stderr, "warning: %s: the scene has no emitter; the radiosity is black\n",
-                 scene.source.c_str());
-  }
+  out.mesh = std::move(prepared.mesh);
 
   const auto solve_start = std::chrono::steady_clock::now();
-  std::unique_ptr<GlContext> context;  // the hemicube's, unless the caller has one current
-  if (options.form_factors == FormFactorMethod::hemicube && !gl_context_is_current()) {
-    context = create_headless_context();
-  }
-  std::unique_ptr<FormFactors> form_factors = make_form_factors(out.mesh, *rays, options, radius);
+  // Declared before the form factors, so their GL objects go first.
+  const std::unique_ptr<GlContext> context = context_for_form_factors(options);
+  std::unique_ptr<FormFactors> form_factors =
+      make_form_factors(out.mesh, *prepared.rays, options, prepared.scene_radius);
   const std::unique_ptr<Solver> solver = make_solver(out.mesh, *form_factors, options.solver);
   out.run = run_solver(*solver, out.mesh, options.stop, started);
   out.solve_seconds = seconds_since(solve_start);
   out.state = solver->state();
   out.power = power_balance(out.mesh, out.state);
   out.shown = shown_radiosity(out.mesh, out.state, options.ambient);
-  form_factors.reset();  // its GL objects go before the context
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/cli_options.h"
+#include "gl/gl_context.h"
 #include "radiosity/form_factors.h"
 #include "radiosity/radiosity_mesh.h"
 #include "radiosity/solve_run.h"
@@ -26,17 +27,29 @@ struct RadiosityOutcome {
   double solve_seconds = 0.0;  // form factors and iterations
 };
 
-// The mesh the options ask for. Throws Error(scene file) when it would have more elements than
-// options.max_elements.
-RadiosityMesh build_mesh_within_limits(const Scene& scene, const RadiosityOptions& options);
+// What every radiosity run starts from, `solve`, `render` and the viewer alike: the mesh with
+// its covered elements marked and the ray queries that found them.
+struct PreparedRadiosity {
+  RadiosityMesh mesh;
+  std::unique_ptr<RayQueries> rays;
+  std::size_t covered_elements = 0;
+  float scene_radius = 1.0f;
+};
+
+// Meshes within the options' limits: throws Error(scene file) over options.max_elements or,
+// for the full-matrix solvers, over the memory budget; warns when nothing emits (the result is
+// black, which is correct).
+PreparedRadiosity prepare_radiosity(const Scene& scene, const RadiosityOptions& options);
+
+// The hemicube's own headless context when it needs one and none is current, else null.
+// Keep it alive longer than the form factors.
+std::unique_ptr<GlContext> context_for_form_factors(const RadiosityOptions& options);
 
 // The form-factor back end the options ask for. The hemicube needs a current GL context.
 std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const RayQueries& rays,
                                                const RadiosityOptions& options, float scene_radius);
 
-// Mesh, form factors and solve, as the options say. Throws Error(scene file) when a
-// full-matrix solver would exceed its memory budget. Prints a warning for a scene without
-// emitters (the result is black, which is correct).
+// Mesh, form factors and solve, as the options say (see prepare_radiosity for the errors).
 RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& options,
                                  std::chrono::steady_clock::time_point started);
 

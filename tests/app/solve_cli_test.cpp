@@ -167,6 +167,32 @@ TEST(SolveCli, SceneWithoutEmitterIsBlackAndExitsZero) {
   for (const auto& s : r["surfaces"]) EXPECT_EQ(s["radiosity"][0].get<double>(), 0.0);
 }
 
+TEST(SolveCli, APointLightAloneIsAnEmitter) {
+  // Box.gltf with a point light added and no emissive material: lit, and no warning.
+  const auto dir = testing::fresh_output_dir();
+  nlohmann::json doc;
+  {
+    std::ifstream in(RADLAB_TEST_DATA_DIR "/Box.gltf");
+    doc = nlohmann::json::parse(in);
+  }
+  doc["extensionsUsed"] = {"KHR_lights_punctual"};
+  doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", 5.0}}};
+  doc["nodes"].push_back({{"translation", {0.0, 2.0, 0.0}},
+                          {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  doc["scenes"][0]["nodes"].push_back(doc["nodes"].size() - 1);
+  const auto scene = dir / "lit_box.gltf";
+  std::ofstream(scene) << doc.dump();
+  const auto report = dir / "r.json";
+  const CommandRun run = run_radlab("solve " + scene.string() + " --report " + report.string() +
+                                    " --form-factors raycast");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.output.find("no emitter"), std::string::npos) << run.output;
+  const nlohmann::json r = read_json(report);
+  // The box's material is glTF's default metal (ρ = 0): it absorbs what reaches it.
+  EXPECT_GT(r["power"]["absorbed"][0].get<double>(), 0.0);
+  EXPECT_NEAR(r["power"]["emitted"][0].get<double>(), 4 * std::numbers::pi * 5.0, 1e-6);
+}
+
 TEST(SolveCli, FullMatrixSolversRefuseAboveTheirMemoryBudget) {
   const auto dir = testing::fresh_output_dir();
   // 20k+ elements: the direct solve would need gigabytes for its dense system.
