@@ -47,7 +47,8 @@ radlab_test(app_test app
   app/cli_test.cpp
   app/progressive_session_test.cpp
   app/solve_cli_test.cpp
-  app/viewer_controls_test.cpp)
+  app/viewer_controls_test.cpp
+  app/viewer_logic_test.cpp)
 target_link_libraries(app_test PRIVATE radlab_app_lib nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE RADLAB_BINARY="$<TARGET_FILE:radlab>")
 add_dependencies(app_test radlab)
@@ -65,6 +66,7 @@ set_tests_properties(window_under_xvfb PROPERTIES LABELS "app;window" SKIP_RETUR
 radlab_test(radiosity_test radiosity
   radiosity/analytic_solutions_test.cpp
   radiosity/covered_elements_test.cpp
+  radiosity/patch_gauss_seidel_test.cpp
   radiosity/polygon_form_factor_test.cpp
   radiosity/punctual_lights_test.cpp
   radiosity/radiosity_mesh_test.cpp)

@@ -10,11 +10,14 @@ add_library(radlab_app_lib
   progressive_session.cpp
   render_command.cpp
   solve_command.cpp
+  solve_invalidation.cpp
+  step_comparison.cpp
   view_command.cpp
+  viewer_panels.cpp
 )
 target_link_libraries(radlab_app_lib
   PUBLIC radlab_gl radlab_radiosity radlab_raytrace
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::imgui)
 
 add_executable(radlab main.cpp)
 target_link_libraries(radlab PRIVATE radlab_app_lib)

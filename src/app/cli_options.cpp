@@ -253,6 +253,9 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
   view_cmd->add_option("--frames", view_sub.frames, "Quit after this many frames (for tests)")
       ->check(CLI::NonNegativeNumber);
   view_cmd->add_option("--screenshot", view_sub.screenshot, "Write the last frame to this PNG");
+  view_cmd->add_option("--window-screenshot", view_sub.window_screenshot,
+                       "Write the whole last frame, panels included, to this PNG");
+  view_cmd->add_flag("--hide-panels", view_sub.hide_panels, "Start with the panels hidden (Tab)");
   view_cmd->add_flag("--until-converged", view_sub.until_converged,
                      "With --frames: keep refining past N frames until the solve converges");
   RadiosityStrings view_radiosity;

@@ -54,9 +54,11 @@ struct ViewOptions {
   int height = 768;
   DisplaySettings display;
   RadiosityOptions radiosity;
-  int frames = 0;                // quit after this many frames (0: run until closed); for tests
-  bool until_converged = false;  // with frames: keep going until the solve has converged
-  std::string screenshot;        // write the last frame here on exit
+  int frames = 0;                 // quit after this many frames (0: run until closed); for tests
+  bool until_converged = false;   // with frames: keep going until the solve has converged
+  std::string screenshot;         // write the last frame here on exit
+  std::string window_screenshot;  // ... and the whole window, panels included
+  bool hide_panels = false;
 };
 
 struct RenderOptions {

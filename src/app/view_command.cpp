@@ -1,5 +1,6 @@
 #include "app/view_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -8,17 +9,27 @@
 
 #include "app/progressive_session.h"
 #include "app/scene_setup.h"
+#include "app/step_comparison.h"
 #include "app/viewer_controls.h"
+#include "app/viewer_panels.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "gl/gui_overlay.h"
 #include "gl/renderer.h"
 #include "gl/window.h"
 
 namespace radlab {
 namespace {
 
-// Of each frame, the share the solver may use; the rest draws and keeps input responsive.
-constexpr double kSolveBudgetSeconds = 0.012;
+// The frame period the viewer aims at (30 fps with a little slack). The solver gets what
+// drawing and the panels leave of it, between these bounds: at least one step a frame, so
+// even a slow machine converges, and never so much that input lags.
+constexpr double kTargetFrameSeconds = 0.031;
+constexpr double kMinSolveBudgetSeconds = 0.002;
+constexpr double kMaxSolveBudgetSeconds = 0.025;
+// The step comparison's share, while it computes (the live solve pauses meanwhile).
+constexpr double kComparisonBudgetSeconds = 0.015;
+constexpr int kThumbnailWidth = 240;
 
 std::string timestamped_screenshot_name() {
   const std::time_t now = std::time(nullptr);
@@ -53,84 +64,231 @@ std::string window_title(const LoadedScene& s) {
   return "radlab - " + std::filesystem::path(s.path).filename().string() + " - " + status;
 }
 
+// Frame times, as running means: for the Stats panel, the exit line, and the solver's budget
+// (what the frame leaves after drawing, input and the panels).
+class FrameClock {
+ public:
+  void solved(std::chrono::steady_clock::duration d) {
+    solve_ms_ = std::chrono::duration<double, std::milli>(d).count();
+  }
+  void tick() {
+    const auto now = std::chrono::steady_clock::now();
+    if (frames_ > 0) {
+      const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+      mean_ms_ = frames_ == 1 ? ms : 0.9 * mean_ms_ + 0.1 * ms;
+      const double other = std::max(0.0, ms - solve_ms_);
+      other_ms_ = frames_ == 1 ? other : 0.9 * other_ms_ + 0.1 * other;
+      total_ms_ += ms;
+    }
+    last_ = now;
+    ++frames_;
+  }
+  double solve_budget() const {
+    return std::clamp(kTargetFrameSeconds - other_ms_ / 1000.0, kMinSolveBudgetSeconds,
+                      kMaxSolveBudgetSeconds);
+  }
+  FrameStats stats() const {
+    return {mean_ms_, mean_ms_ > 0.0 ? 1000.0 / mean_ms_ : 0.0, solve_ms_, other_ms_};
+  }
+  double overall_mean_ms() const { return frames_ > 1 ? total_ms_ / (frames_ - 1) : 0.0; }
+  int frames() const { return frames_; }
+
+ private:
+  std::chrono::steady_clock::time_point last_;
+  int frames_ = 0;
+  double mean_ms_ = 0.0, total_ms_ = 0.0, solve_ms_ = 0.0, other_ms_ = 0.0;
+};
+
 }  // namespace
 
 int run_view(const ViewOptions& options) {
   // Set-up, in the order the cleanup at the end reverses: window (and its GL context), the
-  // scene with its solve (the hemicube draws in that context), the renderer.
+  // GUI on it, the scene with its solve (the hemicube draws in that context), the renderer.
   Window window(options.width, options.height, "radlab");
+  auto gui = std::make_unique<GuiOverlay>(window);
   std::unique_ptr<LoadedScene> current = load(options.scene, options.radiosity);
   auto renderer = std::make_unique<Renderer>();
   renderer->set_mesh(current->session->display_mesh());
   ViewerControls controls;
   controls.orbit = make_orbit_camera(choose_camera(current->scene, options.camera));
-  const ShadingSettings shading{false};
+  ViewerUiState ui;
+  ui.radiosity = options.radiosity;
+  ui.display = options.display;
+  ui.open_path = current->path;
+  std::unique_ptr<StepComparison> comparison;
+  std::vector<std::uintptr_t> thumbnails;
+  auto drop_comparison = [&] {
+    for (std::uintptr_t t : thumbnails) gui->delete_texture(t);
+    thumbnails.clear();
+    comparison.reset();
+    ui.selected_snapshot = -1;
+  };
 
-  // The frame loop: input, refinement within its budget, render, present.
-  int frame = 0;
+  // The frame loop: input, changes from the panels, refinement within its budget, render,
+  // panels, present.
+  FrameClock clock;
   std::string title;
+  bool colors_dirty = true;
+  bool show_panels = !options.hide_panels;
   while (!window.should_close() && !controls.quit) {
     const int width = std::max(window.framebuffer_width(), 1);
     const int height = std::max(window.framebuffer_height(), 1);
-    for (const InputEvent& e : window.poll_events()) handle_input(&controls, e, height);
+    for (const InputEvent& e : window.poll_events()) {
+      if (!gui_takes_event(e, gui->wants_mouse(), gui->wants_keyboard()))
+        handle_input(&controls, e, height);
+    }
 
+    // Step 1: a new scene, dropped or typed. A bad file is reported and the current one stays.
     for (const std::string& path : controls.open_paths) {
-      // A bad file is reported and the current scene stays.
       try {
-        std::unique_ptr<LoadedScene> next = load(path, options.radiosity);
+        std::unique_ptr<LoadedScene> next = load(path, ui.radiosity);
+        drop_comparison();
         current = std::move(next);
         renderer->set_mesh(current->session->display_mesh());
         controls.orbit = make_orbit_camera(default_camera(current->scene));
+        ui.open_path = path;
+        ui.message.clear();
+        colors_dirty = true;
       } catch (const Error& e) {
-        std::fprintf(stderr, "error: %s: %s\n", e.subject().c_str(), e.what());
+        ui.message = "error: " + e.subject() + ": " + e.what();
+        std::fprintf(stderr, "%s\n", ui.message.c_str());
       }
     }
     controls.open_paths.clear();
-
     ProgressiveSession& session = *current->session;
-    bool changed = false;
+
+    // Step 2: what the panels changed. Options re-solve only as far as they invalidate the
+    // solution; material edits continue from it.
+    if (invalidation_between(session.options(), ui.radiosity) != Invalidation::none ||
+        session.options().ambient != ui.radiosity.ambient) {
+      try {
+        const Invalidation done = session.apply_options(ui.radiosity);
+        if (done >= Invalidation::restart) drop_comparison();
+        if (done == Invalidation::remesh) renderer->set_mesh(session.display_mesh());
+        ui.message.clear();
+      } catch (const Error& e) {
+        ui.message = "error: " + e.subject() + ": " + e.what();
+        ui.radiosity = session.options();  // back to what is in effect
+      }
+      colors_dirty = true;
+    }
+    for (const auto& [surface, edit] : ui.edits) {
+      session.edit_surface(surface, edit);
+      drop_comparison();
+      colors_dirty = true;
+    }
+    ui.edits.clear();
+
+    // Step 3: keys and buttons.
     if (controls.toggle_running) session.set_running(!session.running());
     if (controls.reset) {
       session.reset();
-      changed = true;
+      colors_dirty = true;
     }
-    if (controls.step) {
-      session.step_once();
-      changed = true;
-    }
+    if (controls.step) controls.steps_requested += 1;
+    if (controls.steps_requested > 0) colors_dirty = true;
+    for (; controls.steps_requested > 0; --controls.steps_requested) session.step_once();
     if (controls.raytrace) {
-      std::printf("the ray-traced view is not available yet; it lands with the Embree tracer\n");
+      ui.message = "The ray-traced view is not available yet; it lands with the Embree tracer.";
+      std::printf("%s\n", ui.message.c_str());
     }
     controls.toggle_running = controls.reset = controls.step = controls.raytrace = false;
-    if (session.advance(kSolveBudgetSeconds) > 0) changed = true;
-    if (changed) renderer->set_colors(session.vertex_radiance());
 
-    renderer->render(orbit_view(controls.orbit), current->bounds, width, height, shading,
-                     options.display);
+    // Step 4: refinement within the frame's budget; the comparison strip, when asked for,
+    // takes the budget until it is complete.
+    if (ui.comparison_requested) {
+      drop_comparison();
+      comparison = std::make_unique<StepComparison>(session.mesh(), session.form_factors(),
+                                                    session.options().ambient);
+      ui.comparison_requested = false;
+    }
+    const auto solve_start = std::chrono::steady_clock::now();
+    if (comparison && !comparison->done()) {
+      comparison->advance(kComparisonBudgetSeconds);
+    } else if (session.advance(clock.solve_budget()) > 0) {
+      colors_dirty = true;
+    }
+    clock.solved(std::chrono::steady_clock::now() - solve_start);
+
+    // Step 5: thumbnails for new snapshots, rendered through the same camera.
+    const Camera camera = orbit_view(controls.orbit);
+    const ShadingSettings plain{false, EdgeOverlay::none};
+    const int thumbnail_height = std::max(1, kThumbnailWidth * height / width);
+    if (comparison && thumbnails.size() < comparison->snapshots().size()) {
+      for (std::size_t i = thumbnails.size(); i < comparison->snapshots().size(); ++i) {
+        renderer->set_colors(comparison->snapshots()[i].vertex_radiance);
+        renderer->render(camera, current->bounds, kThumbnailWidth, thumbnail_height, plain,
+                         ui.display);
+        thumbnails.push_back(gui->upload_texture(renderer->read_display()));
+      }
+      colors_dirty = true;
+    }
+
+    // Step 6: the picture: the live solution, its unshot power, or a selected snapshot.
+    DisplaySettings display = ui.display;
+    if (colors_dirty) {
+      if (comparison && ui.selected_snapshot >= 0 &&
+          ui.selected_snapshot < static_cast<int>(comparison->snapshots().size()))
+        renderer->set_colors(comparison->snapshots()[ui.selected_snapshot].vertex_radiance);
+      else if (ui.false_color)
+        renderer->set_colors(session.unshot_false_color());
+      else
+        renderer->set_colors(session.vertex_radiance());
+    }
+    if (ui.false_color && ui.selected_snapshot < 0) display = DisplaySettings{};  // as drawn
+    renderer->render(camera, current->bounds, width, height, ShadingSettings{false, ui.edges},
+                     display);
     renderer->present(width, height);
     if (controls.screenshot) {
       const std::string path = timestamped_screenshot_name();
       write_png(path, renderer->read_display());
-      std::printf("screenshot: %s\n", std::filesystem::absolute(path).c_str());
+      ui.message = "screenshot: " + std::filesystem::absolute(path).string();
+      std::printf("%s\n", ui.message.c_str());
       controls.screenshot = false;
     }
+
+    // Step 7: the panels over the picture, then the frame is shown.
+    if (controls.toggle_panels) show_panels = !show_panels;
+    controls.toggle_panels = false;
+    gui->begin_frame();
+    const bool false_color_before = ui.false_color;
+    const int selected_before = ui.selected_snapshot;
+    if (show_panels) {
+      draw_viewer_panels(&ui, &controls, session, clock.stats(), comparison.get(), thumbnails,
+                         kThumbnailWidth, thumbnail_height);
+    }
+    gui->render();
+    colors_dirty = ui.false_color != false_color_before || ui.selected_snapshot != selected_before;
+    const bool waiting = options.until_converged && !session.converged();
+    const bool last_frame = options.frames > 0 && clock.frames() + 1 >= options.frames && !waiting;
+    if (last_frame && !options.window_screenshot.empty()) {
+      write_png(options.window_screenshot, read_window_pixels(width, height));
+      std::printf("window screenshot: %s\n", options.window_screenshot.c_str());
+    }
     window.swap_buffers();
+    clock.tick();
+
     if (const std::string t = window_title(*current); t != title) {
       window.set_title(t);
       title = t;
     }
-    ++frame;
-    const bool waiting = options.until_converged && !session.converged();
-    if (options.frames > 0 && frame >= options.frames && !waiting) break;
+    if (last_frame) break;
   }
   if (!options.screenshot.empty()) {
     write_png(options.screenshot, renderer->read_display());
     std::printf("screenshot: %s\n", options.screenshot.c_str());
   }
+  std::printf("viewer: %d frames, mean frame time %.1f ms (%.0f fps), %zu elements\n",
+              clock.frames(), clock.overall_mean_ms(),
+              clock.overall_mean_ms() > 0.0 ? 1000.0 / clock.overall_mean_ms() : 0.0,
+              current->session->element_count());
 
-  // Cleanup, in reverse: the renderer's and the solve's GL objects before the window's context.
+  // Cleanup, in reverse: the strip, the renderer's and the solve's GL objects, the GUI, and
+  // last the window's context.
+  drop_comparison();
   renderer.reset();
   current.reset();
+  gui.reset();
   return 0;
 }
 

@@ -31,6 +31,9 @@ void handle_key(ViewerControls* c, const InputEvent& e) {
     case InputEvent::key_r:
       c->raytrace = true;
       break;
+    case InputEvent::key_tab:
+      c->toggle_panels = true;
+      break;
     default:
       break;
   }
@@ -87,6 +90,22 @@ void handle_input(ViewerControls* controls, const InputEvent& event, int viewpor
     case InputEvent::Type::resize:
       break;
   }
+}
+
+bool gui_takes_event(const InputEvent& event, bool gui_wants_mouse, bool gui_wants_keyboard) {
+  switch (event.type) {
+    case InputEvent::Type::key:
+      return gui_wants_keyboard;
+    case InputEvent::Type::mouse_button:
+      return gui_wants_mouse && event.pressed;
+    case InputEvent::Type::scroll:
+      return gui_wants_mouse;
+    case InputEvent::Type::mouse_move:
+    case InputEvent::Type::drop:
+    case InputEvent::Type::resize:
+      return false;
+  }
+  return false;
 }
 
 }  // namespace radlab

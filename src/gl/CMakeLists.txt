@@ -33,6 +33,7 @@ add_custom_command(
 
 add_library(radlab_gl
   gl_context.cpp
+  gui_overlay.cpp
   headless_renderer.cpp
   hemicube_form_factors.cpp
   render_targets.cpp
@@ -44,4 +45,4 @@ add_library(radlab_gl
 target_include_directories(radlab_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radlab_gl
   PUBLIC radlab_scene radlab_radiosity
-  PRIVATE radlab_glad glfw PkgConfig::OSMesa ${CMAKE_DL_LIBS})
+  PRIVATE radlab_glad glfw PkgConfig::OSMesa PkgConfig::imgui ${CMAKE_DL_LIBS})

@@ -1,5 +1,6 @@
 #include "gl/renderer.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -35,6 +36,17 @@ Renderer::Renderer()
     glEnableVertexArrayAttrib(vertex_array_, attribute);
   }
   glVertexArrayElementBuffer(vertex_array_, buffers_[kIndices]);
+  // The edge overlays share the positions and differ in their index buffers.
+  glCreateBuffers(2, edge_buffers_);
+  glCreateVertexArrays(2, edge_vertex_arrays_);
+  for (int k = 0; k < 2; ++k) {
+    glVertexArrayVertexBuffer(edge_vertex_arrays_[k], 0, buffers_[kPositions], 0,
+                              sizeof(float) * 3);
+    glVertexArrayAttribFormat(edge_vertex_arrays_[k], 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(edge_vertex_arrays_[k], 0, 0);
+    glEnableVertexArrayAttrib(edge_vertex_arrays_[k], 0);
+    glVertexArrayElementBuffer(edge_vertex_arrays_[k], edge_buffers_[k]);
+  }
   RADLAB_CHECK_GL("Renderer::Renderer");
 }
 
@@ -42,6 +54,8 @@ Renderer::~Renderer() {
   glDeleteVertexArrays(1, &vertex_array_);
   glDeleteVertexArrays(1, &empty_vertex_array_);
   glDeleteBuffers(5, buffers_);
+  glDeleteVertexArrays(2, edge_vertex_arrays_);
+  glDeleteBuffers(2, edge_buffers_);
 }
 
 void Renderer::set_mesh(const DisplayMesh& mesh) {
@@ -53,6 +67,10 @@ void Renderer::set_mesh(const DisplayMesh& mesh) {
   upload(buffers_[kColors], mesh.colors);
   upload(buffers_[kEmission], mesh.emission);
   upload(buffers_[kIndices], mesh.triangles);
+  upload(edge_buffers_[0], mesh.element_edges);
+  upload(edge_buffers_[1], mesh.patch_edges);
+  edge_index_counts_[0] = mesh.element_edges.size() * 2;
+  edge_index_counts_[1] = mesh.patch_edges.size() * 2;
   vertex_count_ = mesh.positions.size();
   index_count_ = mesh.triangles.size() * 3;
   recessed_index_count_ = mesh.recessed_triangles * 3;
@@ -88,6 +106,7 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int width, int
                       projection_matrix(camera, aspect, bounds) * view_matrix(camera));
   scene_program_->set("u_eye", camera.eye);
   scene_program_->set("u_headlight", shading.headlight ? 1 : 0);
+  scene_program_->set("u_flat", 0);
   glBindVertexArray(vertex_array_);
   if (recessed_index_count_ > 0) {
     glEnable(GL_POLYGON_OFFSET_FILL);
@@ -100,6 +119,19 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int width, int
                  GL_UNSIGNED_INT,
                  reinterpret_cast<const void*>(recessed_index_count_ * sizeof(std::uint32_t)));
   RADLAB_CHECK_GL("scene pass");
+
+  // Pass 1b: the edges, if asked for, in a colour that reads on dark and light walls alike.
+  if (shading.edges != EdgeOverlay::none) {
+    const int k = shading.edges == EdgeOverlay::elements ? 0 : 1;
+    scene_program_->set("u_flat", 1);
+    scene_program_->set("u_flat_color", glm::vec3(0.05f, 0.3f, 1.0f));
+    scene_program_->set("u_depth_pull", 2e-4f);
+    glDepthFunc(GL_LEQUAL);
+    glBindVertexArray(edge_vertex_arrays_[k]);
+    glDrawElements(GL_LINES, static_cast<GLsizei>(edge_index_counts_[k]), GL_UNSIGNED_INT, nullptr);
+    glDepthFunc(GL_LESS);
+    RADLAB_CHECK_GL("edge pass");
+  }
 
   // Pass 2: exposure, tone map and sRGB into the display target.
   glBindFramebuffer(GL_FRAMEBUFFER, targets_->display_framebuffer());
@@ -119,6 +151,22 @@ void Renderer::present(int window_width, int window_height) const {
                          targets_->height(), 0, 0, window_width, window_height, GL_COLOR_BUFFER_BIT,
                          GL_NEAREST);
   RADLAB_CHECK_GL("present");
+}
+
+Image8 read_window_pixels(int width, int height) {
+  Image8 image(width, height);
+  std::vector<std::uint8_t> rows(image.rgb.size());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rows.data());
+  // GL's rows run bottom-up, images' top-down.
+  const std::size_t stride = static_cast<std::size_t>(width) * 3;
+  for (int y = 0; y < height; ++y) {
+    std::copy_n(&rows[static_cast<std::size_t>(height - 1 - y) * stride], stride, image.at(0, y));
+  }
+  RADLAB_CHECK_GL("read_window_pixels");
+  return image;
 }
 
 Image Renderer::read_radiance() const { return targets_->read_radiance(); }

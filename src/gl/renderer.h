@@ -14,8 +14,11 @@ namespace radlab {
 class RenderTargets;
 class ShaderProgram;
 
+enum class EdgeOverlay { none, patches, elements };
+
 struct ShadingSettings {
   bool headlight = false;  // shade colours by |n·v| (albedo view); off for radiosity
+  EdgeOverlay edges = EdgeOverlay::none;  // the mesh's edges, drawn over it as lines
 };
 
 // Draws a DisplayMesh, Gouraud-shaded, through the radiance and display targets. The same code
@@ -47,11 +50,17 @@ class Renderer {
   std::unique_ptr<ShaderProgram> scene_program_;
   std::unique_ptr<ShaderProgram> display_program_;
   unsigned vertex_array_ = 0;
-  unsigned empty_vertex_array_ = 0;        // the full-screen pass draws without attributes
-  unsigned buffers_[5] = {0, 0, 0, 0, 0};  // positions, normals, colours, emission, indices
+  unsigned empty_vertex_array_ = 0;          // the full-screen pass draws without attributes
+  unsigned buffers_[5] = {0, 0, 0, 0, 0};    // positions, normals, colours, emission, indices
+  unsigned edge_vertex_arrays_[2] = {0, 0};  // element edges, patch edges
+  unsigned edge_buffers_[2] = {0, 0};
+  std::size_t edge_index_counts_[2] = {0, 0};
   std::size_t vertex_count_ = 0;
   std::size_t index_count_ = 0;
   std::size_t recessed_index_count_ = 0;
 };
+
+// The window's default framebuffer as it is now (panels included), before the buffers swap.
+Image8 read_window_pixels(int width, int height);
 
 }  // namespace radlab

@@ -113,6 +113,8 @@ Window::~Window() {
   glfwTerminate();
 }
 
+void* Window::native_handle() const { return impl_->window; }
+
 void Window::make_current() { glfwMakeContextCurrent(impl_->window); }
 bool Window::should_close() const { return glfwWindowShouldClose(impl_->window); }
 void Window::request_close() { glfwSetWindowShouldClose(impl_->window, GLFW_TRUE); }

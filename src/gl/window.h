@@ -15,6 +15,7 @@ struct InputEvent {
     key_space = 32,
     key_escape = 256,
     key_enter = 257,
+    key_tab = 258,
     key_backspace = 259,
     key_home = 268,
     key_f12 = 301,
@@ -49,6 +50,8 @@ class Window final : public GlContext {
   void set_title(const std::string& title);
   int framebuffer_width() const;
   int framebuffer_height() const;
+  // The GLFWwindow, for the GUI overlay (src/gl only).
+  void* native_handle() const;
 
   struct Impl;
 

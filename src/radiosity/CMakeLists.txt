@@ -4,6 +4,7 @@ add_library(radlab_radiosity
   covered_elements.cpp
   form_factors.cpp
   gathering_solvers.cpp
+  patch_gauss_seidel.cpp
   polygon_form_factor.cpp
   punctual_lights.cpp
   radiosity_mesh.cpp

@@ -92,6 +92,17 @@ class GatheringSolver : public Solver {
 
   bool finished() const override { return false; }
 
+  // The current B is as good a start as any for the new system: only the residual, and what
+  // it is measured against, change.
+  void surface_changed(int surface) override {
+    for (std::size_t i = 0; i < mesh_.elements.size(); ++i) {
+      const Element& e = mesh_.elements[i];
+      if (e.surface == surface && e.covered) state_.radiosity[i] = glm::dvec3(mesh_.emission(e));
+    }
+    state_.emitted_power = emitted_power(mesh_, state_);
+    update_residual();
+  }
+
   void step() override {
     if (gauss_seidel_)
       sweep_gauss_seidel();
@@ -147,6 +158,13 @@ class DirectSolver final : public Solver {
   }
 
   bool finished() const override { return solved_; }
+
+  // An exact solve has nothing to continue from: the next step solves the new system.
+  void surface_changed(int surface) override {
+    (void)surface;
+    state_.emitted_power = emitted_power(mesh_, state_);
+    solved_ = false;
+  }
 
   void step() override {
     if (solved_) return;

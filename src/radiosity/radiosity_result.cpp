@@ -1,7 +1,9 @@
 #include "radiosity/radiosity_result.h"
 
 #include <limits>
+#include <map>
 #include <numbers>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -44,6 +46,36 @@ std::vector<glm::vec3> vertex_radiosity(const RadiosityMesh& mesh,
   return result;
 }
 
+namespace {
+
+// Every element edge once; an edge bounds a patch unless two elements of that one patch share
+// it. Elements of a surface share vertices, so shared edges have the same index pair.
+void add_edges(const RadiosityMesh& mesh, DisplayMesh* d) {
+  struct Use {
+    int patch = -1;
+    int count = 0;
+    bool patch_border = false;
+  };
+  std::map<std::pair<std::uint32_t, std::uint32_t>, Use> edges;
+  for (const Element& e : mesh.elements) {
+    for (int v = 0; v < e.vertex_count; ++v) {
+      std::uint32_t a = e.vertices[v], b = e.vertices[(v + 1) % e.vertex_count];
+      if (a > b) std::swap(a, b);
+      Use& use = edges[{a, b}];
+      if (use.count > 0 && use.patch != e.patch) use.patch_border = true;
+      use.patch = e.patch;
+      ++use.count;
+    }
+  }
+  for (const auto& [edge, use] : edges) {
+    const glm::uvec2 pair(edge.first, edge.second);
+    d->element_edges.push_back(pair);
+    if (use.count == 1 || use.patch_border) d->patch_edges.push_back(pair);
+  }
+}
+
+}  // namespace
+
 DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
                                    const std::vector<glm::dvec3>& element_radiosity) {
   DisplayMesh d;
@@ -67,6 +99,7 @@ DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
     const float len = glm::length(n);
     n = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
   }
+  add_edges(mesh, &d);
   d.colors = vertex_radiosity(mesh, element_radiosity);
   for (glm::vec3& c : d.colors) c /= std::numbers::pi_v<float>;  // exitance → radiance
   d.emission.assign(mesh.positions.size(), glm::vec3(0.0f));     // already inside B

@@ -61,6 +61,10 @@ class Solver {
   virtual void step() = 0;
   // Nothing left to do (all shot, or solved exactly).
   virtual bool finished() const = 0;
+  // Edit and continue: the caller has changed the mesh's reflectance or emission of `surface`.
+  // The solver goes on from its current solution instead of starting over: Southwell shoots
+  // the difference (positive or negative), the gathering solvers iterate on from where they are.
+  virtual void surface_changed(int surface) = 0;
   const SolverState& state() const { return state_; }
 
  protected:
@@ -79,6 +83,9 @@ std::unique_ptr<Solver> make_solver(const RadiosityMesh& mesh, FormFactors& form
 // Internal: the state before the first step. The lights are shot (their direct irradiance
 // H_d through FormFactors::from_point), so B = ΔB = E + ρH_d on uncovered elements.
 SolverState initial_state(const RadiosityMesh& mesh, FormFactors& form_factors);
+
+// Σ E·A over uncovered elements plus the lights' power, for the mesh as it is now.
+glm::dvec3 emitted_power(const RadiosityMesh& mesh, const SolverState& state);
 
 // Internal: what an element emits, counting the lights' direct light it reflects: E + ρH_d.
 glm::dvec3 source_radiosity(const RadiosityMesh& mesh, const SolverState& state, std::size_t i);

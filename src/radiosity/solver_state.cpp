@@ -57,18 +57,25 @@ SolverState initial_state(const RadiosityMesh& mesh, FormFactors& form_factors) 
       s.direct_irradiance[i] += intensity * falloff * static_cast<double>(solid_angle[i]);
     }
   }
-  s.emitted_power = s.light_power;
+  s.emitted_power = emitted_power(mesh, s);
 
   for (std::size_t i = 0; i < n; ++i) {
     const Element& e = mesh.elements[i];
     s.radiosity[i] = glm::dvec3(mesh.emission(e));
     if (e.covered) continue;  // hidden under other geometry: it emits into nothing
-    s.emitted_power += glm::dvec3(mesh.emission(e)) * static_cast<double>(e.area);
     s.radiosity[i] = source_radiosity(mesh, s, i);
     s.unshot[i] = s.radiosity[i];
     s.irradiance[i] = s.direct_irradiance[i];
   }
   return s;
+}
+
+glm::dvec3 emitted_power(const RadiosityMesh& mesh, const SolverState& state) {
+  glm::dvec3 power = state.light_power;
+  for (const Element& e : mesh.elements) {
+    if (!e.covered) power += glm::dvec3(mesh.emission(e)) * static_cast<double>(e.area);
+  }
+  return power;
 }
 
 glm::dvec3 source_radiosity(const RadiosityMesh& mesh, const SolverState& state, std::size_t i) {

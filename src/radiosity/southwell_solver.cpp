@@ -30,6 +30,28 @@ class SouthwellSolver final : public Solver {
 
   bool finished() const override { return next_shooter() < 0; }
 
+  // B = E + ρH holds for every uncovered element at all times (Step 3 adds ρ·arriving to B as
+  // it adds arriving to H), so the new material's B is E' + ρ'H. The difference is light this
+  // element has not shot yet, whatever its sign: it joins the unshot radiosity, and the next
+  // shots carry it (or its removal) through the scene.
+  void surface_changed(int surface) override {
+    for (std::size_t i = 0; i < mesh_.elements.size(); ++i) {
+      const Element& e = mesh_.elements[i];
+      if (e.surface != surface) continue;
+      if (e.covered) {
+        state_.radiosity[i] = glm::dvec3(mesh_.emission(e));
+        continue;
+      }
+      const glm::dvec3 b =
+          glm::dvec3(mesh_.emission(e)) + glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i];
+      const glm::dvec3 change = b - state_.radiosity[i];
+      state_.radiosity[i] = b;
+      state_.unshot[i] += change;
+      patch_unshot_[e.patch] += change * static_cast<double>(e.area);
+    }
+    state_.emitted_power = emitted_power(mesh_, state_);
+  }
+
   void step() override {
     const int p = next_shooter();
     if (p < 0) return;

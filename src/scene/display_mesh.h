@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace radlab {
@@ -20,6 +21,10 @@ struct DisplayMesh {
   // The first this many triangles are drawn pushed back in depth (glPolygonOffset), so that
   // anything coplanar with them wins: surfaces lying under others.
   std::size_t recessed_triangles = 0;
+  // Optional wireframe overlays, as vertex index pairs: the radiosity mesh's element edges,
+  // and the subset that bounds patches.
+  std::vector<glm::uvec2> element_edges;
+  std::vector<glm::uvec2> patch_edges;
 };
 
 }  // namespace radlab

@@ -23,4 +23,16 @@ xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 320x240 --frames 1 -
   --screenshot "$out/window-early.png" >/dev/null || { echo "FAILED: the viewer exited with $?"; exit 1; }
 "$radlab" render --size 320x240 -o "$out/headless.png" --compare "$out/window-early.png" >/dev/null
 if [ $? -ne 3 ]; then echo "FAILED: the first frame already looks converged"; exit 1; fi
-echo "window: converged picture matches headless, early picture differs"
+# The panels are drawn over the picture, and only over it: hidden (--hide-panels), the window
+# holds exactly the rendered picture.
+xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 480x360 --frames 3 \
+  --screenshot "$out/picture.png" --window-screenshot "$out/with-panels.png" >/dev/null \
+  || { echo "FAILED: the viewer exited with $?"; exit 1; }
+if cmp -s "$out/picture.png" "$out/with-panels.png"; then
+  echo "FAILED: no panels in the window"; exit 1
+fi
+xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 480x360 --frames 3 --hide-panels \
+  --screenshot "$out/picture.png" --window-screenshot "$out/no-panels.png" >/dev/null \
+  || { echo "FAILED: the viewer exited with $?"; exit 1; }
+cmp -s "$out/picture.png" "$out/no-panels.png" || { echo "FAILED: hidden panels still drawn"; exit 1; }
+echo "window: converged picture matches headless, early picture differs, panels drawn over it"
