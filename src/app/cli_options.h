@@ -59,6 +59,8 @@ struct ViewOptions {
   std::string screenshot;         // write the last frame here on exit
   std::string window_screenshot;  // ... and the whole window, panels included
   bool hide_panels = false;
+  bool step_comparison = false;  // start computing the comparison strip, its panel open
+  std::string edges = "none";    // none|patches|elements
 };
 
 struct RenderOptions {

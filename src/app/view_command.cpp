@@ -115,6 +115,10 @@ int run_view(const ViewOptions& options) {
   ui.radiosity = options.radiosity;
   ui.display = options.display;
   ui.open_path = current->path;
+  ui.comparison_requested = options.step_comparison;
+  ui.edges = options.edges == "patches"    ? EdgeOverlay::patches
+             : options.edges == "elements" ? EdgeOverlay::elements
+                                           : EdgeOverlay::none;
   std::unique_ptr<StepComparison> comparison;
   std::vector<std::uintptr_t> thumbnails;
   auto drop_comparison = [&] {
@@ -196,6 +200,11 @@ int run_view(const ViewOptions& options) {
 
     // Step 4: refinement within the frame's budget; the comparison strip, when asked for,
     // takes the budget until it is complete.
+    if (ui.close_comparison) {
+      drop_comparison();
+      ui.close_comparison = false;
+      colors_dirty = true;
+    }
     if (ui.comparison_requested) {
       drop_comparison();
       comparison = std::make_unique<StepComparison>(session.mesh(), session.form_factors(),

@@ -26,7 +26,7 @@ void help_marker(const char* text) {
 // drawn directly (ImGui's PlotLines spaces points evenly, which time samples are not).
 void convergence_plot(const char* id, const std::vector<ConvergenceSample>& history,
                       bool against_time) {
-  const ImVec2 size(ImGui::GetContentRegionAvail().x, 110.0f);
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, 80.0f);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton(id, size);
   ImDrawList* draw = ImGui::GetWindowDrawList();
@@ -55,7 +55,8 @@ void convergence_plot(const char* id, const std::vector<ConvergenceSample>& hist
     draw->AddLine(a, b, IM_COL32(50, 50, 65, 255));
     char label[16];
     std::snprintf(label, sizeof label, "1e%d", static_cast<int>(decade));
-    draw->AddText(ImVec2(a.x + 2, a.y + 1), IM_COL32(130, 130, 150, 255), label);
+    const float text_y = a.y - 14.0f > origin.y ? a.y - 14.0f : a.y + 1.0f;
+    draw->AddText(ImVec2(a.x + 2, text_y), IM_COL32(130, 130, 150, 255), label);
   }
   std::vector<ImVec2> points;
   points.reserve(history.size());
@@ -200,21 +201,19 @@ void surfaces_panel(ViewerUiState* ui, const ProgressiveSession& session) {
 
 void comparison_panel(ViewerUiState* ui, const StepComparison* comparison,
                       const std::vector<std::uintptr_t>& thumbnails, int width, int height) {
-  ImGui::TextDisabled("Gauss-Seidel (a patch's row a step) vs Southwell (a shot a step)");
-  if (!comparison) {
-    if (ImGui::Button("Compute the strip")) ui->comparison_requested = true;
-    return;
-  }
-  if (!comparison->done()) ImGui::ProgressBar(static_cast<float>(comparison->progress()));
   if (ImGui::Button("Live view")) ui->selected_snapshot = -1;
   ImGui::SameLine();
   if (ImGui::Button("Recompute")) ui->comparison_requested = true;
+  ImGui::SameLine();
+  ImGui::TextDisabled("top: Southwell, a shot a step; bottom: Gauss-Seidel, a patch's row a step");
+  if (!comparison->done()) ImGui::ProgressBar(static_cast<float>(comparison->progress()));
   const std::vector<StepSnapshot>& shots = comparison->snapshots();
   const std::size_t per_row = comparison->checkpoints().size();
   const float scale = 0.5f;
+  if (!ImGui::BeginTable("strip", static_cast<int>(per_row), ImGuiTableFlags_SizingFixedSame))
+    return;
   for (std::size_t i = 0; i < shots.size() && i < thumbnails.size(); ++i) {
-    if (i % per_row != 0) ImGui::SameLine();
-    ImGui::BeginGroup();
+    ImGui::TableNextColumn();
     ImGui::PushID(static_cast<int>(i));
     const bool selected = ui->selected_snapshot == static_cast<int>(i);
     if (selected) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(1.0f, 0.7f, 0.1f, 1.0f));
@@ -224,10 +223,10 @@ void comparison_panel(ViewerUiState* ui, const StepComparison* comparison,
       ui->selected_snapshot = static_cast<int>(i);
     }
     if (selected) ImGui::PopStyleColor();
-    ImGui::Text("%s %d", shots[i].method == "Southwell" ? "SW" : "GS", shots[i].steps);
+    ImGui::Text("%s %d", shots[i].method == "Southwell" ? "Southwell" : "G-S", shots[i].steps);
     ImGui::PopID();
-    ImGui::EndGroup();
   }
+  ImGui::EndTable();
 }
 
 }  // namespace
@@ -259,10 +258,26 @@ void draw_viewer_panels(ViewerUiState* ui, ViewerControls* controls,
     if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen))
       stats_panel(session, stats);
     if (ImGui::CollapsingHeader("Surfaces")) surfaces_panel(ui, session);
-    if (ImGui::CollapsingHeader("Step comparison"))
-      comparison_panel(ui, comparison, thumbnails, thumbnail_width, thumbnail_height);
+    if (!comparison && ImGui::Button("Step comparison: Gauss-Seidel vs Southwell"))
+      ui->comparison_requested = true;
   }
   ImGui::End();
+
+  // The strip gets its own window along the bottom edge, two rows of thumbnails.
+  if (comparison) {
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const float strip_height = 2.0f * (thumbnail_height * 0.5f + 40.0f) + 70.0f;
+    ImGui::SetNextWindowPos(ImVec2(display.x - 8.0f, display.y - 8.0f), ImGuiCond_FirstUseEver,
+                            ImVec2(1.0f, 1.0f));
+    ImGui::SetNextWindowSize(ImVec2(4.0f * (thumbnail_width * 0.5f + 16.0f) + 16.0f, strip_height),
+                             ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    bool open = true;
+    if (ImGui::Begin("Step comparison", &open))
+      comparison_panel(ui, comparison, thumbnails, thumbnail_width, thumbnail_height);
+    ImGui::End();
+    if (!open) ui->close_comparison = true;
+  }
 }
 
 }  // namespace radlab

@@ -29,6 +29,7 @@ struct ViewerUiState {
   // picture until "Live" is pressed.
   bool comparison_requested = false;
   int selected_snapshot = -1;
+  bool close_comparison = false;  // its window was closed
 
   // Material edits from the surface table, for the frame loop to hand to the session.
   std::vector<std::pair<int, SurfaceEdit>> edits;
