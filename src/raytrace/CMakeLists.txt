@@ -1,6 +1,14 @@
-# raytrace: Embree lives here and nowhere else. For now, the ray queries (scene/ray_queries.h)
-# that the radiosity solver's ray-cast form factors use.
+# raytrace: Embree lives here and nowhere else (only in this folder's .cpp files; the headers
+# are Embree-free). The ray queries behind scene/ray_queries.h that the radiosity solver's
+# ray-cast form factors use, and the Whitted and path tracers. No GL.
 add_library(radlab_raytrace
+  direct_light.cpp
   embree_ray_queries.cpp
+  path_tracer.cpp
+  progressive_trace.cpp
+  tile_renderer.cpp
+  trace_params.cpp
+  trace_scene.cpp
+  whitted_tracer.cpp
 )
-target_link_libraries(radlab_raytrace PUBLIC radlab_scene PRIVATE embree)
+target_link_libraries(radlab_raytrace PUBLIC radlab_scene PRIVATE embree TBB::tbb)

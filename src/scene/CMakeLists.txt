@@ -8,6 +8,7 @@ add_library(radlab_scene
   gltf_materials.cpp
   gltf_preflight.cpp
   gltf_writer.cpp
+  light_falloff.cpp
   scene.cpp
 )
 target_link_libraries(radlab_scene

@@ -230,6 +230,16 @@ void finish_geometry(const GltfReader& reader, bool has_normals, Surface* s) {
   s->triangles = std::move(flat.triangles);
 }
 
+// radlab's own node extras: {"radlab": {"sphere": true}} asks the ray tracer for an exact
+// sphere in place of the mesh. Anything else there is ignored, as extras must be.
+bool marked_as_sphere(const tinygltf::Node& node) {
+  if (!node.extras.IsObject() || !node.extras.Has("radlab")) return false;
+  const tinygltf::Value& radlab = node.extras.Get("radlab");
+  if (!radlab.IsObject() || !radlab.Has("sphere")) return false;
+  const tinygltf::Value& sphere = radlab.Get("sphere");
+  return sphere.IsBool() && sphere.Get<bool>();
+}
+
 struct SceneBuilder {
   const GltfReader& reader;
   Scene scene;
@@ -330,11 +340,14 @@ struct SceneBuilder {
         reader.fail("node '" + name + "': mesh " + std::to_string(node.mesh) + " out of range");
       }
       const tinygltf::Mesh& mesh = reader.model.meshes[node.mesh];
+      const bool sphere = marked_as_sphere(node);
       for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
         const std::string surface_name =
             mesh.primitives.size() > 1 ? name + "/" + std::to_string(k) : name;
+        const std::size_t before = scene.surfaces.size();
         add_primitive(mesh.primitives[k], surface_name, world,
                       "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(k));
+        if (scene.surfaces.size() > before) scene.surfaces.back().sphere = sphere;
       }
     } else if (node.mesh < -1) {
       reader.fail("node '" + name + "': mesh " + std::to_string(node.mesh) + " out of range");

@@ -19,6 +19,9 @@ struct Surface {
   std::vector<glm::vec3> normals;  // unit length, one per position
   // Counter-clockwise seen from the side the normals point to (glTF's front face).
   std::vector<glm::uvec3> triangles;
+  // The node's extras say {"radlab": {"sphere": true}}: the ray tracer traces an exact sphere
+  // fitted to the mesh, while radiosity keeps using the triangles.
+  bool sphere = false;
 };
 
 struct Camera {

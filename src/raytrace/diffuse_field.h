@@ -1,0 +1,22 @@
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace radlab {
+
+// Outgoing diffuse radiance (W·m⁻²·sr⁻¹) known at the vertices of a triangle mesh laid over the
+// scene's surfaces (a radiosity solution, typically), linearly interpolated over each triangle.
+// Each triangle names the scene surface it lies on, so that a ray hit looks the field up on
+// its own surface only.
+struct DiffuseField {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::uvec3> triangles;
+  std::vector<int> triangle_surface;       // per triangle: index into Scene::surfaces
+  std::vector<glm::vec3> vertex_radiance;  // per position
+
+  bool empty() const { return triangles.empty(); }
+};
+
+}  // namespace radlab

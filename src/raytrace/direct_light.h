@@ -1,0 +1,46 @@
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "raytrace/optics.h"
+#include "raytrace/sampler.h"
+#include "raytrace/trace_scene.h"
+
+namespace radlab {
+
+// A point being lit: where, which way it faces (the side the ray came from), and where the
+// viewer is (for highlights).
+struct ShadingPoint {
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};         // shading normal, on the viewer's side
+  glm::vec3 offset_normal{0.0f, 0.0f, 1.0f};  // geometric normal, on the viewer's side
+  glm::vec3 to_viewer{0.0f, 0.0f, 1.0f};
+};
+
+struct DirectLight {
+  glm::vec3 irradiance{0.0f};  // W/m² arriving from lights and emitters, shadows included
+  glm::vec3 highlight{0.0f};   // reflected radiance of the Phong lobe
+  int shadow_rays = 0;
+};
+
+// Lambert's formula: the irradiance at `point` (normal `normal`) from a uniform Lambertian
+// triangle of radiance `radiance` that emits on its normal's side, clipped to the half-space in
+// front of the point. Exact; no occlusion.
+glm::vec3 triangle_irradiance(const EmitterTriangle& emitter, const glm::vec3& point,
+                              const glm::vec3& normal);
+
+// The Whitted tracer's direct light: every punctual light with one shadow ray, and every
+// emissive triangle as an area light: its exact unoccluded irradiance times its visible share,
+// estimated from `light_samples` stratified, jittered points weighted by the unoccluded
+// integrand (so a fully lit or fully shadowed point is exact; only penumbrae are noisy).
+// Lights behind the point cost no ray.
+DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& point,
+                                 const SurfaceResponse& response, int light_samples,
+                                 Sampler& sampler);
+
+// The path tracer's next-event estimate of the irradiance, unbiased: every punctual light,
+// plus one point on one emitter picked by power.
+glm::vec3 sampled_irradiance(const TraceScene& scene, const ShadingPoint& point, Sampler& sampler,
+                             int* shadow_rays);
+
+}  // namespace radlab

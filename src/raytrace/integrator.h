@@ -1,0 +1,37 @@
+#pragma once
+
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+#include "raytrace/sampler.h"
+
+namespace radlab {
+
+// Rays traced, by kind, for the rays-per-second figures.
+struct RayCounts {
+  std::uint64_t camera = 0;
+  std::uint64_t shadow = 0;
+  std::uint64_t secondary = 0;   // reflected, refracted, bounced
+  std::uint64_t non_finite = 0;  // samples dropped because they were NaN or infinite
+  std::uint64_t total() const { return camera + shadow + secondary; }
+  void add(const RayCounts& o) {
+    camera += o.camera;
+    shadow += o.shadow;
+    secondary += o.secondary;
+    non_finite += o.non_finite;
+  }
+};
+
+// Radiance along a camera ray: what the Whitted and path tracers have in common, so that one
+// tile loop and one progressive accumulator serve both.
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  // Radiance arriving at `origin` from `direction` (unit); the sampler is this camera
+  // sample's own. Counts the rays it traces (the camera ray included) into `counts`.
+  virtual glm::vec3 radiance(const glm::vec3& origin, const glm::vec3& direction, Sampler& sampler,
+                             RayCounts* counts) const = 0;
+};
+
+}  // namespace radlab

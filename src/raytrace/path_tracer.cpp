@@ -1,0 +1,116 @@
+#include "raytrace/path_tracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+#include "raytrace/direct_light.h"
+#include "raytrace/optics.h"
+
+namespace radlab {
+namespace {
+
+// A cosine-weighted direction about n (Malley's method: a uniform disk point lifted up).
+glm::vec3 cosine_direction(const glm::vec3& n, Sampler& sampler) {
+  const float r = std::sqrt(sampler.uniform());
+  const float phi = 2.0f * std::numbers::pi_v<float> * sampler.uniform();
+  const float x = r * std::cos(phi), y = r * std::sin(phi);
+  const float z = std::sqrt(std::max(0.0f, 1.0f - x * x - y * y));
+  // Duff et al. 2017: an orthonormal basis without a branch on the pole.
+  const float sign = std::copysign(1.0f, n.z);
+  const float a = -1.0f / (sign + n.z);
+  const float b = n.x * n.y * a;
+  const glm::vec3 t(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
+  const glm::vec3 bt(b, sign + n.y * n.y * a, -n.y);
+  return glm::normalize(x * t + y * bt + z * n);
+}
+
+}  // namespace
+
+PathTracer::PathTracer(const TraceScene& scene, const TraceParams& params)
+    : scene_(scene), params_(params) {}
+
+glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& camera_direction,
+                               Sampler& sampler, RayCounts* counts) const {
+  glm::vec3 l(0.0f), throughput(1.0f);
+  glm::vec3 origin = camera_origin, direction = camera_direction;
+  bool count_emission = true;  // camera ray, or after a specular bounce
+  ++counts->camera;
+  for (int depth = 0; depth < params_.max_depth; ++depth) {
+    TraceHit hit;
+    if (!scene_.intersect(origin, direction, std::numeric_limits<float>::infinity(), &hit,
+                          depth == 0))
+      break;
+    const Material& material = scene_.material(hit.surface);
+    const bool front = glm::dot(direction, hit.geometric_normal) < 0.0f;
+    const float side = front ? 1.0f : -1.0f;
+    ShadingPoint point;
+    point.position = hit.position;
+    point.normal = side * hit.shading_normal;
+    point.offset_normal = side * hit.geometric_normal;
+    point.to_viewer = -direction;
+
+    // Step 1: emission that next-event estimation did not already account for.
+    if (front && count_emission) l += throughput * material.emission;
+
+    // Step 2: pick one lobe in proportion to its weight. A glossy lobe (Phong in the Whitted
+    // view) is traced as diffuse here: glTF's roughness is not a reference BRDF.
+    const SurfaceResponse r = surface_response(material);
+    const float w_diffuse = max_component(r.diffuse), w_metal = max_component(r.metal),
+                w_glass = max_component(r.glass);
+    const float w_total = w_diffuse + w_metal + w_glass;
+    if (!(w_total > 0.0f)) break;
+    float u = sampler.uniform() * w_total;
+    if (u < w_diffuse) {
+      // Step 3a: diffuse: next-event estimation, then a cosine-weighted bounce (f·cos/pdf = ρ).
+      const float p = w_diffuse / w_total;
+      int shadow_rays = 0;
+      const glm::vec3 e = sampled_irradiance(scene_, point, sampler, &shadow_rays);
+      counts->shadow += static_cast<std::uint64_t>(shadow_rays);
+      l += throughput * r.diffuse * e * (std::numbers::inv_pi_v<float> / p);
+      throughput *= r.diffuse / p;
+      direction = cosine_direction(point.normal, sampler);
+      if (glm::dot(direction, point.offset_normal) <= 0.0f) break;  // under a bent normal
+      origin = hit.position + scene_.epsilon() * point.offset_normal;
+      count_emission = false;
+    } else if ((u -= w_diffuse) < w_metal) {
+      // Step 3b: mirror.
+      const float p = w_metal / w_total;
+      throughput *= schlick(r.metal, glm::dot(point.normal, point.to_viewer)) / p;
+      direction = reflect_direction(direction, point.normal);
+      origin = hit.position + scene_.epsilon() * point.offset_normal;
+      count_emission = true;
+    } else {
+      // Step 3c: glass: reflect with probability F, else refract (weights cancel to the tint).
+      const float p = w_glass / w_total;
+      const float eta = front ? 1.0f / r.ior : r.ior;
+      const float cos_i = glm::dot(point.normal, point.to_viewer);
+      glm::vec3 t;
+      const bool refracts = refract_direction(direction, point.normal, eta, &t);
+      const float reflectance = refracts ? fresnel_dielectric(cos_i, eta) : 1.0f;
+      throughput *= r.glass / p;
+      if (sampler.uniform() < reflectance) {
+        direction = reflect_direction(direction, point.normal);
+        origin = hit.position + scene_.epsilon() * point.offset_normal;
+      } else {
+        direction = t;
+        origin = hit.position - scene_.epsilon() * point.offset_normal;
+      }
+      count_emission = true;
+    }
+    ++counts->secondary;
+
+    // Step 4: Russian roulette once paths have a few bounces: unbiased, bounded cost.
+    if (depth >= 3) {
+      const float q = std::min(0.95f, max_component(throughput));
+      if (sampler.uniform() >= q) break;
+      throughput /= q;
+    }
+  }
+  return l;
+}
+
+}  // namespace radlab

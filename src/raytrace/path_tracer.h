@@ -1,0 +1,26 @@
+#pragma once
+
+#include "raytrace/integrator.h"
+#include "raytrace/trace_params.h"
+#include "raytrace/trace_scene.h"
+
+namespace radlab {
+
+// An unbiased reference path tracer on the same scene: cosine-weighted diffuse bounces,
+// next-event estimation on emitters and punctual lights, mirror and Fresnel-sampled glass
+// lobes, Russian roulette after three bounces. Emission is counted only where next-event
+// estimation could not have found it (camera rays and after specular bounces), so nothing is
+// counted twice. params.max_depth bounds the path length; Phong highlights and the diffuse
+// field are Whitted-only.
+class PathTracer final : public Integrator {
+ public:
+  PathTracer(const TraceScene& scene, const TraceParams& params);
+  glm::vec3 radiance(const glm::vec3& origin, const glm::vec3& direction, Sampler& sampler,
+                     RayCounts* counts) const override;
+
+ private:
+  const TraceScene& scene_;
+  TraceParams params_;
+};
+
+}  // namespace radlab

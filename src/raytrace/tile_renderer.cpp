@@ -1,0 +1,77 @@
+#include "raytrace/tile_renderer.h"
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+
+#include <glm/geometric.hpp>
+
+#include "raytrace/optics.h"
+
+namespace radlab {
+
+PinholeCamera::PinholeCamera(const Camera& camera, int width, int height)
+    : eye_(camera.eye), width_(width), height_(height) {
+  forward_ = glm::normalize(camera.target - camera.eye);
+  right_ = glm::normalize(glm::cross(forward_, camera.up));
+  up_ = glm::cross(right_, forward_);
+  tan_half_y_ = std::tan(0.5f * camera.yfov);
+  aspect_ = static_cast<float>(width) / static_cast<float>(height);
+}
+
+glm::vec3 PinholeCamera::direction(float x, float y) const {
+  const float sx = (2.0f * x / static_cast<float>(width_) - 1.0f) * tan_half_y_ * aspect_;
+  const float sy = (1.0f - 2.0f * y / static_cast<float>(height_)) * tan_half_y_;
+  return glm::normalize(forward_ + sx * right_ + sy * up_);
+}
+
+void render_pass(const Integrator& integrator, const PinholeCamera& camera, std::uint32_t seed,
+                 int sample, Image* sum, RayCounts* counts) {
+  constexpr int kTile = 8;
+  const int tiles_x = (camera.width() + kTile - 1) / kTile;
+  const int tiles_y = (camera.height() + kTile - 1) / kTile;
+  std::mutex counts_mutex;
+  tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 0, tiles_x), [&](const auto& range) {
+    RayCounts local;
+    for (int ty = range.rows().begin(); ty != range.rows().end(); ++ty) {
+      for (int tx = range.cols().begin(); tx != range.cols().end(); ++tx) {
+        const int y1 = std::min(camera.height(), (ty + 1) * kTile);
+        const int x1 = std::min(camera.width(), (tx + 1) * kTile);
+        for (int y = ty * kTile; y < y1; ++y) {
+          for (int x = tx * kTile; x < x1; ++x) {
+            const auto pixel = static_cast<std::uint32_t>(y * camera.width() + x);
+            Sampler sampler(seed, pixel, static_cast<std::uint32_t>(sample));
+            const float jx = sampler.uniform(), jy = sampler.uniform();
+            const glm::vec3 d =
+                camera.direction(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
+            glm::vec3 l = integrator.radiance(camera.eye(), d, sampler, &local);
+            if (!finite_rgb(l)) {
+              l = glm::vec3(0.0f);
+              ++local.non_finite;
+            }
+            sum->at(x, y) += l;
+          }
+        }
+      }
+    }
+    const std::lock_guard<std::mutex> lock(counts_mutex);
+    if (counts) counts->add(local);
+  });
+}
+
+Image render_image(const Integrator& integrator, const Camera& camera, int width, int height,
+                   int spp, std::uint32_t seed, RayCounts* counts) {
+  const PinholeCamera pinhole(camera, width, height);
+  Image sum(width, height);
+  spp = std::max(1, spp);
+  for (int s = 0; s < spp; ++s) render_pass(integrator, pinhole, seed, s, &sum, counts);
+  const float scale = 1.0f / static_cast<float>(spp);
+  for (glm::vec3& p : sum.pixels) p *= scale;
+  return sum;
+}
+
+}  // namespace radlab

@@ -1,0 +1,275 @@
+#include "raytrace/trace_scene.h"
+
+#include <embree3/rtcore.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "core/error.h"
+
+namespace radlab {
+namespace {
+
+RTCRay make_ray(const glm::vec3& o, const glm::vec3& d, float t_max) {
+  RTCRay ray;
+  ray.org_x = o.x;
+  ray.org_y = o.y;
+  ray.org_z = o.z;
+  ray.dir_x = d.x;
+  ray.dir_y = d.y;
+  ray.dir_z = d.z;
+  ray.tnear = 0.0f;
+  ray.tfar = t_max;
+  ray.time = 0.0f;
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = 0;
+  ray.flags = 0;
+  return ray;
+}
+
+RTCGeometry triangle_geometry(RTCDevice device, const std::vector<glm::vec3>& positions,
+                              const std::vector<glm::uvec3>& triangles) {
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(float) * 3, positions.size()));
+  std::memcpy(vertices, positions.data(), sizeof(float) * 3 * positions.size());
+  auto* indices = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              sizeof(unsigned) * 3, triangles.size()));
+  std::memcpy(indices, triangles.data(), sizeof(unsigned) * 3 * triangles.size());
+  rtcCommitGeometry(geometry);
+  return geometry;
+}
+
+struct FittedSphere {
+  glm::vec3 center{0.0f};
+  float radius = 0.0f;
+};
+
+// The sphere through a tessellated sphere's vertices: centre of their bounds, mean distance.
+FittedSphere fit_sphere(const Surface& s) {
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+  for (const glm::vec3& p : s.positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  FittedSphere f;
+  f.center = 0.5f * (lo + hi);
+  double sum = 0.0;
+  for (const glm::vec3& p : s.positions) sum += glm::length(p - f.center);
+  f.radius = static_cast<float>(sum / static_cast<double>(s.positions.size()));
+  return f;
+}
+
+}  // namespace
+
+struct TraceScene::Embree {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<FittedSphere> spheres;  // per surface; radius 0 unless traced as a sphere
+  // The field: one BVH per scene surface (null where it has no field triangles), and for each
+  // of its primitives the field triangle it came from.
+  DiffuseField field;
+  std::vector<RTCScene> field_scenes;
+  std::vector<std::vector<unsigned>> field_triangles;
+
+  ~Embree() {
+    for (RTCScene s : field_scenes) {
+      if (s) rtcReleaseScene(s);
+    }
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+TraceScene::TraceScene(const Scene& scene, DiffuseField field)
+    : scene_(scene), embree_(std::make_unique<Embree>()) {
+  Embree& e = *embree_;
+  e.device = rtcNewDevice(nullptr);
+  if (!e.device) {
+    throw Error("Embree", "cannot create a device (error " +
+                              std::to_string(rtcGetDeviceError(nullptr)) + ")");
+  }
+  const float radius = std::max(scene_bounds(scene).radius(), 1e-6f);
+  epsilon_ = 1e-5f * radius;
+
+  // Step 1: the scene BVH, one geometry per surface so that geomID names the surface. Robust
+  // traversal, as for the radiosity rays: nothing slips through the edges of a closed box.
+  e.scene = rtcNewScene(e.device);
+  rtcSetSceneFlags(e.scene, RTC_SCENE_FLAG_ROBUST);
+  e.spheres.resize(scene.surfaces.size());
+  for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
+    const Surface& surface = scene.surfaces[s];
+    RTCGeometry geometry;
+    if (surface.sphere && !surface.positions.empty()) {
+      e.spheres[s] = fit_sphere(surface);
+      geometry = rtcNewGeometry(e.device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+          geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, sizeof(float) * 4, 1));
+      v[0] = e.spheres[s].center.x;
+      v[1] = e.spheres[s].center.y;
+      v[2] = e.spheres[s].center.z;
+      v[3] = e.spheres[s].radius;
+      rtcCommitGeometry(geometry);
+    } else {
+      geometry = triangle_geometry(e.device, surface.positions, surface.triangles);
+    }
+    rtcAttachGeometryByID(e.scene, geometry, static_cast<unsigned>(s));
+    rtcReleaseGeometry(geometry);
+  }
+  rtcCommitScene(e.scene);
+
+  // Step 2: the field's per-surface BVHs.
+  e.field = std::move(field);
+  e.field_scenes.assign(scene.surfaces.size(), nullptr);
+  e.field_triangles.resize(scene.surfaces.size());
+  for (std::size_t t = 0; t < e.field.triangles.size(); ++t) {
+    const int s = e.field.triangle_surface[t];
+    if (s >= 0 && static_cast<std::size_t>(s) < scene.surfaces.size())
+      e.field_triangles[s].push_back(static_cast<unsigned>(t));
+  }
+  for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
+    if (e.field_triangles[s].empty()) continue;
+    std::vector<glm::uvec3> tris;
+    for (unsigned t : e.field_triangles[s]) tris.push_back(e.field.triangles[t]);
+    e.field_scenes[s] = rtcNewScene(e.device);
+    rtcSetSceneFlags(e.field_scenes[s], RTC_SCENE_FLAG_ROBUST);
+    RTCGeometry geometry = triangle_geometry(e.device, e.field.positions, tris);
+    rtcAttachGeometry(e.field_scenes[s], geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(e.field_scenes[s]);
+  }
+
+  // Step 3: emitters, their power CDF, and what kinds of rays the scene will ever need.
+  double power = 0.0, total_area = 0.0;
+  glm::dvec3 emitted(0.0);
+  for (const Surface& s : scene.surfaces) {
+    const Material& m = scene.materials[s.material];
+    has_mirrors_ = has_mirrors_ || m.metallic > 0.0f;
+    has_transmission_ = has_transmission_ || m.transmission > 0.0f;
+    total_area += surface_area(s);
+    if (!m.emits()) continue;
+    for (const glm::uvec3& t : s.triangles) {
+      EmitterTriangle em{s.positions[t.x], s.positions[t.y], s.positions[t.z]};
+      const glm::vec3 n = glm::cross(em.b - em.a, em.c - em.a);
+      em.area = 0.5f * glm::length(n);
+      if (!(em.area > 0.0f)) continue;
+      em.normal = glm::normalize(n);
+      em.radiance = m.emission;
+      emitters_.push_back(em);
+      power += static_cast<double>(em.area) * (m.emission.x + m.emission.y + m.emission.z);
+      emitter_cdf_.push_back(static_cast<float>(power));
+      emitted += std::numbers::pi * static_cast<double>(em.area) * glm::dvec3(m.emission);
+    }
+  }
+  for (float& c : emitter_cdf_) c = static_cast<float>(c / power);
+  for (const Light& l : scene.lights) {
+    if (l.type == Light::Type::directional) continue;
+    const double solid_angle =
+        l.type == Light::Type::point
+            ? 4.0 * std::numbers::pi
+            : 2.0 * std::numbers::pi * (1.0 - std::cos(0.5 * (l.inner_cone + l.outer_cone)));
+    emitted += solid_angle * static_cast<double>(l.intensity) * glm::dvec3(l.color);
+  }
+  if (total_area > 0.0) default_ambient_ = glm::vec3(emitted / (std::numbers::pi * total_area));
+}
+
+TraceScene::~TraceScene() = default;
+
+bool TraceScene::intersect(const glm::vec3& origin, const glm::vec3& direction, float t_max,
+                           TraceHit* hit, bool coherent) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  if (coherent) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  RTCRayHit query;
+  query.ray = make_ray(origin, direction, t_max);
+  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(embree_->scene, &context, &query);
+  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+
+  hit->t = query.ray.tfar;
+  hit->surface = static_cast<int>(query.hit.geomID);
+  hit->position = origin + hit->t * direction;
+  const FittedSphere& sphere = embree_->spheres[hit->surface];
+  if (sphere.radius > 0.0f) {
+    hit->triangle = -1;
+    hit->geometric_normal = glm::normalize(hit->position - sphere.center);
+    hit->shading_normal = hit->geometric_normal;
+    return true;
+  }
+  // Normals from our own copy of the triangle, so "front" means glTF's counter-clockwise
+  // winding whatever convention Embree's Ng follows.
+  const Surface& s = scene_.surfaces[hit->surface];
+  hit->triangle = static_cast<int>(query.hit.primID);
+  const glm::uvec3 tri = s.triangles[hit->triangle];
+  const glm::vec3 ng =
+      glm::cross(s.positions[tri.y] - s.positions[tri.x], s.positions[tri.z] - s.positions[tri.x]);
+  hit->geometric_normal = glm::normalize(ng);
+  hit->shading_normal = hit->geometric_normal;
+  if (s.normals.size() == s.positions.size()) {
+    const float u = query.hit.u, v = query.hit.v;
+    const glm::vec3 n =
+        (1.0f - u - v) * s.normals[tri.x] + u * s.normals[tri.y] + v * s.normals[tri.z];
+    const float len = glm::length(n);
+    if (len > 0.0f && glm::dot(n, hit->geometric_normal) > 0.0f) hit->shading_normal = n / len;
+  }
+  return true;
+}
+
+bool TraceScene::occluded(const glm::vec3& origin, const glm::vec3& direction, float t_max) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay ray = make_ray(origin, direction, t_max);
+  rtcOccluded1(embree_->scene, &context, &ray);
+  // Embree marks an occluded ray by setting tfar to −∞.
+  return ray.tfar == -std::numeric_limits<float>::infinity();
+}
+
+bool TraceScene::has_field() const { return !embree_->field.empty(); }
+
+glm::vec3 TraceScene::field_radiance(const TraceHit& hit) const {
+  const Embree& e = *embree_;
+  if (hit.surface < 0 || !e.field_scenes[hit.surface]) return glm::vec3(0.0f);
+  RTCScene field_scene = e.field_scenes[hit.surface];
+  // The field's triangles lie on the surface (a finer mesh of it), or, for an exact sphere,
+  // on the tessellation it was fitted to: a short ray through the hit along the normal finds
+  // the field triangle under it (from the centre, radially, on a sphere).
+  const FittedSphere& sphere = e.spheres[hit.surface];
+  const float delta = 200.0f * epsilon_;
+  struct Probe {
+    glm::vec3 origin, direction;
+    float t_max;
+  };
+  Probe probes[2];
+  int probe_count = 2;
+  if (sphere.radius > 0.0f) {
+    probes[0] = {sphere.center, hit.geometric_normal, 4.0f * sphere.radius};
+    probe_count = 1;
+  } else {
+    probes[0] = {hit.position + delta * hit.geometric_normal, -hit.geometric_normal, 2.0f * delta};
+    probes[1] = {hit.position - delta * hit.geometric_normal, hit.geometric_normal, 2.0f * delta};
+  }
+  for (int k = 0; k < probe_count; ++k) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit query;
+    query.ray = make_ray(probes[k].origin, probes[k].direction, probes[k].t_max);
+    query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(field_scene, &context, &query);
+    if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+    const glm::uvec3 tri = e.field.triangles[e.field_triangles[hit.surface][query.hit.primID]];
+    const float u = query.hit.u, v = query.hit.v;
+    return (1.0f - u - v) * e.field.vertex_radiance[tri.x] + u * e.field.vertex_radiance[tri.y] +
+           v * e.field.vertex_radiance[tri.z];
+  }
+  return glm::vec3(0.0f);
+}
+
+}  // namespace radlab

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "raytrace/diffuse_field.h"
+#include "scene/scene.h"
+
+namespace radlab {
+
+// A ray hit as the tracers shade it.
+struct TraceHit {
+  float t = 0.0f;
+  int surface = -1;   // index into Scene::surfaces
+  int triangle = -1;  // -1 on an exact sphere
+  glm::vec3 position{0.0f};
+  // Unit; on the side glTF's counter-clockwise winding calls front (outward on a sphere).
+  glm::vec3 geometric_normal{0.0f, 0.0f, 1.0f};
+  // Unit, interpolated from the vertex normals, on the geometric normal's side.
+  glm::vec3 shading_normal{0.0f, 0.0f, 1.0f};
+};
+
+// An emissive triangle, sampled as an area light.
+struct EmitterTriangle {
+  glm::vec3 a{0.0f}, b{0.0f}, c{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};  // it emits on this side only
+  float area = 0.0f;
+  glm::vec3 radiance{0.0f};  // W·sr⁻¹·m⁻²
+};
+
+// Everything the tracers ask of a scene, built once: the Embree BVH (triangles, and exact
+// spheres for surfaces marked so), the emitters with a power CDF for the path tracer, and the
+// optional diffuse field with its own per-surface BVHs for look-ups. Embree stays behind this
+// class (pimpl). Safe to query from many threads at once. The scene must outlive it.
+class TraceScene {
+ public:
+  explicit TraceScene(const Scene& scene, DiffuseField field = {});
+  ~TraceScene();
+  TraceScene(const TraceScene&) = delete;
+  TraceScene& operator=(const TraceScene&) = delete;
+
+  const Scene& scene() const { return scene_; }
+  const Material& material(int surface) const {
+    return scene_.materials[scene_.surfaces[surface].material];
+  }
+
+  // The nearest hit along origin + t·direction (direction unit), t in (0, t_max); callers
+  // start rays epsilon() off the surface they leave.
+  // `coherent` tells Embree the rays of a tile travel together (camera rays).
+  bool intersect(const glm::vec3& origin, const glm::vec3& direction, float t_max, TraceHit* hit,
+                 bool coherent = false) const;
+  // Whether anything lies on the segment (0, t_max) of the ray.
+  bool occluded(const glm::vec3& origin, const glm::vec3& direction, float t_max) const;
+
+  bool has_field() const;
+  // The field's radiance at a hit, on the hit's own surface; 0 without a field or off it.
+  glm::vec3 field_radiance(const TraceHit& hit) const;
+
+  const std::vector<EmitterTriangle>& emitters() const { return emitters_; }
+  // Cumulative, normalised emitted power over emitters(), for picking one by power.
+  const std::vector<float>& emitter_cdf() const { return emitter_cdf_; }
+
+  // How far new rays start off a surface: small against the scene, large against float error.
+  float epsilon() const { return epsilon_; }
+  bool has_mirrors() const { return has_mirrors_; }
+  bool has_transmission() const { return has_transmission_; }
+
+  // Emitted power over π × total area: the mean radiance a first bounce would give a white
+  // surface; a fair ambient for DiffuseMode::direct.
+  glm::vec3 default_ambient() const { return default_ambient_; }
+
+ private:
+  struct Embree;
+  const Scene& scene_;
+  std::unique_ptr<Embree> embree_;
+  std::vector<EmitterTriangle> emitters_;
+  std::vector<float> emitter_cdf_;
+  float epsilon_ = 1e-4f;
+  bool has_mirrors_ = false;
+  bool has_transmission_ = false;
+  glm::vec3 default_ambient_{0.0f};
+};
+
+}  // namespace radlab

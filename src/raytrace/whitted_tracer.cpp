@@ -1,0 +1,97 @@
+#include "raytrace/whitted_tracer.h"
+
+#include <limits>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+#include "raytrace/direct_light.h"
+#include "raytrace/optics.h"
+
+namespace radlab {
+
+WhittedTracer::WhittedTracer(const TraceScene& scene, const TraceParams& params)
+    : scene_(scene), params_(params) {}
+
+glm::vec3 WhittedTracer::radiance(const glm::vec3& origin, const glm::vec3& direction,
+                                  Sampler& sampler, RayCounts* counts) const {
+  ++counts->camera;
+  return trace(origin, direction, 1.0f, 0, sampler, counts);
+}
+
+glm::vec3 WhittedTracer::trace(const glm::vec3& origin, const glm::vec3& direction, float weight,
+                               int depth, Sampler& sampler, RayCounts* counts) const {
+  TraceHit hit;
+  if (!scene_.intersect(origin, direction, std::numeric_limits<float>::infinity(), &hit,
+                        depth == 0)) {
+    return glm::vec3(0.0f);  // nothing out there: radlab scenes have no environment light
+  }
+  const Material& material = scene_.material(hit.surface);
+  const SurfaceResponse response = surface_response(material);
+  const bool front = glm::dot(direction, hit.geometric_normal) < 0.0f;
+  const float side = front ? 1.0f : -1.0f;
+  ShadingPoint point;
+  point.position = hit.position;
+  point.normal = side * hit.shading_normal;
+  point.offset_normal = side * hit.geometric_normal;
+  point.to_viewer = -direction;
+  glm::vec3 l(0.0f);
+
+  // Step 1: emission, seen from the emitting side (the Gouraud field already holds it).
+  if (front && params_.diffuse != DiffuseMode::gouraud) l += material.emission;
+
+  // Step 2: the diffuse term and the highlights.
+  const bool diffuse = max_component(response.diffuse) > 0.0f;
+  if (params_.diffuse == DiffuseMode::gouraud) {
+    l += scene_.field_radiance(hit);
+  } else if (diffuse || response.phong_exponent > 0.0f) {
+    const DirectLight direct =
+        whitted_direct_light(scene_, point, response, params_.light_samples, sampler);
+    counts->shadow += static_cast<std::uint64_t>(direct.shadow_rays);
+    l += response.diffuse * direct.irradiance * std::numbers::inv_pi_v<float> + direct.highlight;
+    if (params_.diffuse == DiffuseMode::radiosity)
+      l += scene_.field_radiance(hit);
+    else
+      l += response.diffuse * params_.ambient;
+  }
+  if (depth + 1 >= params_.max_depth) return l;
+
+  // Step 3: mirror reflection, Schlick's Fresnel on the metal's colour.
+  const float cos_i = glm::dot(point.normal, point.to_viewer);
+  if (max_component(response.metal) > 0.0f) {
+    const glm::vec3 f = schlick(response.metal, cos_i);
+    if (weight * max_component(f) >= params_.min_weight) {
+      ++counts->secondary;
+      const glm::vec3 r = reflect_direction(direction, point.normal);
+      l += f * trace(hit.position + scene_.epsilon() * point.offset_normal, r,
+                     weight * max_component(f), depth + 1, sampler, counts);
+    }
+  }
+
+  // Step 4: a dielectric: Fresnel splits the weight between the reflected and the refracted
+  // ray; closed meshes are solid, so leaving through a back face goes from glass to air.
+  if (max_component(response.glass) > 0.0f) {
+    const float eta = front ? 1.0f / response.ior : response.ior;
+    glm::vec3 t;
+    const bool refracts = refract_direction(direction, point.normal, eta, &t);
+    const float reflectance = refracts ? fresnel_dielectric(cos_i, eta) : 1.0f;
+    const float w_reflect = weight * reflectance * max_component(response.glass);
+    if (w_reflect >= params_.min_weight) {
+      ++counts->secondary;
+      const glm::vec3 r = reflect_direction(direction, point.normal);
+      l += response.glass * reflectance *
+           trace(hit.position + scene_.epsilon() * point.offset_normal, r, w_reflect, depth + 1,
+                 sampler, counts);
+    }
+    const float w_refract = weight * (1.0f - reflectance) * max_component(response.glass);
+    if (refracts && w_refract >= params_.min_weight) {
+      ++counts->secondary;
+      l += response.glass * (1.0f - reflectance) *
+           trace(hit.position - scene_.epsilon() * point.offset_normal, t, w_refract, depth + 1,
+                 sampler, counts);
+    }
+  }
+  return l;
+}
+
+}  // namespace radlab
