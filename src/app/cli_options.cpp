@@ -1,7 +1,9 @@
 #include "app/cli_options.h"
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
@@ -198,6 +200,54 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
   return "";
 }
 
+// Raw strings for the ray-tracing options (render --mode raytrace|pathtrace).
+struct TraceStrings {
+  std::string diffuse;
+  std::optional<int> spp, max_depth, light_samples;
+  std::optional<float> min_weight;
+  std::optional<std::uint32_t> seed;
+};
+
+void add_trace(CLI::App* app, TraceStrings* s) {
+  app->add_option("--spp", s->spp, "raytrace/pathtrace: samples per pixel (default 1)");
+  app->add_option("--max-depth", s->max_depth,
+                  "raytrace: recursion depth (default 8); pathtrace: path length (default none)");
+  app->add_option("--min-weight", s->min_weight, "raytrace: weight below which a ray stops (0.01)");
+  app->add_option("--diffuse", s->diffuse,
+                  "raytrace: radiosity (default; direct by shadow rays + indirect radiosity), "
+                  "gouraud (the radiosity solution) or direct (no solve)");
+  app->add_option("--light-samples", s->light_samples,
+                  "raytrace: stratified shadow samples per emitting triangle (default 4)");
+  app->add_option("--seed", s->seed, "raytrace/pathtrace: random seed (default 0)");
+}
+
+std::string finish_trace(const TraceStrings& s, RenderMode mode, TraceParams* t) {
+  if (s.spp) {
+    if (*s.spp < 1 || *s.spp > 1 << 20) return "--spp must be between 1 and 1048576";
+    t->spp = *s.spp;
+  }
+  if (s.max_depth) {
+    if (*s.max_depth < 1 || *s.max_depth > 1 << 16)
+      return "--max-depth must be between 1 and 65536";
+    t->max_depth = *s.max_depth;
+  } else if (mode == RenderMode::pathtrace) {
+    t->max_depth = 1 << 16;  // unbiased: only Russian roulette ends a path
+  }
+  if (s.min_weight) {
+    if (!(*s.min_weight >= 0.0f && *s.min_weight <= 1.0f)) return "--min-weight must be in [0, 1]";
+    t->min_weight = *s.min_weight;
+  }
+  if (!s.diffuse.empty() && !parse_diffuse_mode(s.diffuse, &t->diffuse))
+    return "--diffuse must be radiosity, gouraud or direct";
+  if (s.light_samples) {
+    if (*s.light_samples < 1 || *s.light_samples > 4096)
+      return "--light-samples must be between 1 and 4096";
+    t->light_samples = *s.light_samples;
+  }
+  if (s.seed) t->seed = *s.seed;
+  return "";
+}
+
 ParsedCommandLine usage_error(const std::string& message) {
   ParsedCommandLine result;
   result.exit_code = 2;
@@ -274,6 +324,8 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
                          "Largest share of differing pixels that still passes (default 0.01)");
   RadiosityStrings render_radiosity;
   add_radiosity(render_cmd, &render_radiosity);
+  TraceStrings render_trace;
+  add_trace(render_cmd, &render_trace);
 
   CLI::App* solve_cmd = app.add_subcommand("solve", "Headless radiosity solve with a JSON report");
   SolveOptions solve;
@@ -323,12 +375,15 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
         render.mode = RenderMode::albedo;
       else if (mode == "radiosity")
         render.mode = RenderMode::radiosity;
-      else if (mode == "raytrace" || mode == "pathtrace") {
-        return usage_error("--mode " + mode + " is not built yet; use radiosity or albedo");
-      } else {
+      else if (mode == "raytrace")
+        render.mode = RenderMode::raytrace;
+      else if (mode == "pathtrace")
+        render.mode = RenderMode::pathtrace;
+      else
         return usage_error("--mode must be radiosity, raytrace, pathtrace or albedo");
-      }
     }
+    problem = finish_trace(render_trace, render.mode, &render.trace);
+    if (!problem.empty()) return usage_error(problem);
     if (!(render.compare_settings.threshold >= 0.0 && render.compare_settings.threshold <= 1.0)) {
       return usage_error("--compare-threshold must be a share between 0 and 1");
     }

@@ -12,6 +12,7 @@
 #include "radiosity/radiosity_mesh.h"
 #include "radiosity/solve_run.h"
 #include "radiosity/solver.h"
+#include "raytrace/trace_params.h"
 
 namespace radlab {
 
@@ -67,6 +68,9 @@ struct RenderOptions {
   int height = 512;
   RenderMode mode = RenderMode::radiosity;
   RadiosityOptions radiosity;
+  // --mode raytrace|pathtrace: --spp, --max-depth (pathtrace: unbounded unless given; Russian
+  // roulette ends paths), --min-weight, --diffuse, --light-samples, --seed.
+  TraceParams trace;
   DisplaySettings display;
   std::string compare;  // reference image, .png or .exr/.pfm
   CompareSettings compare_settings;

@@ -3,14 +3,24 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <numbers>
 
 #include "app/radiosity_pipeline.h"
 #include "app/scene_setup.h"
+#include "core/display_transform.h"
 #include "core/error.h"
 #include "core/image_compare.h"
 #include "core/image_io.h"
+#include "gl/gl_context.h"
 #include "gl/headless_renderer.h"
+#include "radiosity/indirect_radiosity.h"
 #include "radiosity/radiosity_result.h"
+#include "raytrace/embree_ray_queries.h"
+#include "raytrace/path_tracer.h"
+#include "raytrace/tile_renderer.h"
+#include "raytrace/trace_scene.h"
+#include "raytrace/whitted_tracer.h"
 #include "scene/albedo_mesh.h"
 
 namespace radlab {
@@ -55,12 +65,93 @@ int compare_with_reference(const RenderOptions& options, const Image8& image) {
   return 3;
 }
 
+// The radiosity solution as the ray tracer's diffuse field: per-vertex radiance (exitance / π)
+// over the radiosity mesh, each triangle tagged with its scene surface. `indirect`: only what
+// arrived beyond the emitters' and lights' first shot (the tracer adds that part itself).
+DiffuseField diffuse_field(const Scene& scene, const RadiosityOptions& options,
+                           std::chrono::steady_clock::time_point started, bool indirect) {
+  const RadiosityOutcome solved = solve_radiosity(scene, options, started);
+  std::vector<glm::dvec3> element_radiosity = solved.shown;
+  if (indirect) {
+    const std::unique_ptr<RayQueries> rays = build_embree_ray_queries(scene);
+    const std::unique_ptr<GlContext> context = context_for_form_factors(options);
+    const std::unique_ptr<FormFactors> form_factors =
+        make_form_factors(solved.mesh, *rays, options, scene_bounds(scene).radius());
+    element_radiosity =
+        indirect_radiosity(solved.mesh, solved.state, element_radiosity, *form_factors);
+  }
+  DiffuseField field;
+  field.positions = solved.mesh.positions;
+  field.vertex_radiance = vertex_radiosity(solved.mesh, element_radiosity);
+  for (glm::vec3& l : field.vertex_radiance) l /= std::numbers::pi_v<float>;
+  for (const Element& e : solved.mesh.elements) {
+    field.triangles.emplace_back(e.vertices[0], e.vertices[1], e.vertices[2]);
+    field.triangle_surface.push_back(e.surface);
+    if (e.vertex_count == 4) {
+      field.triangles.emplace_back(e.vertices[0], e.vertices[2], e.vertices[3]);
+      field.triangle_surface.push_back(e.surface);
+    }
+  }
+  return field;
+}
+
+// --mode raytrace (Whitted, with the diffuse term --diffuse asks for) or pathtrace.
+Image render_traced(const Scene& scene, const Camera& camera, const RenderOptions& options,
+                    std::chrono::steady_clock::time_point started) {
+  TraceParams params = options.trace;
+  DiffuseField field;
+  const bool whitted = options.mode == RenderMode::raytrace;
+  if (whitted && params.diffuse != DiffuseMode::direct) {
+    field =
+        diffuse_field(scene, options.radiosity, started, params.diffuse == DiffuseMode::radiosity);
+  }
+  const auto traced = std::chrono::steady_clock::now();
+  const TraceScene trace_scene(scene, std::move(field));
+  if (whitted && params.diffuse == DiffuseMode::direct)
+    params.ambient = trace_scene.default_ambient();
+  std::unique_ptr<Integrator> integrator;
+  if (whitted)
+    integrator = std::make_unique<WhittedTracer>(trace_scene, params);
+  else
+    integrator = std::make_unique<PathTracer>(trace_scene, params);
+  RayCounts counts;
+  Image image = render_image(*integrator, camera, options.width, options.height, params.spp,
+                             params.seed, &counts);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - traced).count();
+  std::printf("traced %d spp in %.3f s: %.2f M rays/s (camera %llu, shadow %llu, secondary %llu)\n",
+              params.spp, seconds, static_cast<double>(counts.total()) / seconds * 1e-6,
+              static_cast<unsigned long long>(counts.camera),
+              static_cast<unsigned long long>(counts.shadow),
+              static_cast<unsigned long long>(counts.secondary));
+  if (counts.non_finite > 0) {
+    std::fprintf(stderr, "warning: %llu non-finite samples dropped\n",
+                 static_cast<unsigned long long>(counts.non_finite));
+  }
+  return image;
+}
+
 }  // namespace
 
 int run_render(const RenderOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   const Scene scene = load_scene_for_command(options.scene);
   const Camera camera = choose_camera(scene, options.camera);
+
+  ImageFormat format;
+  image_format_from_path(options.output, &format);  // checked when parsing
+  if (options.mode == RenderMode::raytrace || options.mode == RenderMode::pathtrace) {
+    const Image radiance = render_traced(scene, camera, options, started);
+    const Image8 display = to_display(radiance, options.display);
+    if (format == ImageFormat::png)
+      write_png(options.output, display);
+    else
+      write_linear_image(options.output, radiance);
+    std::printf("wrote %s (%dx%d, %s, camera '%s')\n", options.output.c_str(), options.width,
+                options.height, render_mode_name(options.mode), camera.name.c_str());
+    if (!options.compare.empty()) return compare_with_reference(options, display);
+    return 0;
+  }
 
   DisplayMesh mesh;
   ShadingSettings shading;
@@ -75,8 +166,6 @@ int run_render(const RenderOptions& options) {
   HeadlessRenderer renderer;
   const RenderedFrame frame = renderer.render(mesh, camera, scene_bounds(scene), options.width,
                                               options.height, shading, options.display);
-  ImageFormat format;
-  image_format_from_path(options.output, &format);  // checked when parsing
   if (format == ImageFormat::png)
     write_png(options.output, frame.display);
   else

@@ -4,6 +4,7 @@ add_library(radlab_radiosity
   covered_elements.cpp
   form_factors.cpp
   gathering_solvers.cpp
+  indirect_radiosity.cpp
   polygon_form_factor.cpp
   punctual_lights.cpp
   radiosity_mesh.cpp

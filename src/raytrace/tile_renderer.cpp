@@ -45,7 +45,10 @@ void render_pass(const Integrator& integrator, const PinholeCamera& camera, std:
           for (int x = tx * kTile; x < x1; ++x) {
             const auto pixel = static_cast<std::uint32_t>(y * camera.width() + x);
             Sampler sampler(seed, pixel, static_cast<std::uint32_t>(sample));
-            const float jx = sampler.uniform(), jy = sampler.uniform();
+            // The first sample through the pixel's centre (a crisp first frame in the viewer),
+            // the others jittered over it (a box filter in the limit).
+            float jx = sampler.uniform(), jy = sampler.uniform();
+            if (sample == 0) jx = jy = 0.5f;
             const glm::vec3 d =
                 camera.direction(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
             glm::vec3 l = integrator.radiance(camera.eye(), d, sampler, &local);

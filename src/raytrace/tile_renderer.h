@@ -27,7 +27,8 @@ class PinholeCamera {
   int width_ = 1, height_ = 1;
 };
 
-// Adds one sample per pixel, number `sample` (jittered within the pixel, seeded by seed, pixel
+// Adds one sample per pixel, number `sample` (the centre for sample 0, else jittered within
+// the pixel; seeded by seed, pixel
 // and sample), to `sum`, in 8×8 tiles spread over TBB's threads. NaN or infinite samples count
 // as 0 (and in counts->non_finite): they never reach the image.
 void render_pass(const Integrator& integrator, const PinholeCamera& camera, std::uint32_t seed,

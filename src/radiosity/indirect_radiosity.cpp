@@ -1,0 +1,38 @@
+#include "radiosity/indirect_radiosity.h"
+
+#include <cassert>
+
+#include <glm/common.hpp>
+
+namespace radlab {
+
+std::vector<glm::dvec3> indirect_radiosity(const RadiosityMesh& mesh, const SolverState& state,
+                                           const std::vector<glm::dvec3>& radiosity,
+                                           FormFactors& form_factors) {
+  const std::size_t n = mesh.elements.size();
+  assert(radiosity.size() == n);
+  // Step 1: what the emitting patches shoot first, one form-factor column each (emitters are
+  // few: the Cornell box has one patch or a handful).
+  std::vector<glm::dvec3> first_shot(n, glm::dvec3(0.0));
+  std::vector<float> column(n);
+  for (std::size_t p = 0; p < mesh.patches.size(); ++p) {
+    const glm::dvec3 e(mesh.surface_emission[mesh.patches[p].surface]);
+    if (e.x <= 0.0 && e.y <= 0.0 && e.z <= 0.0) continue;
+    form_factors.from_patch(static_cast<int>(p), column);
+    for (std::size_t i = 0; i < n; ++i) first_shot[i] += static_cast<double>(column[i]) * e;
+  }
+  // Step 2: subtract emission and the reflected direct light.
+  std::vector<glm::dvec3> indirect(n, glm::dvec3(0.0));
+  for (std::size_t i = 0; i < n; ++i) {
+    const Element& el = mesh.elements[i];
+    if (el.covered) continue;
+    glm::dvec3 direct = first_shot[i];
+    if (i < state.direct_irradiance.size()) direct += state.direct_irradiance[i];
+    const glm::dvec3 b =
+        radiosity[i] - glm::dvec3(mesh.emission(el)) - glm::dvec3(mesh.reflectance(el)) * direct;
+    indirect[i] = glm::max(b, glm::dvec3(0.0));
+  }
+  return indirect;
+}
+
+}  // namespace radlab
