@@ -69,3 +69,10 @@ radlab_test(radiosity_test radiosity
   radiosity/punctual_lights_test.cpp
   radiosity/radiosity_mesh_test.cpp)
 target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)
+
+radlab_test(raytrace_test raytrace
+  raytrace/optics_test.cpp
+  raytrace/path_tracer_test.cpp
+  raytrace/trace_scene_test.cpp
+  raytrace/whitted_tracer_test.cpp)
+target_link_libraries(raytrace_test PRIVATE radlab_raytrace)

@@ -118,7 +118,8 @@ DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& p,
       for (int j = 0; j < k; ++j) {
         const glm::vec3 q =
             triangle_point(e, (i + sampler.uniform()) / k, (j + sampler.uniform()) / k);
-        const glm::vec3 d = q - p.position;
+        // From the offset origin, so the shadow ray stops short of the emitter itself.
+        const glm::vec3 d = q - origin;
         const float r2 = glm::dot(d, d);
         if (!(r2 > 0.0f)) continue;
         const glm::vec3 w = d / std::sqrt(r2);
@@ -153,15 +154,20 @@ glm::vec3 sampled_irradiance(const TraceScene& scene, const ShadingPoint& p, Sam
     const float p_emitter = cdf[index] - (index > 0 ? cdf[index - 1] : 0.0f);
     const glm::vec3 q = triangle_point(e, sampler.uniform(), sampler.uniform());
     // Step 2: the area-measure estimate L·cos θ·cos θ'/r² / pdf, if visible.
-    const glm::vec3 d = q - p.position;
+    const glm::vec3 origin = spawn_origin(p, scene);
+    const glm::vec3 d = q - origin;
     const float r2 = glm::dot(d, d);
     if (r2 > 0.0f && p_emitter > 0.0f) {
       const glm::vec3 w = d / std::sqrt(r2);
       const float cos_r = glm::dot(p.normal, w), cos_e = -glm::dot(e.normal, w);
       if (cos_r > 0.0f && cos_e > 0.0f && glm::dot(p.offset_normal, w) > 0.0f) {
         ++out.shadow_rays;
-        if (!scene.occluded(spawn_origin(p, scene), w, std::sqrt(r2) * (1.0f - 1e-4f)))
-          out.irradiance += e.radiance * (cos_r * cos_e / r2 * e.area / p_emitter);
+        if (!scene.occluded(origin, w, std::sqrt(r2) * (1.0f - 1e-4f))) {
+          // In solid angle: the light's density p/A · r²/cos θ', the bounce's cos θ/π.
+          const float pdf_light = p_emitter / e.area * r2 / cos_e;
+          const float weight = power_heuristic(pdf_light, cos_r * std::numbers::inv_pi_v<float>);
+          out.irradiance += e.radiance * (weight * cos_r / pdf_light);
+        }
       }
     }
   }

@@ -38,8 +38,13 @@ DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& po
                                  const SurfaceResponse& response, int light_samples,
                                  Sampler& sampler);
 
-// The path tracer's next-event estimate of the irradiance, unbiased: every punctual light,
-// plus one point on one emitter picked by power.
+// The power heuristic (Veach 1997, β = 2) for a sample drawn with density `a` where the other
+// strategy would have had density `b`.
+inline float power_heuristic(float a, float b) { return a * a / (a * a + b * b); }
+
+// The path tracer's next-event estimate of the irradiance: every punctual light, plus one
+// point on one emitter picked by power, that one weighted by the power heuristic against the
+// cosine-weighted bounce that could also have found it (the bounce adds the rest).
 glm::vec3 sampled_irradiance(const TraceScene& scene, const ShadingPoint& point, Sampler& sampler,
                              int* shadow_rays);
 

@@ -37,7 +37,10 @@ glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& 
                                Sampler& sampler, RayCounts* counts) const {
   glm::vec3 l(0.0f), throughput(1.0f);
   glm::vec3 origin = camera_origin, direction = camera_direction;
-  bool count_emission = true;  // camera ray, or after a specular bounce
+  // The density of the last bounce's direction if it was diffuse (next-event estimation could
+  // have found the same light: multiple importance sampling), 0 after a camera ray or a
+  // specular bounce (it could not: all of it counts).
+  float bounce_pdf = 0.0f;
   ++counts->camera;
   for (int depth = 0; depth < params_.max_depth; ++depth) {
     TraceHit hit;
@@ -53,8 +56,16 @@ glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& 
     point.offset_normal = side * hit.geometric_normal;
     point.to_viewer = -direction;
 
-    // Step 1: emission that next-event estimation did not already account for.
-    if (front && count_emission) l += throughput * material.emission;
+    // Step 1: emission, weighted against next-event estimation after a diffuse bounce.
+    if (front && material.emits()) {
+      float weight = 1.0f;
+      if (bounce_pdf > 0.0f) {
+        const float cos_e = -glm::dot(direction, hit.geometric_normal);
+        const float pdf_light = scene_.emitter_area_pdf(hit) * hit.t * hit.t / cos_e;
+        weight = power_heuristic(bounce_pdf, pdf_light);
+      }
+      l += throughput * material.emission * weight;
+    }
 
     // Step 2: pick one lobe in proportion to its weight. A glossy lobe (Phong in the Whitted
     // view) is traced as diffuse here: glTF's roughness is not a reference BRDF.
@@ -75,14 +86,14 @@ glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& 
       direction = cosine_direction(point.normal, sampler);
       if (glm::dot(direction, point.offset_normal) <= 0.0f) break;  // under a bent normal
       origin = hit.position + scene_.epsilon() * point.offset_normal;
-      count_emission = false;
+      bounce_pdf = glm::dot(direction, point.normal) * std::numbers::inv_pi_v<float>;
     } else if ((u -= w_diffuse) < w_metal) {
       // Step 3b: mirror.
       const float p = w_metal / w_total;
       throughput *= schlick(r.metal, glm::dot(point.normal, point.to_viewer)) / p;
       direction = reflect_direction(direction, point.normal);
       origin = hit.position + scene_.epsilon() * point.offset_normal;
-      count_emission = true;
+      bounce_pdf = 0.0f;
     } else {
       // Step 3c: glass: reflect with probability F, else refract (weights cancel to the tint).
       const float p = w_glass / w_total;
@@ -99,7 +110,7 @@ glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& 
         direction = t;
         origin = hit.position - scene_.epsilon() * point.offset_normal;
       }
-      count_emission = true;
+      bounce_pdf = 0.0f;
     }
     ++counts->secondary;
 

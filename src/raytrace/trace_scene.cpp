@@ -148,19 +148,25 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
   // Step 3: emitters, their power CDF, and what kinds of rays the scene will ever need.
   double power = 0.0, total_area = 0.0;
   glm::dvec3 emitted(0.0);
-  for (const Surface& s : scene.surfaces) {
+  emitter_of_triangle_.resize(scene.surfaces.size());
+  for (std::size_t k = 0; k < scene.surfaces.size(); ++k) {
+    const Surface& s = scene.surfaces[k];
     const Material& m = scene.materials[s.material];
     has_mirrors_ = has_mirrors_ || m.metallic > 0.0f;
     has_transmission_ = has_transmission_ || m.transmission > 0.0f;
     total_area += surface_area(s);
-    if (!m.emits()) continue;
-    for (const glm::uvec3& t : s.triangles) {
+    // An exact sphere's light comes by bounces only: its mesh is not what is traced.
+    if (!m.emits() || e.spheres[k].radius > 0.0f) continue;
+    emitter_of_triangle_[k].assign(s.triangles.size(), -1);
+    for (std::size_t i = 0; i < s.triangles.size(); ++i) {
+      const glm::uvec3 t = s.triangles[i];
       EmitterTriangle em{s.positions[t.x], s.positions[t.y], s.positions[t.z]};
       const glm::vec3 n = glm::cross(em.b - em.a, em.c - em.a);
       em.area = 0.5f * glm::length(n);
       if (!(em.area > 0.0f)) continue;
       em.normal = glm::normalize(n);
       em.radiance = m.emission;
+      emitter_of_triangle_[k][i] = static_cast<int>(emitters_.size());
       emitters_.push_back(em);
       power += static_cast<double>(em.area) * (m.emission.x + m.emission.y + m.emission.z);
       emitter_cdf_.push_back(static_cast<float>(power));
@@ -180,6 +186,16 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
 }
 
 TraceScene::~TraceScene() = default;
+
+float TraceScene::emitter_area_pdf(const TraceHit& hit) const {
+  if (hit.triangle < 0) return 0.0f;
+  const std::vector<int>& map = emitter_of_triangle_[hit.surface];
+  if (map.empty()) return 0.0f;
+  const int index = map[hit.triangle];
+  if (index < 0) return 0.0f;
+  const float p = emitter_cdf_[index] - (index > 0 ? emitter_cdf_[index - 1] : 0.0f);
+  return p / emitters_[index].area;
+}
 
 bool TraceScene::intersect(const glm::vec3& origin, const glm::vec3& direction, float t_max,
                            TraceHit* hit, bool coherent) const {

@@ -61,6 +61,10 @@ class TraceScene {
   const std::vector<EmitterTriangle>& emitters() const { return emitters_; }
   // Cumulative, normalised emitted power over emitters(), for picking one by power.
   const std::vector<float>& emitter_cdf() const { return emitter_cdf_; }
+  // The area-measure density with which next-event estimation picks a point on this hit's
+  // triangle (P(triangle) / area), for multiple importance sampling; 0 where it never does
+  // (not an emitter, or an exact sphere, whose light is found by bounces alone).
+  float emitter_area_pdf(const TraceHit& hit) const;
 
   // How far new rays start off a surface: small against the scene, large against float error.
   float epsilon() const { return epsilon_; }
@@ -77,6 +81,7 @@ class TraceScene {
   std::unique_ptr<Embree> embree_;
   std::vector<EmitterTriangle> emitters_;
   std::vector<float> emitter_cdf_;
+  std::vector<std::vector<int>> emitter_of_triangle_;  // per surface, per triangle; -1: none
   float epsilon_ = 1e-4f;
   bool has_mirrors_ = false;
   bool has_transmission_ = false;

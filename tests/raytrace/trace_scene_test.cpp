@@ -1,0 +1,107 @@
+#include "raytrace/trace_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+#include "raytrace/direct_light.h"
+#include "raytrace/trace_test_scenes.h"
+
+namespace radlab {
+namespace {
+
+using testing::add_material;
+using testing::add_quad;
+
+// A coarse octahedron "sphere" of radius 1 at c: as a mesh it is far from round, traced as a
+// sphere it must be exact.
+void add_octahedron(Scene* scene, int material, glm::vec3 c, bool sphere) {
+  Surface s;
+  s.name = "ball";
+  s.material = material;
+  s.sphere = sphere;
+  s.positions = {c + glm::vec3(1, 0, 0),  c + glm::vec3(-1, 0, 0), c + glm::vec3(0, 1, 0),
+                 c + glm::vec3(0, -1, 0), c + glm::vec3(0, 0, 1),  c + glm::vec3(0, 0, -1)};
+  for (const glm::vec3& p : s.positions) s.normals.push_back(p - c);
+  const unsigned f[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                            {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (const auto& t : f) s.triangles.emplace_back(t[0], t[1], t[2]);
+  scene->surfaces.push_back(s);
+}
+
+TEST(TraceScene, MarkedSurfacesAreTracedAsExactSpheres) {
+  for (bool sphere : {false, true}) {
+    Scene scene;
+    add_octahedron(&scene, add_material(&scene, glm::vec3(0.5f)), glm::vec3(2, 0, 0), sphere);
+    const TraceScene trace(scene);
+    // A ray aimed at a point between the octahedron's vertices: the sphere is hit at distance
+    // |o − c| − 1, the flat face later.
+    const glm::vec3 o(2, 0, -5);
+    const glm::vec3 d = glm::normalize(glm::vec3(0.3f, 0.3f, 5.0f));
+    TraceHit hit;
+    ASSERT_TRUE(trace.intersect(o, d, 100.0f, &hit));
+    const glm::vec3 oc = o - glm::vec3(2, 0, 0);
+    const float b = glm::dot(oc, d);
+    const float t_sphere = -b - std::sqrt(b * b - (glm::dot(oc, oc) - 1.0f));
+    if (sphere) {
+      EXPECT_NEAR(hit.t, t_sphere, 1e-4f);
+      EXPECT_EQ(hit.triangle, -1);
+      EXPECT_NEAR(glm::length(hit.position - glm::vec3(2, 0, 0)), 1.0f, 1e-4f);
+      EXPECT_NEAR(glm::dot(hit.geometric_normal, glm::normalize(hit.position - glm::vec3(2, 0, 0))),
+                  1.0f, 1e-5f);
+    } else {
+      EXPECT_GT(hit.t, t_sphere + 0.05f);
+      EXPECT_GE(hit.triangle, 0);
+    }
+  }
+}
+
+TEST(TraceScene, DiffuseFieldIsInterpolatedOnTheHitsOwnSurface) {
+  Scene scene;
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  add_quad(&scene, "floor", grey, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+  add_quad(&scene, "wall", grey, {0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1});
+  // A field on the floor only, radiance x + 2y (linear: exactly interpolated).
+  DiffuseField field;
+  field.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  field.triangles = {{0, 1, 2}, {0, 2, 3}};
+  field.triangle_surface = {0, 0};
+  for (const glm::vec3& p : field.positions) field.vertex_radiance.emplace_back(p.x + 2 * p.y);
+  const TraceScene trace(scene, field);
+  ASSERT_TRUE(trace.has_field());
+  TraceHit hit;
+  ASSERT_TRUE(trace.intersect({0.3f, 0.6f, 1.0f}, {0, 0, -1}, 10.0f, &hit));
+  EXPECT_EQ(hit.surface, 0);
+  EXPECT_NEAR(trace.field_radiance(hit).x, 0.3f + 1.2f, 1e-5f);
+  ASSERT_TRUE(trace.intersect({1.0f, 0.5f, 0.5f}, {-1, 0, 0}, 10.0f, &hit));
+  EXPECT_EQ(hit.surface, 1);
+  EXPECT_EQ(trace.field_radiance(hit), glm::vec3(0.0f));  // the wall has no field
+}
+
+TEST(DirectLight, TriangleIrradianceIsClippedToTheHorizonAndOneSided) {
+  EmitterTriangle e;
+  e.a = {-1, -1, 1};
+  e.b = {-1, 1, 1};
+  e.c = {1, -1, 1};
+  e.normal = {0, 0, -1};
+  e.area = 2.0f;
+  e.radiance = glm::vec3(1.0f);
+  const glm::vec3 up(0, 0, 1);
+  // Below: positive; far away ≈ L·A·cos·cos/r².
+  const glm::vec3 far = triangle_irradiance(e, {0, 0, -99}, up);
+  EXPECT_NEAR(far.x, 2.0f / (100.0f * 100.0f), 1e-7f);
+  // Behind the emitter: nothing.
+  EXPECT_EQ(triangle_irradiance(e, {0, 0, 2}, -up).x, 0.0f);
+  // A vertical receiver below the emitter sees part of it: clipped, positive, under π·L.
+  const glm::vec3 side = triangle_irradiance(e, {0, 0, 0.5f}, glm::vec3(1, 0, 0));
+  EXPECT_GT(side.x, 0.0f);
+  EXPECT_LT(side.x, std::numbers::pi_v<float>);
+  // Tilted away entirely: 0.
+  EXPECT_EQ(triangle_irradiance(e, {0, 0, 0}, -up).x, 0.0f);
+}
+
+}  // namespace
+}  // namespace radlab

@@ -1,0 +1,197 @@
+#include "raytrace/whitted_tracer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+#include "raytrace/optics.h"
+#include "raytrace/tile_renderer.h"
+#include "raytrace/trace_scene.h"
+#include "raytrace/trace_test_scenes.h"
+
+namespace radlab {
+namespace {
+
+using testing::add_glass;
+using testing::add_material;
+using testing::add_mirror;
+using testing::add_quad;
+using testing::add_solid_box;
+using testing::looking;
+
+constexpr float kPi = std::numbers::pi_v<float>;
+
+TraceParams direct_params() {
+  TraceParams p;
+  p.diffuse = DiffuseMode::direct;
+  p.ambient = glm::vec3(0.0f);
+  return p;
+}
+
+// A big diffuse floor z = 0 (ρ = 0.5), lit by a point light at height 1, seen from above.
+Scene lit_plane() {
+  Scene scene;
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  add_quad(&scene, "floor", grey, {-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0});
+  Light light;
+  light.position = {0.2f, 0.1f, 1.0f};
+  light.intensity = 3.0f;
+  scene.lights.push_back(light);
+  return scene;
+}
+
+// Where pixel (x, y)'s centre ray meets the plane z = 0.
+glm::vec3 floor_point(const PinholeCamera& cam, int x, int y) {
+  const glm::vec3 d = cam.direction(x + 0.5f, y + 0.5f);
+  return cam.eye() + (-cam.eye().z / d.z) * d;
+}
+
+TEST(Whitted, PointLightOverADiffusePlaneIsRhoICosOverPiD2) {
+  const Scene scene = lit_plane();
+  const TraceScene trace(scene);
+  const WhittedTracer tracer(trace, direct_params());
+  const Camera camera = looking({0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 1.0f);
+  const Image image = render_image(tracer, camera, 24, 24, 1, 0);
+  const PinholeCamera cam(camera, 24, 24);
+  const Light& light = scene.lights[0];
+  for (int y = 0; y < 24; ++y) {
+    for (int x = 0; x < 24; ++x) {
+      const glm::vec3 to_light = light.position - floor_point(cam, x, y);
+      const float d2 = glm::dot(to_light, to_light);
+      const float cos_theta = to_light.z / std::sqrt(d2);
+      const float expected = 0.5f * light.intensity * cos_theta / (kPi * d2);
+      EXPECT_NEAR(image.at(x, y).x, expected, 1e-4f * expected) << x << "," << y;
+    }
+  }
+}
+
+TEST(Whitted, AnOccluderCastsAHardShadow) {
+  Scene scene = lit_plane();
+  const int grey = scene.surfaces[0].material;
+  // A small square at height 0.5 under the light.
+  add_quad(&scene, "occluder", grey, {0.0f, -0.1f, 0.5f}, {0.4f, -0.1f, 0.5f}, {0.4f, 0.3f, 0.5f},
+           {0.0f, 0.3f, 0.5f});
+  const TraceScene trace(scene);
+  const WhittedTracer tracer(trace, direct_params());
+  const Camera camera = looking({0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 1.0f);
+  const Image image = render_image(tracer, camera, 32, 32, 1, 0);
+  const PinholeCamera cam(camera, 32, 32);
+  const glm::vec3 l = scene.lights[0].position;
+  int shadowed = 0, lit = 0;
+  for (int y = 0; y < 32; ++y) {
+    for (int x = 0; x < 32; ++x) {
+      // Skip pixels that see the occluder itself.
+      const glm::vec3 d = cam.direction(x + 0.5f, y + 0.5f);
+      const glm::vec3 q = cam.eye() + ((0.5f - cam.eye().z) / d.z) * d;
+      if (q.x > -0.01f && q.x < 0.41f && q.y > -0.11f && q.y < 0.31f) continue;
+      // Where the segment from the floor point to the light crosses z = 0.5.
+      const glm::vec3 p = floor_point(cam, x, y);
+      const glm::vec3 c = p + 0.5f * (l - p) / (l.z - p.z) * 1.0f;
+      const bool inside = c.x > 0.0f && c.x < 0.4f && c.y > -0.1f && c.y < 0.3f;
+      const bool near_edge = std::fabs(c.x) < 0.01f || std::fabs(c.x - 0.4f) < 0.01f ||
+                             std::fabs(c.y + 0.1f) < 0.01f || std::fabs(c.y - 0.3f) < 0.01f;
+      if (near_edge) continue;
+      if (inside) {
+        ++shadowed;
+        EXPECT_EQ(image.at(x, y).x, 0.0f) << x << "," << y;
+      } else {
+        ++lit;
+        EXPECT_GT(image.at(x, y).x, 0.01f) << x << "," << y;
+      }
+    }
+  }
+  EXPECT_GT(shadowed, 10);
+  EXPECT_GT(lit, 100);
+}
+
+// A mirror floor under a wide emitter that faces it; the camera between them looks down.
+TEST(Whitted, AMirrorReflectsAnEmitterAsFresnelTimesItsRadiance) {
+  Scene scene;
+  const int mirror = add_mirror(&scene, glm::vec3(0.9f, 0.6f, 0.3f));
+  const int emitter = add_material(&scene, glm::vec3(0.0f), glm::vec3(2.0f, 1.0f, 0.5f));
+  add_quad(&scene, "mirror", mirror, {-5, -5, 0}, {5, -5, 0}, {5, 5, 0}, {-5, 5, 0});
+  add_quad(&scene, "emitter", emitter, {-5, -5, 1}, {-5, 5, 1}, {5, 5, 1}, {5, -5, 1});
+  const TraceScene trace(scene);
+  const WhittedTracer tracer(trace, direct_params());
+  const Camera camera = looking({0, 0, 0.5f}, {0.3f, 0, 0}, {0, 1, 0}, 1.2f);
+  const Image image = render_image(tracer, camera, 16, 16, 1, 0);
+  const PinholeCamera cam(camera, 16, 16);
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 16; ++x) {
+      const float cos_i = -cam.direction(x + 0.5f, y + 0.5f).z;
+      ASSERT_GT(cos_i, 0.1f);
+      const glm::vec3 f = schlick(glm::vec3(0.9f, 0.6f, 0.3f), cos_i);
+      const glm::vec3 expected = f * glm::vec3(2.0f, 1.0f, 0.5f);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(image.at(x, y)[c], expected[c], 1e-5f);
+    }
+  }
+}
+
+TEST(Whitted, AGlassSlabAtNormalIncidenceTransmitsBetweenTheSingleAndTheSummedPasses) {
+  Scene scene;
+  const float n = 1.5f;
+  const int glass = add_glass(&scene, n);
+  const int emitter = add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));
+  add_solid_box(&scene, "slab", glass, {-3, -3, 0.4f}, {3, 3, 0.6f});
+  add_quad(&scene, "emitter", emitter, {-9, -9, 1}, {-9, 9, 1}, {9, 9, 1}, {9, -9, 1});
+  const TraceScene trace(scene);
+  TraceParams params = direct_params();
+  params.min_weight = 0.0f;  // every internal bounce up to the depth
+  const WhittedTracer tracer(trace, params);
+  const Camera camera = looking({0, 0, 0}, {0, 0, 1}, {0, 1, 0}, 0.01f);
+  const Image image = render_image(tracer, camera, 4, 4, 1, 0);
+  const float r = ((n - 1) / (n + 1)) * ((n - 1) / (n + 1));
+  for (const glm::vec3& p : image.pixels) {
+    EXPECT_GE(p.x, (1 - r) * (1 - r) - 1e-5f);
+    EXPECT_LE(p.x, (1 - r) / (1 + r) + 1e-5f);
+    EXPECT_GT(p.x, (1 - r) * (1 - r) + 0.5f * ((1 - r) / (1 + r) - (1 - r) * (1 - r)))
+        << "the internal reflections should be there at depth 8";
+  }
+  // With recursion cut to the first pass through, exactly (1 − R)².
+  params.max_depth = 3;
+  const WhittedTracer shallow(trace, params);
+  const Image once = render_image(shallow, camera, 4, 4, 1, 0);
+  for (const glm::vec3& p : once.pixels) EXPECT_NEAR(p.x, (1 - r) * (1 - r), 1e-5f);
+}
+
+TEST(Whitted, NonFiniteRadianceNeverReachesTheImage) {
+  Scene scene = lit_plane();
+  const float inf = std::numeric_limits<float>::infinity();
+  scene.lights[0].intensity = inf;  // inf · 0 somewhere makes NaN
+  scene.lights.push_back(scene.lights[0]);
+  scene.lights[1].intensity = -inf;
+  const TraceScene trace(scene);
+  const WhittedTracer tracer(trace, direct_params());
+  RayCounts counts;
+  const Image image =
+      render_image(tracer, looking({0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 1.0f), 8, 8, 2, 0, &counts);
+  for (const glm::vec3& p : image.pixels) EXPECT_TRUE(finite_rgb(p));
+  EXPECT_GT(counts.non_finite, 0u);
+}
+
+TEST(Whitted, AreaLightDirectLightMatchesLambertsFormulaWhereUnoccluded) {
+  // A square emitter of radiance 1 above a floor: unoccluded, the ratio estimator is exact.
+  Scene scene;
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  const int emitter = add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));
+  add_quad(&scene, "floor", grey, {-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0});
+  add_quad(&scene, "emitter", emitter, {-0.5f, -0.5f, 1}, {-0.5f, 0.5f, 1}, {0.5f, 0.5f, 1},
+           {0.5f, -0.5f, 1});
+  const TraceScene trace(scene);
+  const WhittedTracer tracer(trace, direct_params());
+  // Straight under the centre, a narrow view down from below the emitter.
+  const Camera camera = looking({0, 0, 0.5f}, {0, 0, 0}, {0, 1, 0}, 0.01f);
+  const Image image = render_image(tracer, camera, 2, 2, 1, 0);
+  // Under the corner of an a × b rectangle at height c, F = (1/2π)·Σ X/√(1+X²)·atan(Y/√(1+X²))
+  // (X = a/c, Y = b/c, both orders); four 0.5 × 0.5 quadrants at c = 1, E = π·L·F.
+  const double x = 0.5, s = x / std::sqrt(1 + x * x);
+  const double e = 4.0 * s * std::atan(s);
+  for (const glm::vec3& p : image.pixels) EXPECT_NEAR(p.x, 0.5 * e / std::numbers::pi, 1e-4);
+}
+
+}  // namespace
+}  // namespace radlab
