@@ -5,6 +5,8 @@ Writes, next to this script:
   cornell_box.gltf          the measured Cornell box (shared/reference/cornell-box.md), metres
   furnace.gltf              closed unit cube, inward normals; analytic L = Le/(1-rho) = 2
   cornell_mirror_glass.gltf Cornell box with a mirror tall block and a glass sphere
+  cornell_mirror_sphere.gltf the same, the glass sphere traced as an exact sphere
+  water_drop.gltf           Descartes' water drop: a refracting sphere lit from behind the eye
 
 Run: python3 assets/make_assets.py
 """
@@ -57,6 +59,14 @@ GLASS = {"name": "glass", "pbrMetallicRoughness": {
     "baseColorFactor": [1.0, 1.0, 1.0, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.0},
     "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1.0},
                    "KHR_materials_ior": {"ior": 1.5}}}
+WATER = {"name": "water", "pbrMetallicRoughness": {
+    "baseColorFactor": [1.0, 1.0, 1.0, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.0},
+    "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1.0},
+                   "KHR_materials_ior": {"ior": 1.333}}}
+SUN = diffuse("sun", (0.0, 0.0, 0.0), emissiveFactor=[1.0, 0.95, 0.85],
+              extensions={"KHR_materials_emissive_strength": {"emissiveStrength": 50.0}})
+DARK = diffuse("dark", (0.05, 0.05, 0.06))
+SPHERE = {"radlab": {"sphere": True}}  # node extras: the ray tracer traces an exact sphere
 FURNACE = diffuse("furnace", (0.5, 0.5, 0.5), emissiveFactor=[1.0, 1.0, 1.0])
 # Parallel plates: a black emitter and a receiver of rho = 0.5 (B = rho * E * F, Howell C-11).
 BLACK_EMITTER = diffuse("emitter", (0.0, 0.0, 0.0), emissiveFactor=[1.0, 1.0, 1.0])
@@ -162,7 +172,7 @@ class Gltf:
             self.doc["materials"].append(mat)
         return self.mat_index[mat["name"]]
 
-    def surface(self, name, mesh, mat):
+    def surface(self, name, mesh, mat, extras=None):
         pos, nrm, idx = mesh
         ibuf = struct.pack("<%dH" % len(idx), *idx)
         prim = {"attributes": {"POSITION": self._vec3(pos, True), "NORMAL": self._vec3(nrm, False)},
@@ -170,7 +180,10 @@ class Gltf:
                                            "count": len(idx), "type": "SCALAR"}),
                 "material": self.material(mat), "mode": 4}
         self.doc["meshes"].append({"name": name, "primitives": [prim]})
-        self._node({"name": name, "mesh": len(self.doc["meshes"]) - 1})
+        node = {"name": name, "mesh": len(self.doc["meshes"]) - 1}
+        if extras is not None:
+            node["extras"] = extras
+        self._node(node)
 
     def camera(self, pos, yfov, rotation=(0.0, 1.0, 0.0, 0.0)):
         # rotation [0,1,0,0] = 180 deg about +y: local -Z (view direction) becomes world +z.
@@ -253,7 +266,38 @@ def main():
     g.camera((0.278, 0.273, -0.800), cam_fov)
     g.write(os.path.join(here, "cornell_mirror_glass.gltf"))
 
+    # The same, the sphere flagged for the ray tracer (radiosity still meshes it).
+    g = Gltf()
+    cornell(g, MIRROR)
+    g.surface("glass_sphere", sphere_mesh((0.185, 0.165 + 0.09, 0.169), 0.09), GLASS, SPHERE)
+    g.camera((0.278, 0.273, -0.800), cam_fov)
+    g.write(os.path.join(here, "cornell_mirror_sphere.gltf"))
+
     parallel_plates(here)
+    water_drop(here)
+
+def water_drop(here):
+    # Descartes (1637): sunlight from behind the eye enters a drop, reflects once inside and
+    # leaves about 42 degrees from the antisolar point. So the square "sun" sits behind the
+    # camera, 42 degrees off the line of sight to the drop (ior 1.333): the drop shows the
+    # rainbow ray's glint near its rim, in front of a dark backdrop.
+    eye, dist = (0.0, 0.0, 2.2), 4.0
+    t = math.radians(42.0)
+    sun_c = (0.0, eye[1] + math.sin(t) * dist, eye[2] + math.cos(t) * dist)
+    facing = unit(sub((0.0, 0.0, 0.0), sun_c))
+    u = (0.6, 0.0, 0.0)
+    v = tuple(0.6 * x for x in cross(facing, unit(u)))
+    quad = [tuple(c + a * x + b * y for c, x, y in zip(sun_c, u, v))
+            for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    if dot(newell(quad), facing) < 0:
+        quad.reverse()
+    g = Gltf()
+    g.surface("drop", sphere_mesh((0.0, 0.0, 0.0), 0.5, 64, 32), WATER, SPHERE)
+    g.surface("backdrop", flat_mesh([[(-4.0, -4.0, -2.0), (4.0, -4.0, -2.0), (4.0, 4.0, -2.0), (-4.0, 4.0, -2.0)]]),
+              DARK)
+    g.surface("sun", flat_mesh([quad]), SUN)
+    g.camera(eye, 0.6, rotation=(0.0, 0.0, 0.0, 1.0))
+    g.write(os.path.join(here, "water_drop.gltf"))
 
 def parallel_plates(here):
     # Unit squares one unit apart, facing each other: F = 0.1998243 (Howell C-11, X = Y = 1),

@@ -4,11 +4,14 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
 #include "raytrace/direct_light.h"
 #include "raytrace/trace_test_scenes.h"
+#include "scene/gltf_loader.h"
 
 namespace radlab {
 namespace {
@@ -101,6 +104,27 @@ TEST(DirectLight, TriangleIrradianceIsClippedToTheHorizonAndOneSided) {
   EXPECT_LT(side.x, std::numbers::pi_v<float>);
   // Tilted away entirely: 0.
   EXPECT_EQ(triangle_irradiance(e, {0, 0, 0}, -up).x, 0.0f);
+}
+
+}  // namespace
+}  // namespace radlab
+
+namespace radlab {
+namespace {
+
+TEST(TraceScene, TheLoaderReadsTheSphereFlagFromNodeExtras) {
+  std::vector<std::string> warnings;
+  const Scene scene =
+      load_gltf(std::string(RADLAB_ASSETS_DIR) + "/cornell_mirror_sphere.gltf", &warnings);
+  int spheres = 0;
+  for (const Surface& s : scene.surfaces) {
+    spheres += s.sphere;
+    EXPECT_EQ(s.sphere, s.name == "glass_sphere") << s.name;
+  }
+  EXPECT_EQ(spheres, 1);
+  const Scene plain =
+      load_gltf(std::string(RADLAB_ASSETS_DIR) + "/cornell_mirror_glass.gltf", &warnings);
+  for (const Surface& s : plain.surfaces) EXPECT_FALSE(s.sphere) << s.name;
 }
 
 }  // namespace
