@@ -3,7 +3,9 @@
 add_library(radlab_app_lib
   bench_command.cpp
   cli_options.cpp
+  radiosity_field.cpp
   radiosity_pipeline.cpp
+  raytraced_view.cpp
   scene_setup.cpp
   viewer_controls.cpp
   orbit_camera.cpp

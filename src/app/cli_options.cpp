@@ -308,6 +308,8 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
   view_cmd->add_flag("--hide-panels", view_sub.hide_panels, "Start with the panels hidden (Tab)");
   view_cmd->add_flag("--step-comparison", view_sub.step_comparison,
                      "Start computing the Gauss-Seidel vs Southwell strip (1, 2, 24, 100 steps)");
+  view_cmd->add_flag("--raytrace", view_sub.raytraced,
+                     "Start in the ray-traced view (R toggles it)");
   view_cmd->add_option("--edges", view_sub.edges, "Draw mesh edges: none|patches|elements")
       ->check(CLI::IsMember({"none", "patches", "elements"}));
   view_cmd->add_flag("--until-converged", view_sub.until_converged,

@@ -61,6 +61,7 @@ struct ViewOptions {
   std::string window_screenshot;  // ... and the whole window, panels included
   bool hide_panels = false;
   bool step_comparison = false;  // start computing the comparison strip, its panel open
+  bool raytraced = false;        // start in the ray-traced view (the R key)
   std::string edges = "none";    // none|patches|elements
 };
 

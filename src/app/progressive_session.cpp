@@ -174,13 +174,11 @@ void ProgressiveSession::step_once() {
 }
 
 DisplayMesh ProgressiveSession::display_mesh() const {
-  return radiosity_display_mesh(*mesh_,
-                                shown_radiosity(*mesh_, solver_->state(), options_.ambient));
+  return radiosity_display_mesh(*mesh_, shown_radiosity());
 }
 
 std::vector<glm::vec3> ProgressiveSession::vertex_radiance() const {
-  std::vector<glm::vec3> v =
-      vertex_radiosity(*mesh_, shown_radiosity(*mesh_, solver_->state(), options_.ambient));
+  std::vector<glm::vec3> v = vertex_radiosity(*mesh_, shown_radiosity());
   for (glm::vec3& c : v) c /= std::numbers::pi_v<float>;
   return v;
 }
@@ -205,9 +203,12 @@ std::vector<glm::vec3> ProgressiveSession::unshot_false_color() const {
   return v;
 }
 
+std::vector<glm::dvec3> ProgressiveSession::shown_radiosity() const {
+  return radlab::shown_radiosity(*mesh_, solver_->state(), options_.ambient);
+}
+
 std::vector<SurfaceRadiosity> ProgressiveSession::surface_table() const {
-  return surface_radiosity(scene_, *mesh_,
-                           shown_radiosity(*mesh_, solver_->state(), options_.ambient));
+  return surface_radiosity(scene_, *mesh_, shown_radiosity());
 }
 
 }  // namespace radlab

@@ -75,6 +75,9 @@ class ProgressiveSession {
   // below the largest: dark blue (none) through green to yellow (most). Display-referred.
   std::vector<glm::vec3> unshot_false_color() const;
   std::vector<SurfaceRadiosity> surface_table() const;
+  // Per element, as shown: B, with the ambient term when it is on.
+  std::vector<glm::dvec3> shown_radiosity() const;
+  const SolverState& state() const { return solver_->state(); }
 
   const Scene& scene() const { return scene_; }
   const RadiosityMesh& mesh() const { return *mesh_; }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <numbers>
 
+#include "app/radiosity_field.h"
 #include "app/radiosity_pipeline.h"
 #include "app/scene_setup.h"
 #include "core/display_transform.h"
@@ -80,19 +81,7 @@ DiffuseField diffuse_field(const Scene& scene, const RadiosityOptions& options,
     element_radiosity =
         indirect_radiosity(solved.mesh, solved.state, element_radiosity, *form_factors);
   }
-  DiffuseField field;
-  field.positions = solved.mesh.positions;
-  field.vertex_radiance = vertex_radiosity(solved.mesh, element_radiosity);
-  for (glm::vec3& l : field.vertex_radiance) l /= std::numbers::pi_v<float>;
-  for (const Element& e : solved.mesh.elements) {
-    field.triangles.emplace_back(e.vertices[0], e.vertices[1], e.vertices[2]);
-    field.triangle_surface.push_back(e.surface);
-    if (e.vertex_count == 4) {
-      field.triangles.emplace_back(e.vertices[0], e.vertices[2], e.vertices[3]);
-      field.triangle_surface.push_back(e.surface);
-    }
-  }
-  return field;
+  return radiosity_field(solved.mesh, element_radiosity);
 }
 
 // --mode raytrace (Whitted, with the diffuse term --diffuse asks for) or pathtrace.

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/progressive_session.h"
+#include "app/raytraced_view.h"
 #include "app/scene_setup.h"
 #include "app/step_comparison.h"
 #include "app/viewer_controls.h"
@@ -30,6 +31,8 @@ constexpr double kMaxSolveBudgetSeconds = 0.025;
 // The step comparison's share, while it computes (the live solve pauses meanwhile).
 constexpr double kComparisonBudgetSeconds = 0.015;
 constexpr int kThumbnailWidth = 240;
+// The ray-traced view's share of a frame: a pass at least, so it refines on slow machines too.
+constexpr double kTraceBudgetSeconds = 0.015;
 
 std::string timestamped_screenshot_name() {
   const std::time_t now = std::time(nullptr);
@@ -120,6 +123,8 @@ int run_view(const ViewOptions& options) {
              : options.edges == "elements" ? EdgeOverlay::elements
                                            : EdgeOverlay::none;
   std::unique_ptr<StepComparison> comparison;
+  std::unique_ptr<RaytracedView> raytraced;
+  ui.raytraced = options.raytraced;
   std::vector<std::uintptr_t> thumbnails;
   auto drop_comparison = [&] {
     for (std::uintptr_t t : thumbnails) gui->delete_texture(t);
@@ -147,6 +152,7 @@ int run_view(const ViewOptions& options) {
       try {
         std::unique_ptr<LoadedScene> next = load(path, ui.radiosity);
         drop_comparison();
+        raytraced.reset();  // it refers to the old scene
         current = std::move(next);
         renderer->set_mesh(current->session->display_mesh());
         controls.orbit = make_orbit_camera(default_camera(current->scene));
@@ -192,10 +198,8 @@ int run_view(const ViewOptions& options) {
     if (controls.step) controls.steps_requested += 1;
     if (controls.steps_requested > 0) colors_dirty = true;
     for (; controls.steps_requested > 0; --controls.steps_requested) session.step_once();
-    if (controls.raytrace) {
-      ui.message = "The ray-traced view is not available yet; it lands with the Embree tracer.";
-      std::printf("%s\n", ui.message.c_str());
-    }
+    if (controls.raytrace) ui.raytraced = !ui.raytraced;
+    if (!ui.raytraced) raytraced.reset();
     controls.toggle_running = controls.reset = controls.step = controls.raytrace = false;
 
     // Step 4: refinement within the frame's budget; the comparison strip, when asked for,
@@ -233,9 +237,27 @@ int run_view(const ViewOptions& options) {
       colors_dirty = true;
     }
 
-    // Step 6: the picture: the live solution, its unshot power, or a selected snapshot.
+    // Step 6: the picture: ray-traced, or the live solution, its unshot power, or a selected
+    // snapshot, Gouraud-shaded.
     DisplaySettings display = ui.display;
-    if (colors_dirty) {
+    if (ui.raytraced) {
+      if (!raytraced) {
+        raytraced = std::make_unique<RaytracedView>(current->scene, TraceParams{});
+        raytraced->take_solution(session);
+      } else if (raytraced->solution_stale(session)) {
+        raytraced->take_solution(session);
+      }
+      const int scale = std::max(ui.raytrace_scale, 1);
+      raytraced->refine(camera, std::max(width / scale, 1), std::max(height / scale, 1),
+                        kTraceBudgetSeconds);
+      renderer->show_image(raytraced->image(), display);
+      char status[128];
+      std::snprintf(status, sizeof status, "ray-traced (two-pass): %d spp at %dx%d, %.1f M rays/s",
+                    raytraced->samples(), raytraced->image().width, raytraced->image().height,
+                    raytraced->rays_per_second() * 1e-6);
+      ui.raytrace_status = status;
+      colors_dirty = true;  // the Gouraud view needs its colours back when R returns to it
+    } else if (colors_dirty) {
       if (comparison && ui.selected_snapshot >= 0 &&
           ui.selected_snapshot < static_cast<int>(comparison->snapshots().size()))
         renderer->set_colors(comparison->snapshots()[ui.selected_snapshot].vertex_radiance);
@@ -244,9 +266,12 @@ int run_view(const ViewOptions& options) {
       else
         renderer->set_colors(session.vertex_radiance());
     }
-    if (ui.false_color && ui.selected_snapshot < 0) display = DisplaySettings{};  // as drawn
-    renderer->render(camera, current->bounds, width, height, ShadingSettings{false, ui.edges},
-                     display);
+    if (!ui.raytraced) {
+      if (ui.false_color && ui.selected_snapshot < 0) display = DisplaySettings{};  // as drawn
+      renderer->render(camera, current->bounds, width, height, ShadingSettings{false, ui.edges},
+                       display);
+      ui.raytrace_status.clear();
+    }
     renderer->present(width, height);
     if (controls.screenshot) {
       const std::string path = timestamped_screenshot_name();
@@ -292,8 +317,9 @@ int run_view(const ViewOptions& options) {
               clock.overall_mean_ms() > 0.0 ? 1000.0 / clock.overall_mean_ms() : 0.0,
               current->session->element_count());
 
-  // Cleanup, in reverse: the strip, the renderer's and the solve's GL objects, the GUI, and
-  // last the window's context.
+  // Cleanup, in reverse: the ray-traced view, the strip, the renderer's and the solve's GL objects,
+  // the GUI, and last the window's context.
+  raytraced.reset();
   drop_comparison();
   renderer.reset();
   current.reset();

@@ -141,7 +141,13 @@ void display_panel(ViewerUiState* ui, ViewerControls* controls) {
   help_marker("log scale over four decades below the largest: blue none, yellow most");
   if (ImGui::Button("Screenshot (F12)")) controls->screenshot = true;
   ImGui::SameLine();
-  if (ImGui::Button("Ray-traced view (R)")) controls->raytrace = true;
+  if (ImGui::Button(ui->raytraced ? "Gouraud view (R)" : "Ray-traced view (R)"))
+    controls->raytrace = true;
+  int scale_index = ui->raytrace_scale >= 4 ? 2 : ui->raytrace_scale - 1;
+  const char* scales[] = {"full", "1/2", "1/4"};
+  if (ImGui::Combo("ray-traced resolution", &scale_index, scales, 3))
+    ui->raytrace_scale = scale_index == 2 ? 4 : scale_index + 1;
+  if (!ui->raytrace_status.empty()) ImGui::TextUnformatted(ui->raytrace_status.c_str());
 }
 
 void stats_panel(const ProgressiveSession& session, const FrameStats& stats) {

@@ -24,6 +24,9 @@ struct ViewerUiState {
   std::string open_path;     // the "Open" field
   std::string message;       // the last error or note, shown until replaced
   int steps_to_run = 10;     // the "Run N steps" button
+  bool raytraced = false;    // the R key: the Whitted view instead of the Gouraud one
+  int raytrace_scale = 2;    // traced at 1/scale of the window's width and height
+  std::string raytrace_status;
 
   // The step comparison strip: requested, then shown; a selected snapshot replaces the live
   // picture until "Live" is pressed.

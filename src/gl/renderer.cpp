@@ -133,7 +133,28 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int width, int
     RADLAB_CHECK_GL("edge pass");
   }
 
+  display_pass(display);
+}
+
+void Renderer::show_image(const Image& radiance, const DisplaySettings& display) {
+  targets_->resize(radiance.width, radiance.height);
+  // Images run top-down, GL textures bottom-up.
+  std::vector<glm::vec3> rows(radiance.pixels.size());
+  const std::size_t w = static_cast<std::size_t>(radiance.width);
+  for (int y = 0; y < radiance.height; ++y) {
+    std::copy_n(&radiance.pixels[static_cast<std::size_t>(radiance.height - 1 - y) * w], w,
+                &rows[static_cast<std::size_t>(y) * w]);
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTextureSubImage2D(targets_->radiance_texture(), 0, 0, 0, radiance.width, radiance.height,
+                      GL_RGB, GL_FLOAT, rows.data());
+  RADLAB_CHECK_GL("Renderer::show_image");
+  display_pass(display);
+}
+
+void Renderer::display_pass(const DisplaySettings& display) {
   // Pass 2: exposure, tone map and sRGB into the display target.
+  glViewport(0, 0, targets_->width(), targets_->height());
   glBindFramebuffer(GL_FRAMEBUFFER, targets_->display_framebuffer());
   glDisable(GL_DEPTH_TEST);
   display_program_->use();
@@ -147,9 +168,10 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int width, int
 }
 
 void Renderer::present(int window_width, int window_height) const {
+  const bool scaled = window_width != targets_->width() || window_height != targets_->height();
   glBlitNamedFramebuffer(targets_->display_framebuffer(), 0, 0, 0, targets_->width(),
                          targets_->height(), 0, 0, window_width, window_height, GL_COLOR_BUFFER_BIT,
-                         GL_NEAREST);
+                         scaled ? GL_LINEAR : GL_NEAREST);
   RADLAB_CHECK_GL("present");
 }
 

@@ -39,6 +39,10 @@ class Renderer {
   void render(const Camera& camera, const Bounds& bounds, int width, int height,
               const ShadingSettings& shading, const DisplaySettings& display);
 
+  // An image made elsewhere (the ray tracer's radiance) through the same display pass, into
+  // the targets, sized as the image.
+  void show_image(const Image& radiance, const DisplaySettings& display);
+
   // Copies the display target into the default framebuffer (the window), scaled to fit.
   void present(int window_width, int window_height) const;
 
@@ -46,6 +50,8 @@ class Renderer {
   Image8 read_display() const;
 
  private:
+  void display_pass(const DisplaySettings& display);
+
   std::unique_ptr<RenderTargets> targets_;
   std::unique_ptr<ShaderProgram> scene_program_;
   std::unique_ptr<ShaderProgram> display_program_;

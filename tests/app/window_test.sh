@@ -35,4 +35,14 @@ xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 480x360 --frames 3 -
   --screenshot "$out/picture.png" --window-screenshot "$out/no-panels.png" >/dev/null \
   || { echo "FAILED: the viewer exited with $?"; exit 1; }
 cmp -s "$out/picture.png" "$out/no-panels.png" || { echo "FAILED: hidden panels still drawn"; exit 1; }
-echo "window: converged picture matches headless, early picture differs, panels drawn over it"
+# R switches to the ray-traced view: what is on screen changes, and it is not black.
+xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 320x240 --frames 4 --raytrace \
+  --hide-panels --screenshot "$out/raytraced.png" >/dev/null \
+  || { echo "FAILED: the ray-traced viewer exited with $?"; exit 1; }
+"$radlab" render --size 320x240 -o "$out/headless.png" --compare "$out/raytraced.png" >/dev/null
+if [ $? -ne 3 ]; then echo "FAILED: the ray-traced view looks like the Gouraud one"; exit 1; fi
+"$radlab" render --size 320x240 --mode albedo --exposure -20 -o "$out/black.png" \
+  --compare "$out/raytraced.png" >/dev/null
+if [ $? -ne 3 ]; then echo "FAILED: the ray-traced view is black"; exit 1; fi
+echo "window: converged picture matches headless, early picture differs, panels drawn over it,"
+echo "        the ray-traced view differs from the Gouraud one and is not black"
