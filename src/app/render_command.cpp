@@ -131,7 +131,9 @@ int run_render(const RenderOptions& options) {
   image_format_from_path(options.output, &format);  // checked when parsing
   if (options.mode == RenderMode::raytrace || options.mode == RenderMode::pathtrace) {
     const Image radiance = render_traced(scene, camera, options, started);
-    const Image8 display = to_display(radiance, options.display);
+    // The display transform only where a display value is wanted (a PNG, a comparison).
+    const bool wants_display = format == ImageFormat::png || !options.compare.empty();
+    const Image8 display = wants_display ? to_display(radiance, options.display) : Image8{};
     if (format == ImageFormat::png)
       write_png(options.output, display);
     else

@@ -2,6 +2,7 @@
 # are Embree-free). The ray queries behind scene/ray_queries.h that the radiosity solver's
 # ray-cast form factors use, and the Whitted and path tracers. No GL.
 add_library(radlab_raytrace
+  area_lights.cpp
   direct_light.cpp
   embree_ray_queries.cpp
   path_tracer.cpp

@@ -108,16 +108,16 @@ DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& p,
       std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(light_samples)))));
   const bool highlights = response.phong_exponent > 0.0f;
   const glm::vec3 origin = spawn_origin(p, scene);
-  for (const EmitterTriangle& e : scene.emitters()) {
-    const glm::vec3 exact = triangle_irradiance(e, p.position, p.normal);
+  for (const AreaLight& e : scene.area_lights()) {
+    const glm::vec3 exact = area_light_irradiance(e, scene.emitters(), p.position, p.normal);
     if (max_component(exact) <= 0.0f && !highlights) continue;
     // Stratified over a k × k grid, one jittered point a cell.
     double weight = 0.0, visible = 0.0;
     glm::vec3 highlight(0.0f);
     for (int i = 0; i < k; ++i) {
       for (int j = 0; j < k; ++j) {
-        const glm::vec3 q =
-            triangle_point(e, (i + sampler.uniform()) / k, (j + sampler.uniform()) / k);
+        const glm::vec3 q = area_light_point(e, scene.emitters(), (i + sampler.uniform()) / k,
+                                             (j + sampler.uniform()) / k);
         // From the offset origin, so the shadow ray stops short of the emitter itself.
         const glm::vec3 d = q - origin;
         const float r2 = glm::dot(d, d);

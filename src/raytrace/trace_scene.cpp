@@ -149,6 +149,7 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
   double power = 0.0, total_area = 0.0;
   glm::dvec3 emitted(0.0);
   emitter_of_triangle_.resize(scene.surfaces.size());
+  std::vector<int> emitter_surface;
   for (std::size_t k = 0; k < scene.surfaces.size(); ++k) {
     const Surface& s = scene.surfaces[k];
     const Material& m = scene.materials[s.material];
@@ -168,12 +169,14 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
       em.radiance = m.emission;
       emitter_of_triangle_[k][i] = static_cast<int>(emitters_.size());
       emitters_.push_back(em);
+      emitter_surface.push_back(static_cast<int>(k));
       power += static_cast<double>(em.area) * (m.emission.x + m.emission.y + m.emission.z);
       emitter_cdf_.push_back(static_cast<float>(power));
       emitted += std::numbers::pi * static_cast<double>(em.area) * glm::dvec3(m.emission);
     }
   }
   for (float& c : emitter_cdf_) c = static_cast<float>(c / power);
+  area_lights_ = group_area_lights(emitters_, emitter_surface);
   for (const Light& l : scene.lights) {
     if (l.type == Light::Type::directional) continue;
     const double solid_angle =

@@ -5,7 +5,9 @@
 
 #include <glm/vec3.hpp>
 
+#include "raytrace/area_lights.h"
 #include "raytrace/diffuse_field.h"
+#include "raytrace/emitter_triangle.h"
 #include "scene/scene.h"
 
 namespace radlab {
@@ -20,14 +22,6 @@ struct TraceHit {
   glm::vec3 geometric_normal{0.0f, 0.0f, 1.0f};
   // Unit, interpolated from the vertex normals, on the geometric normal's side.
   glm::vec3 shading_normal{0.0f, 0.0f, 1.0f};
-};
-
-// An emissive triangle, sampled as an area light.
-struct EmitterTriangle {
-  glm::vec3 a{0.0f}, b{0.0f}, c{0.0f};
-  glm::vec3 normal{0.0f, 0.0f, 1.0f};  // it emits on this side only
-  float area = 0.0f;
-  glm::vec3 radiance{0.0f};  // W·sr⁻¹·m⁻²
 };
 
 // Everything the tracers ask of a scene, built once: the Embree BVH (triangles, and exact
@@ -59,6 +53,8 @@ class TraceScene {
   glm::vec3 field_radiance(const TraceHit& hit) const;
 
   const std::vector<EmitterTriangle>& emitters() const { return emitters_; }
+  // The emitters grouped into planar area lights, for the Whitted tracer's direct light.
+  const std::vector<AreaLight>& area_lights() const { return area_lights_; }
   // Cumulative, normalised emitted power over emitters(), for picking one by power.
   const std::vector<float>& emitter_cdf() const { return emitter_cdf_; }
   // The area-measure density with which next-event estimation picks a point on this hit's
@@ -80,6 +76,7 @@ class TraceScene {
   const Scene& scene_;
   std::unique_ptr<Embree> embree_;
   std::vector<EmitterTriangle> emitters_;
+  std::vector<AreaLight> area_lights_;
   std::vector<float> emitter_cdf_;
   std::vector<std::vector<int>> emitter_of_triangle_;  // per surface, per triangle; -1: none
   float epsilon_ = 1e-4f;
