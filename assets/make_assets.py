@@ -255,7 +255,7 @@ def main():
     for name, q in cube.items():
         q = [tuple(float(c) for c in v) for v in q]
         assert dot(newell(q), sub((0.5, 0.5, 0.5), mean(q))) > 0
-        g.surface(name, flat_mesh([q]), FURNACE)
+        g.surface(name, flat_mesh([q]), FURNACE, extras=analytic(2.0))
     g.camera((0.5, 0.5, 0.05), 1.2)
     g.write(os.path.join(here, "furnace.gltf"))
 
@@ -299,23 +299,29 @@ def water_drop(here):
     g.camera(eye, 0.6, rotation=(0.0, 0.0, 0.0, 1.0))
     g.write(os.path.join(here, "water_drop.gltf"))
 
+def analytic(radiance):
+    # Node extras: the surface's exact mean radiance, for `radlab bench` to measure error against.
+    return {"radlab": {"analytic_radiance": [radiance] * 3}}
+
+
 def parallel_plates(here):
     # Unit squares one unit apart, facing each other: F = 0.1998243 (Howell C-11, X = Y = 1),
-    # so the receiver's exitance is 0.5 * pi * F (the emitter's radiance is 1).
+    # so the receiver's exitance is 0.5 * pi * F (the emitter's radiance is 1) and its mean
+    # radiance 0.5 * F: the emitter is black, so there is one bounce and no more.
     g = Gltf()
     g.surface("receiver", flat_mesh([[(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (1.0, 1.0, 0.0), (0.0, 1.0, 0.0)]]),
-              HALF_GREY)
+              HALF_GREY, extras=analytic(0.5 * 0.1998243))
     g.surface("emitter", flat_mesh([[(0.0, 0.0, 1.0), (0.0, 1.0, 1.0), (1.0, 1.0, 1.0), (1.0, 0.0, 1.0)]]),
-              BLACK_EMITTER)
+              BLACK_EMITTER, extras=analytic(1.0))
     g.camera((0.5, -1.5, 0.5), 1.0, rotation=(math.sqrt(0.5), 0.0, 0.0, math.sqrt(0.5)))
     g.write(os.path.join(here, "parallel_plates.gltf"))
 
     # Perpendicular unit squares sharing an edge: F = 0.2000438 (Howell C-14, H = W = 1).
     g = Gltf()
     g.surface("receiver", flat_mesh([[(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (1.0, 1.0, 0.0), (0.0, 1.0, 0.0)]]),
-              HALF_GREY)
+              HALF_GREY, extras=analytic(0.5 * 0.2000438))
     g.surface("emitter", flat_mesh([[(0.0, 0.0, 0.0), (0.0, 0.0, 1.0), (1.0, 0.0, 1.0), (1.0, 0.0, 0.0)]]),
-              BLACK_EMITTER)
+              BLACK_EMITTER, extras=analytic(1.0))
     g.camera((0.5, 2.5, 2.5), 1.0, rotation=(-0.3826834, 0.0, 0.0, 0.9238795))
     g.write(os.path.join(here, "perpendicular_plates.gltf"))
 

@@ -26,6 +26,7 @@ endfunction()
 radlab_test(core_test core
   core/display_transform_test.cpp
   core/image_compare_test.cpp
+  core/image_error_test.cpp
   core/image_io_test.cpp)
 target_link_libraries(core_test PRIVATE radlab_core)
 
@@ -64,6 +65,7 @@ set_tests_properties(window_under_xvfb PROPERTIES LABELS "app;window" SKIP_RETUR
                      TIMEOUT 120 ENVIRONMENT "${RADLAB_TEST_ENVIRONMENT};ASAN_OPTIONS=detect_leaks=0")
 
 radlab_test(radiosity_test radiosity
+  radiosity/adaptive_mesh_test.cpp
   radiosity/analytic_solutions_test.cpp
   radiosity/covered_elements_test.cpp
   radiosity/patch_gauss_seidel_test.cpp

@@ -2,6 +2,9 @@
 # command, and turns radlab::Error into "error: SUBJECT: what is wrong" and exit 1.
 add_library(radlab_app_lib
   bench_command.cpp
+  bench_reference.cpp
+  bench_report.cpp
+  bench_runs.cpp
   cli_options.cpp
   radiosity_field.cpp
   radiosity_pipeline.cpp

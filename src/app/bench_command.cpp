@@ -6,9 +6,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/bench_reference.h"
+#include "app/bench_report.h"
+#include "app/bench_runs.h"
 #include "app/scene_setup.h"
 #include "core/error.h"
 #include "gl/gl_context.h"
+#include "gl/headless_renderer.h"
 #include "gl/hemicube_form_factors.h"
 #include "radiosity/covered_elements.h"
 #include "radiosity/radiosity_mesh.h"
@@ -72,17 +76,59 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw Error(path.string(), "cannot write");
 }
 
+// The error-against-time suite (issue 7): every configuration of the grid on every scene,
+// with a progress bar on a terminal.
+std::string error_suite(const BenchOptions& options, std::vector<BenchPoint>* points) {
+  HeadlessRenderer renderer;  // its context serves the hemicubes too
+  const bool progress = isatty(STDERR_FILENO);
+  std::string md;
+  for (const std::string& path : options.scenes) {
+    const Scene scene = load_scene_for_command(path);
+    const BenchTruth truth = find_bench_truth(path, scene, options);
+    const std::vector<BenchConfig> grid = bench_grid(scene, truth, options.quick);
+    std::vector<BenchPoint> scene_points;
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      if (progress) {
+        const int done = static_cast<int>(20 * i / grid.size());
+        std::fprintf(stderr, "\rbench: [%.*s%.*s] %zu/%zu %-48.48s", done, "####################",
+                     20 - done, "....................", i + 1, grid.size(), grid[i].name.c_str());
+      }
+      const std::vector<BenchPoint> run =
+          run_bench_config(path, grid[i], truth, renderer, options.size, options.time_cap);
+      scene_points.insert(scene_points.end(), run.begin(), run.end());
+    }
+    if (progress) std::fprintf(stderr, "\r%100s\r", "");
+    md += bench_scene_report(path, truth.reference_of, scene_points);
+    points->insert(points->end(), scene_points.begin(), scene_points.end());
+  }
+  return md;
+}
+
 }  // namespace
 
 int run_bench(const BenchOptions& options) {
   std::error_code ec;
   std::filesystem::create_directories(options.out, ec);
   if (ec) throw Error(options.out, "cannot create the output folder: " + ec.message());
+  const std::filesystem::path out(options.out);
+
+  std::vector<BenchPoint> points;
+  const std::string error_md = error_suite(options, &points);
+  write_text(out / "results.csv", bench_results_csv(points));
+  std::string why;
+  const bool plotted = plot_error_vs_time(options.out, points, &why);
+  if (!plotted)
+    std::fprintf(stderr, "warning: %s: no error_vs_time.png: %s\n", options.out.c_str(),
+                 why.c_str());
 
   const std::vector<HemicubeRow> rows = hemicube_suite(options);
   std::string csv = "scene,elements,patches,resolution,shots_per_s,bare_loop_per_s,ratio\n";
   std::string md =
-      "# radlab bench\n\n## Hemicube shots per second\n\nThe real path (five faces, GPU "
+      "# radlab bench\n\n# Error against time\n\n" +
+      std::string(plotted ? "![error against time](error_vs_time.png)\n\n"
+                          : "(no plot: " + why + ")\n\n") +
+      error_md +
+      "# Hemicube shots per second\n\nThe real path (five faces, GPU "
       "reduction, one value per element read back) against the bare loop that draws the five "
       "faces and reads the whole id buffer back. Goal: ratio >= 0.9.\n\n"
       "| scene | elements | patches | resolution | shots/s | bare loop/s | ratio |\n"
@@ -100,9 +146,10 @@ int run_bench(const BenchOptions& options) {
     md += line;
     std::fputs(line, stdout);
   }
-  write_text(std::filesystem::path(options.out) / "hemicube.csv", csv);
-  write_text(std::filesystem::path(options.out) / "report.md", md);
-  std::printf("wrote %s/hemicube.csv and %s/report.md\n", options.out.c_str(), options.out.c_str());
+  write_text(out / "hemicube.csv", csv);
+  write_text(out / "report.md", md);
+  std::printf("wrote %s/results.csv, hemicube.csv, report.md%s\n", options.out.c_str(),
+              plotted ? " and error_vs_time.png" : "");
   return 0;
 }
 

@@ -103,6 +103,8 @@ struct RadiosityStrings {
   std::optional<int> elements_per_patch, shadow_rays, steps, hemicube_res;
   bool hemicube_jitter = false;
   std::optional<double> tolerance, time_limit;
+  bool adaptive = false;
+  std::optional<float> adaptive_threshold;
 };
 
 void add_radiosity(CLI::App* app, RadiosityStrings* s) {
@@ -126,6 +128,12 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
   app->add_option("--time-limit", s->time_limit, "Stop after S seconds of the whole solve");
   app->add_option("--ambient", s->ambient, "on (default) or off: Cohen et al.'s ambient term");
   app->add_option("--overshooting", s->overshooting, "on or off (default): Southwell overshooting");
+  app->add_flag("--adaptive", s->adaptive,
+                "Adaptive meshing: solve, split the elements where the radiosity varies most, "
+                "solve again");
+  app->add_option("--adaptive-threshold", s->adaptive_threshold,
+                  "With --adaptive: split where an element's vertices differ from it by more "
+                  "than this share of its brightness (default 0.15)");
 }
 
 bool parse_on_off(const std::string& text, bool* out) {
@@ -189,6 +197,12 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     return "--ambient must be on or off";
   if (!s.overshooting.empty() && !parse_on_off(s.overshooting, &o->solver.overshooting)) {
     return "--overshooting must be on or off";
+  }
+  o->adaptive = o->adaptive || s.adaptive;
+  if (s.adaptive_threshold) {
+    if (!(*s.adaptive_threshold > 0.0f && *s.adaptive_threshold < 1e6f))
+      return "--adaptive-threshold must be > 0";
+    o->refinement.threshold = *s.adaptive_threshold;
   }
   // Jacobi and Gauss–Seidel never finish by themselves: a zero tolerance needs another stop.
   const bool gathering =
@@ -348,12 +362,30 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
 
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks: hemicube shots per second");
   BenchOptions bench;
-  bench_cmd->add_option("scenes", bench.scenes, "Scenes (default: the Cornell box)");
-  bench_cmd->add_option("--out", bench.out, "Folder for results (hemicube.csv, report.md)")
+  bench_cmd->add_option("scenes", bench.scenes,
+                        "Scenes (default: the Cornell box and the parallel plates)");
+  bench_cmd
+      ->add_option("--out", bench.out,
+                   "Folder for results (results.csv, hemicube.csv, report.md, "
+                   "error_vs_time.png)")
       ->required();
   bench_cmd
       ->add_option("--shots", bench.shots, "Hemicube shots timed per configuration (default 40)")
       ->check(CLI::Range(1, 100000));
+  bench_cmd->add_flag("--quick", bench.quick, "A small grid (seconds): for tests and smoke runs");
+  bench_cmd->add_option("--size", bench.size, "Error images are N x N (default 128)")
+      ->check(CLI::Range(8, 2048));
+  bench_cmd->add_option("--reference", bench.reference,
+                        "Reference image (.exr/.pfm, N x N) for every scene given");
+  bench_cmd
+      ->add_option("--reference-spp", bench.reference_spp,
+                   "Samples per pixel when the path tracer makes a reference (default 1024)")
+      ->check(CLI::Range(2, 1 << 24));
+  bench_cmd->add_flag("--regenerate-reference", bench.regenerate_reference,
+                      "Path-trace the reference anew and cache it beside the scene");
+  bench_cmd
+      ->add_option("--time-cap", bench.time_cap, "Seconds per configuration at most (default 60)")
+      ->check(CLI::PositiveNumber);
 
   try {
     app.parse(argc, argv);
@@ -403,7 +435,13 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     if (render.scene.empty()) render.scene = RADLAB_DEFAULT_SCENE;
     result.command = render;
   } else if (bench_cmd->parsed()) {
-    if (bench.scenes.empty()) bench.scenes.push_back(RADLAB_DEFAULT_SCENE);
+    if (bench.scenes.empty()) {
+      // The Cornell box against its reference image, and a scene with a closed-form answer.
+      bench.scenes.push_back(RADLAB_DEFAULT_SCENE);
+      bench.scenes.push_back(
+          (std::filesystem::path(RADLAB_DEFAULT_SCENE).parent_path() / "parallel_plates.gltf")
+              .string());
+    }
     result.command = bench;
   } else if (solve_cmd->parsed()) {
     const std::string problem = finish_radiosity(solve_radiosity, &solve.radiosity);

@@ -9,6 +9,7 @@
 
 #include "core/display_transform.h"
 #include "core/image_compare.h"
+#include "radiosity/adaptive_mesh.h"
 #include "radiosity/radiosity_mesh.h"
 #include "radiosity/solve_run.h"
 #include "radiosity/solver.h"
@@ -44,6 +45,8 @@ struct RadiosityOptions {
   bool ambient = true;
   std::size_t matrix_memory_budget = std::size_t{4} << 30;  // Jacobi, Gauss–Seidel, direct
   std::size_t max_elements = 4'000'000;                     // about 1 GB of mesh
+  bool adaptive = false;  // solve, refine where the radiosity varies, solve again
+  RefinementParams refinement;
 };
 
 const char* form_factor_method_name(FormFactorMethod method);
@@ -92,6 +95,13 @@ struct BenchOptions {
   std::vector<std::string> scenes;  // default: the Cornell box
   std::string out;                  // DIR for results
   int shots = 40;                   // hemicube shots timed per configuration
+  // The error-against-time suite.
+  bool quick = false;        // a small grid, for tests and smoke runs
+  int size = 128;            // images size × size, as the reference
+  std::string reference;     // a reference image for every scene given
+  int reference_spp = 1024;  // when the path tracer has to make one
+  bool regenerate_reference = false;
+  double time_cap = 60.0;  // seconds per configuration at most
 };
 
 struct ParsedCommandLine {

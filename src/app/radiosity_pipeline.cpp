@@ -1,5 +1,6 @@
 #include "app/radiosity_pipeline.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/error.h"
@@ -77,6 +78,31 @@ std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const 
   return make_raycast_form_factors(mesh, rays, RaycastParams{options.shadow_rays, scene_radius});
 }
 
+RadiosityMesh refined_mesh(const Scene& scene, const RadiosityMesh& mesh,
+                           const std::vector<glm::dvec3>& radiosity, const RayQueries& rays,
+                           const RadiosityOptions& options, std::size_t* split_count) {
+  const std::vector<bool> split = elements_to_refine(mesh, radiosity, options.refinement);
+  *split_count = static_cast<std::size_t>(std::count(split.begin(), split.end(), true));
+  const std::size_t count = mesh.elements.size() + 3 * *split_count;
+  if (count > options.max_elements) {
+    throw Error(scene.source, "adaptive meshing would make " + std::to_string(count) +
+                                  " elements, over the limit of " +
+                                  std::to_string(options.max_elements) +
+                                  "; raise --adaptive-threshold or use a larger --patch-size");
+  }
+  RadiosityMesh fine = refine_mesh(mesh, split);
+  mark_covered_elements(&fine, rays, scene_bounds(scene).radius());
+  const std::size_t bytes = solver_matrix_bytes(options.solver.method, fine);
+  if (bytes > options.matrix_memory_budget) {
+    throw Error(scene.source, std::string(solver_method_name(options.solver.method)) + " needs " +
+                                  gib(bytes) + " for the refined mesh's " +
+                                  std::to_string(fine.elements.size()) + " elements, over its " +
+                                  gib(options.matrix_memory_budget) +
+                                  " budget; use --method southwell");
+  }
+  return fine;
+}
+
 RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& options,
                                  std::chrono::steady_clock::time_point started) {
   RadiosityOutcome out;
@@ -91,7 +117,24 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
   const std::unique_ptr<GlContext> context = context_for_form_factors(options);
   std::unique_ptr<FormFactors> form_factors =
       make_form_factors(out.mesh, *prepared.rays, options, prepared.scene_radius);
-  const std::unique_ptr<Solver> solver = make_solver(out.mesh, *form_factors, options.solver);
+  std::unique_ptr<Solver> solver = make_solver(out.mesh, *form_factors, options.solver);
+  if (options.adaptive) {
+    // The first solve only has to show where the radiosity varies.
+    StopCriteria coarse = options.stop;
+    coarse.tolerance = std::max(coarse.tolerance, 0.01);
+    run_solver(*solver, out.mesh, coarse, started);
+    out.coarse_elements = out.mesh.elements.size();
+    RadiosityMesh fine =
+        refined_mesh(scene, out.mesh, shown_radiosity(out.mesh, solver->state(), options.ambient),
+                     *prepared.rays, options, &out.refined_elements);
+    out.covered_elements = 0;
+    for (const Element& e : fine.elements) out.covered_elements += e.covered ? 1 : 0;
+    solver.reset();
+    form_factors.reset();
+    out.mesh = std::move(fine);
+    form_factors = make_form_factors(out.mesh, *prepared.rays, options, prepared.scene_radius);
+    solver = make_solver(out.mesh, *form_factors, options.solver);
+  }
   out.run = run_solver(*solver, out.mesh, options.stop, started);
   out.solve_seconds = seconds_since(solve_start);
   out.state = solver->state();

@@ -25,6 +25,8 @@ struct RadiosityOutcome {
   std::size_t covered_elements = 0;
   double mesh_seconds = 0.0;   // meshing, ray-query structure, covered elements
   double solve_seconds = 0.0;  // form factors and iterations
+  // Adaptive meshing: the first solve's mesh size and how many of its elements were split.
+  std::size_t coarse_elements = 0, refined_elements = 0;
 };
 
 // What every radiosity run starts from, `solve`, `render` and the viewer alike: the mesh with
@@ -49,7 +51,15 @@ std::unique_ptr<GlContext> context_for_form_factors(const RadiosityOptions& opti
 std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const RayQueries& rays,
                                                const RadiosityOptions& options, float scene_radius);
 
+// Adaptive meshing's second mesh: `mesh` with the elements split where `radiosity` varies
+// most, covered elements marked again. Throws Error(scene file) over options.max_elements.
+RadiosityMesh refined_mesh(const Scene& scene, const RadiosityMesh& mesh,
+                           const std::vector<glm::dvec3>& radiosity, const RayQueries& rays,
+                           const RadiosityOptions& options, std::size_t* split_count);
+
 // Mesh, form factors and solve, as the options say (see prepare_radiosity for the errors).
+// With options.adaptive, the first solve stops at a tolerance of 0.01 at the finest, the
+// mesh is refined, and the second solve goes to the options' stop.
 RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& options,
                                  std::chrono::steady_clock::time_point started);
 

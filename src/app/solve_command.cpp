@@ -34,6 +34,11 @@ json make_report(const SolveOptions& options, const Scene& scene, const Radiosit
   report["patches"] = out.mesh.patches.size();
   report["elements"] = out.mesh.elements.size();
   report["covered_elements"] = out.covered_elements;
+  if (r.adaptive) {
+    report["adaptive"] = {{"coarse_elements", out.coarse_elements},
+                          {"split_elements", out.refined_elements},
+                          {"threshold", r.refinement.threshold}};
+  }
   report["iterations"] = out.run.iterations;
   report["converged"] = out.run.converged;
   report["stopped_by"] = out.run.stopped_by;

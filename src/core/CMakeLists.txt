@@ -3,6 +3,7 @@
 add_library(radlab_core
   display_transform.cpp
   image_compare.cpp
+  image_error.cpp
   image_io.cpp
 )
 target_include_directories(radlab_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

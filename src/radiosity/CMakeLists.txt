@@ -1,6 +1,7 @@
 # radiosity: meshing, form factors and solvers. No GL, no Embree: ray queries come through
 # scene/ray_queries.h, the GPU hemicube plugs in through radiosity/form_factors.h.
 add_library(radlab_radiosity
+  adaptive_mesh.cpp
   covered_elements.cpp
   form_factors.cpp
   gathering_solvers.cpp

@@ -132,7 +132,11 @@ class VertexWelder {
 // ---------------------------------------------------------------------------------------------
 // Subdivision.
 
-void finish_element(const RadiosityMesh& mesh, Element* e) {
+void finish_element(const RadiosityMesh& mesh, Element* e) { compute_element_geometry(mesh, e); }
+
+}  // namespace
+
+void compute_element_geometry(const RadiosityMesh& mesh, Element* e) {
   const auto& p = mesh.positions;
   if (e->vertex_count == 4) {
     const glm::vec3 a = p[e->vertices[0]], b = p[e->vertices[1]], c = p[e->vertices[2]],
@@ -149,6 +153,8 @@ void finish_element(const RadiosityMesh& mesh, Element* e) {
     e->center = (a + b + c) / 3.0f;
   }
 }
+
+namespace {
 
 // Patches along an edge; clamped far above any count that could be built, so that the element
 // estimate below stays finite for absurd patch sizes.

@@ -37,6 +37,11 @@ struct Element {
   // Lies under other geometry (the Cornell ceiling behind its light, a floor under a box):
   // it receives nothing and stays out of vertex averages and surface means.
   bool covered = false;
+  // Adaptive meshing: the vertex in the middle of edge i (from vertex i to i + 1) where a
+  // split neighbour put one, else kNoVertex. The element itself is still the polygon of its
+  // corners; the display mesh draws it around these.
+  static constexpr std::uint32_t kNoVertex = 0xffffffffu;
+  std::array<std::uint32_t, 4> hanging{kNoVertex, kNoVertex, kNoVertex, kNoVertex};
 };
 
 struct RadiosityMesh {
@@ -52,6 +57,9 @@ struct RadiosityMesh {
   glm::vec3 reflectance(const Element& e) const { return surface_reflectance[e.surface]; }
   glm::vec3 emission(const Element& e) const { return surface_emission[e.surface]; }
 };
+
+// Fills in an element's area, normal and centre from its vertices.
+void compute_element_geometry(const RadiosityMesh& mesh, Element* element);
 
 struct MeshingParams {
   float patch_size = 0.0f;  // longest patch edge in scene units; 0: a fifth of the bounds' radius

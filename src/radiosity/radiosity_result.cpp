@@ -43,6 +43,15 @@ std::vector<glm::vec3> vertex_radiosity(const RadiosityMesh& mesh,
     else if (covered_weight[k] > 0.0)
       result[k] = glm::vec3(covered_sum[k] / covered_weight[k]);
   }
+  // A hanging vertex (adaptive meshing) takes the value the coarse edge it lies on
+  // interpolates there, so that shading is continuous across the edge: no T-vertex cracks.
+  for (const Element& e : mesh.elements) {
+    for (int v = 0; v < e.vertex_count; ++v) {
+      const std::uint32_t m = e.hanging[v];
+      if (m == Element::kNoVertex) continue;
+      result[m] = 0.5f * (result[e.vertices[v]] + result[e.vertices[(v + 1) % e.vertex_count]]);
+    }
+  }
   return result;
 }
 
@@ -74,6 +83,34 @@ void add_edges(const RadiosityMesh& mesh, DisplayMesh* d) {
   }
 }
 
+// An element's triangles. With hanging vertices on its edges (adaptive meshing), a fan from the
+// first of them over the whole outline, so that every sub-edge its finer neighbours have is an
+// edge here too: no T-junction for the rasteriser to crack.
+void add_triangles(const Element& e, std::vector<glm::uvec3>* triangles) {
+  std::uint32_t outline[8];
+  int n = 0, first_hanging = -1;
+  for (int v = 0; v < e.vertex_count; ++v) {
+    outline[n++] = e.vertices[v];
+    if (e.hanging[v] != Element::kNoVertex) {
+      if (first_hanging < 0) first_hanging = n;
+      outline[n++] = e.hanging[v];
+    }
+  }
+  if (first_hanging < 0) {
+    triangles->emplace_back(e.vertices[0], e.vertices[1], e.vertices[2]);
+    if (e.vertex_count == 4) triangles->emplace_back(e.vertices[0], e.vertices[2], e.vertices[3]);
+    return;
+  }
+  // The fan's two triangles beside the hanging vertex would be degenerate (it lies on the
+  // edge between its neighbours), so the fan starts one further and ends one before.
+  const std::uint32_t hub = outline[first_hanging];
+  for (int k = 1; k + 1 < n; ++k) {
+    const std::uint32_t a = outline[(first_hanging + k) % n],
+                        b = outline[(first_hanging + k + 1) % n];
+    triangles->emplace_back(hub, a, b);
+  }
+}
+
 }  // namespace
 
 DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
@@ -89,9 +126,7 @@ DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
   for (bool covered : {true, false}) {
     for (const Element& e : mesh.elements) {
       if (e.covered != covered) continue;
-      d.triangles.emplace_back(e.vertices[0], e.vertices[1], e.vertices[2]);
-      if (e.vertex_count == 4)
-        d.triangles.emplace_back(e.vertices[0], e.vertices[2], e.vertices[3]);
+      add_triangles(e, &d.triangles);
     }
     if (covered) d.recessed_triangles = d.triangles.size();
   }

@@ -46,9 +46,16 @@ void render_pass(const Integrator& integrator, const PinholeCamera& camera, std:
             const auto pixel = static_cast<std::uint32_t>(y * camera.width() + x);
             Sampler sampler(seed, pixel, static_cast<std::uint32_t>(sample));
             // The first sample through the pixel's centre (a crisp first frame in the viewer),
-            // the others jittered over it (a box filter in the limit).
-            float jx = sampler.uniform(), jy = sampler.uniform();
-            if (sample == 0) jx = jy = 0.5f;
+            // the others spread over it by Roberts' R2 sequence, shifted per pixel (a box filter
+            // in the limit). Stratified for any count, so the coverage of a pixel on the
+            // light's edge (radiance 18 against 0.2) converges as 1/N, not 1/√N.
+            float jx = 0.5f, jy = 0.5f;
+            if (sample > 0) {
+              Sampler shift(seed, pixel, 0xffffffffu);
+              const double n = static_cast<double>(sample);
+              jx = static_cast<float>(std::fmod(shift.uniform() + n * 0.7548776662466927, 1.0));
+              jy = static_cast<float>(std::fmod(shift.uniform() + n * 0.5698402909980532, 1.0));
+            }
             const glm::vec3 d =
                 camera.direction(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
             glm::vec3 l = integrator.radiance(camera.eye(), d, sampler, &local);

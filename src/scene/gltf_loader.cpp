@@ -240,6 +240,24 @@ bool marked_as_sphere(const tinygltf::Node& node) {
   return sphere.IsBool() && sphere.Get<bool>();
 }
 
+// {"radlab": {"analytic_radiance": [r, g, b]}}: a known exact answer, for the bench. Ignored
+// unless it is three finite, non-negative numbers.
+std::optional<glm::vec3> analytic_radiance(const tinygltf::Node& node) {
+  if (!node.extras.IsObject() || !node.extras.Has("radlab")) return std::nullopt;
+  const tinygltf::Value& radlab = node.extras.Get("radlab");
+  if (!radlab.IsObject() || !radlab.Has("analytic_radiance")) return std::nullopt;
+  const tinygltf::Value& v = radlab.Get("analytic_radiance");
+  if (!v.IsArray() || v.ArrayLen() != 3) return std::nullopt;
+  glm::vec3 out;
+  for (int c = 0; c < 3; ++c) {
+    const tinygltf::Value& x = v.Get(c);
+    if (!x.IsNumber()) return std::nullopt;
+    out[c] = static_cast<float>(x.GetNumberAsDouble());
+    if (!std::isfinite(out[c]) || out[c] < 0.0f) return std::nullopt;
+  }
+  return out;
+}
+
 struct SceneBuilder {
   const GltfReader& reader;
   Scene scene;
@@ -347,7 +365,10 @@ struct SceneBuilder {
         const std::size_t before = scene.surfaces.size();
         add_primitive(mesh.primitives[k], surface_name, world,
                       "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(k));
-        if (scene.surfaces.size() > before) scene.surfaces.back().sphere = sphere;
+        if (scene.surfaces.size() > before) {
+          scene.surfaces.back().sphere = sphere;
+          scene.surfaces.back().analytic_radiance = analytic_radiance(node);
+        }
       }
     } else if (node.mesh < -1) {
       reader.fail("node '" + name + "': mesh " + std::to_string(node.mesh) + " out of range");

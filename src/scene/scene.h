@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct Surface {
   // The node's extras say {"radlab": {"sphere": true}}: the ray tracer traces an exact sphere
   // fitted to the mesh, while radiosity keeps using the triangles.
   bool sphere = false;
+  // The node's extras say {"radlab": {"analytic_radiance": [r, g, b]}}: the surface's exact
+  // mean radiance, known in closed form, which `radlab bench` measures error against.
+  std::optional<glm::vec3> analytic_radiance;
 };
 
 struct Camera {

@@ -283,7 +283,8 @@ TEST(RenderRadiosity, CornellBoxMatchesGoldenThroughCompare) {
 
 TEST(BenchCli, HemicubeSuiteWritesItsTables) {
   const auto dir = testing::fresh_output_dir();
-  const CommandRun run = run_radlab("bench --out " + (dir / "bench").string() + " --shots 1");
+  const CommandRun run = run_radlab("bench " + kCornell + " --quick --size 16 --reference-spp 4" +
+                                    " --out " + (dir / "bench").string() + " --shots 1");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream csv(dir / "bench" / "hemicube.csv");
   std::string header;
@@ -297,6 +298,52 @@ TEST(BenchCli, HemicubeSuiteWritesItsTables) {
   EXPECT_EQ(rows, 6);  // about 5k and 20k elements, resolutions 128, 256, 512
   EXPECT_TRUE(std::filesystem::exists(dir / "bench" / "report.md"));
   EXPECT_EQ(run_radlab("bench").exit_code, 2);  // --out is required
+}
+
+// The error-against-time suite, on its quick grid: the analytic scene against its closed form,
+// the Cornell box against a reference the path tracer makes (and caches in the output folder).
+TEST(BenchCli, ErrorSuiteWritesResultsReportAndPlot) {
+  const auto dir = testing::fresh_output_dir() / "bench";
+  const std::string plates = std::string(RADLAB_ASSETS_DIR) + "/parallel_plates.gltf";
+  const CommandRun run = run_radlab("bench " + kCornell + " " + plates +
+                                    " --quick --size 24 --reference-spp 8 --shots 1 --out " +
+                                    dir.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream csv(dir / "results.csv");
+  std::string header;
+  std::getline(csv, header);
+  for (const char* column :
+       {"scene", "config", "kind", "method", "form_factors", "elements", "steps", "seconds",
+        "memory_bytes", "display_error", "unclamped_error", "surface_error"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  }
+  int cornell_rows = 0, plate_rows = 0;
+  for (std::string line; std::getline(csv, line);) {
+    if (line.find("cornell_box.gltf") != std::string::npos) ++cornell_rows;
+    if (line.find("parallel_plates.gltf") == std::string::npos) continue;
+    ++plate_rows;
+    // The plates' error is the analytic surface error, and a converged radiosity solve on
+    // the default mesh lands within a few percent of the closed form.
+    const double surface_error = std::stod(line.substr(line.rfind(',') + 1));
+    EXPECT_LT(surface_error, 0.05) << line;
+  }
+  EXPECT_GE(cornell_rows, 3);  // radiosity checkpoints, two-pass, path tracing
+  EXPECT_GE(plate_rows, 2);
+  EXPECT_TRUE(std::filesystem::exists(dir / "cornell_box.ref-24.exr"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "cornell_box.ref-24.json"));
+  std::ifstream report(dir / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("Pareto front"), std::string::npos);
+  EXPECT_NE(md.find("## parallel_plates.gltf"), std::string::npos);
+  EXPECT_NE(md.find("Goals"), std::string::npos);
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0)
+    EXPECT_TRUE(std::filesystem::exists(dir / "error_vs_time.png"));
+  // A reference of the wrong size is refused, in one line.
+  const CommandRun wrong = run_radlab("bench " + kCornell + " --quick --size 16 --reference " +
+                                      (dir / "cornell_box.ref-24.exr").string() + " --out " +
+                                      dir.string());
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.output.find("reference is 24x24"), std::string::npos) << wrong.output;
 }
 
 }  // namespace

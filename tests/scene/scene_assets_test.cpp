@@ -154,6 +154,25 @@ TEST(FurnaceAsset, IsAClosedInwardFacingGreyEmitter) {
   EXPECT_TRUE(vec3_near(scene.cameras[0].eye, glm::vec3(0.5f, 0.5f, 0.05f), 1e-7f));
 }
 
+TEST(AnalyticAssets, CarryTheirClosedFormRadianceInNodeExtras) {
+  std::vector<std::string> warnings;
+  const Scene plates = load_gltf(asset("parallel_plates.gltf"), &warnings);
+  ASSERT_EQ(plates.surfaces.size(), 2u);
+  for (const Surface& s : plates.surfaces) {
+    ASSERT_TRUE(s.analytic_radiance.has_value()) << s.name;
+    // Howell C-11, X = Y = 1: F = 0.1998243; ρ = 0.5; the emitter's radiance is 1.
+    const float expected = s.name == "receiver" ? 0.5f * 0.1998243f : 1.0f;
+    EXPECT_FLOAT_EQ(s.analytic_radiance->x, expected) << s.name;
+  }
+  const Scene furnace = load_gltf(asset("furnace.gltf"), &warnings);
+  for (const Surface& s : furnace.surfaces) {
+    ASSERT_TRUE(s.analytic_radiance.has_value());
+    EXPECT_FLOAT_EQ(s.analytic_radiance->y, 2.0f);  // Le / (1 − ρ) = 1 / 0.5
+  }
+  const Scene cornell = load_gltf(asset("cornell_box.gltf"), &warnings);
+  for (const Surface& s : cornell.surfaces) EXPECT_FALSE(s.analytic_radiance.has_value());
+}
+
 TEST(CornellMirrorGlassAsset, MirrorAndGlassHaveNoDiffuseReflectance) {
   const Scene scene = load_clean(asset("cornell_mirror_glass.gltf"));
   const Material& mirror = material_of(scene, "tall_block");

@@ -1,0 +1,289 @@
+#include "app/bench_runs.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "app/radiosity_field.h"
+#include "app/radiosity_pipeline.h"
+#include "app/scene_setup.h"
+#include "core/image_error.h"
+#include "radiosity/indirect_radiosity.h"
+#include "radiosity/radiosity_result.h"
+#include "raytrace/path_tracer.h"
+#include "raytrace/progressive_trace.h"
+#include "raytrace/trace_scene.h"
+#include "raytrace/whitted_tracer.h"
+
+namespace radlab {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// For its error, the Gouraud view is rendered this many times larger in each direction and
+// box-filtered down, as the reference's pixels are box-filtered. Fewer samples quantise the
+// coverage of the light's edge pixels (radiance 18 against 0.2, so a few percent of coverage
+// decides whether the clamped pixel reads 1 or 0.2): at 4 × 4 those pixels alone made 90 % of
+// the Cornell box's squared error. The time counted is that of an ordinary render at the
+// output size, what a user's image costs; the supersampled one is the measurement's own.
+constexpr int kSupersample = 16;
+
+std::size_t memory_bytes(const RadiosityMesh& mesh, SolverMethod method) {
+  return mesh.positions.size() * sizeof(glm::vec3) + mesh.patches.size() * sizeof(Patch) +
+         mesh.elements.size() * (sizeof(Element) + 4 * sizeof(glm::dvec3)) +
+         solver_matrix_bytes(method, mesh);
+}
+
+double surface_error(const Scene& scene, const RadiosityMesh& mesh,
+                     const std::vector<glm::dvec3>& shown) {
+  const std::vector<SurfaceRadiosity> surfaces = surface_radiosity(scene, mesh, shown);
+  double worst = BenchPoint::kNone;
+  for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
+    const std::optional<glm::vec3>& exact = scene.surfaces[s].analytic_radiance;
+    if (!exact) continue;
+    for (int c = 0; c < 3; ++c) {
+      if ((*exact)[c] <= 0.0f) continue;
+      const double radiance = surfaces[s].radiosity[c] / std::numbers::pi;
+      const double e = std::fabs(radiance / (*exact)[c] - 1.0);
+      worst = std::isnan(worst) ? e : std::max(worst, e);
+    }
+  }
+  return worst;
+}
+
+void measure_image(const Image& image, const BenchTruth& truth, BenchPoint* p) {
+  if (truth.reference.pixels.empty()) return;
+  const ImageError e = image_error(image, truth.reference);
+  p->display_error = e.display_relative_rmse;
+  p->unclamped_error = e.relative_rmse;
+}
+
+BenchPoint point_for(const std::string& path, const BenchConfig& config) {
+  BenchPoint p;
+  p.scene = path;
+  p.config = config.name;
+  p.family = config.family;
+  p.kind = config.kind;
+  p.radiosity = config.radiosity;
+  return p;
+}
+
+// Traced images refined pass by pass; a point at each of config.spp.
+void trace_points(const TraceScene& trace_scene, const Camera& camera, const BenchConfig& config,
+                  int size, double already, Clock::time_point cap_start, double time_cap,
+                  const BenchTruth& truth, BenchPoint base, std::vector<BenchPoint>* out) {
+  std::unique_ptr<Integrator> integrator;
+  TraceParams params = config.trace;
+  if (config.kind == BenchKind::pathtrace)
+    integrator = std::make_unique<PathTracer>(trace_scene, params);
+  else
+    integrator = std::make_unique<WhittedTracer>(trace_scene, params);
+  ProgressiveTrace trace(*integrator, params.seed);
+  trace.restart(camera, size, size);
+  const auto start = Clock::now();
+  for (int spp : config.spp) {
+    while (trace.samples() < spp) trace.refine(0.0);
+    BenchPoint p = base;
+    p.spp = spp;
+    p.image_seconds = seconds_since(start);
+    p.seconds = already + p.image_seconds;
+    measure_image(trace.image(), truth, &p);
+    out->push_back(p);
+    if (seconds_since(cap_start) > time_cap) break;
+  }
+}
+
+}  // namespace
+
+const char* bench_kind_name(BenchKind kind) {
+  switch (kind) {
+    case BenchKind::radiosity:
+      return "radiosity";
+    case BenchKind::two_pass:
+      return "two-pass";
+    case BenchKind::pathtrace:
+      return "pathtrace";
+  }
+  return "?";
+}
+
+std::vector<BenchPoint> run_bench_config(const std::string& path, const BenchConfig& config,
+                                         const BenchTruth& truth, HeadlessRenderer& renderer,
+                                         int size, double time_cap) {
+  std::vector<BenchPoint> points;
+  // Step 1: from the file, as a user's run starts.
+  const auto start = Clock::now();
+  const Scene scene = load_scene_for_command(path);
+  const Camera camera = default_camera(scene);
+  BenchPoint base = point_for(path, config);
+
+  if (config.kind == BenchKind::pathtrace) {
+    const TraceScene trace_scene(scene);
+    base.solve_seconds = seconds_since(start);
+    trace_points(trace_scene, camera, config, size, base.solve_seconds, start, time_cap, truth,
+                 base, &points);
+    return points;
+  }
+
+  // Step 2: mesh, form factors and the solver, then steps until each checkpoint.
+  PreparedRadiosity prepared = prepare_radiosity(scene, config.radiosity);
+  auto mesh_holder = std::make_unique<RadiosityMesh>(std::move(prepared.mesh));
+  std::unique_ptr<FormFactors> form_factors =
+      make_form_factors(*mesh_holder, *prepared.rays, config.radiosity, prepared.scene_radius);
+  std::unique_ptr<Solver> solver =
+      make_solver(*mesh_holder, *form_factors, config.radiosity.solver);
+  if (config.radiosity.adaptive) {
+    // Adaptive meshing: a first solve shows where the radiosity varies; the checkpoints are
+    // those of the second, on the refined mesh (the first one's time counts).
+    while (unshot_fraction(*mesh_holder, solver->state()) > 0.01 && !solver->finished())
+      solver->step();
+    std::size_t split = 0;
+    auto fine = std::make_unique<RadiosityMesh>(
+        refined_mesh(scene, *mesh_holder,
+                     shown_radiosity(*mesh_holder, solver->state(), config.radiosity.ambient),
+                     *prepared.rays, config.radiosity, &split));
+    solver.reset();
+    form_factors.reset();
+    mesh_holder = std::move(fine);
+    form_factors =
+        make_form_factors(*mesh_holder, *prepared.rays, config.radiosity, prepared.scene_radius);
+    solver = make_solver(*mesh_holder, *form_factors, config.radiosity.solver);
+  }
+  const RadiosityMesh& mesh = *mesh_holder;
+  base.elements = mesh.elements.size();
+  base.memory_bytes = memory_bytes(mesh, config.radiosity.solver.method);
+  double paused = 0.0;  // time spent measuring, which a user's run would not spend
+  for (double tolerance : config.tolerances) {
+    while (unshot_fraction(mesh, solver->state()) > tolerance && !solver->finished() &&
+           seconds_since(start) - paused < time_cap) {
+      solver->step();
+    }
+    BenchPoint p = base;
+    p.tolerance = tolerance;
+    p.steps = solver->state().iterations;
+    p.solve_seconds = seconds_since(start) - paused;
+    const auto image_start = Clock::now();
+    const std::vector<glm::dvec3> shown =
+        shown_radiosity(mesh, solver->state(), config.radiosity.ambient);
+    if (config.kind == BenchKind::radiosity) {
+      // Step 3a: the Gouraud view, as `radlab render` draws it.
+      const DisplayMesh display = radiosity_display_mesh(mesh, shown);
+      renderer.render(display, camera, scene_bounds(scene), size, size, ShadingSettings{},
+                      DisplaySettings{});
+      p.image_seconds = seconds_since(image_start);
+      p.seconds = p.solve_seconds + p.image_seconds;
+      if (!truth.reference.pixels.empty()) {
+        const RenderedFrame frame =
+            renderer.render(display, camera, scene_bounds(scene), size * kSupersample,
+                            size * kSupersample, ShadingSettings{}, DisplaySettings{});
+        measure_image(box_downsample(frame.radiance, kSupersample), truth, &p);
+      }
+      if (truth.has_analytic) p.surface_error = surface_error(scene, mesh, shown);
+      points.push_back(p);
+    } else {
+      // Step 3b: the two-pass view: shadow rays for the direct light, the solution's
+      // indirect part at the hits.
+      const std::vector<glm::dvec3> indirect =
+          indirect_radiosity(mesh, solver->state(), shown, *form_factors);
+      const TraceScene trace_scene(scene, radiosity_field(mesh, indirect));
+      const double field_seconds = seconds_since(image_start);
+      p.solve_seconds += field_seconds;
+      trace_points(trace_scene, camera, config, size, p.solve_seconds, start, time_cap, truth, p,
+                   &points);
+    }
+    paused += seconds_since(image_start);
+    if (seconds_since(start) - paused >= time_cap || solver->finished()) break;
+  }
+  return points;
+}
+
+std::vector<BenchConfig> bench_grid(const Scene& scene, const BenchTruth& truth, bool quick) {
+  std::vector<BenchConfig> grid;
+  const float patch = default_patch_size(scene);
+  const std::vector<double> tolerances =
+      quick ? std::vector<double>{0.1, 0.01} : std::vector<double>{0.1, 0.03, 0.01, 0.003, 0.001};
+  auto radiosity = [&](const std::string& family, SolverMethod method, FormFactorMethod ff,
+                       int resolution, bool overshooting, float patch_scale) {
+    BenchConfig c;
+    c.kind = BenchKind::radiosity;
+    c.radiosity.solver.method = method;
+    c.radiosity.solver.overshooting = overshooting;
+    c.radiosity.form_factors = ff;
+    c.radiosity.hemicube_resolution = resolution;
+    c.radiosity.meshing.patch_size = patch * patch_scale;
+    c.tolerances = tolerances;
+    c.family = family;
+    char name[128];
+    std::snprintf(name, sizeof name, "%s p%.4g", family.c_str(), patch * patch_scale);
+    c.name = name;
+    return c;
+  };
+  const std::vector<float> scales =
+      quick ? std::vector<float>{1.0f} : std::vector<float>{2.0f, 1.0f, 0.5f};
+  for (float s : scales) {
+    grid.push_back(radiosity("southwell raycast", SolverMethod::southwell,
+                             FormFactorMethod::raycast, 256, false, s));
+    if (quick) continue;
+    grid.push_back(radiosity("southwell hemicube-128", SolverMethod::southwell,
+                             FormFactorMethod::hemicube, 128, false, s));
+    grid.push_back(radiosity("southwell hemicube-256", SolverMethod::southwell,
+                             FormFactorMethod::hemicube, 256, false, s));
+    grid.push_back(radiosity("southwell+overshoot hemicube-256", SolverMethod::southwell,
+                             FormFactorMethod::hemicube, 256, true, s));
+    if (s >= 1.0f) {
+      grid.push_back(radiosity("gauss-seidel hemicube-256", SolverMethod::gauss_seidel,
+                               FormFactorMethod::hemicube, 256, false, s));
+      grid.push_back(radiosity("jacobi hemicube-256", SolverMethod::jacobi,
+                               FormFactorMethod::hemicube, 256, false, s));
+    }
+  }
+  // Adaptive meshing against the uniform mesh it refines towards: the same patches, elements
+  // split once (2 × 2 → up to 4 × 4 a patch) where the radiosity varies.
+  if (!quick) {
+    for (FormFactorMethod ff : {FormFactorMethod::raycast, FormFactorMethod::hemicube}) {
+      const std::string back_end = ff == FormFactorMethod::raycast ? "raycast" : "hemicube-256";
+      BenchConfig uniform =
+          radiosity("southwell " + back_end + " k4", SolverMethod::southwell, ff, 256, false, 1.0f);
+      uniform.radiosity.meshing.elements_per_patch = 4;
+      uniform.name += " k4";
+      grid.push_back(uniform);
+      BenchConfig adaptive = radiosity("southwell " + back_end + " adaptive",
+                                       SolverMethod::southwell, ff, 256, false, 1.0f);
+      adaptive.radiosity.adaptive = true;
+      adaptive.name += " adaptive";
+      grid.push_back(adaptive);
+    }
+  } else {
+    BenchConfig adaptive = radiosity("southwell raycast adaptive", SolverMethod::southwell,
+                                     FormFactorMethod::raycast, 256, false, 1.0f);
+    adaptive.radiosity.adaptive = true;
+    adaptive.name += " adaptive";
+    grid.push_back(adaptive);
+  }
+  // Image-space modes only where there is an image to compare with.
+  if (truth.reference.pixels.empty()) return grid;
+  for (float s : quick ? std::vector<float>{1.0f} : std::vector<float>{2.0f, 1.0f}) {
+    BenchConfig c = radiosity("two-pass raycast", SolverMethod::southwell,
+                              FormFactorMethod::raycast, 256, false, s);
+    c.kind = BenchKind::two_pass;
+    c.tolerances = quick ? std::vector<double>{0.1} : std::vector<double>{0.1, 0.01};
+    c.spp = quick ? std::vector<int>{1} : std::vector<int>{1, 4, 16, 64};
+    c.trace.light_samples = 4;
+    grid.push_back(c);
+  }
+  BenchConfig path;
+  path.kind = BenchKind::pathtrace;
+  path.family = path.name = "pathtrace";
+  path.spp = quick ? std::vector<int>{4} : std::vector<int>{16, 64, 256, 1024};
+  path.trace.max_depth = 1 << 20;  // unbounded, as Mitsuba's reference; Russian roulette ends paths
+  grid.push_back(path);
+  return grid;
+}
+
+}  // namespace radlab
