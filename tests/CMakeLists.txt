@@ -79,3 +79,15 @@ radlab_test(raytrace_test raytrace
   raytrace/trace_scene_test.cpp
   raytrace/whitted_tracer_test.cpp)
 target_link_libraries(raytrace_test PRIVATE radlab_raytrace)
+
+# The numerical stress suite (issue 7): extreme reflectance, scales, element sizes, degenerate
+# geometry, 100k elements, float against double. `ctest -L stress`.
+radlab_test(stress_test stress
+  stress/coplanar_light_stress_test.cpp
+  stress/degenerate_geometry_stress_test.cpp
+  stress/element_size_ratio_stress_test.cpp
+  stress/float_accumulation_stress_test.cpp
+  stress/furnace_stress_test.cpp
+  stress/large_mesh_stress_test.cpp
+  stress/scale_stress_test.cpp)
+target_link_libraries(stress_test PRIVATE radlab_radiosity radlab_raytrace radlab_app_lib)

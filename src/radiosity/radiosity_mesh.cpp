@@ -24,8 +24,17 @@ struct Face {
   int count = 3;
 };
 
+// Zero-area faces (three collinear or equal corners, as exporters do write) have no normal:
+// normalizing their zero cross product gives NaN, which would spread into form factors,
+// vertex normals and the display. They get `fallback` instead; with no area they receive and
+// shoot nothing anyway.
+glm::vec3 unit_or(const glm::vec3& v, const glm::vec3& fallback = glm::vec3(0.0f, 0.0f, 1.0f)) {
+  const float length = glm::length(v);
+  return length > 0.0f && std::isfinite(length) ? v / length : fallback;
+}
+
 glm::vec3 triangle_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
-  return glm::normalize(glm::cross(b - a, c - a));
+  return unit_or(glm::cross(b - a, c - a));
 }
 
 bool convex_quad(const std::array<glm::vec3, 4>& q, const glm::vec3& normal) {
@@ -43,7 +52,10 @@ bool merge_into_quad(const std::array<glm::vec3, 3>& t0, const std::array<glm::v
                      std::array<glm::vec3, 4>* quad) {
   const glm::vec3 n0 = triangle_normal(t0[0], t0[1], t0[2]);
   const glm::vec3 n1 = triangle_normal(t1[0], t1[1], t1[2]);
-  if (glm::dot(n0, n1) < 0.9999f) return false;
+  // A zero-area triangle never joins a quad: its normal says nothing about planarity.
+  if (glm::length(glm::cross(t0[1] - t0[0], t0[2] - t0[0])) == 0.0f ||
+      glm::length(glm::cross(t1[1] - t1[0], t1[2] - t1[0])) == 0.0f || glm::dot(n0, n1) < 0.9999f)
+    return false;
   for (int i = 0; i < 3; ++i) {
     const glm::vec3& a = t0[i];
     const glm::vec3& b = t0[(i + 1) % 3];
@@ -139,13 +151,13 @@ void finish_element(const RadiosityMesh& mesh, Element* e) {
                     d = p[e->vertices[3]];
     const glm::vec3 cross = glm::cross(c - a, d - b);
     e->area = 0.5f * glm::length(cross);
-    e->normal = glm::normalize(cross);
+    e->normal = unit_or(cross, e->normal);
     e->center = 0.25f * (a + b + c + d);
   } else {
     const glm::vec3 a = p[e->vertices[0]], b = p[e->vertices[1]], c = p[e->vertices[2]];
     const glm::vec3 cross = glm::cross(b - a, c - a);
     e->area = 0.5f * glm::length(cross);
-    e->normal = glm::normalize(cross);
+    e->normal = unit_or(cross, e->normal);
     e->center = (a + b + c) / 3.0f;
   }
 }
@@ -173,7 +185,7 @@ void subdivide_quad(const Face& f, int nu, int nv, int k, VertexWelder* welder,
                     std::vector<PendingElement>* out) {
   const auto& q = f.corners;
   const int NU = nu * k, NV = nv * k;
-  const glm::vec3 normal = glm::normalize(glm::cross(q[2] - q[0], q[3] - q[1]));
+  const glm::vec3 normal = unit_or(glm::cross(q[2] - q[0], q[3] - q[1]));
   std::vector<std::uint32_t> grid((NU + 1) * (NV + 1));
   for (int j = 0; j <= NV; ++j) {
     for (int i = 0; i <= NU; ++i) {
@@ -201,7 +213,7 @@ void subdivide_quad(const Face& f, int nu, int nv, int k, VertexWelder* welder,
 void subdivide_triangle(const Face& f, int n, int k, VertexWelder* welder,
                         std::vector<PendingElement>* out) {
   const glm::vec3 p0 = f.corners[0], e1 = f.corners[1] - p0, e2 = f.corners[2] - p0;
-  const glm::vec3 normal = glm::normalize(glm::cross(e1, e2));
+  const glm::vec3 normal = unit_or(glm::cross(e1, e2));
   const int N = n * k;
   auto at = [&](float i, float j, int div) { return p0 + (i / div) * e1 + (j / div) * e2; };
   // Row-major over the triangular grid i + j ≤ N.
@@ -269,7 +281,7 @@ void add_face(int surface, std::vector<PendingElement>& pending, RadiosityMesh* 
       mesh->elements.push_back(e);
     }
     const auto& c = patch.corners;
-    patch.normal = patch.corner_count == 4 ? glm::normalize(glm::cross(c[2] - c[0], c[3] - c[1]))
+    patch.normal = patch.corner_count == 4 ? unit_or(glm::cross(c[2] - c[0], c[3] - c[1]))
                                            : triangle_normal(c[0], c[1], c[2]);
     patch.center = patch.area > 0.0f ? weighted_center / patch.area : c[0];
     mesh->patches.push_back(patch);
