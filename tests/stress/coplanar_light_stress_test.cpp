@@ -61,8 +61,9 @@ TEST(CoplanarLightStress, AgreesWithTheLoweredLightAndStaysFinite) {
     }
     std::printf(
         "[coplanar light %s] %zu ceiling elements covered; max surface difference from "
-        "the lowered light %.2e\n",
-        name, covered_b, worst);
+        "the lowered light %.2e; escaped %.4f of the emitted power (lowered: %.4f)\n",
+        name, covered_b, worst, stress::sum(b.power.escaped) / stress::sum(b.power.emitted),
+        stress::sum(a.power.escaped) / stress::sum(a.power.emitted));
   }
 }
 
