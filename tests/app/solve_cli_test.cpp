@@ -317,18 +317,20 @@ TEST(BenchCli, ErrorSuiteWritesResultsReportAndPlot) {
         "memory_bytes", "display_error", "unclamped_error", "surface_error"}) {
     EXPECT_NE(header.find(column), std::string::npos) << column;
   }
-  int cornell_rows = 0, plate_rows = 0;
+  int cornell_rows = 0;
+  std::vector<double> plate_errors;  // checkpoint by checkpoint, tolerance 0.1 then 0.01
   for (std::string line; std::getline(csv, line);) {
     if (line.find("cornell_box.gltf") != std::string::npos) ++cornell_rows;
     if (line.find("parallel_plates.gltf") == std::string::npos) continue;
-    ++plate_rows;
-    // The plates' error is the analytic surface error, and a converged radiosity solve on
-    // the default mesh lands within a few percent of the closed form.
-    const double surface_error = std::stod(line.substr(line.rfind(',') + 1));
-    EXPECT_LT(surface_error, 0.05) << line;
+    // The plates' error is the analytic surface error.
+    plate_errors.push_back(std::stod(line.substr(line.rfind(',') + 1)));
   }
   EXPECT_GE(cornell_rows, 3);  // radiosity checkpoints, two-pass, path tracing
-  EXPECT_GE(plate_rows, 2);
+  ASSERT_GE(plate_errors.size(), 2u);
+  // Solved further, closer to the closed form; converged on the default mesh, within a few
+  // percent of it.
+  EXPECT_LT(plate_errors[1], plate_errors[0]);
+  EXPECT_LT(plate_errors[1], 0.05);
   EXPECT_TRUE(std::filesystem::exists(dir / "cornell_box.ref-24.exr"));
   EXPECT_TRUE(std::filesystem::exists(dir / "cornell_box.ref-24.json"));
   std::ifstream report(dir / "report.md");
