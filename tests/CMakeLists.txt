@@ -78,3 +78,24 @@ radlab_test(raytrace_test raytrace
   raytrace/trace_scene_test.cpp
   raytrace/whitted_tracer_test.cpp)
 target_link_libraries(raytrace_test PRIVATE radlab_raytrace)
+
+# The bad-input corpus (tests/corpus, written by make_corpus.py): the real binary on each file,
+# as expected.tsv says (one CTest test a line, label "corpus"; run_case.py checks the outcome).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(RADLAB_CORPUS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RADLAB_CORPUS_DIR}/expected.tsv)
+file(READ ${RADLAB_CORPUS_DIR}/expected.tsv corpus_manifest)
+# Only the first two fields (file, command) are read here: fragments may hold ';' or '['.
+string(REGEX MATCHALL "(^|\n)[^\t\n#]+\t[a-z]+" corpus_cases "${corpus_manifest}")
+foreach(corpus_case IN LISTS corpus_cases)
+  string(STRIP "${corpus_case}" corpus_case)
+  string(REPLACE "\t" ";" corpus_fields "${corpus_case}")
+  list(GET corpus_fields 0 corpus_file)
+  list(GET corpus_fields 1 corpus_command)
+  add_test(NAME corpus/${corpus_file}/${corpus_command}
+           COMMAND Python3::Interpreter ${RADLAB_CORPUS_DIR}/run_case.py $<TARGET_FILE:radlab>
+                   ${CMAKE_CURRENT_BINARY_DIR}/output/corpus ${RADLAB_CORPUS_DIR} ${corpus_file}
+                   ${corpus_command})
+  set_tests_properties(corpus/${corpus_file}/${corpus_command} PROPERTIES LABELS corpus TIMEOUT 60
+                       ENVIRONMENT "${RADLAB_TEST_ENVIRONMENT}")
+endforeach()

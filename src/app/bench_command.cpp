@@ -40,7 +40,7 @@ std::vector<HemicubeRow> hemicube_suite(const BenchOptions& options) {
   std::vector<HemicubeRow> rows;
   const bool progress = isatty(STDERR_FILENO);
   for (const std::string& path : options.scenes) {
-    const Scene scene = load_scene_for_command(path);
+    const Scene scene = load_scene_for_command(path, options.max_triangles);
     const auto rays = build_embree_ray_queries(scene);
     const float radius = scene_bounds(scene).radius();
     for (std::size_t target : {std::size_t{5000}, std::size_t{20000}}) {

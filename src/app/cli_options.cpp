@@ -103,6 +103,8 @@ struct RadiosityStrings {
   std::optional<int> elements_per_patch, shadow_rays, steps, hemicube_res;
   bool hemicube_jitter = false;
   std::optional<double> tolerance, time_limit;
+  std::optional<long long> max_elements;
+  std::optional<double> max_matrix_gib;
 };
 
 void add_radiosity(CLI::App* app, RadiosityStrings* s) {
@@ -126,6 +128,19 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
   app->add_option("--time-limit", s->time_limit, "Stop after S seconds of the whole solve");
   app->add_option("--ambient", s->ambient, "on (default) or off: Cohen et al.'s ambient term");
   app->add_option("--overshooting", s->overshooting, "on or off (default): Southwell overshooting");
+  app->add_option("--max-elements", s->max_elements,
+                  "Refuse to mesh into more than N elements (default 4000000)");
+  app->add_option(
+      "--max-matrix-gib", s->max_matrix_gib,
+      "Memory budget of the jacobi, gauss-seidel and direct matrices in GiB (default 4)");
+}
+
+// --max-triangles, for every command that loads a scene but the viewer (whose loading belongs
+// to view_command.cpp): the loader refuses a scene of more triangles, before meshing it.
+void add_load_limits(CLI::App* app, std::size_t* max_triangles) {
+  app->add_option("--max-triangles", *max_triangles,
+                  "Refuse scenes of more than N triangles (default 20000000)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 32));
 }
 
 bool parse_on_off(const std::string& text, bool* out) {
@@ -184,6 +199,18 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
   if (s.time_limit) {
     if (!(*s.time_limit > 0.0 && *s.time_limit < 1e9)) return "--time-limit must be > 0 seconds";
     o->stop.time_limit_s = *s.time_limit;
+  }
+  if (s.max_elements) {
+    if (*s.max_elements < 1 || *s.max_elements > (1ll << 32)) {
+      return "--max-elements must be between 1 and 4294967296";
+    }
+    o->max_elements = static_cast<std::size_t>(*s.max_elements);
+  }
+  if (s.max_matrix_gib) {
+    if (!(*s.max_matrix_gib > 0.0 && *s.max_matrix_gib <= 1 << 20)) {
+      return "--max-matrix-gib must be > 0";
+    }
+    o->matrix_memory_budget = static_cast<std::size_t>(*s.max_matrix_gib * (1u << 30));
   }
   if (!s.ambient.empty() && !parse_on_off(s.ambient, &o->ambient))
     return "--ambient must be on or off";
@@ -333,6 +360,7 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
                          "Largest share of differing pixels that still passes (default 0.01)");
   RadiosityStrings render_radiosity;
   add_radiosity(render_cmd, &render_radiosity);
+  add_load_limits(render_cmd, &render.max_triangles);
   TraceStrings render_trace;
   add_trace(render_cmd, &render_trace);
 
@@ -345,6 +373,7 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
                         "Write the meshed scene with baked per-vertex radiance (COLOR_0) as .glb "
                         "or .gltf");
   add_radiosity(solve_cmd, &solve_radiosity);
+  add_load_limits(solve_cmd, &solve.max_triangles);
 
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks: hemicube shots per second");
   BenchOptions bench;
@@ -354,6 +383,7 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
   bench_cmd
       ->add_option("--shots", bench.shots, "Hemicube shots timed per configuration (default 40)")
       ->check(CLI::Range(1, 100000));
+  add_load_limits(bench_cmd, &bench.max_triangles);
 
   try {
     app.parse(argc, argv);

@@ -13,6 +13,7 @@
 #include "radiosity/solve_run.h"
 #include "radiosity/solver.h"
 #include "raytrace/trace_params.h"
+#include "scene/gltf_loader.h"
 
 namespace radlab {
 
@@ -79,6 +80,7 @@ struct RenderOptions {
   DisplaySettings display;
   std::string compare;  // reference image, .png or .exr/.pfm
   CompareSettings compare_settings;
+  std::size_t max_triangles = GltfLoadLimits{}.max_triangles;  // --max-triangles
 };
 
 struct SolveOptions {
@@ -86,12 +88,14 @@ struct SolveOptions {
   std::string report;       // OUT.json
   std::string export_path;  // OUT.glb or OUT.gltf: the meshed scene with baked COLOR_0
   RadiosityOptions radiosity;
+  std::size_t max_triangles = GltfLoadLimits{}.max_triangles;  // --max-triangles
 };
 
 struct BenchOptions {
   std::vector<std::string> scenes;  // default: the Cornell box
   std::string out;                  // DIR for results
   int shots = 40;                   // hemicube shots timed per configuration
+  std::size_t max_triangles = GltfLoadLimits{}.max_triangles;  // --max-triangles
 };
 
 struct ParsedCommandLine {

@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
     if (const auto* bench = std::get_if<BenchOptions>(&parsed.command)) return run_bench(*bench);
     return run_view(std::get<ViewOptions>(parsed.command));
   } catch (const Error& e) {
-    std::fprintf(stderr, "error: %s: %s\n", e.subject().c_str(), e.what());
+    std::fprintf(stderr, "error: %s: %s\n", printable(e.subject()).c_str(),
+                 printable(e.what()).c_str());
     return 1;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "error: radlab: out of memory\n");

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include "app/radiosity_field.h"
 #include "app/radiosity_pipeline.h"
@@ -84,6 +85,25 @@ DiffuseField diffuse_field(const Scene& scene, const RadiosityOptions& options,
   return radiosity_field(solved.mesh, element_radiosity);
 }
 
+// `spp` passes averaged, as render_image() makes them, but with --time-limit no pass starts
+// after `deadline` (the first always runs, so there is an image). Returns the passes made.
+int render_passes(const Integrator& integrator, const Camera& camera, const RenderOptions& options,
+                  int spp, std::uint32_t seed,
+                  std::optional<std::chrono::steady_clock::time_point> deadline, RayCounts* counts,
+                  Image* image) {
+  const PinholeCamera pinhole(camera, options.width, options.height);
+  Image sum(options.width, options.height);
+  int passes = 0;
+  for (; passes < std::max(1, spp); ++passes) {
+    if (passes > 0 && deadline && std::chrono::steady_clock::now() >= *deadline) break;
+    render_pass(integrator, pinhole, seed, passes, &sum, counts);
+  }
+  const float scale = 1.0f / static_cast<float>(passes);
+  for (glm::vec3& p : sum.pixels) p *= scale;
+  *image = std::move(sum);
+  return passes;
+}
+
 // --mode raytrace (Whitted, with the diffuse term --diffuse asks for) or pathtrace.
 Image render_traced(const Scene& scene, const Camera& camera, const RenderOptions& options,
                     std::chrono::steady_clock::time_point started) {
@@ -104,12 +124,23 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
   else
     integrator = std::make_unique<PathTracer>(trace_scene, params);
   RayCounts counts;
-  Image image = render_image(*integrator, camera, options.width, options.height, params.spp,
-                             params.seed, &counts);
+  // --time-limit bounds the whole render: the passes get what the load and any solve left.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  if (options.radiosity.stop.time_limit_s > 0.0) {
+    deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(options.radiosity.stop.time_limit_s));
+  }
+  Image image;
+  const int spp = render_passes(*integrator, camera, options, params.spp, params.seed, deadline,
+                                &counts, &image);
+  if (spp < params.spp) {
+    std::fprintf(stderr, "warning: %s: --time-limit reached after %d of %d spp\n",
+                 printable(options.scene).c_str(), spp, params.spp);
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - traced).count();
   std::printf("traced %d spp in %.3f s: %.2f M rays/s (camera %llu, shadow %llu, secondary %llu)\n",
-              params.spp, seconds, static_cast<double>(counts.total()) / seconds * 1e-6,
+              spp, seconds, static_cast<double>(counts.total()) / seconds * 1e-6,
               static_cast<unsigned long long>(counts.camera),
               static_cast<unsigned long long>(counts.shadow),
               static_cast<unsigned long long>(counts.secondary));
@@ -124,7 +155,7 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
 
 int run_render(const RenderOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  const Scene scene = load_scene_for_command(options.scene);
+  const Scene scene = load_scene_for_command(options.scene, options.max_triangles);
   const Camera camera = choose_camera(scene, options.camera);
 
   ImageFormat format;

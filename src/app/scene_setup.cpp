@@ -10,11 +10,13 @@
 
 namespace radlab {
 
-Scene load_scene_for_command(const std::string& path) {
+Scene load_scene_for_command(const std::string& path, std::size_t max_triangles) {
   std::vector<std::string> warnings;
-  Scene scene = load_gltf(path, &warnings);
+  GltfLoadLimits limits;
+  limits.max_triangles = max_triangles;
+  Scene scene = load_gltf(path, &warnings, limits);
   for (const std::string& w : warnings)
-    std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
+    std::fprintf(stderr, "warning: %s: %s\n", printable(path).c_str(), printable(w).c_str());
   return scene;
 }
 

@@ -73,7 +73,7 @@ int run_solve(const SolveOptions& options) {
   auto since_start = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
-  const Scene scene = load_scene_for_command(options.scene);
+  const Scene scene = load_scene_for_command(options.scene, options.max_triangles);
   const double load_s = since_start();
   const RadiosityOutcome out = solve_radiosity(scene, options.radiosity, started);
 

@@ -20,4 +20,14 @@ class Error : public std::runtime_error {
   std::string subject_;
 };
 
+// `text` made safe to print as part of one terminal line: control characters (a newline or a
+// terminal escape in a name from a hostile file) become '?'. Applied where messages are printed.
+inline std::string printable(std::string text) {
+  for (char& c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7F) c = '?';
+  }
+  return text;
+}
+
 }  // namespace radlab

@@ -93,9 +93,9 @@ std::string one_line(std::string text) {
   return text;
 }
 
-tinygltf::Model parse_model(const std::string& path, const GltfLoadLimits& limits,
-                            std::vector<std::string>* warnings) {
-  const GltfFileBytes file = preflight_gltf(path, limits.max_file_bytes);
+// `file` has passed the preflight checks.
+tinygltf::Model parse_model(const std::string& path, const GltfFileBytes& file,
+                            const GltfLoadLimits& limits, std::vector<std::string>* warnings) {
   std::error_code ec;
   FolderJail jail{fs::weakly_canonical(fs::absolute(path, ec).parent_path(), ec),
                   limits.max_file_bytes};
@@ -440,11 +440,10 @@ void make_names_unique(std::vector<Surface>* surfaces) {
   }
 }
 
-}  // namespace
-
-Scene load_gltf(const std::string& path, std::vector<std::string>* warnings,
-                const GltfLoadLimits& limits) {
-  const tinygltf::Model model = parse_model(path, limits, warnings);
+// Parses checked bytes and walks the node hierarchy into the scene.
+Scene build_scene(const std::string& path, const GltfFileBytes& file,
+                  std::vector<std::string>* warnings, const GltfLoadLimits& limits) {
+  const tinygltf::Model model = parse_model(path, file, limits, warnings);
   const GltfReader reader{model, path, warnings, limits};
 
   SceneBuilder builder{reader, {}, -1, {}};
@@ -463,6 +462,25 @@ Scene load_gltf(const std::string& path, std::vector<std::string>* warnings,
     c.target = c.eye + forward * std::max(depth, 0.1f * std::max(bounds.radius(), 1e-6f));
   }
   return std::move(builder.scene);
+}
+
+}  // namespace
+
+Scene load_gltf(const std::string& path, std::vector<std::string>* warnings,
+                const GltfLoadLimits& limits) {
+  return build_scene(path, preflight_gltf(path, limits.max_file_bytes), warnings, limits);
+}
+
+Scene load_gltf_from_memory(std::vector<unsigned char> bytes, const std::string& path,
+                            std::vector<std::string>* warnings, const GltfLoadLimits& limits) {
+  if (bytes.size() > limits.max_file_bytes) {
+    throw Error(path, "file of " + std::to_string(bytes.size()) + " bytes is over the limit of " +
+                          std::to_string(limits.max_file_bytes) + " bytes");
+  }
+  GltfFileBytes file;
+  file.binary = check_gltf_bytes(path, bytes);
+  file.bytes = std::move(bytes);
+  return build_scene(path, file, warnings, limits);
 }
 
 }  // namespace radlab

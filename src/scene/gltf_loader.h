@@ -20,4 +20,9 @@ struct GltfLoadLimits {
 Scene load_gltf(const std::string& path, std::vector<std::string>* warnings,
                 const GltfLoadLimits& limits = {});
 
+// The same from bytes already in memory (the fuzzer's way in). `path` names them in messages,
+// and external buffers are looked for beside it, inside its folder only, as for a file.
+Scene load_gltf_from_memory(std::vector<unsigned char> bytes, const std::string& path,
+                            std::vector<std::string>* warnings, const GltfLoadLimits& limits = {});
+
 }  // namespace radlab

@@ -90,6 +90,32 @@ std::string percent_decode(const std::string& s) {
   return out;
 }
 
+// How deeply arrays and objects nest, strings skipped. tinygltf turns `extras` into its own
+// value tree recursively, so a file of 100 000 '[' would overflow the stack there; no glTF
+// needs more than a dozen levels, and kMaxJsonDepth leaves extras plenty.
+constexpr int kMaxJsonDepth = 256;
+
+int json_nesting_depth(std::string_view text) {
+  int depth = 0, deepest = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
 std::string shorten_json_error(const std::string& what) {
   // nlohmann's messages start with "[json.exception.parse_error.101] "; the tag helps nobody.
   const std::size_t close = what.find("] ");
@@ -147,19 +173,26 @@ std::string uri_problem(const std::string& raw) {
 GltfFileBytes preflight_gltf(const std::string& path, std::size_t max_file_bytes) {
   GltfFileBytes file;
   file.bytes = read_file(path, max_file_bytes);
-  if (file.bytes.empty()) throw Error(path, "file is empty");
+  file.binary = check_gltf_bytes(path, file.bytes);
+  return file;
+}
+
+bool check_gltf_bytes(const std::string& path, const std::vector<unsigned char>& bytes) {
+  if (bytes.empty()) throw Error(path, "file is empty");
 
   std::string_view json_text;
-  if (file.bytes.size() >= 4 && read_u32(file.bytes.data()) == kGlbMagic) {
-    file.binary = true;
-    json_text = glb_json_chunk(path, file.bytes);
+  const bool binary = bytes.size() >= 4 && read_u32(bytes.data()) == kGlbMagic;
+  if (binary) {
+    json_text = glb_json_chunk(path, bytes);
   } else {
-    json_text =
-        std::string_view(reinterpret_cast<const char*>(file.bytes.data()), file.bytes.size());
+    json_text = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     const std::size_t first = json_text.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
     if (first == std::string_view::npos || (json_text[first] != '{' && json_text[first] != '[')) {
       throw Error(path, "not a glTF file (neither JSON nor a .glb container)");
     }
+  }
+  if (json_nesting_depth(json_text) > kMaxJsonDepth) {
+    throw Error(path, "JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
   }
 
   nlohmann::json doc;
@@ -195,7 +228,7 @@ GltfFileBytes preflight_gltf(const std::string& path, std::size_t max_file_bytes
   }
   check_uris(path, doc, "buffers");
   check_uris(path, doc, "images");
-  return file;
+  return binary;
 }
 
 }  // namespace radlab

@@ -16,6 +16,9 @@ struct GltfFileBytes {
 
 GltfFileBytes preflight_gltf(const std::string& path, std::size_t max_file_bytes);
 
+// The same checks on bytes already in memory, named `path` in messages; true for a .glb.
+bool check_gltf_bytes(const std::string& path, const std::vector<unsigned char>& bytes);
+
 // The extensions radlab understands; any other in extensionsRequired is refused.
 const std::vector<std::string>& supported_gltf_extensions();
 
