@@ -17,11 +17,22 @@ endif()
 
 option(RADLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RADLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RADLAB_FUZZ "Build the libFuzzer target for the scene loader (clang only; .ci/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(RADLAB_SANITIZE)
   # Every finding is fatal, so a test that trips a sanitizer fails.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+if(RADLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RADLAB_FUZZ needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Coverage for libFuzzer and ASan + UBSan everywhere; only the fuzzer links libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
@@ -48,6 +59,9 @@ add_subdirectory(src/raytrace)
 add_subdirectory(src/gl)
 add_subdirectory(src/app)
 
+if(RADLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(RADLAB_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -3,7 +3,8 @@
 #   ./setup.sh view   install what is missing, build (Release), open the viewer on the Cornell box
 #                     (with no display: render it headless to a PNG and say where)
 #   ./setup.sh test   the same set-up, then the whole test suite through CTest: the Release
-#                     build, then again under AddressSanitizer + UndefinedBehaviorSanitizer
+#                     build, then again under AddressSanitizer + UndefinedBehaviorSanitizer,
+#                     then 60 s of fuzzing the scene loader (.ci/fuzz.sh)
 # Extra arguments after `view` go to `radlab view`.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -14,6 +15,7 @@ packages=(
   libglfw3-dev libosmesa6-dev libglm-dev libembree-dev libtinygltf-dev libimgui-dev
   libgtest-dev nlohmann-json3-dev libstb-dev libcli11-dev libopenexr-dev libeigen3-dev libtbb-dev
   xvfb xauth libgl1-mesa-dri
+  clang libclang-rt-14-dev
 )
 
 install_missing_packages() {
@@ -58,6 +60,9 @@ case "$command" in
     cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRADLAB_SANITIZE=ON
     cmake --build build-sanitize -j "$(nproc)"
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
+    # The scene loader under libFuzzer (clang; ASan + UBSan) for a bounded time, seeded with the
+    # bad-input corpus; any crash fails.
+    .ci/fuzz.sh 60
     ;;
   *)
     echo "usage: ./setup.sh view [radlab view options] | ./setup.sh test" >&2

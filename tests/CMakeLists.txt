@@ -45,6 +45,7 @@ target_link_libraries(gl_test PRIVATE radlab_gl radlab_raytrace)
 
 radlab_test(app_test app
   app/cli_test.cpp
+  app/limits_cli_test.cpp
   app/progressive_session_test.cpp
   app/solve_cli_test.cpp
   app/viewer_controls_test.cpp
@@ -52,6 +53,11 @@ radlab_test(app_test app
 target_link_libraries(app_test PRIVATE radlab_app_lib nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE RADLAB_BINARY="$<TARGET_FILE:radlab>")
 add_dependencies(app_test radlab)
+
+# Soak (label soak): a hundred reloads and a long progressive solve, with flat memory and GL
+# objects. Its own executable, so that the app tests stay quick.
+radlab_test(soak_test soak app/soak_test.cpp)
+target_link_libraries(soak_test PRIVATE radlab_app_lib)
 
 # The real window, under a virtual X server: it must show what the headless renderer shows.
 add_test(NAME window_under_xvfb

@@ -33,6 +33,7 @@ add_custom_command(
 
 add_library(radlab_gl
   gl_context.cpp
+  gl_object_census.cpp
   gui_overlay.cpp
   headless_renderer.cpp
   hemicube_form_factors.cpp
