@@ -93,7 +93,7 @@ TEST(LimitsCli, ElementCapAndMatrixBudgetAreOneLineErrors) {
   for (const char* method : {"direct", "jacobi", "gauss-seidel"}) {
     SCOPED_TRACE(method);
     expect_one_line_error(run_radlab("solve " + kCornell + report + " --method " + method +
-                                     " --max-matrix-gib 0.001"),
+                                     " --max-matrix-gib 0.0001"),
                           "budget");
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "r.json"));
