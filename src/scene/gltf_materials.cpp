@@ -156,7 +156,9 @@ bool read_node_light(const GltfReader& reader, const tinygltf::Node& node,
   const int index = raw >= 0.0 && raw < 1e9 ? static_cast<int>(raw) : -1;
   const auto& lights = reader.model.lights;
   if (index < 0 || static_cast<std::size_t>(index) >= lights.size()) {
-    reader.fail("node '" + node_name + "': light " + std::to_string(index) + " out of range");
+    std::ostringstream given;  // what the file says, not the clamped index
+    given << raw;
+    reader.fail("node '" + node_name + "': light " + given.str() + " out of range");
   }
   const tinygltf::Light& g = lights[index];
   light->name = !g.name.empty() ? g.name : node_name;

@@ -342,5 +342,34 @@ TEST_F(GltfRejectionTest, LimitsAreEnforced) {
   expect_rejected(file, "over the limit", one_triangle);
 }
 
+TEST_F(GltfRejectionTest, FromMemoryIsTheSameAsFromAFile) {
+  // The fuzzer's way in must check exactly what the file path checks.
+  const std::string file = square_scene().write_glb(path("square.glb"));
+  const Scene from_file = load_gltf(file, nullptr);
+  const Scene from_memory = load_gltf_from_memory(gltf_test::read_file(file), file, nullptr);
+  ASSERT_EQ(from_memory.surfaces.size(), from_file.surfaces.size());
+  EXPECT_EQ(from_memory.surfaces[0].positions, from_file.surfaces[0].positions);
+  try {
+    load_gltf_from_memory({}, "in-memory.gltf", nullptr);
+    ADD_FAILURE() << "empty bytes loaded";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.subject(), "in-memory.gltf");
+    EXPECT_CONTAINS(std::string(e.what()), "empty");
+  }
+}
+
+TEST_F(GltfRejectionTest, DeeplyNestedJsonIsRefusedBeforeParsing) {
+  // tinygltf converts extras recursively: 100 000 levels overflowed the stack.
+  std::string text = square_scene().embedded_doc().dump();
+  text.insert(1, "\"extras\": " + std::string(100000, '[') + std::string(100000, ']') + ", ");
+  gltf_test::write_file(path("deep.gltf"), text);
+  expect_rejected(path("deep.gltf"), "JSON nests deeper than 256 levels");
+  // A bracket inside a string is not nesting.
+  text = square_scene().embedded_doc().dump();
+  text.insert(1, "\"extras\": \"" + std::string(1000, '[') + "\", ");
+  gltf_test::write_file(path("brackets.gltf"), text);
+  EXPECT_EQ(load_gltf(path("brackets.gltf"), nullptr).surfaces.size(), 1u);
+}
+
 }  // namespace
 }  // namespace radlab
