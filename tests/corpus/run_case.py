@@ -69,6 +69,9 @@ def main():
     env = dict(os.environ)
     env.pop("DISPLAY", None)  # headless commands must never need one
     env.pop("WAYLAND_DISPLAY", None)
+    # Under the sanitizer build LeakSanitizer would list the Mesa suppressions it used on
+    # stderr; only findings matter (and fail the case).
+    env["LSAN_OPTIONS"] = ":".join(filter(None, [env.get("LSAN_OPTIONS"), "print_suppressions=0"]))
     run = subprocess.run(argv, capture_output=True, text=True, errors="replace", env=env)
     lines = run.stderr.splitlines()
     problems = []
