@@ -30,8 +30,12 @@ CommandRun run_radlab(const std::string& arguments) {
   const std::string err =
       (std::filesystem::temp_directory_path() / ("radlab-limits-" + std::to_string(getpid())))
           .string();
+  // Under the sanitizer build, LeakSanitizer must not add its list of used suppressions to
+  // the one line these tests count.
   const std::string command =
-      "env -u DISPLAY -u WAYLAND_DISPLAY " RADLAB_BINARY " " + arguments + " 2>" + err;
+      "env -u DISPLAY -u WAYLAND_DISPLAY "
+      "LSAN_OPTIONS=\"${LSAN_OPTIONS}:print_suppressions=0\" " RADLAB_BINARY " " +
+      arguments + " 2>" + err;
   CommandRun run;
   const auto start = std::chrono::steady_clock::now();
   FILE* pipe = popen(command.c_str(), "r");
