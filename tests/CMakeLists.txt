@@ -46,6 +46,7 @@ target_link_libraries(gl_test PRIVATE radlab_gl radlab_raytrace)
 
 radlab_test(app_test app
   app/cli_test.cpp
+  app/limits_cli_test.cpp
   app/progressive_session_test.cpp
   app/solve_cli_test.cpp
   app/viewer_controls_test.cpp
@@ -53,6 +54,11 @@ radlab_test(app_test app
 target_link_libraries(app_test PRIVATE radlab_app_lib nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE RADLAB_BINARY="$<TARGET_FILE:radlab>")
 add_dependencies(app_test radlab)
+
+# Soak (label soak): a hundred reloads and a long progressive solve, with flat memory and GL
+# objects. Its own executable, so that the app tests stay quick.
+radlab_test(soak_test soak app/soak_test.cpp)
+target_link_libraries(soak_test PRIVATE radlab_app_lib)
 
 # The real window, under a virtual X server: it must show what the headless renderer shows.
 add_test(NAME window_under_xvfb
@@ -93,3 +99,23 @@ radlab_test(stress_test stress
   stress/large_mesh_stress_test.cpp
   stress/scale_stress_test.cpp)
 target_link_libraries(stress_test PRIVATE radlab_radiosity radlab_raytrace radlab_app_lib)
+# The bad-input corpus (tests/corpus, written by make_corpus.py): the real binary on each file,
+# as expected.tsv says (one CTest test a line, label "corpus"; run_case.py checks the outcome).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(RADLAB_CORPUS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RADLAB_CORPUS_DIR}/expected.tsv)
+file(READ ${RADLAB_CORPUS_DIR}/expected.tsv corpus_manifest)
+# Only the first two fields (file, command) are read here: fragments may hold ';' or '['.
+string(REGEX MATCHALL "(^|\n)[^\t\n#]+\t[a-z]+" corpus_cases "${corpus_manifest}")
+foreach(corpus_case IN LISTS corpus_cases)
+  string(STRIP "${corpus_case}" corpus_case)
+  string(REPLACE "\t" ";" corpus_fields "${corpus_case}")
+  list(GET corpus_fields 0 corpus_file)
+  list(GET corpus_fields 1 corpus_command)
+  add_test(NAME corpus/${corpus_file}/${corpus_command}
+           COMMAND Python3::Interpreter ${RADLAB_CORPUS_DIR}/run_case.py $<TARGET_FILE:radlab>
+                   ${CMAKE_CURRENT_BINARY_DIR}/output/corpus ${RADLAB_CORPUS_DIR} ${corpus_file}
+                   ${corpus_command})
+  set_tests_properties(corpus/${corpus_file}/${corpus_command} PROPERTIES LABELS corpus TIMEOUT 60
+                       ENVIRONMENT "${RADLAB_TEST_ENVIRONMENT}")
+endforeach()

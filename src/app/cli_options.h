@@ -14,6 +14,7 @@
 #include "radiosity/solve_run.h"
 #include "radiosity/solver.h"
 #include "raytrace/trace_params.h"
+#include "scene/gltf_loader.h"
 
 namespace radlab {
 
@@ -82,6 +83,7 @@ struct RenderOptions {
   DisplaySettings display;
   std::string compare;  // reference image, .png or .exr/.pfm
   CompareSettings compare_settings;
+  std::size_t max_triangles = GltfLoadLimits{}.max_triangles;  // --max-triangles
 };
 
 struct SolveOptions {
@@ -89,6 +91,7 @@ struct SolveOptions {
   std::string report;       // OUT.json
   std::string export_path;  // OUT.glb or OUT.gltf: the meshed scene with baked COLOR_0
   RadiosityOptions radiosity;
+  std::size_t max_triangles = GltfLoadLimits{}.max_triangles;  // --max-triangles
 };
 
 struct BenchOptions {
@@ -101,7 +104,8 @@ struct BenchOptions {
   std::string reference;     // a reference image for every scene given
   int reference_spp = 1024;  // when the path tracer has to make one
   bool regenerate_reference = false;
-  double time_cap = 60.0;  // seconds per configuration at most
+  double time_cap = 60.0;                                      // seconds per configuration at most
+  std::size_t max_triangles = GltfLoadLimits{}.max_triangles;  // --max-triangles
 };
 
 struct ParsedCommandLine {
