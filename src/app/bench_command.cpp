@@ -83,7 +83,7 @@ std::string error_suite(const BenchOptions& options, std::vector<BenchPoint>* po
   const bool progress = isatty(STDERR_FILENO);
   std::string md;
   for (const std::string& path : options.scenes) {
-    const Scene scene = load_scene_for_command(path);
+    const Scene scene = load_scene_for_command(path, options.max_triangles);
     const BenchTruth truth = find_bench_truth(path, scene, options);
     const std::vector<BenchConfig> grid = bench_grid(scene, truth, options.quick);
     std::vector<BenchPoint> scene_points;
@@ -93,8 +93,8 @@ std::string error_suite(const BenchOptions& options, std::vector<BenchPoint>* po
         std::fprintf(stderr, "\rbench: [%.*s%.*s] %zu/%zu %-48.48s", done, "####################",
                      20 - done, "....................", i + 1, grid.size(), grid[i].name.c_str());
       }
-      const std::vector<BenchPoint> run =
-          run_bench_config(path, grid[i], truth, renderer, options.size, options.time_cap);
+      const std::vector<BenchPoint> run = run_bench_config(
+          path, grid[i], truth, renderer, options.size, options.time_cap, options.max_triangles);
       scene_points.insert(scene_points.end(), run.begin(), run.end());
     }
     if (progress) std::fprintf(stderr, "\r%100s\r", "");

@@ -115,11 +115,11 @@ const char* bench_kind_name(BenchKind kind) {
 
 std::vector<BenchPoint> run_bench_config(const std::string& path, const BenchConfig& config,
                                          const BenchTruth& truth, HeadlessRenderer& renderer,
-                                         int size, double time_cap) {
+                                         int size, double time_cap, std::size_t max_triangles) {
   std::vector<BenchPoint> points;
   // Step 1: from the file, as a user's run starts.
   const auto start = Clock::now();
-  const Scene scene = load_scene_for_command(path);
+  const Scene scene = load_scene_for_command(path, max_triangles);
   const Camera camera = default_camera(scene);
   BenchPoint base = point_for(path, config);
 

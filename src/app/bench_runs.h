@@ -66,6 +66,6 @@ std::vector<BenchConfig> bench_grid(const Scene& scene, const BenchTruth& truth,
 // renderer's context serves the hemicube too.
 std::vector<BenchPoint> run_bench_config(const std::string& path, const BenchConfig& config,
                                          const BenchTruth& truth, HeadlessRenderer& renderer,
-                                         int size, double time_cap);
+                                         int size, double time_cap, std::size_t max_triangles);
 
 }  // namespace radlab

@@ -349,6 +349,10 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
   view_cmd->add_flag("--hide-panels", view_sub.hide_panels, "Start with the panels hidden (Tab)");
   view_cmd->add_flag("--step-comparison", view_sub.step_comparison,
                      "Start computing the Gauss-Seidel vs Southwell strip (1, 2, 24, 100 steps)");
+  view_cmd->add_option("--open", view_sub.open,
+                       "Open this scene after the first frame, as if dropped on the window "
+                       "(repeatable; for scripts and tests)");
+  add_load_limits(view_cmd, &view_sub.max_triangles);
   view_cmd->add_flag("--raytrace", view_sub.raytraced,
                      "Start in the ray-traced view (R toggles it)");
   view_cmd->add_option("--edges", view_sub.edges, "Draw mesh edges: none|patches|elements")

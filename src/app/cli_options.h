@@ -64,9 +64,11 @@ struct ViewOptions {
   std::string screenshot;         // write the last frame here on exit
   std::string window_screenshot;  // ... and the whole window, panels included
   bool hide_panels = false;
-  bool step_comparison = false;  // start computing the comparison strip, its panel open
-  bool raytraced = false;        // start in the ray-traced view (the R key)
-  std::string edges = "none";    // none|patches|elements
+  bool step_comparison = false;   // start computing the comparison strip, its panel open
+  bool raytraced = false;         // start in the ray-traced view (the R key)
+  std::vector<std::string> open;  // scenes to open after the first frame, as if dropped
+  std::size_t max_triangles = GltfLoadLimits{}.max_triangles;  // --max-triangles
+  std::string edges = "none";                                  // none|patches|elements
 };
 
 struct RenderOptions {

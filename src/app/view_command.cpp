@@ -50,10 +50,11 @@ struct LoadedScene {
   std::unique_ptr<ProgressiveSession> session;
 };
 
-std::unique_ptr<LoadedScene> load(const std::string& path, const RadiosityOptions& options) {
+std::unique_ptr<LoadedScene> load(const std::string& path, const RadiosityOptions& options,
+                                  std::size_t max_triangles) {
   auto loaded = std::make_unique<LoadedScene>();
   loaded->path = path;
-  loaded->scene = load_scene_for_command(path);
+  loaded->scene = load_scene_for_command(path, max_triangles);
   loaded->bounds = scene_bounds(loaded->scene);
   loaded->session = std::make_unique<ProgressiveSession>(loaded->scene, options);
   return loaded;
@@ -109,7 +110,8 @@ int run_view(const ViewOptions& options) {
   // GUI on it, the scene with its solve (the hemicube draws in that context), the renderer.
   Window window(options.width, options.height, "radlab");
   auto gui = std::make_unique<GuiOverlay>(window);
-  std::unique_ptr<LoadedScene> current = load(options.scene, options.radiosity);
+  std::unique_ptr<LoadedScene> current =
+      load(options.scene, options.radiosity, options.max_triangles);
   auto renderer = std::make_unique<Renderer>();
   renderer->set_mesh(current->session->display_mesh());
   ViewerControls controls;
@@ -150,7 +152,7 @@ int run_view(const ViewOptions& options) {
     // Step 1: a new scene, dropped or typed. A bad file is reported and the current one stays.
     for (const std::string& path : controls.open_paths) {
       try {
-        std::unique_ptr<LoadedScene> next = load(path, ui.radiosity);
+        std::unique_ptr<LoadedScene> next = load(path, ui.radiosity, options.max_triangles);
         drop_comparison();
         raytraced.reset();  // it refers to the old scene
         current = std::move(next);
@@ -301,6 +303,11 @@ int run_view(const ViewOptions& options) {
     }
     window.swap_buffers();
     clock.tick();
+    // Scripted opens (--open) arrive after the first frame, as a drop would.
+    if (clock.frames() == 1) {
+      controls.open_paths.insert(controls.open_paths.end(), options.open.begin(),
+                                 options.open.end());
+    }
 
     if (const std::string t = window_title(*current); t != title) {
       window.set_title(t);

@@ -44,5 +44,16 @@ if [ $? -ne 3 ]; then echo "FAILED: the ray-traced view looks like the Gouraud o
 "$radlab" render --size 320x240 --mode albedo --exposure -20 -o "$out/black.png" \
   --compare "$out/raytraced.png" >/dev/null
 if [ $? -ne 3 ]; then echo "FAILED: the ray-traced view is black"; exit 1; fi
+# A bad file dropped on the window (--open delivers it as a drop would) is reported in one
+# line and the Cornell box stays: the converged picture still matches the headless one.
+corpus=$(dirname "$0")/../corpus
+xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 320x240 --frames 3 --until-converged \
+  --open "$corpus/buffer_view_overrun.gltf" --screenshot "$out/after-bad-drop.png" \
+  >/dev/null 2>"$out/bad-drop.err" || { echo "FAILED: a bad drop ended the viewer"; exit 1; }
+grep -q "^error: .*buffer_view_overrun.gltf: " "$out/bad-drop.err" \
+  || { echo "FAILED: no one-line error for the bad drop"; cat "$out/bad-drop.err"; exit 1; }
+"$radlab" render --size 320x240 -o "$out/headless.png" --compare "$out/after-bad-drop.png" >/dev/null \
+  || { echo "FAILED: the scene changed after a bad drop"; exit 1; }
 echo "window: converged picture matches headless, early picture differs, panels drawn over it,"
-echo "        the ray-traced view differs from the Gouraud one and is not black"
+echo "        the ray-traced view differs from the Gouraud one and is not black, a bad drop"
+echo "        is reported and keeps the scene"
