@@ -17,6 +17,7 @@ add_library(radlab_app_lib
   solve_command.cpp
   solve_invalidation.cpp
   step_comparison.cpp
+  time_budget.cpp
   view_command.cpp
   viewer_panels.cpp
 )

@@ -371,6 +371,10 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
       ->required();
   add_common(render_cmd, &render_strings, &render.camera, true);
   render_cmd->add_option("--mode", mode, "radiosity|raytrace|pathtrace|albedo");
+  render_cmd
+      ->add_option("--supersample", render.supersample,
+                   "radiosity, albedo: N x N samples a pixel, box-filtered (default 1)")
+      ->check(CLI::Range(1, 16));
   render_cmd->add_option("--compare", render.compare,
                          "Screenshot test: compare with REF.png|REF.exr; exit 3 and write "
                          "OUT-diff.png when over the threshold");
@@ -459,6 +463,16 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     }
     problem = finish_trace(render_trace, render.mode, &render.trace);
     if (!problem.empty()) return usage_error(problem);
+    const RadiosityStrings& r = render_radiosity;
+    render.time_limit_s = r.time_limit.value_or(0.0);
+    if (static_cast<long long>(render.width) * render.supersample > 16384 ||
+        static_cast<long long>(render.height) * render.supersample > 16384) {
+      return usage_error("--supersample: the image times N must stay within 16384 pixels");
+    }
+    render.quality_from_time_limit = r.time_limit && !r.patch_size && !r.elements_per_patch &&
+                                     r.form_factors.empty() && r.method.empty() &&
+                                     !r.hemicube_res && !r.tolerance && !r.steps && !r.adaptive &&
+                                     !render_trace.spp;
     if (!(render.compare_settings.threshold >= 0.0 && render.compare_settings.threshold <= 1.0)) {
       return usage_error("--compare-threshold must be a share between 0 and 1");
     }

@@ -86,6 +86,11 @@ struct RenderOptions {
   std::string compare;  // reference image, .png or .exr/.pfm
   CompareSettings compare_settings;
   std::size_t max_triangles = GltfLoadLimits{}.max_triangles;  // --max-triangles
+  // --time-limit given and no quality option (mesh, form factors, method, tolerance, steps,
+  // spp): render picks what to spend the time on (app/time_budget.h).
+  bool quality_from_time_limit = false;
+  double time_limit_s = 0.0;  // --time-limit: the whole render, load to image (0: none)
+  int supersample = 1;        // radiosity, albedo: n × n samples a pixel, box-filtered
 };
 
 struct SolveOptions {

@@ -10,9 +10,11 @@
 #include "app/radiosity_field.h"
 #include "app/radiosity_pipeline.h"
 #include "app/scene_setup.h"
+#include "app/time_budget.h"
 #include "core/display_transform.h"
 #include "core/error.h"
 #include "core/image_compare.h"
+#include "core/image_error.h"
 #include "core/image_io.h"
 #include "gl/gl_context.h"
 #include "gl/headless_renderer.h"
@@ -126,9 +128,9 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
   RayCounts counts;
   // --time-limit bounds the whole render: the passes get what the load and any solve left.
   std::optional<std::chrono::steady_clock::time_point> deadline;
-  if (options.radiosity.stop.time_limit_s > 0.0) {
+  if (options.time_limit_s > 0.0) {
     deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                             std::chrono::duration<double>(options.radiosity.stop.time_limit_s));
+                             std::chrono::duration<double>(options.time_limit_s));
   }
   Image image;
   const int spp = render_passes(*integrator, camera, options, params.spp, params.seed, deadline,
@@ -151,11 +153,35 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
   return image;
 }
 
+int render_loaded(const Scene& scene, const RenderOptions& options,
+                  std::chrono::steady_clock::time_point started);
+
 }  // namespace
 
 int run_render(const RenderOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   const Scene scene = load_scene_for_command(options.scene, options.max_triangles);
+  RenderOptions chosen = options;
+  if (options.quality_from_time_limit && options.mode != RenderMode::albedo) {
+    const std::string choice = choose_for_time_limit(
+        scene, options.mode, options.radiosity.stop.time_limit_s, &chosen.radiosity, &chosen.trace);
+    // The Gouraud view antialiased as the references are (16 × 16 box-filtered samples, as
+    // large as GL allows), which costs a little of the budget and is worth most of the error.
+    if (options.mode == RenderMode::radiosity && options.supersample == 1)
+      chosen.supersample =
+          std::max(1, std::min(16, 8192 / std::max(options.width, options.height)));
+    std::printf("time limit %.3g s: %s", options.radiosity.stop.time_limit_s, choice.c_str());
+    if (chosen.supersample > 1)
+      std::printf(", %dx%d samples a pixel", chosen.supersample, chosen.supersample);
+    std::printf("\n");
+  }
+  return render_loaded(scene, chosen, started);
+}
+
+namespace {
+
+int render_loaded(const Scene& scene, const RenderOptions& options,
+                  std::chrono::steady_clock::time_point started) {
   const Camera camera = choose_camera(scene, options.camera);
 
   ImageFormat format;
@@ -186,8 +212,14 @@ int run_render(const RenderOptions& options) {
   }
 
   HeadlessRenderer renderer;
-  const RenderedFrame frame = renderer.render(mesh, camera, scene_bounds(scene), options.width,
-                                              options.height, shading, options.display);
+  const int n = options.supersample;
+  RenderedFrame frame = renderer.render(mesh, camera, scene_bounds(scene), options.width * n,
+                                        options.height * n, shading, options.display);
+  if (n > 1) {
+    // n × n samples a pixel, box-filtered: the pixel filter of path-traced references.
+    frame.radiance = box_downsample(frame.radiance, n);
+    frame.display = to_display(frame.radiance, options.display);
+  }
   if (format == ImageFormat::png)
     write_png(options.output, frame.display);
   else
@@ -198,5 +230,7 @@ int run_render(const RenderOptions& options) {
   if (!options.compare.empty()) return compare_with_reference(options, frame.display);
   return 0;
 }
+
+}  // namespace
 
 }  // namespace radlab

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/image_error.h"
 #include "core/image_io.h"
 #include "radiosity/howell_view_factors.h"
 #include "test_output.h"
@@ -281,6 +282,40 @@ TEST(RenderRadiosity, CornellBoxMatchesGoldenThroughCompare) {
   EXPECT_EQ(early.exit_code, 3) << early.output;
 }
 
+// --time-limit alone lets render choose what to spend the time on; any quality option given
+// leaves the choice to the user.
+TEST(RenderTimeLimit, ChoosesAConfigurationOnlyWhenTheQualityIsLeftAlone) {
+  const auto dir = testing::fresh_output_dir();
+  const std::string out = (dir / "t.exr").string();
+  const CommandRun chosen =
+      run_radlab("render " + kCornell + " --time-limit 0.5 --size 16x16 -o " + out);
+  ASSERT_EQ(chosen.exit_code, 0) << chosen.output;
+  EXPECT_NE(chosen.output.find("time limit 0.5 s: coarse patches"), std::string::npos)
+      << chosen.output;
+  const CommandRun longer =
+      run_radlab("render " + kCornell + " --time-limit 20 --size 16x16 --steps 5 -o " + out);
+  ASSERT_EQ(longer.exit_code, 0) << longer.output;
+  EXPECT_EQ(longer.output.find("time limit"), std::string::npos) << longer.output;
+}
+
+// --supersample N renders N × N samples a pixel and box-filters them: exactly the large render
+// averaged down.
+TEST(RenderSupersample, IsTheLargeRenderBoxFiltered) {
+  const auto dir = testing::fresh_output_dir();
+  const std::string small = (dir / "small.exr").string(), large = (dir / "large.exr").string();
+  const std::string common = "render " + kCornell + " --form-factors analytic --steps 20 ";
+  ASSERT_EQ(run_radlab(common + "--size 24x16 --supersample 4 -o " + small).exit_code, 0);
+  ASSERT_EQ(run_radlab(common + "--size 96x64 -o " + large).exit_code, 0);
+  const Image expected = box_downsample(read_linear_image(large), 4);
+  const Image got = read_linear_image(small);
+  ASSERT_EQ(got.width, 24);
+  ASSERT_EQ(got.height, 16);
+  for (std::size_t i = 0; i < got.pixels.size(); ++i) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got.pixels[i][c], expected.pixels[i][c], 1e-6f);
+  }
+  EXPECT_EQ(run_radlab(common + "--size 2048x16 --supersample 16 -o " + small).exit_code, 2);
+}
+
 TEST(BenchCli, HemicubeSuiteWritesItsTables) {
   const auto dir = testing::fresh_output_dir();
   const CommandRun run = run_radlab("bench " + kCornell + " --quick --size 16 --reference-spp 4" +
@@ -305,9 +340,9 @@ TEST(BenchCli, HemicubeSuiteWritesItsTables) {
 TEST(BenchCli, ErrorSuiteWritesResultsReportAndPlot) {
   const auto dir = testing::fresh_output_dir() / "bench";
   const std::string plates = std::string(RADLAB_ASSETS_DIR) + "/parallel_plates.gltf";
-  const CommandRun run = run_radlab("bench " + kCornell + " " + plates +
-                                    " --quick --size 24 --reference-spp 8 --shots 1 --out " +
-                                    dir.string());
+  const CommandRun run =
+      run_radlab("bench " + kCornell + " " + plates +
+                 " --quick --size 24 --reference-spp 8 --shots 1 --out " + dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream csv(dir / "results.csv");
   std::string header;
@@ -341,9 +376,9 @@ TEST(BenchCli, ErrorSuiteWritesResultsReportAndPlot) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0)
     EXPECT_TRUE(std::filesystem::exists(dir / "error_vs_time.png"));
   // A reference of the wrong size is refused, in one line.
-  const CommandRun wrong = run_radlab("bench " + kCornell + " --quick --size 16 --reference " +
-                                      (dir / "cornell_box.ref-24.exr").string() + " --out " +
-                                      dir.string());
+  const CommandRun wrong =
+      run_radlab("bench " + kCornell + " --quick --size 16 --reference " +
+                 (dir / "cornell_box.ref-24.exr").string() + " --out " + dir.string());
   EXPECT_EQ(wrong.exit_code, 1);
   EXPECT_NE(wrong.output.find("reference is 24x24"), std::string::npos) << wrong.output;
 }
