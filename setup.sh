@@ -16,6 +16,7 @@ packages=(
   libgtest-dev nlohmann-json3-dev libstb-dev libcli11-dev libopenexr-dev libeigen3-dev libtbb-dev
   xvfb xauth libgl1-mesa-dri
   clang libclang-rt-14-dev
+  gnuplot-nox
 )
 
 install_missing_packages() {
