@@ -268,12 +268,13 @@ std::vector<BenchConfig> bench_grid(const Scene& scene, const BenchTruth& truth,
   }
   // Image-space modes only where there is an image to compare with.
   if (truth.reference.pixels.empty()) return grid;
-  for (float s : quick ? std::vector<float>{1.0f} : std::vector<float>{2.0f, 1.0f}) {
+  for (float s : quick ? std::vector<float>{1.0f} : std::vector<float>{2.0f, 1.0f, 0.5f}) {
     BenchConfig c = radiosity("two-pass raycast", SolverMethod::southwell,
                               FormFactorMethod::raycast, 256, false, s);
     c.kind = BenchKind::two_pass;
     c.tolerances = quick ? std::vector<double>{0.1} : std::vector<double>{0.1, 0.01};
     c.spp = quick ? std::vector<int>{1} : std::vector<int>{1, 4, 16, 64};
+    if (s < 1.0f) c.tolerances = {0.01};
     c.trace.light_samples = 4;
     grid.push_back(c);
   }

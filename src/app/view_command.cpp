@@ -25,7 +25,7 @@ namespace {
 // The frame period the viewer aims at (30 fps with a little slack). The solver gets what
 // drawing and the panels leave of it, between these bounds: at least one step a frame, so
 // even a slow machine converges, and never so much that input lags.
-constexpr double kTargetFrameSeconds = 0.031;
+constexpr double kTargetFrameSeconds = 0.026;
 constexpr double kMinSolveBudgetSeconds = 0.002;
 constexpr double kMaxSolveBudgetSeconds = 0.025;
 // The step comparison's share, while it computes (the live solve pauses meanwhile).
@@ -33,6 +33,8 @@ constexpr double kComparisonBudgetSeconds = 0.015;
 constexpr int kThumbnailWidth = 240;
 // The ray-traced view's share of a frame: a pass at least, so it refines on slow machines too.
 constexpr double kTraceBudgetSeconds = 0.015;
+// While the solve runs, new colours reach the picture at most this often (20 Hz).
+constexpr double kPictureRefreshSeconds = 0.05;
 
 std::string timestamped_screenshot_name() {
   const std::time_t now = std::time(nullptr);
@@ -68,13 +70,27 @@ std::string window_title(const LoadedScene& s) {
   return "radlab - " + std::filesystem::path(s.path).filename().string() + " - " + status;
 }
 
+// What the display target was last drawn with, so that an unchanged view is not drawn again.
+struct DrawnView {
+  Camera camera;
+  int width = 0, height = 0;
+  DisplaySettings display;
+  EdgeOverlay edges = EdgeOverlay::none;
+};
+
+bool same_camera(const Camera& a, const Camera& b) {
+  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.yfov == b.yfov;
+}
+
 // Frame times, as running means: for the Stats panel, the exit line, and the solver's budget
 // (what the frame leaves after drawing, input and the panels).
 class FrameClock {
  public:
   void solved(std::chrono::steady_clock::duration d) {
     solve_ms_ = std::chrono::duration<double, std::milli>(d).count();
+    if (frames_ > 0) total_solve_ms_ += solve_ms_;
   }
+  double overall_solve_ms() const { return frames_ > 1 ? total_solve_ms_ / (frames_ - 1) : 0.0; }
   void tick() {
     const auto now = std::chrono::steady_clock::now();
     if (frames_ > 0) {
@@ -100,7 +116,7 @@ class FrameClock {
  private:
   std::chrono::steady_clock::time_point last_;
   int frames_ = 0;
-  double mean_ms_ = 0.0, total_ms_ = 0.0, solve_ms_ = 0.0, other_ms_ = 0.0;
+  double mean_ms_ = 0.0, total_ms_ = 0.0, solve_ms_ = 0.0, other_ms_ = 0.0, total_solve_ms_ = 0.0;
 };
 
 }  // namespace
@@ -139,7 +155,10 @@ int run_view(const ViewOptions& options) {
   // panels, present.
   FrameClock clock;
   std::string title;
-  bool colors_dirty = true;
+  bool colors_dirty = true;   // the renderer's colours are behind the solution
+  bool picture_stale = true;  // the display target does not hold the current view
+  DrawnView drawn;
+  auto colors_uploaded = std::chrono::steady_clock::now();
   bool show_panels = !options.hide_panels;
   while (!window.should_close() && !controls.quit) {
     const int width = std::max(window.framebuffer_width(), 1);
@@ -237,6 +256,7 @@ int run_view(const ViewOptions& options) {
         thumbnails.push_back(gui->upload_texture(renderer->read_display()));
       }
       colors_dirty = true;
+      picture_stale = true;  // the targets hold the last thumbnail now
     }
 
     // Step 6: the picture: ray-traced, or the live solution, its unshot power, or a selected
@@ -258,20 +278,38 @@ int run_view(const ViewOptions& options) {
                     raytraced->samples(), raytraced->image().width, raytraced->image().height,
                     raytraced->rays_per_second() * 1e-6);
       ui.raytrace_status = status;
-      colors_dirty = true;  // the Gouraud view needs its colours back when R returns to it
-    } else if (colors_dirty) {
-      if (comparison && ui.selected_snapshot >= 0 &&
-          ui.selected_snapshot < static_cast<int>(comparison->snapshots().size()))
-        renderer->set_colors(comparison->snapshots()[ui.selected_snapshot].vertex_radiance);
-      else if (ui.false_color)
-        renderer->set_colors(session.unshot_false_color());
-      else
-        renderer->set_colors(session.vertex_radiance());
-    }
-    if (!ui.raytraced) {
+      picture_stale = true;  // the Gouraud view is drawn again when R returns to it
+    } else {
+      // The scene is drawn again only when the view changed, or when new colours are due: at
+      // most every kPictureRefreshSeconds while the solve runs (the window, its input and the
+      // panels keep the full frame rate; a 10k-element mesh costs llvmpipe most of a frame).
       if (ui.false_color && ui.selected_snapshot < 0) display = DisplaySettings{};  // as drawn
-      renderer->render(camera, current->bounds, width, height, ShadingSettings{false, ui.edges},
-                       display);
+      const auto now = std::chrono::steady_clock::now();
+      const bool view_changed =
+          picture_stale || !same_camera(camera, drawn.camera) || width != drawn.width ||
+          height != drawn.height || display.exposure_ev != drawn.display.exposure_ev ||
+          display.tone_map != drawn.display.tone_map || ui.edges != drawn.edges;
+      const bool colors_due =
+          colors_dirty &&
+          (view_changed || !session.running() || session.converged() ||
+           std::chrono::duration<double>(now - colors_uploaded).count() >= kPictureRefreshSeconds);
+      if (colors_due) {
+        if (comparison && ui.selected_snapshot >= 0 &&
+            ui.selected_snapshot < static_cast<int>(comparison->snapshots().size()))
+          renderer->set_colors(comparison->snapshots()[ui.selected_snapshot].vertex_radiance);
+        else if (ui.false_color)
+          renderer->set_colors(session.unshot_false_color());
+        else
+          renderer->set_colors(session.vertex_radiance());
+        colors_dirty = false;
+        colors_uploaded = now;
+      }
+      if (colors_due || view_changed) {
+        renderer->render(camera, current->bounds, width, height, ShadingSettings{false, ui.edges},
+                         display);
+        drawn = {camera, width, height, display, ui.edges};
+        picture_stale = false;
+      }
       ui.raytrace_status.clear();
     }
     renderer->present(width, height);
@@ -294,7 +332,7 @@ int run_view(const ViewOptions& options) {
                          kThumbnailWidth, thumbnail_height);
     }
     gui->render();
-    colors_dirty = ui.false_color != false_color_before || ui.selected_snapshot != selected_before;
+    colors_dirty |= ui.false_color != false_color_before || ui.selected_snapshot != selected_before;
     const bool waiting = options.until_converged && !session.converged();
     const bool last_frame = options.frames > 0 && clock.frames() + 1 >= options.frames && !waiting;
     if (last_frame && !options.window_screenshot.empty()) {
@@ -319,10 +357,13 @@ int run_view(const ViewOptions& options) {
     write_png(options.screenshot, renderer->read_display());
     std::printf("screenshot: %s\n", options.screenshot.c_str());
   }
-  std::printf("viewer: %d frames, mean frame time %.1f ms (%.0f fps), %zu elements\n",
-              clock.frames(), clock.overall_mean_ms(),
-              clock.overall_mean_ms() > 0.0 ? 1000.0 / clock.overall_mean_ms() : 0.0,
-              current->session->element_count());
+  std::printf(
+      "viewer: %d frames, mean frame time %.1f ms (%.0f fps; solve %.1f ms, the rest %.1f ms), "
+      "%zu elements\n",
+      clock.frames(), clock.overall_mean_ms(),
+      clock.overall_mean_ms() > 0.0 ? 1000.0 / clock.overall_mean_ms() : 0.0,
+      clock.overall_solve_ms(), clock.overall_mean_ms() - clock.overall_solve_ms(),
+      current->session->element_count());
 
   // Cleanup, in reverse: the ray-traced view, the strip, the renderer's and the solve's GL objects,
   // the GUI, and last the window's context.
