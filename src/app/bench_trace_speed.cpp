@@ -86,21 +86,30 @@ TraceSpeed measure_trace_speed(const std::string& path, const BenchOptions& opti
   row.scene = path;
   row.size = options.quick ? 256 : 2048;
   const Scene scene = load_scene_for_command(path, options.max_triangles);
-  const auto start = Clock::now();
-  const TraceScene trace_scene(scene);
-  TraceParams params;
-  params.diffuse = DiffuseMode::direct;
-  params.light_samples = 1;
-  params.ambient = trace_scene.default_ambient();
-  const WhittedTracer tracer(trace_scene, params);
-  RayCounts counts;
-  render_image(tracer, default_camera(scene), row.size, row.size, 1, 0, &counts);
-  row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  row.rays_per_second = static_cast<double>(counts.total()) / row.seconds;
-  row.camera_rays = counts.camera;
-  row.shadow_rays = counts.shadow;
-  row.embree_seconds = run_embree_viewer(scene, options.out, fs::path(path).stem().string(),
-                                         row.size, &row.embree_note);
+  // The best of three runs each, alternating, so that neither side gets the quieter moment.
+  for (int run = 0; run < 3; ++run) {
+    const auto start = Clock::now();
+    const TraceScene trace_scene(scene);
+    TraceParams params;
+    params.diffuse = DiffuseMode::direct;
+    params.light_samples = 1;
+    params.ambient = trace_scene.default_ambient();
+    const WhittedTracer tracer(trace_scene, params);
+    RayCounts counts;
+    render_image(tracer, default_camera(scene), row.size, row.size, 1, 0, &counts);
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    if (run == 0 || seconds < row.seconds) row.seconds = seconds;
+    row.rays_per_second = static_cast<double>(counts.total()) / row.seconds;
+    row.camera_rays = counts.camera;
+    row.shadow_rays = counts.shadow;
+    const double embree = run_embree_viewer(scene, options.out, fs::path(path).stem().string(),
+                                            row.size, &row.embree_note);
+    if (embree < 0.0) {
+      row.embree_seconds = embree;
+      continue;
+    }
+    if (row.embree_seconds < 0.0 || embree < row.embree_seconds) row.embree_seconds = embree;
+  }
   return row;
 }
 
