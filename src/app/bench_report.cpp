@@ -27,7 +27,7 @@ std::string number(double x, const char* format = "%.4g") {
 std::string percent(double x) { return std::isnan(x) ? "-" : number(100.0 * x, "%.2f %%"); }
 
 // Time budgets of the Pareto table, in seconds.
-const double kBudgets[] = {0.25, 0.5, 1, 2, 4, 8, 16, 32, 64, 128};
+const double kBudgets[] = {0.01, 0.03, 0.1, 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64, 128};
 
 // The goals of issue 7 against Mitsuba 3 on these two cores (../shared/reference notes):
 // 1024 spp reach 4.8 % in 4.2 s, so 5 % at least 10 × sooner means within 0.42 s.

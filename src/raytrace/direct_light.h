@@ -1,5 +1,6 @@
 #pragma once
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "raytrace/optics.h"
@@ -16,6 +17,19 @@ struct ShadingPoint {
   glm::vec3 offset_normal{0.0f, 0.0f, 1.0f};  // geometric normal, on the viewer's side
   glm::vec3 to_viewer{0.0f, 0.0f, 1.0f};
 };
+
+// The point a ray hit, turned to face the way the ray came; `front` says whether that is the
+// side glTF's winding calls front.
+inline ShadingPoint shading_point(const TraceHit& hit, const glm::vec3& direction, bool* front) {
+  *front = glm::dot(direction, hit.geometric_normal) < 0.0f;
+  const float side = *front ? 1.0f : -1.0f;
+  ShadingPoint point;
+  point.position = hit.position;
+  point.normal = side * hit.shading_normal;
+  point.offset_normal = side * hit.geometric_normal;
+  point.to_viewer = -direction;
+  return point;
+}
 
 struct DirectLight {
   glm::vec3 irradiance{0.0f};  // W/m² arriving from lights and emitters, shadows included

@@ -1,5 +1,7 @@
 #include "raytrace/embree_ray_queries.h"
 
+#include "raytrace/embree_ray.h"
+
 #include <embree3/rtcore.h>
 
 #include <cstring>
@@ -52,7 +54,7 @@ class EmbreeRayQueries final : public RayQueries {
                 float t_max) const override {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    RTCRay ray = make_ray(origin, direction, t_min, t_max);
+    RTCRay ray = make_embree_ray(origin, direction, t_min, t_max);
     rtcOccluded1(scene_handle_, &context, &ray);
     // Embree marks an occluded ray by setting tfar to −∞.
     return ray.tfar == -std::numeric_limits<float>::infinity();
@@ -63,7 +65,7 @@ class EmbreeRayQueries final : public RayQueries {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRayHit query;
-    query.ray = make_ray(origin, direction, t_min, t_max);
+    query.ray = make_embree_ray(origin, direction, t_min, t_max);
     query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_handle_, &context, &query);
@@ -102,7 +104,7 @@ class EmbreeRayQueries final : public RayQueries {
     collector.hits = hits;
     hits->clear();
     RTCRayHit query;
-    query.ray = make_ray(origin, direction, t_min, t_max);
+    query.ray = make_embree_ray(origin, direction, t_min, t_max);
     query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_handle_, &collector.context, &query);
@@ -121,23 +123,6 @@ class EmbreeRayQueries final : public RayQueries {
     hit.geometric_normal = glm::normalize(glm::cross(s.positions[tri.y] - s.positions[tri.x],
                                                      s.positions[tri.z] - s.positions[tri.x]));
     return hit;
-  }
-
-  static RTCRay make_ray(const glm::vec3& o, const glm::vec3& d, float t_min, float t_max) {
-    RTCRay ray;
-    ray.org_x = o.x;
-    ray.org_y = o.y;
-    ray.org_z = o.z;
-    ray.dir_x = d.x;
-    ray.dir_y = d.y;
-    ray.dir_z = d.z;
-    ray.tnear = t_min;
-    ray.tfar = t_max;
-    ray.time = 0.0f;
-    ray.mask = 0xFFFFFFFFu;
-    ray.id = 0;
-    ray.flags = 0;
-    return ray;
   }
 
   const Scene& scene_;

@@ -48,13 +48,8 @@ glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& 
                           depth == 0))
       break;
     const Material& material = scene_.material(hit.surface);
-    const bool front = glm::dot(direction, hit.geometric_normal) < 0.0f;
-    const float side = front ? 1.0f : -1.0f;
-    ShadingPoint point;
-    point.position = hit.position;
-    point.normal = side * hit.shading_normal;
-    point.offset_normal = side * hit.geometric_normal;
-    point.to_viewer = -direction;
+    bool front = false;
+    const ShadingPoint point = shading_point(hit, direction, &front);
 
     // Step 1: emission, weighted against next-event estimation after a diffuse bounce.
     if (front && material.emits()) {

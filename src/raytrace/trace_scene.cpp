@@ -1,5 +1,7 @@
 #include "raytrace/trace_scene.h"
 
+#include "raytrace/embree_ray.h"
+
 #include <embree3/rtcore.h>
 
 #include <cmath>
@@ -14,23 +16,6 @@
 
 namespace radlab {
 namespace {
-
-RTCRay make_ray(const glm::vec3& o, const glm::vec3& d, float t_max) {
-  RTCRay ray;
-  ray.org_x = o.x;
-  ray.org_y = o.y;
-  ray.org_z = o.z;
-  ray.dir_x = d.x;
-  ray.dir_y = d.y;
-  ray.dir_z = d.z;
-  ray.tnear = 0.0f;
-  ray.tfar = t_max;
-  ray.time = 0.0f;
-  ray.mask = 0xFFFFFFFFu;
-  ray.id = 0;
-  ray.flags = 0;
-  return ray;
-}
 
 RTCGeometry triangle_geometry(RTCDevice device, const std::vector<glm::vec3>& positions,
                               const std::vector<glm::uvec3>& triangles) {
@@ -206,7 +191,7 @@ bool TraceScene::intersect(const glm::vec3& origin, const glm::vec3& direction, 
   rtcInitIntersectContext(&context);
   if (coherent) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   RTCRayHit query;
-  query.ray = make_ray(origin, direction, t_max);
+  query.ray = make_embree_ray(origin, direction, 0.0f, t_max);
   query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(embree_->scene, &context, &query);
@@ -244,7 +229,7 @@ bool TraceScene::intersect(const glm::vec3& origin, const glm::vec3& direction, 
 bool TraceScene::occluded(const glm::vec3& origin, const glm::vec3& direction, float t_max) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRay ray = make_ray(origin, direction, t_max);
+  RTCRay ray = make_embree_ray(origin, direction, 0.0f, t_max);
   rtcOccluded1(embree_->scene, &context, &ray);
   // Embree marks an occluded ray by setting tfar to −∞.
   return ray.tfar == -std::numeric_limits<float>::infinity();
@@ -278,7 +263,7 @@ glm::vec3 TraceScene::field_radiance(const TraceHit& hit) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRayHit query;
-    query.ray = make_ray(probes[k].origin, probes[k].direction, probes[k].t_max);
+    query.ray = make_embree_ray(probes[k].origin, probes[k].direction, 0.0f, probes[k].t_max);
     query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(field_scene, &context, &query);

@@ -28,13 +28,8 @@ glm::vec3 WhittedTracer::trace(const glm::vec3& origin, const glm::vec3& directi
   }
   const Material& material = scene_.material(hit.surface);
   const SurfaceResponse response = surface_response(material);
-  const bool front = glm::dot(direction, hit.geometric_normal) < 0.0f;
-  const float side = front ? 1.0f : -1.0f;
-  ShadingPoint point;
-  point.position = hit.position;
-  point.normal = side * hit.shading_normal;
-  point.offset_normal = side * hit.geometric_normal;
-  point.to_viewer = -direction;
+  bool front = false;
+  const ShadingPoint point = shading_point(hit, direction, &front);
   glm::vec3 l(0.0f);
 
   // Step 1: emission, seen from the emitting side (the Gouraud field already holds it).
