@@ -13,3 +13,5 @@ add_library(radlab_raytrace
   whitted_tracer.cpp
 )
 target_link_libraries(radlab_raytrace PUBLIC radlab_scene PRIVATE embree TBB::tbb)
+# The tracers' square roots need no errno: without it they are single instructions.
+target_compile_options(radlab_raytrace PRIVATE -fno-math-errno)

@@ -125,11 +125,19 @@ glm::vec3 area_light_irradiance(const AreaLight& light,
   const std::size_t n = light.outline.size();
   constexpr std::size_t kInline = 32;
   if (n >= 3 && 2 * n <= kInline) {
+    // Each corner's offset and height above the horizon once, shared by its two edges.
+    glm::vec3 offset[kInline / 2];
+    float height[kInline / 2];
+    for (std::size_t i = 0; i < n; ++i) {
+      offset[i] = light.outline[i] - point;
+      height[i] = glm::dot(offset[i], normal);
+    }
     glm::vec3 clipped[kInline];
     std::size_t m = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const glm::vec3 a = light.outline[i] - point, b = light.outline[(i + 1) % n] - point;
-      const float da = glm::dot(a, normal), db = glm::dot(b, normal);
+      const std::size_t j = i + 1 == n ? 0 : i + 1;
+      const glm::vec3 &a = offset[i], &b = offset[j];
+      const float da = height[i], db = height[j];
       if (da > 0.0f) clipped[m++] = glm::normalize(a);
       if ((da > 0.0f) != (db > 0.0f)) clipped[m++] = glm::normalize(a + (da / (da - db)) * (b - a));
     }
@@ -137,7 +145,7 @@ glm::vec3 area_light_irradiance(const AreaLight& light,
     float sum = 0.0f;
     for (std::size_t i = 0; i < m; ++i) {
       const glm::vec3& a = clipped[i];
-      const glm::vec3& b = clipped[(i + 1) % m];
+      const glm::vec3& b = clipped[i + 1 == m ? 0 : i + 1];
       const glm::vec3 c = glm::cross(a, b);
       const float len = glm::length(c);
       if (!(len > 0.0f)) continue;

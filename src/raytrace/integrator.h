@@ -5,6 +5,7 @@
 #include <glm/vec3.hpp>
 
 #include "raytrace/sampler.h"
+#include "raytrace/trace_scene.h"
 
 namespace radlab {
 
@@ -32,6 +33,16 @@ class Integrator {
   // sample's own. Counts the rays it traces (the camera ray included) into `counts`.
   virtual glm::vec3 radiance(const glm::vec3& origin, const glm::vec3& direction, Sampler& sampler,
                              RayCounts* counts) const = 0;
+  // An integrator that can shade from a first hit traced elsewhere (in a packet of camera
+  // rays) names the scene the packet goes to; null: the tile loop calls radiance().
+  virtual const TraceScene* packet_scene() const { return nullptr; }
+  // As radiance(), with the camera ray already traced: `hit` is null where it hit nothing.
+  virtual glm::vec3 radiance_from_hit(const glm::vec3& origin, const glm::vec3& direction,
+                                      const TraceHit* hit, Sampler& sampler,
+                                      RayCounts* counts) const {
+    (void)hit;
+    return radiance(origin, direction, sampler, counts);
+  }
 };
 
 }  // namespace radlab

@@ -8,6 +8,7 @@ namespace radlab {
 // the same numbers whatever thread renders it, in whatever order: images are reproducible.
 class Sampler {
  public:
+  Sampler() : Sampler(0, 0, 0) {}
   Sampler(std::uint32_t seed, std::uint32_t pixel, std::uint32_t sample) {
     state_ = mix(mix(mix(0x853c49e6748fea9bull ^ seed) ^ pixel) ^ (std::uint64_t{sample} << 32));
     inc_ = (mix(state_ ^ 0xda3e39cb94b95bdbull) << 1u) | 1u;

@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
+#include <array>
 
 #include <algorithm>
 #include <atomic>
@@ -9,6 +10,7 @@
 #include <mutex>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include "raytrace/optics.h"
 
@@ -41,10 +43,16 @@ void render_pass(const Integrator& integrator, const PinholeCamera& camera, std:
       for (int tx = range.cols().begin(); tx != range.cols().end(); ++tx) {
         const int y1 = std::min(camera.height(), (ty + 1) * kTile);
         const int x1 = std::min(camera.width(), (tx + 1) * kTile);
+        // Step 1: each pixel's sampler and camera ray.
+        constexpr int kMax = kTile * kTile;
+        std::array<Sampler, kMax> samplers;
+        std::array<glm::vec3, kMax> directions;
+        std::array<glm::ivec2, kMax> pixels;
+        int n = 0;
         for (int y = ty * kTile; y < y1; ++y) {
           for (int x = tx * kTile; x < x1; ++x) {
             const auto pixel = static_cast<std::uint32_t>(y * camera.width() + x);
-            Sampler sampler(seed, pixel, static_cast<std::uint32_t>(sample));
+            samplers[n] = Sampler(seed, pixel, static_cast<std::uint32_t>(sample));
             // The first sample through the pixel's centre (a crisp first frame in the viewer),
             // the others spread over it by Roberts' R2 sequence, shifted per pixel (a box filter
             // in the limit). Stratified for any count, so the coverage of a pixel on the
@@ -52,18 +60,40 @@ void render_pass(const Integrator& integrator, const PinholeCamera& camera, std:
             float jx = 0.5f, jy = 0.5f;
             if (sample > 0) {
               Sampler shift(seed, pixel, 0xffffffffu);
-              const double n = static_cast<double>(sample);
-              jx = static_cast<float>(std::fmod(shift.uniform() + n * 0.7548776662466927, 1.0));
-              jy = static_cast<float>(std::fmod(shift.uniform() + n * 0.5698402909980532, 1.0));
+              const double k = static_cast<double>(sample);
+              jx = static_cast<float>(std::fmod(shift.uniform() + k * 0.7548776662466927, 1.0));
+              jy = static_cast<float>(std::fmod(shift.uniform() + k * 0.5698402909980532, 1.0));
             }
-            const glm::vec3 d =
+            directions[n] =
                 camera.direction(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
-            glm::vec3 l = integrator.radiance(camera.eye(), d, sampler, &local);
+            pixels[n] = glm::ivec2(x, y);
+            ++n;
+          }
+        }
+        // Step 2: the radiance along each, the camera rays traced in packets where the
+        // integrator can shade from a hit.
+        const TraceScene* packets = integrator.packet_scene();
+        for (int first = 0; first < n; first += TraceScene::kPacketSize) {
+          const int count = std::min(TraceScene::kPacketSize, n - first);
+          std::array<TraceHit, TraceScene::kPacketSize> hits;
+          std::array<bool, TraceScene::kPacketSize> found{};
+          std::array<glm::vec3, TraceScene::kPacketSize> origins;
+          origins.fill(camera.eye());
+          if (packets)
+            packets->intersect_packet(origins.data(), &directions[first], count, hits.data(),
+                                      found.data());
+          for (int i = 0; i < count; ++i) {
+            const int k = first + i;
+            glm::vec3 l =
+                packets ? integrator.radiance_from_hit(camera.eye(), directions[k],
+                                                       found[i] ? &hits[i] : nullptr, samplers[k],
+                                                       &local)
+                        : integrator.radiance(camera.eye(), directions[k], samplers[k], &local);
             if (!finite_rgb(l)) {
               l = glm::vec3(0.0f);
               ++local.non_finite;
             }
-            sum->at(x, y) += l;
+            sum->at(pixels[k].x, pixels[k].y) += l;
           }
         }
       }

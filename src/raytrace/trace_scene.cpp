@@ -3,6 +3,7 @@
 #include "raytrace/embree_ray.h"
 
 #include <embree3/rtcore.h>
+#include <cassert>
 
 #include <cmath>
 #include <cstring>
@@ -57,6 +58,12 @@ struct TraceScene::Embree {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::vector<FittedSphere> spheres;  // per surface; radius 0 unless traced as a sphere
+  // Per surface, per triangle: the unit normal of glTF's counter-clockwise winding, computed
+  // once here rather than at every hit.
+  std::vector<std::vector<glm::vec3>> triangle_normals;
+  // Per surface: some vertex normal differs from its triangles' (a curved surface), so hits
+  // interpolate them; flat surfaces (the Cornell box's every wall) skip that.
+  std::vector<bool> smooth;
   // The field: one BVH per scene surface (null where it has no field triangles), and for each
   // of its primitives the field triangle it came from.
   DiffuseField field;
@@ -88,6 +95,8 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
   e.scene = rtcNewScene(e.device);
   rtcSetSceneFlags(e.scene, RTC_SCENE_FLAG_ROBUST);
   e.spheres.resize(scene.surfaces.size());
+  e.triangle_normals.resize(scene.surfaces.size());
+  e.smooth.assign(scene.surfaces.size(), false);
   for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
     const Surface& surface = scene.surfaces[s];
     RTCGeometry geometry;
@@ -103,6 +112,18 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
       rtcCommitGeometry(geometry);
     } else {
       geometry = triangle_geometry(e.device, surface.positions, surface.triangles);
+      std::vector<glm::vec3>& normals = e.triangle_normals[s];
+      normals.reserve(surface.triangles.size());
+      for (const glm::uvec3& t : surface.triangles) {
+        const glm::vec3 n = glm::cross(surface.positions[t.y] - surface.positions[t.x],
+                                       surface.positions[t.z] - surface.positions[t.x]);
+        const float len = glm::length(n);
+        normals.push_back(len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f));
+        if (surface.normals.size() == surface.positions.size()) {
+          for (const std::uint32_t v : {t.x, t.y, t.z})
+            e.smooth[s] = e.smooth[s] || glm::dot(surface.normals[v], normals.back()) < 0.99999f;
+        }
+      }
     }
     rtcAttachGeometryByID(e.scene, geometry, static_cast<unsigned>(s));
     rtcReleaseGeometry(geometry);
@@ -197,33 +218,73 @@ bool TraceScene::intersect(const glm::vec3& origin, const glm::vec3& direction, 
   rtcIntersect1(embree_->scene, &context, &query);
   if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
 
-  hit->t = query.ray.tfar;
-  hit->surface = static_cast<int>(query.hit.geomID);
+  complete_hit(origin, direction, query.ray.tfar, query.hit.geomID, query.hit.primID, query.hit.u,
+               query.hit.v, hit);
+  return true;
+}
+
+void TraceScene::complete_hit(const glm::vec3& origin, const glm::vec3& direction, float t,
+                              unsigned geometry, unsigned primitive, float u, float v,
+                              TraceHit* hit) const {
+  hit->t = t;
+  hit->surface = static_cast<int>(geometry);
   hit->position = origin + hit->t * direction;
   const FittedSphere& sphere = embree_->spheres[hit->surface];
   if (sphere.radius > 0.0f) {
     hit->triangle = -1;
     hit->geometric_normal = glm::normalize(hit->position - sphere.center);
     hit->shading_normal = hit->geometric_normal;
-    return true;
+    return;
   }
   // Normals from our own copy of the triangle, so "front" means glTF's counter-clockwise
   // winding whatever convention Embree's Ng follows.
   const Surface& s = scene_.surfaces[hit->surface];
-  hit->triangle = static_cast<int>(query.hit.primID);
+  hit->triangle = static_cast<int>(primitive);
   const glm::uvec3 tri = s.triangles[hit->triangle];
-  const glm::vec3 ng =
-      glm::cross(s.positions[tri.y] - s.positions[tri.x], s.positions[tri.z] - s.positions[tri.x]);
-  hit->geometric_normal = glm::normalize(ng);
+  hit->geometric_normal = embree_->triangle_normals[hit->surface][hit->triangle];
   hit->shading_normal = hit->geometric_normal;
-  if (s.normals.size() == s.positions.size()) {
-    const float u = query.hit.u, v = query.hit.v;
+  if (embree_->smooth[hit->surface]) {
     const glm::vec3 n =
         (1.0f - u - v) * s.normals[tri.x] + u * s.normals[tri.y] + v * s.normals[tri.z];
     const float len = glm::length(n);
     if (len > 0.0f && glm::dot(n, hit->geometric_normal) > 0.0f) hit->shading_normal = n / len;
   }
-  return true;
+}
+
+void TraceScene::intersect_packet(const glm::vec3* origins, const glm::vec3* directions, int count,
+                                  TraceHit* hits, bool* found) const {
+  assert(count >= 1 && count <= kPacketSize);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(64) int valid[kPacketSize];
+  alignas(64) RTCRayHit16 query;
+  for (int i = 0; i < kPacketSize; ++i) {
+    const int k = i < count ? i : 0;  // inactive lanes copy lane 0 and are masked off
+    valid[i] = i < count ? -1 : 0;
+    query.ray.org_x[i] = origins[k].x;
+    query.ray.org_y[i] = origins[k].y;
+    query.ray.org_z[i] = origins[k].z;
+    query.ray.dir_x[i] = directions[k].x;
+    query.ray.dir_y[i] = directions[k].y;
+    query.ray.dir_z[i] = directions[k].z;
+    query.ray.tnear[i] = 0.0f;
+    query.ray.tfar[i] = std::numeric_limits<float>::infinity();
+    query.ray.time[i] = 0.0f;
+    query.ray.mask[i] = 0xFFFFFFFFu;
+    query.ray.id[i] = static_cast<unsigned>(i);
+    query.ray.flags[i] = 0;
+    query.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    query.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect16(valid, embree_->scene, &context, &query);
+  for (int i = 0; i < count; ++i) {
+    found[i] = query.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    if (found[i]) {
+      complete_hit(origins[i], directions[i], query.ray.tfar[i], query.hit.geomID[i],
+                   query.hit.primID[i], query.hit.u[i], query.hit.v[i], &hits[i]);
+    }
+  }
 }
 
 bool TraceScene::occluded(const glm::vec3& origin, const glm::vec3& direction, float t_max) const {

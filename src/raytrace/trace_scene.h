@@ -45,6 +45,12 @@ class TraceScene {
   // `coherent` tells Embree the rays of a tile travel together (camera rays).
   bool intersect(const glm::vec3& origin, const glm::vec3& direction, float t_max, TraceHit* hit,
                  bool coherent = false) const;
+  // Camera rays in a packet of up to kPacketSize, coherent, t in (0, ∞): Embree traces
+  // packets of neighbouring rays together, faster than one by one. found[i] says whether
+  // ray i hit anything; hits[i] is set where it did.
+  static constexpr int kPacketSize = 16;
+  void intersect_packet(const glm::vec3* origins, const glm::vec3* directions, int count,
+                        TraceHit* hits, bool* found) const;
   // Whether anything lies on the segment (0, t_max) of the ray.
   bool occluded(const glm::vec3& origin, const glm::vec3& direction, float t_max) const;
 
@@ -72,6 +78,9 @@ class TraceScene {
   glm::vec3 default_ambient() const { return default_ambient_; }
 
  private:
+  void complete_hit(const glm::vec3& origin, const glm::vec3& direction, float t, unsigned geometry,
+                    unsigned primitive, float u, float v, TraceHit* hit) const;
+
   struct Embree;
   const Scene& scene_;
   std::unique_ptr<Embree> embree_;

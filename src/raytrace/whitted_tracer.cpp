@@ -26,6 +26,19 @@ glm::vec3 WhittedTracer::trace(const glm::vec3& origin, const glm::vec3& directi
                         depth == 0)) {
     return glm::vec3(0.0f);  // nothing out there: radlab scenes have no environment light
   }
+  return shade(hit, direction, weight, depth, sampler, counts);
+}
+
+glm::vec3 WhittedTracer::radiance_from_hit(const glm::vec3& origin, const glm::vec3& direction,
+                                           const TraceHit* hit, Sampler& sampler,
+                                           RayCounts* counts) const {
+  (void)origin;
+  ++counts->camera;
+  return hit ? shade(*hit, direction, 1.0f, 0, sampler, counts) : glm::vec3(0.0f);
+}
+
+glm::vec3 WhittedTracer::shade(const TraceHit& hit, const glm::vec3& direction, float weight,
+                               int depth, Sampler& sampler, RayCounts* counts) const {
   const Material& material = scene_.material(hit.surface);
   const SurfaceResponse response = surface_response(material);
   bool front = false;

@@ -15,9 +15,15 @@ class WhittedTracer final : public Integrator {
   WhittedTracer(const TraceScene& scene, const TraceParams& params);
   glm::vec3 radiance(const glm::vec3& origin, const glm::vec3& direction, Sampler& sampler,
                      RayCounts* counts) const override;
+  const TraceScene* packet_scene() const override { return &scene_; }
+  glm::vec3 radiance_from_hit(const glm::vec3& origin, const glm::vec3& direction,
+                              const TraceHit* hit, Sampler& sampler,
+                              RayCounts* counts) const override;
 
  private:
   glm::vec3 trace(const glm::vec3& origin, const glm::vec3& direction, float weight, int depth,
+                  Sampler& sampler, RayCounts* counts) const;
+  glm::vec3 shade(const TraceHit& hit, const glm::vec3& direction, float weight, int depth,
                   Sampler& sampler, RayCounts* counts) const;
 
   const TraceScene& scene_;
