@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numbers>
 
 #include <glm/common.hpp>
 
@@ -178,9 +177,7 @@ DisplayMesh ProgressiveSession::display_mesh() const {
 }
 
 std::vector<glm::vec3> ProgressiveSession::vertex_radiance() const {
-  std::vector<glm::vec3> v = vertex_radiosity(*mesh_, shown_radiosity());
-  for (glm::vec3& c : v) c /= std::numbers::pi_v<float>;
-  return v;
+  return radlab::vertex_radiance(*mesh_, shown_radiosity());
 }
 
 std::vector<glm::vec3> ProgressiveSession::unshot_false_color() const {

@@ -3,13 +3,10 @@
 #include "app/radiosity_field.h"
 #include "radiosity/indirect_radiosity.h"
 #include "raytrace/whitted_tracer.h"
+#include "scene/camera.h"
 
 namespace radlab {
 namespace {
-
-bool same_camera(const Camera& a, const Camera& b) {
-  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.yfov == b.yfov;
-}
 
 // A changing solution is re-taken at most this often: each take restarts the refinement.
 constexpr double kRetakeSeconds = 1.0;
@@ -63,7 +60,7 @@ bool RaytracedView::solution_stale(const ProgressiveSession& session) const {
 }
 
 int RaytracedView::refine(const Camera& camera, int width, int height, double budget_seconds) {
-  if (width != width_ || height != height_ || !same_camera(camera, camera_)) {
+  if (width != width_ || height != height_ || !same_view(camera, camera_)) {
     trace_->restart(camera, width, height);
     camera_ = camera;
     width_ = width;

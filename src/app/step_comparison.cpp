@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cassert>
 #include <chrono>
-#include <numbers>
 
 #include "radiosity/patch_gauss_seidel.h"
 #include "radiosity/radiosity_result.h"
@@ -27,8 +26,7 @@ void StepComparison::take_snapshot(const Solver& solver, const char* method, boo
   shot.method = method;
   shot.steps = solver.state().iterations;
   shot.unshot_fraction = unshot_fraction(mesh_, solver.state());
-  shot.vertex_radiance = vertex_radiosity(mesh_, shown_radiosity(mesh_, solver.state(), ambient));
-  for (glm::vec3& c : shot.vertex_radiance) c /= std::numbers::pi_v<float>;
+  shot.vertex_radiance = vertex_radiance(mesh_, shown_radiosity(mesh_, solver.state(), ambient));
   snapshots_.push_back(std::move(shot));
 }
 

@@ -18,6 +18,7 @@
 #include "gl/gui_overlay.h"
 #include "gl/renderer.h"
 #include "gl/window.h"
+#include "scene/camera.h"
 
 namespace radlab {
 namespace {
@@ -77,10 +78,6 @@ struct DrawnView {
   DisplaySettings display;
   EdgeOverlay edges = EdgeOverlay::none;
 };
-
-bool same_camera(const Camera& a, const Camera& b) {
-  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.yfov == b.yfov;
-}
 
 // Frame times, as running means: for the Stats panel, the exit line, and the solver's budget
 // (what the frame leaves after drawing, input and the panels).
@@ -286,7 +283,7 @@ int run_view(const ViewOptions& options) {
       if (ui.false_color && ui.selected_snapshot < 0) display = DisplaySettings{};  // as drawn
       const auto now = std::chrono::steady_clock::now();
       const bool view_changed =
-          picture_stale || !same_camera(camera, drawn.camera) || width != drawn.width ||
+          picture_stale || !same_view(camera, drawn.camera) || width != drawn.width ||
           height != drawn.height || display.exposure_ev != drawn.display.exposure_ev ||
           display.tone_map != drawn.display.tone_map || ui.edges != drawn.edges;
       const bool colors_due =

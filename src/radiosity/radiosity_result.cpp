@@ -83,10 +83,9 @@ void add_edges(const RadiosityMesh& mesh, DisplayMesh* d) {
   }
 }
 
-// An element's triangles. With hanging vertices on its edges (adaptive meshing), a fan from the
-// first of them over the whole outline, so that every sub-edge its finer neighbours have is an
-// edge here too: no T-junction for the rasteriser to crack.
-void add_triangles(const Element& e, std::vector<glm::uvec3>* triangles) {
+}  // namespace
+
+void element_triangles(const Element& e, std::vector<glm::uvec3>* triangles) {
   std::uint32_t outline[8];
   int n = 0, first_hanging = -1;
   for (int v = 0; v < e.vertex_count; ++v) {
@@ -111,7 +110,12 @@ void add_triangles(const Element& e, std::vector<glm::uvec3>* triangles) {
   }
 }
 
-}  // namespace
+std::vector<glm::vec3> vertex_radiance(const RadiosityMesh& mesh,
+                                       const std::vector<glm::dvec3>& element_radiosity) {
+  std::vector<glm::vec3> v = vertex_radiosity(mesh, element_radiosity);
+  for (glm::vec3& c : v) c /= std::numbers::pi_v<float>;  // exitance → radiance
+  return v;
+}
 
 DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
                                    const std::vector<glm::dvec3>& element_radiosity) {
@@ -126,7 +130,7 @@ DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
   for (bool covered : {true, false}) {
     for (const Element& e : mesh.elements) {
       if (e.covered != covered) continue;
-      add_triangles(e, &d.triangles);
+      element_triangles(e, &d.triangles);
     }
     if (covered) d.recessed_triangles = d.triangles.size();
   }
@@ -135,9 +139,8 @@ DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
     n = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
   }
   add_edges(mesh, &d);
-  d.colors = vertex_radiosity(mesh, element_radiosity);
-  for (glm::vec3& c : d.colors) c /= std::numbers::pi_v<float>;  // exitance → radiance
-  d.emission.assign(mesh.positions.size(), glm::vec3(0.0f));     // already inside B
+  d.colors = vertex_radiance(mesh, element_radiosity);
+  d.emission.assign(mesh.positions.size(), glm::vec3(0.0f));  // already inside B
   return d;
 }
 

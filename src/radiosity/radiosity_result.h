@@ -23,6 +23,15 @@ std::vector<glm::dvec3> shown_radiosity(const RadiosityMesh& mesh, const SolverS
 std::vector<glm::vec3> vertex_radiosity(const RadiosityMesh& mesh,
                                         const std::vector<glm::dvec3>& element_radiosity);
 
+// The same, as radiance (B/π): what the renderer and the ray tracer's field show.
+std::vector<glm::vec3> vertex_radiance(const RadiosityMesh& mesh,
+                                       const std::vector<glm::dvec3>& element_radiosity);
+
+// An element's triangles, appended. With hanging vertices on its edges (adaptive meshing), a
+// fan over its whole outline, so that every sub-edge of its finer neighbours is an edge here
+// too: no T-junction for the rasteriser (or the ray tracer's field) to crack.
+void element_triangles(const Element& element, std::vector<glm::uvec3>* triangles);
+
 // The mesh for the renderer: per-vertex radiance B/π, Gouraud-interpolated.
 DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
                                    const std::vector<glm::dvec3>& element_radiosity);

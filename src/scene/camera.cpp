@@ -49,4 +49,8 @@ const Camera* find_camera(const Scene& scene, const std::string& name) {
   return nullptr;
 }
 
+bool same_view(const Camera& a, const Camera& b) {
+  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.yfov == b.yfov;
+}
+
 }  // namespace radlab

@@ -20,6 +20,9 @@ glm::mat4 projection_matrix(const Camera& camera, float aspect, const Bounds& bo
 // A camera in front of the scene (on its +Z side, a little above) that shows all of it.
 Camera framing_camera(const Bounds& bounds, float yfov);
 
+// Whether two cameras show the same view (what a cached picture depends on).
+bool same_view(const Camera& a, const Camera& b);
+
 // The scene's first glTF camera, else a framing camera.
 Camera default_camera(const Scene& scene);
 
