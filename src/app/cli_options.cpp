@@ -105,6 +105,7 @@ struct RadiosityStrings {
   std::optional<double> tolerance, time_limit;
   bool adaptive = false;
   std::optional<float> adaptive_threshold;
+  std::optional<int> vertex_gather;
   std::optional<long long> max_elements;
   std::optional<double> max_matrix_gib;
 };
@@ -136,6 +137,9 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
   app->add_option("--adaptive-threshold", s->adaptive_threshold,
                   "With --adaptive: split where an element's vertices differ from it by more "
                   "than this share of its brightness (default 0.15)");
+  app->add_option("--vertex-gather", s->vertex_gather,
+                  "Vertex values by final gathering, N rays a vertex, with exact direct light, "
+                  "instead of averaging the elements (render, solve --export; default 0: off)");
   app->add_option("--max-elements", s->max_elements,
                   "Refuse to mesh into more than N elements (default 4000000)");
   app->add_option(
@@ -231,6 +235,11 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
       return "--adaptive-threshold must be > 0";
     o->refinement.threshold = *s.adaptive_threshold;
   }
+  if (s.vertex_gather) {
+    if (*s.vertex_gather < 0 || *s.vertex_gather > 65536)
+      return "--vertex-gather must be between 0 and 65536";
+    o->vertex_gather_rays = *s.vertex_gather;
+  }
   // Jacobi and Gauss–Seidel never finish by themselves: a zero tolerance needs another stop.
   const bool gathering =
       o->solver.method == SolverMethod::jacobi || o->solver.method == SolverMethod::gauss_seidel;
@@ -244,7 +253,7 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
 // Raw strings for the ray-tracing options (render --mode raytrace|pathtrace).
 struct TraceStrings {
   std::string diffuse;
-  std::optional<int> spp, max_depth, light_samples;
+  std::optional<int> spp, max_depth, light_samples, gather_rays;
   std::optional<float> min_weight;
   std::optional<std::uint32_t> seed;
 };
@@ -256,9 +265,12 @@ void add_trace(CLI::App* app, TraceStrings* s) {
   app->add_option("--min-weight", s->min_weight, "raytrace: weight below which a ray stops (0.01)");
   app->add_option("--diffuse", s->diffuse,
                   "raytrace: radiosity (default; direct by shadow rays + indirect radiosity), "
-                  "gouraud (the radiosity solution) or direct (no solve)");
+                  "gouraud (the radiosity solution), direct (no solve) or gather (direct by "
+                  "shadow rays + a final gather of the radiosity solution)");
   app->add_option("--light-samples", s->light_samples,
                   "raytrace: stratified shadow samples per emitting triangle (default 4)");
+  app->add_option("--gather-rays", s->gather_rays,
+                  "raytrace --diffuse gather: final-gather rays per camera sample (default 1)");
   app->add_option("--seed", s->seed, "raytrace/pathtrace: random seed (default 0)");
 }
 
@@ -279,11 +291,16 @@ std::string finish_trace(const TraceStrings& s, RenderMode mode, TraceParams* t)
     t->min_weight = *s.min_weight;
   }
   if (!s.diffuse.empty() && !parse_diffuse_mode(s.diffuse, &t->diffuse))
-    return "--diffuse must be radiosity, gouraud or direct";
+    return "--diffuse must be radiosity, gouraud, direct or gather";
   if (s.light_samples) {
     if (*s.light_samples < 1 || *s.light_samples > 4096)
       return "--light-samples must be between 1 and 4096";
     t->light_samples = *s.light_samples;
+  }
+  if (s.gather_rays) {
+    if (*s.gather_rays < 1 || *s.gather_rays > 4096)
+      return "--gather-rays must be between 1 and 4096";
+    t->gather_rays = *s.gather_rays;
   }
   if (s.seed) t->seed = *s.seed;
   return "";

@@ -48,6 +48,8 @@ struct RadiosityOptions {
   std::size_t max_elements = 4'000'000;                     // about 1 GB of mesh
   bool adaptive = false;  // solve, refine where the radiosity varies, solve again
   RefinementParams refinement;
+  // Final gathering at the vertices for display (app/radiosity_field.h): rays a vertex; 0 off.
+  int vertex_gather_rays = 0;
 };
 
 const char* form_factor_method_name(FormFactorMethod method);

@@ -1,5 +1,9 @@
 #include "app/radiosity_field.h"
 
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
 #include "radiosity/radiosity_result.h"
 
 namespace radlab {
@@ -12,8 +16,63 @@ DiffuseField radiosity_field(const RadiosityMesh& mesh,
   for (const Element& e : mesh.elements) {
     element_triangles(e, &field.triangles);
     field.triangle_surface.resize(field.triangles.size(), e.surface);
+    const glm::vec3 radiance =  // exitance → radiance
+        glm::vec3(element_radiosity[&e - mesh.elements.data()]) * std::numbers::inv_pi_v<float>;
+    field.triangle_radiance.resize(field.triangles.size(), radiance);
   }
   return field;
+}
+
+GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
+                                 const std::vector<glm::dvec3>& shown,
+                                 const std::vector<glm::dvec3>& indirect,
+                                 const VertexGatherParams& params) {
+  GatheredVertices out;
+  out.total = vertex_radiance(mesh, shown);
+  out.indirect = vertex_radiance(mesh, indirect);
+
+  // Step 1: a gather point per vertex that has an uncovered element: the area-weighted
+  // normal, and the position moved 1 % of the way towards the elements' centres.
+  const std::size_t n = mesh.positions.size();
+  std::vector<glm::vec3> normal(n, glm::vec3(0.0f)), centre(n, glm::vec3(0.0f));
+  std::vector<float> weight(n, 0.0f);
+  std::vector<int> surface(n, -1);
+  for (const Element& e : mesh.elements) {
+    if (e.covered) continue;
+    for (int v = 0; v < e.vertex_count; ++v) {
+      const std::uint32_t i = e.vertices[v];
+      normal[i] += e.area * e.normal;
+      centre[i] += e.area * e.center;
+      weight[i] += e.area;
+      surface[i] = e.surface;
+    }
+  }
+  std::vector<GatherPoint> points;
+  std::vector<std::uint32_t> vertex_of_point;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float len = glm::length(normal[i]);
+    if (!(weight[i] > 0.0f) || !(len > 0.0f)) continue;
+    GatherPoint g;
+    g.normal = normal[i] / len;
+    g.position = mesh.positions[i] + 0.01f * (centre[i] / weight[i] - mesh.positions[i]);
+    g.surface = surface[i];
+    points.push_back(g);
+    vertex_of_point.push_back(static_cast<std::uint32_t>(i));
+  }
+
+  // Step 2: gather over the indirect field, element values unsmoothed.
+  const TraceScene trace_scene(scene, radiosity_field(mesh, indirect));
+  const std::vector<GatheredRadiance> gathered = gather_at_points(trace_scene, points, params);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (gathered[k].enclosed) continue;
+    const std::uint32_t i = vertex_of_point[k];
+    const glm::vec3 emission =
+        glm::vec3(mesh.surface_emission[points[k].surface]) * std::numbers::inv_pi_v<float>;
+    out.total[i] = emission + gathered[k].direct + gathered[k].indirect;
+    out.indirect[i] = gathered[k].indirect;
+    ++out.gathered;
+  }
+  return out;
 }
 
 }  // namespace radlab

@@ -6,6 +6,8 @@
 
 #include "radiosity/radiosity_mesh.h"
 #include "raytrace/diffuse_field.h"
+#include "raytrace/vertex_gather.h"
+#include "scene/scene.h"
 
 namespace radlab {
 
@@ -15,5 +17,21 @@ namespace radlab {
 // split, where the tracer adds the direct part itself.
 DiffuseField radiosity_field(const RadiosityMesh& mesh,
                              const std::vector<glm::dvec3>& element_radiosity);
+
+// Vertex radiances by final gathering (raytrace/vertex_gather.h) instead of averaging the
+// elements around each vertex: point values, with exact direct light, that Gouraud shading
+// interpolates far more faithfully. Vertices under or inside geometry, or with no uncovered
+// element, keep the element average.
+struct GatheredVertices {
+  std::vector<glm::vec3> total;     // per mesh position: E/π + direct + indirect (Gouraud)
+  std::vector<glm::vec3> indirect;  // per mesh position: the indirect part (two-pass field)
+  std::size_t gathered = 0;         // positions that took the gathered value
+};
+
+// `shown` and `indirect` are per element, as shown_radiosity and indirect_radiosity give them.
+GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
+                                 const std::vector<glm::dvec3>& shown,
+                                 const std::vector<glm::dvec3>& indirect,
+                                 const VertexGatherParams& params);
 
 }  // namespace radlab

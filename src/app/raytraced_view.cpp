@@ -39,7 +39,7 @@ void RaytracedView::build(DiffuseField field) {
 void RaytracedView::take_solution(ProgressiveSession& session) {
   if (params_.diffuse != DiffuseMode::direct) {
     std::vector<glm::dvec3> radiosity = session.shown_radiosity();
-    if (params_.diffuse == DiffuseMode::radiosity) {
+    if (params_.diffuse == DiffuseMode::radiosity || params_.diffuse == DiffuseMode::gather) {
       radiosity =
           indirect_radiosity(session.mesh(), session.state(), radiosity, session.form_factors());
     }

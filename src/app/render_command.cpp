@@ -72,19 +72,39 @@ int compare_with_reference(const RenderOptions& options, const Image8& image) {
 // The radiosity solution as the ray tracer's diffuse field: per-vertex radiance (exitance / π)
 // over the radiosity mesh, each triangle tagged with its scene surface. `indirect`: only what
 // arrived beyond the emitters' and lights' first shot (the tracer adds that part itself).
+// The solution's indirect part per element (the two-pass split), with form factors of its own.
+std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOptions& options,
+                                         const RadiosityOutcome& solved) {
+  const std::unique_ptr<RayQueries> rays = build_embree_ray_queries(scene);
+  const std::unique_ptr<GlContext> context = context_for_form_factors(options);
+  const std::unique_ptr<FormFactors> form_factors =
+      make_form_factors(solved.mesh, *rays, options, scene_bounds(scene).radius());
+  return indirect_radiosity(solved.mesh, solved.state, solved.shown, *form_factors);
+}
+
+// --vertex-gather: the solution's vertex values by final gathering.
+GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& options,
+                                   const RadiosityOutcome& solved) {
+  VertexGatherParams params;
+  params.gather_rays = options.vertex_gather_rays;
+  GatheredVertices g = gather_vertices(scene, solved.mesh, solved.shown,
+                                       element_indirect(scene, options, solved), params);
+  std::printf("vertex gather: %zu of %zu vertices, %d rays each\n", g.gathered,
+              solved.mesh.positions.size(), params.gather_rays);
+  return g;
+}
+
 DiffuseField diffuse_field(const Scene& scene, const RadiosityOptions& options,
                            std::chrono::steady_clock::time_point started, bool indirect) {
   const RadiosityOutcome solved = solve_radiosity(scene, options, started);
-  std::vector<glm::dvec3> element_radiosity = solved.shown;
-  if (indirect) {
-    const std::unique_ptr<RayQueries> rays = build_embree_ray_queries(scene);
-    const std::unique_ptr<GlContext> context = context_for_form_factors(options);
-    const std::unique_ptr<FormFactors> form_factors =
-        make_form_factors(solved.mesh, *rays, options, scene_bounds(scene).radius());
-    element_radiosity =
-        indirect_radiosity(solved.mesh, solved.state, element_radiosity, *form_factors);
+  if (options.vertex_gather_rays > 0) {
+    GatheredVertices g = gathered_vertices(scene, options, solved);
+    DiffuseField field = radiosity_field(solved.mesh, solved.shown);
+    field.vertex_radiance = indirect ? std::move(g.indirect) : std::move(g.total);
+    return field;
   }
-  return radiosity_field(solved.mesh, element_radiosity);
+  if (!indirect) return radiosity_field(solved.mesh, solved.shown);
+  return radiosity_field(solved.mesh, element_indirect(scene, options, solved));
 }
 
 // `spp` passes averaged, as render_image() makes them, but with --time-limit no pass starts
@@ -113,8 +133,9 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
   DiffuseField field;
   const bool whitted = options.mode == RenderMode::raytrace;
   if (whitted && params.diffuse != DiffuseMode::direct) {
-    field =
-        diffuse_field(scene, options.radiosity, started, params.diffuse == DiffuseMode::radiosity);
+    field = diffuse_field(
+        scene, options.radiosity, started,
+        params.diffuse == DiffuseMode::radiosity || params.diffuse == DiffuseMode::gather);
   }
   const auto traced = std::chrono::steady_clock::now();
   const TraceScene trace_scene(scene, std::move(field));
@@ -209,6 +230,8 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
   } else {
     const RadiosityOutcome solved = solve_radiosity(scene, options.radiosity, started);
     mesh = radiosity_display_mesh(solved.mesh, solved.shown);
+    if (options.radiosity.vertex_gather_rays > 0)
+      mesh.colors = gathered_vertices(scene, options.radiosity, solved).total;
   }
 
   HeadlessRenderer renderer;

@@ -1,5 +1,6 @@
 #include "radiosity/form_factors.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -99,12 +100,16 @@ class RaycastFormFactors final : public AnalyticFormFactors {
 
   // Stratified samples over the patch: a side × side grid in its parametrisation (bilinear for
   // quads, the square folded onto the triangle for triangles), jittered within each cell.
+  // Each visible sample counts with the form factor's integrand cos θ cos θ' / r², the share
+  // it stands for: unweighted, the part of a patch behind the element's plane (which the
+  // analytic factor has already clipped away) would count as shadow, and a box's faces would
+  // lose the light of every wall their plane cuts.
   double visible_fraction(const Element& e, const Patch& p) const {
     const float offset = params_.scene_radius * 1e-5f;
     const glm::vec3 origin = e.center + offset * e.normal;
     SplitMix rng{(static_cast<std::uint64_t>(&p - mesh_.patches.data()) << 32) ^
                  static_cast<std::uint64_t>(&e - mesh_.elements.data())};
-    int visible = 0;
+    double weight = 0.0, visible = 0.0;
     const int n = side_ * side_;
     for (int s = 0; s < n; ++s) {
       const float u = (s % side_ + rng.next()) / side_;
@@ -118,11 +123,18 @@ class RaycastFormFactors final : public AnalyticFormFactors {
         const float a = fold ? 1.0f - u : u, b = fold ? 1.0f - v : v;
         target = c[0] + a * (c[1] - c[0]) + b * (c[2] - c[0]);
       }
+      const glm::vec3 d = target - e.center;
+      const float r2 = glm::dot(d, d);
+      const float f = std::max(0.0f, glm::dot(d, e.normal)) *
+                      std::max(0.0f, -glm::dot(d, p.normal)) / (r2 * r2);
+      if (!(f > 0.0f)) continue;
+      weight += f;
       target += offset * p.normal;
       // Stop just short of the target: the patch's own surface is not an occluder.
-      if (!rays_.occluded(origin, target - origin, 0.0f, 0.9999f)) ++visible;
+      if (!rays_.occluded(origin, target - origin, 0.0f, 0.9999f)) visible += f;
     }
-    return static_cast<double>(visible) / n;
+    // No sample in front (a sliver the grid missed): trust the analytic factor.
+    return weight > 0.0 ? visible / weight : 1.0;
   }
 
   const RayQueries& rays_;

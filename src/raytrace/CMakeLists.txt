@@ -10,6 +10,7 @@ add_library(radlab_raytrace
   tile_renderer.cpp
   trace_params.cpp
   trace_scene.cpp
+  vertex_gather.cpp
   whitted_tracer.cpp
 )
 target_link_libraries(radlab_raytrace PUBLIC radlab_scene PRIVATE embree TBB::tbb)

@@ -15,6 +15,10 @@ struct DiffuseField {
   std::vector<glm::uvec3> triangles;
   std::vector<int> triangle_surface;       // per triangle: index into Scene::surfaces
   std::vector<glm::vec3> vertex_radiance;  // per position
+  // Optional, per triangle: the radiance of the element it belongs to, unsmoothed. A final
+  // gather reads this piecewise-constant solution, which is what the radiosity system solved
+  // for and keeps its energy; the vertex averages shift light across corners and edges.
+  std::vector<glm::vec3> triangle_radiance;
 
   bool empty() const { return triangles.empty(); }
 };

@@ -11,24 +11,6 @@
 #include "raytrace/optics.h"
 
 namespace radlab {
-namespace {
-
-// A cosine-weighted direction about n (Malley's method: a uniform disk point lifted up).
-glm::vec3 cosine_direction(const glm::vec3& n, Sampler& sampler) {
-  const float r = std::sqrt(sampler.uniform());
-  const float phi = 2.0f * std::numbers::pi_v<float> * sampler.uniform();
-  const float x = r * std::cos(phi), y = r * std::sin(phi);
-  const float z = std::sqrt(std::max(0.0f, 1.0f - x * x - y * y));
-  // Duff et al. 2017: an orthonormal basis without a branch on the pole.
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float b = n.x * n.y * a;
-  const glm::vec3 t(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
-  const glm::vec3 bt(b, sign + n.y * n.y * a, -n.y);
-  return glm::normalize(x * t + y * bt + z * n);
-}
-
-}  // namespace
 
 PathTracer::PathTracer(const TraceScene& scene, const TraceParams& params)
     : scene_(scene), params_(params) {}
@@ -78,7 +60,9 @@ glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& 
       counts->shadow += static_cast<std::uint64_t>(shadow_rays);
       l += throughput * r.diffuse * e * (std::numbers::inv_pi_v<float> / p);
       throughput *= r.diffuse / p;
-      direction = cosine_direction(point.normal, sampler);
+      const float u1 = sampler.uniform();  // named: argument order is unspecified
+      const float u2 = sampler.uniform();
+      direction = cosine_direction(point.normal, u1, u2);
       if (glm::dot(direction, point.offset_normal) <= 0.0f) break;  // under a bent normal
       origin = hit.position + scene_.epsilon() * point.offset_normal;
       bounce_pdf = glm::dot(direction, point.normal) * std::numbers::inv_pi_v<float>;

@@ -10,6 +10,8 @@ const char* diffuse_mode_name(DiffuseMode mode) {
       return "gouraud";
     case DiffuseMode::direct:
       return "direct";
+    case DiffuseMode::gather:
+      return "gather";
   }
   return "?";
 }
@@ -21,6 +23,8 @@ bool parse_diffuse_mode(const std::string& text, DiffuseMode* mode) {
     *mode = DiffuseMode::gouraud;
   else if (text == "direct")
     *mode = DiffuseMode::direct;
+  else if (text == "gather")
+    *mode = DiffuseMode::gather;
   else
     return false;
   return true;

@@ -298,7 +298,7 @@ bool TraceScene::occluded(const glm::vec3& origin, const glm::vec3& direction, f
 
 bool TraceScene::has_field() const { return !embree_->field.empty(); }
 
-glm::vec3 TraceScene::field_radiance(const TraceHit& hit) const {
+glm::vec3 TraceScene::field_radiance(const TraceHit& hit, bool constant) const {
   const Embree& e = *embree_;
   if (hit.surface < 0 || !e.field_scenes[hit.surface]) return glm::vec3(0.0f);
   RTCScene field_scene = e.field_scenes[hit.surface];
@@ -329,7 +329,9 @@ glm::vec3 TraceScene::field_radiance(const TraceHit& hit) const {
     query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(field_scene, &context, &query);
     if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-    const glm::uvec3 tri = e.field.triangles[e.field_triangles[hit.surface][query.hit.primID]];
+    const unsigned t = e.field_triangles[hit.surface][query.hit.primID];
+    if (constant && !e.field.triangle_radiance.empty()) return e.field.triangle_radiance[t];
+    const glm::uvec3 tri = e.field.triangles[t];
     const float u = query.hit.u, v = query.hit.v;
     return (1.0f - u - v) * e.field.vertex_radiance[tri.x] + u * e.field.vertex_radiance[tri.y] +
            v * e.field.vertex_radiance[tri.z];

@@ -56,7 +56,9 @@ class TraceScene {
 
   bool has_field() const;
   // The field's radiance at a hit, on the hit's own surface; 0 without a field or off it.
-  glm::vec3 field_radiance(const TraceHit& hit) const;
+  // `constant`: the field triangle's own value (DiffuseField::triangle_radiance, where the
+  // field has it) instead of the interpolation.
+  glm::vec3 field_radiance(const TraceHit& hit, bool constant = false) const;
 
   const std::vector<EmitterTriangle>& emitters() const { return emitters_; }
   // The emitters grouped into planar area lights, for the Whitted tracer's direct light.

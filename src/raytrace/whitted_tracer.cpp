@@ -1,5 +1,7 @@
 #include "raytrace/whitted_tracer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numbers>
 
@@ -37,6 +39,41 @@ glm::vec3 WhittedTracer::radiance_from_hit(const glm::vec3& origin, const glm::v
   return hit ? shade(*hit, direction, 1.0f, 0, sampler, counts) : glm::vec3(0.0f);
 }
 
+glm::vec3 WhittedTracer::gathered_radiance(const ShadingPoint& point, Sampler& sampler,
+                                           RayCounts* counts) const {
+  // With cosine-weighted directions, ρ/π ∫ L cos θ dω is ρ times the mean incoming radiance;
+  // the caller multiplies by ρ. What arrives from a point y is what y reflects: its direct
+  // light, computed here with a shadow ray so that shadows are exact wherever the gather
+  // lands, plus the field's indirect radiance, which the mesh resolves well because indirect
+  // light varies slowly. Emission is left out: the shadow rays at `point` counted it.
+  const int k =
+      std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(params_.gather_rays)))));
+  const glm::vec3 origin = point.position + scene_.epsilon() * point.offset_normal;
+  glm::vec3 sum(0.0f);
+  for (int i = 0; i < k; ++i) {
+    for (int j = 0; j < k; ++j) {
+      const float u1 = (i + sampler.uniform()) / k;
+      const float u2 = (j + sampler.uniform()) / k;
+      const glm::vec3 w = cosine_direction(point.normal, u1, u2);
+      if (glm::dot(w, point.offset_normal) <= 0.0f) continue;  // under a bent normal
+      ++counts->secondary;
+      TraceHit hit;
+      if (!scene_.intersect(origin, w, std::numeric_limits<float>::infinity(), &hit)) continue;
+      const SurfaceResponse response = surface_response(scene_.material(hit.surface));
+      if (!(max_component(response.diffuse) > 0.0f)) continue;
+      bool front = false;
+      const ShadingPoint y = shading_point(hit, w, &front);
+      SurfaceResponse lambert = response;
+      lambert.phong_exponent = 0.0f;  // the diffuse part only: glossy paths are the tracer's
+      const DirectLight direct = whitted_direct_light(scene_, y, lambert, 1, sampler);
+      counts->shadow += static_cast<std::uint64_t>(direct.shadow_rays);
+      sum += response.diffuse * direct.irradiance * std::numbers::inv_pi_v<float> +
+             scene_.field_radiance(hit);
+    }
+  }
+  return sum / static_cast<float>(k * k);
+}
+
 glm::vec3 WhittedTracer::shade(const TraceHit& hit, const glm::vec3& direction, float weight,
                                int depth, Sampler& sampler, RayCounts* counts) const {
   const Material& material = scene_.material(hit.surface);
@@ -59,6 +96,8 @@ glm::vec3 WhittedTracer::shade(const TraceHit& hit, const glm::vec3& direction, 
     l += response.diffuse * direct.irradiance * std::numbers::inv_pi_v<float> + direct.highlight;
     if (params_.diffuse == DiffuseMode::radiosity)
       l += scene_.field_radiance(hit);
+    else if (params_.diffuse == DiffuseMode::gather)
+      l += response.diffuse * gathered_radiance(point, sampler, counts);
     else
       l += response.diffuse * params_.ambient;
   }

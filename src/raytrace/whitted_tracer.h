@@ -1,5 +1,6 @@
 #pragma once
 
+#include "raytrace/direct_light.h"
 #include "raytrace/integrator.h"
 #include "raytrace/trace_params.h"
 #include "raytrace/trace_scene.h"
@@ -23,6 +24,8 @@ class WhittedTracer final : public Integrator {
  private:
   glm::vec3 trace(const glm::vec3& origin, const glm::vec3& direction, float weight, int depth,
                   Sampler& sampler, RayCounts* counts) const;
+  // DiffuseMode::gather: the mean radiance the field sends towards `point` (see TraceParams).
+  glm::vec3 gathered_radiance(const ShadingPoint& point, Sampler& sampler, RayCounts* counts) const;
   glm::vec3 shade(const TraceHit& hit, const glm::vec3& direction, float weight, int depth,
                   Sampler& sampler, RayCounts* counts) const;
 

@@ -1,0 +1,87 @@
+#include "raytrace/vertex_gather.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <glm/geometric.hpp>
+
+#include "raytrace/direct_light.h"
+#include "raytrace/optics.h"
+#include "raytrace/sampler.h"
+
+namespace radlab {
+namespace {
+
+// The radiance arriving from direction w: what the surface it hits reflects, less emission.
+// Returns false where the ray meets a back face.
+bool incoming_radiance(const TraceScene& scene, const glm::vec3& origin, const glm::vec3& w,
+                       Sampler& sampler, glm::vec3* radiance) {
+  *radiance = glm::vec3(0.0f);
+  TraceHit hit;
+  if (!scene.intersect(origin, w, std::numeric_limits<float>::infinity(), &hit)) return true;
+  bool front = false;
+  const ShadingPoint y = shading_point(hit, w, &front);
+  if (!front) return false;
+  SurfaceResponse lambert = surface_response(scene.material(hit.surface));
+  lambert.phong_exponent = 0.0f;
+  if (!(max_component(lambert.diffuse) > 0.0f)) return true;
+  const DirectLight direct = whitted_direct_light(scene, y, lambert, 1, sampler);
+  *radiance = lambert.diffuse * direct.irradiance * std::numbers::inv_pi_v<float> +
+              scene.field_radiance(hit, true);
+  return true;
+}
+
+GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
+                            const VertexGatherParams& params, std::uint32_t index) {
+  GatheredRadiance out;
+  const SurfaceResponse response = surface_response(scene.material(g.surface));
+  if (!(max_component(response.diffuse) > 0.0f)) return out;
+  Sampler sampler(params.seed, index, 0);
+  ShadingPoint p;
+  p.position = g.position;
+  p.normal = p.offset_normal = p.to_viewer = g.normal;
+  SurfaceResponse lambert = response;
+  lambert.phong_exponent = 0.0f;
+
+  // Step 1: the direct light, stratified over each area light.
+  const DirectLight direct = whitted_direct_light(scene, p, lambert, params.light_samples, sampler);
+  out.direct = response.diffuse * direct.irradiance * std::numbers::inv_pi_v<float>;
+
+  // Step 2: the gather, stratified over a k × k grid of the cosine-weighted hemisphere.
+  const int k =
+      std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(params.gather_rays)))));
+  const glm::vec3 origin = g.position + scene.epsilon() * g.normal;
+  glm::vec3 sum(0.0f);
+  int back_faces = 0;
+  for (int i = 0; i < k; ++i) {
+    for (int j = 0; j < k; ++j) {
+      const float u1 = (i + sampler.uniform()) / k;
+      const float u2 = (j + sampler.uniform()) / k;
+      glm::vec3 l;
+      if (!incoming_radiance(scene, origin, cosine_direction(g.normal, u1, u2), sampler, &l))
+        ++back_faces;
+      sum += l;
+    }
+  }
+  out.indirect = response.diffuse * sum / static_cast<float>(k * k);
+  out.enclosed = 2 * back_faces > k * k;
+  return out;
+}
+
+}  // namespace
+
+std::vector<GatheredRadiance> gather_at_points(const TraceScene& scene,
+                                               const std::vector<GatherPoint>& points,
+                                               const VertexGatherParams& params) {
+  std::vector<GatheredRadiance> out(points.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i)
+      out[i] = gather_one(scene, points[i], params, static_cast<std::uint32_t>(i));
+  });
+  return out;
+}
+
+}  // namespace radlab

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "raytrace/trace_scene.h"
+
+namespace radlab {
+
+// A point on a surface where the radiance is wanted: a mesh vertex, nudged a little into its
+// elements so that rays leaving it do not graze the neighbouring surfaces.
+struct GatherPoint {
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};  // the front of its surface
+  int surface = 0;
+};
+
+struct VertexGatherParams {
+  int gather_rays = 256;   // cosine-weighted rays per point, stratified
+  int light_samples = 64;  // stratified shadow samples per area light at the point
+  std::uint32_t seed = 0;
+};
+
+// What a point reflects, in radiance (W·m⁻²·sr⁻¹), split as the two-pass view needs it.
+struct GatheredRadiance {
+  glm::vec3 direct{0.0f};    // ρ/π × the irradiance from lights and emitters, shadows exact
+  glm::vec3 indirect{0.0f};  // ρ/π × the irradiance from everything else
+  // Most gather rays met back faces: the point lies under or inside other geometry (a floor
+  // vertex beneath a box), where a point value means nothing to the surface around it.
+  bool enclosed = false;
+};
+
+// Final gathering at points (Cohen & Wallace 1993, §9.3; Reichert 1992), where the radiosity
+// method only has element averages: the direct light by stratified shadow rays, and the
+// indirect light by cosine-weighted rays that add, where they land, that point's direct light
+// (one shadow ray) and the field's indirect radiance (the element's own value, which keeps
+// the solution's energy). `scene`'s field must hold the indirect radiance, with
+// DiffuseField::triangle_radiance. Parallel over points; deterministic for a seed.
+std::vector<GatheredRadiance> gather_at_points(const TraceScene& scene,
+                                               const std::vector<GatherPoint>& points,
+                                               const VertexGatherParams& params);
+
+}  // namespace radlab
