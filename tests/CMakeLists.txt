@@ -77,7 +77,8 @@ radlab_test(radiosity_test radiosity
   radiosity/patch_gauss_seidel_test.cpp
   radiosity/polygon_form_factor_test.cpp
   radiosity/punctual_lights_test.cpp
-  radiosity/radiosity_mesh_test.cpp)
+  radiosity/radiosity_mesh_test.cpp
+  radiosity/raycast_form_factors_test.cpp)
 target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)
 
 radlab_test(raytrace_test raytrace
@@ -85,6 +86,7 @@ radlab_test(raytrace_test raytrace
   raytrace/optics_test.cpp
   raytrace/path_tracer_test.cpp
   raytrace/trace_scene_test.cpp
+  raytrace/vertex_gather_test.cpp
   raytrace/whitted_tracer_test.cpp)
 target_link_libraries(raytrace_test PRIVATE radlab_raytrace)
 

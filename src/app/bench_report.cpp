@@ -50,20 +50,23 @@ std::string bench_results_csv(const std::vector<BenchPoint>& points) {
   std::string csv =
       "scene,config,family,kind,method,form_factors,hemicube_resolution,overshooting,patch_size,"
       "elements_per_patch,elements,steps,tolerance,spp,seconds,solve_seconds,image_seconds,"
-      "memory_bytes,display_error,unclamped_error,surface_error\n";
+      "memory_bytes,display_error,unclamped_error,surface_error,vertex_gather_rays,shadow_rays,"
+      "diffuse\n";
   for (const BenchPoint& p : points) {
     const RadiosityOptions& o = p.radiosity;
     char row[1024];
     std::snprintf(
         row, sizeof row,
-        "%s,%s,%s,%s,%s,%s,%d,%d,%.6g,%d,%zu,%d,%.6g,%d,%.4f,%.4f,%.4f,%zu,%s,%s,%s\n",
+        "%s,%s,%s,%s,%s,%s,%d,%d,%.6g,%d,%zu,%d,%.6g,%d,%.4f,%.4f,%.4f,%zu,%s,%s,%s,%d,%d,%s\n",
         p.scene.c_str(), p.config.c_str(), p.family.c_str(), bench_kind_name(p.kind),
         p.kind == BenchKind::pathtrace ? "" : solver_method_name(o.solver.method),
         p.kind == BenchKind::pathtrace ? "" : form_factor_method_name(o.form_factors),
         o.hemicube_resolution, o.solver.overshooting ? 1 : 0, o.meshing.patch_size,
         o.meshing.elements_per_patch, p.elements, p.steps, p.tolerance, p.spp, p.seconds,
         p.solve_seconds, p.image_seconds, p.memory_bytes, number(p.display_error, "%.6f").c_str(),
-        number(p.unclamped_error, "%.6f").c_str(), number(p.surface_error, "%.6g").c_str());
+        number(p.unclamped_error, "%.6f").c_str(), number(p.surface_error, "%.6g").c_str(),
+        o.vertex_gather_rays, o.shadow_rays,
+        p.kind == BenchKind::two_pass ? diffuse_mode_name(p.trace_diffuse) : "");
     csv += row;
   }
   return csv;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include "app/radiosity_field.h"
 #include "app/radiosity_pipeline.h"
@@ -30,8 +31,8 @@ double seconds_since(Clock::time_point t) {
 // box-filtered down, as the reference's pixels are box-filtered. Fewer samples quantise the
 // coverage of the light's edge pixels (radiance 18 against 0.2, so a few percent of coverage
 // decides whether the clamped pixel reads 1 or 0.2): at 4 × 4 those pixels alone made 90 % of
-// the Cornell box's squared error. The time counted is that of an ordinary render at the
-// output size, what a user's image costs; the supersampled one is the measurement's own.
+// the Cornell box's squared error. The time counted is that of this supersampled render, the
+// image whose error is measured (`render --supersample 16` makes the same one).
 constexpr int kSupersample = 16;
 
 std::size_t memory_bytes(const RadiosityMesh& mesh, SolverMethod method) {
@@ -71,6 +72,7 @@ BenchPoint point_for(const std::string& path, const BenchConfig& config) {
   p.family = config.family;
   p.kind = config.kind;
   p.radiosity = config.radiosity;
+  p.trace_diffuse = config.trace.diffuse;
   return p;
 }
 
@@ -171,29 +173,41 @@ std::vector<BenchPoint> run_bench_config(const std::string& path, const BenchCon
     const auto image_start = Clock::now();
     const std::vector<glm::dvec3> shown =
         shown_radiosity(mesh, solver->state(), config.radiosity.ambient);
+    // Step 3: with --vertex-gather, the vertex values by final gathering (view-independent:
+    // the solve's share of the time).
+    std::optional<GatheredVertices> gathered;
+    if (config.radiosity.vertex_gather_rays > 0) {
+      VertexGatherParams params;
+      params.gather_rays = config.radiosity.vertex_gather_rays;
+      gathered =
+          gather_vertices(scene, mesh, shown,
+                          indirect_radiosity(mesh, solver->state(), shown, *form_factors), params);
+      p.solve_seconds += seconds_since(image_start);
+    }
+    const auto view_start = Clock::now();
     if (config.kind == BenchKind::radiosity) {
-      // Step 3a: the Gouraud view, as `radlab render` draws it.
-      const DisplayMesh display = radiosity_display_mesh(mesh, shown);
-      renderer.render(display, camera, scene_bounds(scene), size, size, ShadingSettings{},
-                      DisplaySettings{});
-      p.image_seconds = seconds_since(image_start);
+      // Step 4a: the Gouraud view, as `radlab render --supersample 16` draws it.
+      DisplayMesh display = radiosity_display_mesh(mesh, shown);
+      if (gathered) display.colors = gathered->total;
+      const int n = truth.reference.pixels.empty() ? 1 : kSupersample;
+      const RenderedFrame frame = renderer.render(display, camera, scene_bounds(scene), size * n,
+                                                  size * n, ShadingSettings{}, DisplaySettings{});
+      const Image image = n > 1 ? box_downsample(frame.radiance, n) : frame.radiance;
+      p.image_seconds = seconds_since(view_start);
       p.seconds = p.solve_seconds + p.image_seconds;
-      if (!truth.reference.pixels.empty()) {
-        const RenderedFrame frame =
-            renderer.render(display, camera, scene_bounds(scene), size * kSupersample,
-                            size * kSupersample, ShadingSettings{}, DisplaySettings{});
-        measure_image(box_downsample(frame.radiance, kSupersample), truth, &p);
-      }
+      measure_image(image, truth, &p);
       if (truth.has_analytic) p.surface_error = surface_error(scene, mesh, shown);
       points.push_back(p);
     } else {
-      // Step 3b: the two-pass view: shadow rays for the direct light, the solution's
-      // indirect part at the hits.
+      // Step 4b: the two-pass view: shadow rays for the direct light, the solution's
+      // indirect part at the hits (gathered at the vertices, or read at the end of final-gather
+      // rays).
       const std::vector<glm::dvec3> indirect =
           indirect_radiosity(mesh, solver->state(), shown, *form_factors);
-      const TraceScene trace_scene(scene, radiosity_field(mesh, indirect));
-      const double field_seconds = seconds_since(image_start);
-      p.solve_seconds += field_seconds;
+      DiffuseField field = radiosity_field(mesh, indirect);
+      if (gathered) field.vertex_radiance = gathered->indirect;
+      const TraceScene trace_scene(scene, std::move(field));
+      p.solve_seconds += seconds_since(view_start);
       trace_points(trace_scene, camera, config, size, p.solve_seconds, start, time_cap, truth, p,
                    &points);
     }
@@ -266,6 +280,26 @@ std::vector<BenchConfig> bench_grid(const Scene& scene, const BenchTruth& truth,
     adaptive.name += " adaptive";
     grid.push_back(adaptive);
   }
+  // Final gathering at the vertices: the radiosity solution only needs to be good enough to
+  // light what the gather rays land on, so few shadow rays and a loose tolerance, and
+  // elements finer than patches (the gather's point values are what Gouraud interpolates).
+  auto gathered = [&](const std::string& family, float patch_scale, int k) {
+    BenchConfig c = radiosity(family, SolverMethod::southwell, FormFactorMethod::raycast, 256,
+                              false, patch_scale);
+    c.radiosity.shadow_rays = 1;
+    c.radiosity.meshing.elements_per_patch = k;
+    c.radiosity.vertex_gather_rays = 256;
+    c.tolerances = quick ? std::vector<double>{0.1} : std::vector<double>{0.1, 0.05, 0.01};
+    c.name += " k" + std::to_string(k);
+    return c;
+  };
+  if (quick) {
+    grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, 2));
+  } else {
+    grid.push_back(gathered("southwell raycast vertex-gather", 2.0f, 8));
+    grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, 4));
+    grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, 8));
+  }
   // Image-space modes only where there is an image to compare with.
   if (truth.reference.pixels.empty()) return grid;
   for (float s : quick ? std::vector<float>{1.0f} : std::vector<float>{2.0f, 1.0f, 0.5f}) {
@@ -278,10 +312,29 @@ std::vector<BenchConfig> bench_grid(const Scene& scene, const BenchTruth& truth,
     c.trace.light_samples = 4;
     grid.push_back(c);
   }
+  if (!quick) {
+    // The two-pass view over the vertex-gathered indirect light, and the final gather per
+    // pixel (--diffuse gather), which needs no smooth field but pays in noise.
+    BenchConfig g = gathered("two-pass raycast vertex-gather", 1.0f, 4);
+    g.kind = BenchKind::two_pass;
+    g.tolerances = {0.05};
+    g.spp = {16, 64, 256};
+    g.trace.light_samples = 4;
+    grid.push_back(g);
+    BenchConfig f = radiosity("two-pass final-gather raycast", SolverMethod::southwell,
+                              FormFactorMethod::raycast, 256, false, 1.0f);
+    f.kind = BenchKind::two_pass;
+    f.tolerances = {0.01};
+    f.spp = {16, 64, 256};
+    f.trace.light_samples = 4;
+    f.trace.diffuse = DiffuseMode::gather;
+    f.trace.gather_rays = 4;
+    grid.push_back(f);
+  }
   BenchConfig path;
   path.kind = BenchKind::pathtrace;
   path.family = path.name = "pathtrace";
-  path.spp = quick ? std::vector<int>{4} : std::vector<int>{16, 64, 256, 1024};
+  path.spp = quick ? std::vector<int>{4} : std::vector<int>{16, 64, 256, 1024, 4096, 8192};
   path.trace.max_depth = 1 << 20;  // unbounded, as Mitsuba's reference; Russian roulette ends paths
   grid.push_back(path);
   return grid;

@@ -48,6 +48,8 @@ struct BenchPoint {
   int steps = 0;
   double tolerance = 0.0;  // the checkpoint reached (radiosity, two-pass)
   int spp = 0;
+  DiffuseMode trace_diffuse =
+      DiffuseMode::radiosity;    // two-pass: where its diffuse term comes from
   double seconds = 0.0;          // load → this image, everything included
   double image_seconds = 0.0;    // of which making the image from the solution (per view)
   double solve_seconds = 0.0;    // of which load, mesh and solve (view-independent)

@@ -1,10 +1,15 @@
 #include "app/radiosity_field.h"
 
+#include <cstdio>
+#include <memory>
 #include <numbers>
 
 #include <glm/geometric.hpp>
 
+#include "gl/gl_context.h"
+#include "radiosity/indirect_radiosity.h"
 #include "radiosity/radiosity_result.h"
+#include "raytrace/embree_ray_queries.h"
 
 namespace radlab {
 
@@ -73,6 +78,27 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
     ++out.gathered;
   }
   return out;
+}
+
+// The solution's indirect part per element (the two-pass split), with form factors of its own.
+std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOptions& options,
+                                         const RadiosityOutcome& solved) {
+  const std::unique_ptr<RayQueries> rays = build_embree_ray_queries(scene);
+  const std::unique_ptr<GlContext> context = context_for_form_factors(options);
+  const std::unique_ptr<FormFactors> form_factors =
+      make_form_factors(solved.mesh, *rays, options, scene_bounds(scene).radius());
+  return indirect_radiosity(solved.mesh, solved.state, solved.shown, *form_factors);
+}
+
+GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& options,
+                                   const RadiosityOutcome& solved) {
+  VertexGatherParams params;
+  params.gather_rays = options.vertex_gather_rays;
+  GatheredVertices g = gather_vertices(scene, solved.mesh, solved.shown,
+                                       element_indirect(scene, options, solved), params);
+  std::printf("vertex gather: %zu of %zu vertices, %d rays each\n", g.gathered,
+              solved.mesh.positions.size(), params.gather_rays);
+  return g;
 }
 
 }  // namespace radlab

@@ -4,6 +4,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "app/radiosity_pipeline.h"
 #include "radiosity/radiosity_mesh.h"
 #include "raytrace/diffuse_field.h"
 #include "raytrace/vertex_gather.h"
@@ -33,5 +34,14 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
                                  const std::vector<glm::dvec3>& shown,
                                  const std::vector<glm::dvec3>& indirect,
                                  const VertexGatherParams& params);
+
+// The solution's indirect part per element (the two-pass split), with form factors of its own.
+std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOptions& options,
+                                         const RadiosityOutcome& solved);
+
+// --vertex-gather for `render` and `solve --export`: gather_vertices with options'
+// vertex_gather_rays, over the solution's own indirect part; says how many vertices took it.
+GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& options,
+                                   const RadiosityOutcome& solved);
 
 }  // namespace radlab

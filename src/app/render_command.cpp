@@ -72,28 +72,6 @@ int compare_with_reference(const RenderOptions& options, const Image8& image) {
 // The radiosity solution as the ray tracer's diffuse field: per-vertex radiance (exitance / π)
 // over the radiosity mesh, each triangle tagged with its scene surface. `indirect`: only what
 // arrived beyond the emitters' and lights' first shot (the tracer adds that part itself).
-// The solution's indirect part per element (the two-pass split), with form factors of its own.
-std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOptions& options,
-                                         const RadiosityOutcome& solved) {
-  const std::unique_ptr<RayQueries> rays = build_embree_ray_queries(scene);
-  const std::unique_ptr<GlContext> context = context_for_form_factors(options);
-  const std::unique_ptr<FormFactors> form_factors =
-      make_form_factors(solved.mesh, *rays, options, scene_bounds(scene).radius());
-  return indirect_radiosity(solved.mesh, solved.state, solved.shown, *form_factors);
-}
-
-// --vertex-gather: the solution's vertex values by final gathering.
-GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& options,
-                                   const RadiosityOutcome& solved) {
-  VertexGatherParams params;
-  params.gather_rays = options.vertex_gather_rays;
-  GatheredVertices g = gather_vertices(scene, solved.mesh, solved.shown,
-                                       element_indirect(scene, options, solved), params);
-  std::printf("vertex gather: %zu of %zu vertices, %d rays each\n", g.gathered,
-              solved.mesh.positions.size(), params.gather_rays);
-  return g;
-}
-
 DiffuseField diffuse_field(const Scene& scene, const RadiosityOptions& options,
                            std::chrono::steady_clock::time_point started, bool indirect) {
   const RadiosityOutcome solved = solve_radiosity(scene, options, started);

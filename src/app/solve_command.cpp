@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/radiosity_field.h"
 #include "app/radiosity_pipeline.h"
 #include "app/scene_setup.h"
 #include "core/error.h"
@@ -88,7 +89,11 @@ int run_solve(const SolveOptions& options) {
   file << report.dump(1) << '\n';
   if (!file) throw Error(options.report, "write failed");
   if (!options.export_path.empty()) {
-    write_baked_gltf(options.export_path, baked_surfaces(scene, out.mesh, out.shown));
+    std::vector<glm::vec3> gathered;
+    if (options.radiosity.vertex_gather_rays > 0)
+      gathered = gathered_vertices(scene, options.radiosity, out).total;
+    write_baked_gltf(options.export_path, baked_surfaces(scene, out.mesh, out.shown,
+                                                         gathered.empty() ? nullptr : &gathered));
     std::printf("wrote %s\n", options.export_path.c_str());
   }
   std::printf("wrote %s (%s, %zu elements, %d iterations, unshot %.2g%s)\n", options.report.c_str(),

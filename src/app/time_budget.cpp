@@ -16,21 +16,33 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   const float patch = default_patch_size(scene);
   radiosity->form_factors = FormFactorMethod::raycast;
   radiosity->solver.method = SolverMethod::southwell;
-  radiosity->meshing.elements_per_patch = 2;
+  // From the bench's Pareto front (the Cornell box at 128², against Mitsuba): final gathering
+  // at the vertices beats every finer mesh, and it only needs a rough solution underneath
+  // (one shadow ray per form factor, a loose tolerance) to light what its rays land on.
+  radiosity->shadow_rays = 1;
+  radiosity->vertex_gather_rays = 256;
   std::string choice;
-  if (solve < 1.0) {
+  if (solve < 0.6) {
     radiosity->meshing.patch_size = 2.0f * patch;
-    radiosity->stop.tolerance = 0.01;
-    choice = "coarse patches, ray-cast, to 1 %";
+    radiosity->meshing.elements_per_patch = 4;
+    radiosity->stop.tolerance = 0.05;
+    radiosity->vertex_gather_rays = 64;
+    choice = "coarse patches, 4x4 elements each, to 5 %, vertex gather 64 rays";
+  } else if (solve < 2.0) {
+    radiosity->meshing.patch_size = patch;
+    radiosity->meshing.elements_per_patch = 4;
+    radiosity->stop.tolerance = 0.05;
+    choice = "default patches, 4x4 elements each, to 5 %, vertex gather 256 rays";
   } else if (solve < 8.0) {
     radiosity->meshing.patch_size = patch;
-    radiosity->stop.tolerance = 0.003;
-    choice = "default patches, ray-cast, to 0.3 %";
+    radiosity->meshing.elements_per_patch = 8;
+    radiosity->stop.tolerance = 0.01;
+    choice = "default patches, 8x8 elements each, to 1 %, vertex gather 256 rays";
   } else {
-    radiosity->meshing.patch_size = patch;
-    radiosity->adaptive = true;
-    radiosity->stop.tolerance = 0.001;
-    choice = "default patches, adaptive meshing, ray-cast, to 0.1 %";
+    radiosity->meshing.patch_size = 0.5f * patch;
+    radiosity->meshing.elements_per_patch = 6;
+    radiosity->stop.tolerance = 0.003;
+    choice = "fine patches, 6x6 elements each, to 0.3 %, vertex gather 256 rays";
   }
   if (traced) {
     // The solve's own stop: a third of S counted from the start, so the passes get the rest.

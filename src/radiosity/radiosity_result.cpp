@@ -145,8 +145,10 @@ DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
 }
 
 std::vector<BakedSurface> baked_surfaces(const Scene& scene, const RadiosityMesh& mesh,
-                                         const std::vector<glm::dvec3>& element_radiosity) {
-  const DisplayMesh display = radiosity_display_mesh(mesh, element_radiosity);
+                                         const std::vector<glm::dvec3>& element_radiosity,
+                                         const std::vector<glm::vec3>* vertex_radiance) {
+  DisplayMesh display = radiosity_display_mesh(mesh, element_radiosity);
+  if (vertex_radiance) display.colors = *vertex_radiance;
   std::vector<BakedSurface> baked(scene.surfaces.size());
   std::vector<std::int64_t> local(mesh.positions.size(), -1);  // vertex → index in its surface
   for (std::size_t s = 0; s < baked.size(); ++s) baked[s].name = scene.surfaces[s].name;

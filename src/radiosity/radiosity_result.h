@@ -38,8 +38,11 @@ DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
 
 // The solution split back into the scene's surfaces, for `solve --export`: per-vertex radiance
 // B/π, each surface with its own vertices.
+// `vertex_radiance`, where given, replaces the element averages (per mesh position, as
+// radiosity_display_mesh's colours).
 std::vector<BakedSurface> baked_surfaces(const Scene& scene, const RadiosityMesh& mesh,
-                                         const std::vector<glm::dvec3>& element_radiosity);
+                                         const std::vector<glm::dvec3>& element_radiosity,
+                                         const std::vector<glm::vec3>* vertex_radiance = nullptr);
 
 struct SurfaceRadiosity {
   std::string name;

@@ -3,6 +3,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -298,6 +300,31 @@ TEST(RenderTimeLimit, ChoosesAConfigurationOnlyWhenTheQualityIsLeftAlone) {
   EXPECT_EQ(longer.output.find("time limit"), std::string::npos) << longer.output;
 }
 
+// Final gathering at the vertices (--vertex-gather) replaces element averages by point values
+// with exact direct light: against Mitsuba's reference the Gouraud view's error falls a lot.
+TEST(RenderVertexGather, BringsTheGouraudViewCloserToTheReference) {
+  const auto dir = testing::fresh_output_dir();
+  const std::string plain = (dir / "plain.exr").string(),
+                    gathered = (dir / "gathered.exr").string();
+  const std::string common = "render " + kCornell +
+                             " --size 128x128 --supersample 8 --form-factors raycast"
+                             " --shadow-rays 1 --elements-per-patch 4 --tolerance 0.05 ";
+  ASSERT_EQ(run_radlab(common + "-o " + plain).exit_code, 0);
+  const CommandRun run = run_radlab(common + "--vertex-gather 64 -o " + gathered);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("vertex gather: "), std::string::npos) << run.output;
+  const Image reference =
+      read_linear_image(std::string(RADLAB_ASSETS_DIR) + "/cornell_box.ref-128.exr");
+  const double before = image_error(read_linear_image(plain), reference).display_relative_rmse;
+  const double after = image_error(read_linear_image(gathered), reference).display_relative_rmse;
+  EXPECT_LT(after, 0.7 * before) << before << " -> " << after;
+  EXPECT_EQ(run_radlab(common + "--vertex-gather -1 -o " + gathered).exit_code, 2);
+  EXPECT_EQ(run_radlab("render " + kCornell +
+                       " --mode raytrace --diffuse gather --gather-rays 0 -o " + gathered)
+                .exit_code,
+            2);
+}
+
 // --supersample N renders N × N samples a pixel and box-filters them: exactly the large render
 // averaged down.
 TEST(RenderSupersample, IsTheLargeRenderBoxFiltered) {
@@ -352,13 +379,23 @@ TEST(BenchCli, ErrorSuiteWritesResultsReportAndPlot) {
         "memory_bytes", "display_error", "unclamped_error", "surface_error"}) {
     EXPECT_NE(header.find(column), std::string::npos) << column;
   }
+  // Columns by name: later issues append columns, never move them.
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  const std::vector<std::string> columns = split(header);
+  const auto surface_column =
+      std::find(columns.begin(), columns.end(), "surface_error") - columns.begin();
   int cornell_rows = 0;
   std::vector<double> plate_errors;  // checkpoint by checkpoint, tolerance 0.1 then 0.01
   for (std::string line; std::getline(csv, line);) {
     if (line.find("cornell_box.gltf") != std::string::npos) ++cornell_rows;
     if (line.find("parallel_plates.gltf") == std::string::npos) continue;
     // The plates' error is the analytic surface error.
-    plate_errors.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+    plate_errors.push_back(std::stod(split(line).at(surface_column)));
   }
   EXPECT_GE(cornell_rows, 3);  // radiosity checkpoints, two-pass, path tracing
   ASSERT_GE(plate_errors.size(), 2u);

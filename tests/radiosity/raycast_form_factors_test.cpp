@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "radiosity/form_factors.h"
+#include "radiosity/radiosity_mesh.h"
+#include "radiosity_test_scenes.h"
+#include "raytrace/embree_ray_queries.h"
+
+namespace radlab {
+namespace {
+
+using testing::add_material;
+using testing::add_quad;
+
+// A small receiver facing up at z = 0, a wall at x = 1 facing it that reaches from z = −1 to
+// z = 1 (so the receiver's plane cuts it in two), and a shelf at z = −0.5 under the receiver:
+// it hides the wall's lower quarter, which lies behind the receiver's plane anyway.
+Scene cut_wall() {
+  Scene scene;
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  add_quad(&scene, "receiver", grey, {-0.1f, -0.1f, 0}, {0.1f, -0.1f, 0}, {0.1f, 0.1f, 0},
+           {-0.1f, 0.1f, 0});
+  add_quad(&scene, "wall", grey, {1, -1, -1}, {1, -1, 1}, {1, 1, 1}, {1, 1, -1});
+  add_quad(&scene, "shelf", grey, {-1, -1, -0.5f}, {0.99f, -1, -0.5f}, {0.99f, 1, -0.5f},
+           {-1, 1, -0.5f});
+  return scene;
+}
+
+TEST(RaycastFormFactors, APatchCutByTheElementsPlaneIsNotShadowedByWhatLiesBehindIt) {
+  const Scene scene = cut_wall();
+  const RadiosityMesh mesh = build_radiosity_mesh(scene, {10.0f, 1});  // a patch a surface
+  const auto rays = build_embree_ray_queries(scene);
+  auto analytic = make_analytic_form_factors(mesh);
+  auto raycast = make_raycast_form_factors(mesh, *rays, {64, 2.0f});
+  int receiver = -1, wall = -1;
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i)
+    if (mesh.elements[i].surface == 0) receiver = static_cast<int>(i);
+  for (std::size_t p = 0; p < mesh.patches.size(); ++p)
+    if (mesh.patches[p].surface == 1) wall = static_cast<int>(p);
+  ASSERT_GE(receiver, 0);
+  ASSERT_GE(wall, 0);
+  std::vector<float> exact(mesh.patches.size()), cast(mesh.patches.size());
+  analytic->to_patches(receiver, exact);
+  raycast->to_patches(receiver, cast);
+  ASSERT_GT(exact[wall], 0.05f);
+  // Nothing stands between the receiver and the wall's upper half: the whole factor.
+  EXPECT_NEAR(cast[wall], exact[wall], 1e-6f);
+}
+
+TEST(RaycastFormFactors, AnOccluderInFrontStillCastsItsShadow) {
+  Scene scene = cut_wall();
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  // A screen at x = 0.5 over the wall's upper half, above z = 0.01: the receiver sees the
+  // wall only through the slit between its plane and the screen.
+  add_quad(&scene, "screen", grey, {0.5f, -2, 0.01f}, {0.5f, 2, 0.01f}, {0.5f, 2, 3},
+           {0.5f, -2, 3});
+  const RadiosityMesh mesh = build_radiosity_mesh(scene, {10.0f, 1});
+  const auto rays = build_embree_ray_queries(scene);
+  auto analytic = make_analytic_form_factors(mesh);
+  auto raycast = make_raycast_form_factors(mesh, *rays, {64, 2.0f});
+  std::vector<float> exact(mesh.patches.size()), cast(mesh.patches.size());
+  analytic->to_patches(0, exact);
+  raycast->to_patches(0, cast);
+  int wall = -1;
+  for (std::size_t p = 0; p < mesh.patches.size(); ++p)
+    if (mesh.patches[p].surface == 1) wall = static_cast<int>(p);
+  EXPECT_LT(cast[wall], 0.1f * exact[wall]);
+}
+
+}  // namespace
+}  // namespace radlab

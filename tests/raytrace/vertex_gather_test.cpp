@@ -1,0 +1,130 @@
+#include "raytrace/vertex_gather.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "raytrace/tile_renderer.h"
+#include "raytrace/trace_scene.h"
+#include "raytrace/trace_test_scenes.h"
+#include "raytrace/whitted_tracer.h"
+
+namespace radlab {
+namespace {
+
+using testing::add_material;
+using testing::add_quad;
+using testing::add_solid_box;
+using testing::looking;
+
+// Howell's B-3 with the point under a corner of a parallel a × b rectangle at distance c;
+// four of them make the centre of a unit cube's face to the opposite face.
+double corner_form_factor(double a, double b, double c) {
+  const double x = a / c, y = b / c;
+  const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
+  return (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy)) / (2 * std::numbers::pi);
+}
+const double kOpposite = 4 * corner_form_factor(0.5, 0.5, 1.0);  // ≈ 0.2395
+
+// The unit cube seen from inside: floor z = 0, ceiling z = 1 (radiance `ceiling_radiance`, if
+// any), four walls; every face is its own surface and faces in. ρ = 0.5 but the ceiling's 0.
+Scene unit_room(float ceiling_radiance) {
+  Scene scene;
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  const int lamp = add_material(&scene, glm::vec3(0.0f), glm::vec3(ceiling_radiance));
+  add_quad(&scene, "floor", grey, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+  add_quad(&scene, "ceiling", lamp, {0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1});
+  add_quad(&scene, "wall_y0", grey, {0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0});
+  add_quad(&scene, "wall_y1", grey, {0, 1, 0}, {1, 1, 0}, {1, 1, 1}, {0, 1, 1});
+  add_quad(&scene, "wall_x0", grey, {0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1});
+  add_quad(&scene, "wall_x1", grey, {1, 0, 0}, {1, 0, 1}, {1, 1, 1}, {1, 1, 0});
+  return scene;
+}
+
+// A field laid over the scene's own triangles: `wall_radiance` on the four walls, 0 elsewhere.
+DiffuseField wall_field(const Scene& scene, float wall_radiance) {
+  DiffuseField field;
+  for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
+    const Surface& surface = scene.surfaces[s];
+    const bool wall = surface.name.rfind("wall", 0) == 0;
+    const auto base = static_cast<unsigned>(field.positions.size());
+    for (const glm::vec3& p : surface.positions) {
+      field.positions.push_back(p);
+      field.vertex_radiance.push_back(glm::vec3(wall ? wall_radiance : 0.0f));
+    }
+    for (const glm::uvec3& t : surface.triangles) {
+      field.triangles.push_back(t + base);
+      field.triangle_surface.push_back(static_cast<int>(s));
+      field.triangle_radiance.push_back(glm::vec3(wall ? wall_radiance : 0.0f));
+    }
+  }
+  return field;
+}
+
+GatherPoint floor_centre() {
+  GatherPoint g;
+  g.position = glm::vec3(0.5f, 0.5f, 0.0f);
+  g.normal = glm::vec3(0.0f, 0.0f, 1.0f);
+  g.surface = 0;
+  return g;
+}
+
+TEST(VertexGather, DirectLightIsLambertsExactFormFactor) {
+  // Nothing occludes the ceiling, so the stratified estimate is exact: ρ·L·F.
+  const Scene scene = unit_room(2.0f);
+  const TraceScene trace(scene);
+  const std::vector<GatheredRadiance> g = gather_at_points(trace, {floor_centre()}, {64, 16, 0});
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_NEAR(g[0].direct.x, 0.5 * 2.0 * kOpposite, 1e-5);
+  EXPECT_FALSE(g[0].enclosed);
+}
+
+TEST(VertexGather, IndirectLightIsCosineWeightedOverTheField) {
+  // No lights; the walls send 0.3 and cover 1 − F(floor → ceiling) of the floor's hemisphere.
+  // A uniform (not cosine) gather would see the walls over a larger share and read high.
+  const Scene scene = unit_room(0.0f);
+  const TraceScene trace(scene, wall_field(scene, 0.3f));
+  const std::vector<GatheredRadiance> g = gather_at_points(trace, {floor_centre()}, {4096, 16, 0});
+  EXPECT_NEAR(g[0].indirect.x, 0.5 * 0.3 * (1.0 - kOpposite), 1e-3);
+  EXPECT_NEAR(g[0].direct.x, 0.0, 1e-9);
+}
+
+TEST(VertexGather, ThePointsOwnShadowRaysLightWhatTheGatherLandsOn) {
+  // The ceiling lights the walls, and each gather ray adds the direct light where it lands:
+  // the field is empty, yet the floor's indirect light is no longer 0 (and the ceiling, which
+  // reflects nothing, adds none).
+  const Scene scene = unit_room(1.0f);
+  const TraceScene trace(scene, wall_field(scene, 0.0f));
+  const std::vector<GatheredRadiance> g = gather_at_points(trace, {floor_centre()}, {256, 16, 0});
+  // Each wall point gets between 0 and ρ·L/2 of direct light (half its hemisphere at most is
+  // ceiling), so the floor's indirect lies between 0 and ρ · ρL/2 · (1 − F).
+  EXPECT_GT(g[0].indirect.x, 0.01);
+  EXPECT_LT(g[0].indirect.x, 0.5 * 0.25 * (1.0 - kOpposite));
+}
+
+TEST(VertexGather, APointInsideASolidIsEnclosed) {
+  Scene scene = unit_room(1.0f);
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  add_solid_box(&scene, "block", grey, {0.3f, 0.3f, -0.1f}, {0.7f, 0.7f, 0.4f});
+  const TraceScene trace(scene, wall_field(scene, 0.1f));
+  const std::vector<GatheredRadiance> g = gather_at_points(trace, {floor_centre()}, {64, 4, 0});
+  EXPECT_TRUE(g[0].enclosed);
+}
+
+TEST(WhittedGather, APixelOnTheFloorSeesTheCosineWeightedWalls) {
+  // --diffuse gather looking straight down at the floor's centre, no lights: the pixel is
+  // the floor's ρ times the walls' radiance times their share of its hemisphere.
+  const Scene scene = unit_room(0.0f);
+  const TraceScene trace(scene, wall_field(scene, 0.3f));
+  TraceParams params;
+  params.diffuse = DiffuseMode::gather;
+  params.gather_rays = 64;
+  const WhittedTracer tracer(trace, params);
+  const Camera camera = looking({0.5f, 0.5f, 0.9f}, {0.5f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 0.01f);
+  const Image image = render_image(tracer, camera, 4, 4, 16, 0);
+  EXPECT_NEAR(image.at(2, 2).x, 0.5 * 0.3 * (1.0 - kOpposite), 2e-3);
+}
+
+}  // namespace
+}  // namespace radlab
