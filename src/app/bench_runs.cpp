@@ -190,12 +190,11 @@ std::vector<BenchPoint> run_bench_config(const std::string& path, const BenchCon
       DisplayMesh display = radiosity_display_mesh(mesh, shown);
       if (gathered) display.colors = gathered->total;
       const int n = truth.reference.pixels.empty() ? 1 : kSupersample;
-      const RenderedFrame frame = renderer.render(display, camera, scene_bounds(scene), size * n,
-                                                  size * n, ShadingSettings{}, DisplaySettings{});
-      const Image image = n > 1 ? box_downsample(frame.radiance, n) : frame.radiance;
+      const RenderedFrame frame = renderer.render(display, camera, scene_bounds(scene), size, size,
+                                                  ShadingSettings{}, DisplaySettings{}, n);
       p.image_seconds = seconds_since(view_start);
       p.seconds = p.solve_seconds + p.image_seconds;
-      measure_image(image, truth, &p);
+      measure_image(frame.radiance, truth, &p);
       if (truth.has_analytic) p.surface_error = surface_error(scene, mesh, shown);
       points.push_back(p);
     } else {

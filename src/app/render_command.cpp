@@ -213,14 +213,10 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
   }
 
   HeadlessRenderer renderer;
-  const int n = options.supersample;
-  RenderedFrame frame = renderer.render(mesh, camera, scene_bounds(scene), options.width * n,
-                                        options.height * n, shading, options.display);
-  if (n > 1) {
-    // n × n samples a pixel, box-filtered: the pixel filter of path-traced references.
-    frame.radiance = box_downsample(frame.radiance, n);
-    frame.display = to_display(frame.radiance, options.display);
-  }
+  // n × n samples a pixel, box-filtered on the GPU: the pixel filter of path-traced references.
+  const RenderedFrame frame =
+      renderer.render(mesh, camera, scene_bounds(scene), options.width, options.height, shading,
+                      options.display, options.supersample);
   if (format == ImageFormat::png)
     write_png(options.output, frame.display);
   else

@@ -22,27 +22,33 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   radiosity->shadow_rays = 1;
   radiosity->vertex_gather_rays = 256;
   std::string choice;
-  if (solve < 0.6) {
+  if (solve < 0.3) {
     radiosity->meshing.patch_size = 2.0f * patch;
     radiosity->meshing.elements_per_patch = 4;
     radiosity->stop.tolerance = 0.05;
     radiosity->vertex_gather_rays = 64;
     choice = "coarse patches, 4x4 elements each, to 5 %, vertex gather 64 rays";
+  } else if (solve < 0.6) {
+    radiosity->meshing.patch_size = patch;
+    radiosity->meshing.elements_per_patch = 3;
+    radiosity->stop.tolerance = 0.05;
+    radiosity->vertex_gather_rays = 128;
+    choice = "default patches, 3x3 elements each, to 5 %, vertex gather 128 rays";
   } else if (solve < 2.0) {
     radiosity->meshing.patch_size = patch;
     radiosity->meshing.elements_per_patch = 4;
     radiosity->stop.tolerance = 0.05;
     choice = "default patches, 4x4 elements each, to 5 %, vertex gather 256 rays";
-  } else if (solve < 8.0) {
+  } else if (solve < 6.0) {
     radiosity->meshing.patch_size = patch;
     radiosity->meshing.elements_per_patch = 8;
     radiosity->stop.tolerance = 0.01;
     choice = "default patches, 8x8 elements each, to 1 %, vertex gather 256 rays";
   } else {
     radiosity->meshing.patch_size = 0.5f * patch;
-    radiosity->meshing.elements_per_patch = 6;
-    radiosity->stop.tolerance = 0.003;
-    choice = "fine patches, 6x6 elements each, to 0.3 %, vertex gather 256 rays";
+    radiosity->meshing.elements_per_patch = 4;
+    radiosity->stop.tolerance = 0.01;
+    choice = "fine patches, 4x4 elements each, to 1 %, vertex gather 256 rays";
   }
   if (traced) {
     // The solve's own stop: a third of S counted from the start, so the passes get the rest.

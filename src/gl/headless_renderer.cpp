@@ -14,10 +14,10 @@ HeadlessRenderer::~HeadlessRenderer() { renderer_.reset(); }
 RenderedFrame HeadlessRenderer::render(const DisplayMesh& mesh, const Camera& camera,
                                        const Bounds& bounds, int width, int height,
                                        const ShadingSettings& shading,
-                                       const DisplaySettings& display) {
+                                       const DisplaySettings& display, int supersample) {
   context_->make_current();
   renderer_->set_mesh(mesh);
-  renderer_->render(camera, bounds, width, height, shading, display);
+  renderer_->render(camera, bounds, width, height, shading, display, supersample);
   return RenderedFrame{renderer_->read_radiance(), renderer_->read_display()};
 }
 

@@ -27,7 +27,7 @@ class HeadlessRenderer {
 
   RenderedFrame render(const DisplayMesh& mesh, const Camera& camera, const Bounds& bounds,
                        int width, int height, const ShadingSettings& shading,
-                       const DisplaySettings& display);
+                       const DisplaySettings& display, int supersample = 1);
   std::string context_description() const;
 
  private:

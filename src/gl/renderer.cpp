@@ -25,7 +25,10 @@ void upload(GLuint buffer, const std::vector<T>& data) {
 Renderer::Renderer()
     : targets_(std::make_unique<RenderTargets>()),
       scene_program_(std::make_unique<ShaderProgram>("scene.vert", "scene.frag")),
-      display_program_(std::make_unique<ShaderProgram>("fullscreen.vert", "display.frag")) {
+      display_program_(std::make_unique<ShaderProgram>("fullscreen.vert", "display.frag")),
+      filtered_targets_(std::make_unique<RenderTargets>()),
+      shown_(targets_.get()),
+      box_filter_program_(std::make_unique<ShaderProgram>("fullscreen.vert", "box_filter.frag")) {
   glCreateBuffers(5, buffers_);
   glCreateVertexArrays(1, &vertex_array_);
   glCreateVertexArrays(1, &empty_vertex_array_);
@@ -84,10 +87,61 @@ void Renderer::set_colors(const std::vector<glm::vec3>& colors) {
   RADLAB_CHECK_GL("Renderer::set_colors");
 }
 
-void Renderer::render(const Camera& camera, const Bounds& bounds, int width, int height,
-                      const ShadingSettings& shading, const DisplaySettings& display) {
+namespace {
+
+// How `supersample` N (N × N samples a pixel) is laid out. A plain N × N grid puts every
+// sample of a row at the same height, so a horizontal edge's coverage comes out in steps of
+// 1/N: with the Cornell box's light (radiance 18 beside 0.2) one row of edge pixels then
+// made 40 % of the Gouraud view's squared error at N = 16. So for N a multiple of 4, the
+// samples form an (N/4)-grid drawn 16 times, each time shifted within the grid's cell to one
+// cell of a 16-rooks pattern: the same N² samples, but 4N distinct rows and columns.
+struct SamplePlan {
+  int grid = 1;    // samples across a pixel per pass
+  int passes = 1;  // shifted passes, accumulated
+};
+
+SamplePlan sample_plan(int supersample) {
+  if (supersample >= 4 && supersample % 4 == 0) return {supersample / 4, 16};
+  return {supersample, 1};
+}
+
+// Pass k's shift in grid cells, in (-0.5, 0.5): x by k, y by a permutation that spreads the
+// 16 rooks over the cell (no two share a row or a column).
+glm::vec2 rook_offset(int k, int passes) {
+  if (passes == 1) return glm::vec2(0.0f);
+  static constexpr int kRows[16] = {5, 11, 1, 14, 8, 2, 12, 7, 0, 10, 4, 15, 9, 3, 13, 6};
+  return glm::vec2((k + 0.5f) / passes - 0.5f, (kRows[k % 16] + 0.5f) / passes - 0.5f);
+}
+
+}  // namespace
+
+void Renderer::render(const Camera& camera, const Bounds& bounds, int output_width,
+                      int output_height, const ShadingSettings& shading,
+                      const DisplaySettings& display, int supersample) {
+  assert(supersample >= 1);
+  const SamplePlan plan = sample_plan(supersample);
+  const int width = output_width * plan.grid, height = output_height * plan.grid;
   targets_->resize(width, height);
-  glViewport(0, 0, width, height);
+  shown_ = targets_.get();
+  if (supersample > 1) filtered_targets_->resize(output_width, output_height);
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  const glm::mat4 view_projection = projection_matrix(camera, aspect, bounds) * view_matrix(camera);
+  for (int pass = 0; pass < plan.passes; ++pass) {
+    // A shift of (dx, dy) grid cells is 2·dx / width in normalised device coordinates.
+    const glm::vec2 shift = rook_offset(pass, plan.passes);
+    glm::mat4 nudge(1.0f);
+    nudge[3][0] = 2.0f * shift.x / static_cast<float>(width);
+    nudge[3][1] = 2.0f * shift.y / static_cast<float>(height);
+    scene_pass(nudge * view_projection, camera, shading);
+    if (supersample > 1) box_filter_pass(plan.grid, pass, plan.passes);
+  }
+  if (supersample > 1) shown_ = filtered_targets_.get();
+  display_pass(display);
+}
+
+void Renderer::scene_pass(const glm::mat4& view_projection, const Camera& camera,
+                          const ShadingSettings& shading) {
+  glViewport(0, 0, targets_->width(), targets_->height());
 
   // Pass 1: the scene's radiance. Both faces are drawn: radlab's scenes are often open boxes
   // seen from outside, and a back face still shows its own colour.
@@ -101,9 +155,7 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int width, int
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
   scene_program_->use();
-  const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  scene_program_->set("u_view_projection",
-                      projection_matrix(camera, aspect, bounds) * view_matrix(camera));
+  scene_program_->set("u_view_projection", view_projection);
   scene_program_->set("u_eye", camera.eye);
   scene_program_->set("u_headlight", shading.headlight ? 1 : 0);
   scene_program_->set("u_flat", 0);
@@ -132,12 +184,31 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int width, int
     glDepthFunc(GL_LESS);
     RADLAB_CHECK_GL("edge pass");
   }
+}
 
-  display_pass(display);
+void Renderer::box_filter_pass(int grid, int pass, int passes) {
+  // Pass 1c: each pass's grid × grid samples to a pixel, added into the small target's
+  // radiance (float blending), each pass's share 1 / passes.
+  glViewport(0, 0, filtered_targets_->width(), filtered_targets_->height());
+  glBindFramebuffer(GL_FRAMEBUFFER, filtered_targets_->radiance_framebuffer());
+  glDisable(GL_DEPTH_TEST);
+  if (pass > 0) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+  }
+  box_filter_program_->use();
+  box_filter_program_->set("u_factor", grid);
+  box_filter_program_->set("u_scale", 1.0f / static_cast<float>(grid * grid * passes));
+  glBindTextureUnit(0, targets_->radiance_texture());
+  glBindVertexArray(empty_vertex_array_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDisable(GL_BLEND);
+  RADLAB_CHECK_GL("box filter pass");
 }
 
 void Renderer::show_image(const Image& radiance, const DisplaySettings& display) {
   targets_->resize(radiance.width, radiance.height);
+  shown_ = targets_.get();
   // Images run top-down, GL textures bottom-up.
   std::vector<glm::vec3> rows(radiance.pixels.size());
   const std::size_t w = static_cast<std::size_t>(radiance.width);
@@ -154,13 +225,13 @@ void Renderer::show_image(const Image& radiance, const DisplaySettings& display)
 
 void Renderer::display_pass(const DisplaySettings& display) {
   // Pass 2: exposure, tone map and sRGB into the display target.
-  glViewport(0, 0, targets_->width(), targets_->height());
-  glBindFramebuffer(GL_FRAMEBUFFER, targets_->display_framebuffer());
+  glViewport(0, 0, shown_->width(), shown_->height());
+  glBindFramebuffer(GL_FRAMEBUFFER, shown_->display_framebuffer());
   glDisable(GL_DEPTH_TEST);
   display_program_->use();
   display_program_->set("u_exposure_scale", std::exp2(display.exposure_ev));
   display_program_->set("u_tone_map", display.tone_map == ToneMap::reinhard ? 1 : 0);
-  glBindTextureUnit(0, targets_->radiance_texture());
+  glBindTextureUnit(0, shown_->radiance_texture());
   glBindVertexArray(empty_vertex_array_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -168,9 +239,9 @@ void Renderer::display_pass(const DisplaySettings& display) {
 }
 
 void Renderer::present(int window_width, int window_height) const {
-  const bool scaled = window_width != targets_->width() || window_height != targets_->height();
-  glBlitNamedFramebuffer(targets_->display_framebuffer(), 0, 0, 0, targets_->width(),
-                         targets_->height(), 0, 0, window_width, window_height, GL_COLOR_BUFFER_BIT,
+  const bool scaled = window_width != shown_->width() || window_height != shown_->height();
+  glBlitNamedFramebuffer(shown_->display_framebuffer(), 0, 0, 0, shown_->width(), shown_->height(),
+                         0, 0, window_width, window_height, GL_COLOR_BUFFER_BIT,
                          scaled ? GL_LINEAR : GL_NEAREST);
   RADLAB_CHECK_GL("present");
 }
@@ -191,7 +262,7 @@ Image8 read_window_pixels(int width, int height) {
   return image;
 }
 
-Image Renderer::read_radiance() const { return targets_->read_radiance(); }
-Image8 Renderer::read_display() const { return targets_->read_display(); }
+Image Renderer::read_radiance() const { return shown_->read_radiance(); }
+Image8 Renderer::read_display() const { return shown_->read_display(); }
 
 }  // namespace radlab

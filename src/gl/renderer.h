@@ -3,6 +3,8 @@
 #include <memory>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
+
 #include "core/display_transform.h"
 #include "core/image.h"
 #include "scene/camera.h"
@@ -36,8 +38,12 @@ class Renderer {
   void set_colors(const std::vector<glm::vec3>& colors);
 
   // One frame into the targets, sized width × height. `bounds` sets the depth range.
+  // `supersample` N > 1: N × N samples a pixel, box-filtered down on the GPU (the pixel
+  // filter of path-traced references), with only the small image left to read back. For N a
+  // multiple of 4 the samples lie on shifted grids with 4N distinct rows and columns (see
+  // renderer.cpp), else on an N × N grid.
   void render(const Camera& camera, const Bounds& bounds, int width, int height,
-              const ShadingSettings& shading, const DisplaySettings& display);
+              const ShadingSettings& shading, const DisplaySettings& display, int supersample = 1);
 
   // An image made elsewhere (the ray tracer's radiance) through the same display pass, into
   // the targets, sized as the image.
@@ -51,10 +57,16 @@ class Renderer {
 
  private:
   void display_pass(const DisplaySettings& display);
+  void scene_pass(const glm::mat4& view_projection, const Camera& camera,
+                  const ShadingSettings& shading);
+  void box_filter_pass(int grid, int pass, int passes);
 
   std::unique_ptr<RenderTargets> targets_;
   std::unique_ptr<ShaderProgram> scene_program_;
   std::unique_ptr<ShaderProgram> display_program_;
+  std::unique_ptr<RenderTargets> filtered_targets_;  // a supersampled frame, box-filtered
+  RenderTargets* shown_ = nullptr;  // which of the two holds the frame: read, present
+  std::unique_ptr<ShaderProgram> box_filter_program_;
   unsigned vertex_array_ = 0;
   unsigned empty_vertex_array_ = 0;          // the full-screen pass draws without attributes
   unsigned buffers_[5] = {0, 0, 0, 0, 0};    // positions, normals, colours, emission, indices

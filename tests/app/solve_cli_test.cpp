@@ -292,7 +292,8 @@ TEST(RenderTimeLimit, ChoosesAConfigurationOnlyWhenTheQualityIsLeftAlone) {
   const CommandRun chosen =
       run_radlab("render " + kCornell + " --time-limit 0.5 --size 16x16 -o " + out);
   ASSERT_EQ(chosen.exit_code, 0) << chosen.output;
-  EXPECT_NE(chosen.output.find("time limit 0.5 s: coarse patches"), std::string::npos)
+  EXPECT_NE(chosen.output.find("time limit 0.5 s: default patches, 3x3 elements each"),
+            std::string::npos)
       << chosen.output;
   const CommandRun longer =
       run_radlab("render " + kCornell + " --time-limit 20 --size 16x16 --steps 5 -o " + out);
@@ -325,20 +326,26 @@ TEST(RenderVertexGather, BringsTheGouraudViewCloserToTheReference) {
             2);
 }
 
-// --supersample N renders N × N samples a pixel and box-filters them: exactly the large render
-// averaged down.
+// --supersample N renders N × N samples a pixel and box-filters them (on the GPU): the large
+// render averaged down.
 TEST(RenderSupersample, IsTheLargeRenderBoxFiltered) {
   const auto dir = testing::fresh_output_dir();
   const std::string small = (dir / "small.exr").string(), large = (dir / "large.exr").string();
   const std::string common = "render " + kCornell + " --form-factors analytic --steps 20 ";
-  ASSERT_EQ(run_radlab(common + "--size 24x16 --supersample 4 -o " + small).exit_code, 0);
-  ASSERT_EQ(run_radlab(common + "--size 96x64 -o " + large).exit_code, 0);
-  const Image expected = box_downsample(read_linear_image(large), 4);
+  // 3 × 3 is a plain grid (multiples of 4 shift their grids; the headless renderer's tests
+  // check those), so it must be exactly the 3x larger render, box-filtered.
+  ASSERT_EQ(run_radlab(common + "--size 24x16 --supersample 3 -o " + small).exit_code, 0);
+  ASSERT_EQ(run_radlab(common + "--size 72x48 -o " + large).exit_code, 0);
+  const Image expected = box_downsample(read_linear_image(large), 3);
   const Image got = read_linear_image(small);
   ASSERT_EQ(got.width, 24);
   ASSERT_EQ(got.height, 16);
   for (std::size_t i = 0; i < got.pixels.size(); ++i) {
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got.pixels[i][c], expected.pixels[i][c], 1e-6f);
+    // The GPU sums in float, box_downsample in double: equal to float rounding.
+    for (int c = 0; c < 3; ++c) {
+      const float e = expected.pixels[i][c];
+      EXPECT_NEAR(got.pixels[i][c], e, 1e-6f * std::max(1.0f, std::fabs(e)));
+    }
   }
   EXPECT_EQ(run_radlab(common + "--size 2048x16 --supersample 16 -o " + small).exit_code, 2);
 }

@@ -140,5 +140,26 @@ TEST_F(HeadlessRenderTest, AnEmptyMeshRendersBlack) {
   for (const glm::vec3& p : frame.radiance.pixels) EXPECT_EQ(p, glm::vec3(0.0f));
 }
 
+// Supersampling's coverage of an edge 30 % into a pixel: a plain 16 × 16 grid can only say
+// 5/16 (0.3125); the shifted grids' 64 distinct columns and rows say 19/64 (0.297), which is
+// what keeps the Cornell light's edge pixels honest.
+TEST_F(HeadlessRenderTest, SupersamplingResolvesAnEdgeToASixtyFourthOfAPixel) {
+  // From distance 5 with a 40° field of view, x = 0.075 · 5 · tan 20° lands at 4.3 pixels of 8.
+  const float edge = 0.075f * 5.0f * std::tan(glm::radians(20.0f));
+  for (bool vertical : {true, false}) {
+    DisplayMesh mesh;
+    const glm::vec2 center =
+        vertical ? glm::vec2(edge - 10.0f, 0.0f) : glm::vec2(0.0f, edge - 10.0f);
+    add_square(&mesh, 10.0f, 0.0f, glm::vec3(0.0f), glm::vec3(1.0f), center);
+    const RenderedFrame frame = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 8, 8,
+                                                  ShadingSettings{}, DisplaySettings{}, 16);
+    // The square covers x < 4.3 (or, rows counted from the top, y > 3.7).
+    const float covered = vertical ? frame.radiance.at(4, 6).x : frame.radiance.at(6, 3).x;
+    EXPECT_NEAR(covered, 0.3f, 0.006f) << (vertical ? "vertical edge" : "horizontal edge");
+    EXPECT_FLOAT_EQ(vertical ? frame.radiance.at(3, 6).x : frame.radiance.at(6, 4).x, 1.0f);
+    EXPECT_FLOAT_EQ(vertical ? frame.radiance.at(5, 6).x : frame.radiance.at(6, 2).x, 0.0f);
+  }
+}
+
 }  // namespace
 }  // namespace radlab
