@@ -9,6 +9,7 @@
 #include "app/bench_reference.h"
 #include "app/bench_report.h"
 #include "app/bench_runs.h"
+#include "app/bench_skips.h"
 #include "app/bench_trace_speed.h"
 #include "app/scene_setup.h"
 #include "core/error.h"
@@ -128,13 +129,16 @@ int run_bench(const BenchOptions& options) {
     trace_rows.push_back(measure_trace_speed(path, options));
   }
 
+  if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\rbench: skips                ");
+  const std::string skips_md = bench_skips_report(options.scenes.front(), options);
+
   const std::vector<HemicubeRow> rows = hemicube_suite(options);
   std::string csv = "scene,elements,patches,resolution,shots_per_s,bare_loop_per_s,ratio\n";
   std::string md =
       "# radlab bench\n\n# Error against time\n\n" +
       std::string(plotted ? "![error against time](error_vs_time.png)\n\n"
                           : "(no plot: " + why + ")\n\n") +
-      error_md + trace_speed_report(trace_rows) +
+      error_md + skips_md + trace_speed_report(trace_rows) +
       "# Hemicube shots per second\n\nThe real path (five faces, GPU "
       "reduction, one value per element read back) against the bare loop that draws the five "
       "faces and reads the whole id buffer back. Goal: ratio >= 0.9.\n\n"

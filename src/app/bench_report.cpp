@@ -40,6 +40,50 @@ std::string describe(const BenchPoint& p) {
   return s;
 }
 
+// Adaptive meshing against uniform meshes: for each adaptive point, the elements a uniform
+// mesh of the same kind (form factors, gather, tolerance, samples) needs for the same error,
+// interpolated log–log between the uniform points that bracket it.
+std::string adaptive_report(const std::vector<BenchPoint>& points) {
+  std::string md;
+  for (const BenchPoint& a : points) {
+    if (a.kind != BenchKind::radiosity || !a.radiosity.adaptive) continue;
+    const double error = headline_error(a);
+    if (!(error > 0.0)) continue;
+    std::vector<std::pair<double, double>> uniform;  // (error, elements)
+    for (const BenchPoint& u : points) {
+      if (u.kind != BenchKind::radiosity || u.radiosity.adaptive || u.tolerance != a.tolerance ||
+          u.radiosity.form_factors != a.radiosity.form_factors ||
+          u.radiosity.vertex_gather_rays != a.radiosity.vertex_gather_rays ||
+          u.radiosity.hemicube_resolution != a.radiosity.hemicube_resolution ||
+          u.radiosity.shadow_rays != a.radiosity.shadow_rays ||
+          u.radiosity.solver.method != a.radiosity.solver.method ||
+          u.radiosity.solver.overshooting != a.radiosity.solver.overshooting ||
+          u.supersample != a.supersample || !(headline_error(u) > 0.0))
+        continue;
+      uniform.emplace_back(headline_error(u), static_cast<double>(u.elements));
+    }
+    std::sort(uniform.begin(), uniform.end());
+    std::string same = "beyond the uniform meshes measured", ratio = "-";
+    for (std::size_t k = 0; k + 1 < uniform.size(); ++k) {
+      const auto [e0, n0] = uniform[k];
+      const auto [e1, n1] = uniform[k + 1];
+      if (!(e0 <= error && error <= e1) || e0 == e1) continue;
+      const double t = std::log(error / e0) / std::log(e1 / e0);
+      const double n = std::exp(std::log(n0) + t * (std::log(n1) - std::log(n0)));
+      same = number(n, "%.0f");
+      ratio = number(static_cast<double>(a.elements) / n, "%.2f");
+      break;
+    }
+    md += "| " + a.config + ", to " + number(a.tolerance) + " | " + std::to_string(a.elements) +
+          " | " + percent(error) + " | " + same + " | " + ratio + " |\n";
+  }
+  if (md.empty()) return md;
+  return "\n### Adaptive meshing against uniform meshes (goal: the same error with half the "
+         "elements or fewer)\n\n| configuration | elements | error | uniform elements for the "
+         "same error | ratio |\n|---|---|---|---|---|\n" +
+         md;
+}
+
 }  // namespace
 
 double headline_error(const BenchPoint& p) {
@@ -51,13 +95,13 @@ std::string bench_results_csv(const std::vector<BenchPoint>& points) {
       "scene,config,family,kind,method,form_factors,hemicube_resolution,overshooting,patch_size,"
       "elements_per_patch,elements,steps,tolerance,spp,seconds,solve_seconds,image_seconds,"
       "memory_bytes,display_error,unclamped_error,surface_error,vertex_gather_rays,shadow_rays,"
-      "diffuse\n";
+      "diffuse,supersample\n";
   for (const BenchPoint& p : points) {
     const RadiosityOptions& o = p.radiosity;
     char row[1024];
     std::snprintf(
         row, sizeof row,
-        "%s,%s,%s,%s,%s,%s,%d,%d,%.6g,%d,%zu,%d,%.6g,%d,%.4f,%.4f,%.4f,%zu,%s,%s,%s,%d,%d,%s\n",
+        "%s,%s,%s,%s,%s,%s,%d,%d,%.6g,%d,%zu,%d,%.6g,%d,%.4f,%.4f,%.4f,%zu,%s,%s,%s,%d,%d,%s,%d\n",
         p.scene.c_str(), p.config.c_str(), p.family.c_str(), bench_kind_name(p.kind),
         p.kind == BenchKind::pathtrace ? "" : solver_method_name(o.solver.method),
         p.kind == BenchKind::pathtrace ? "" : form_factor_method_name(o.form_factors),
@@ -66,7 +110,8 @@ std::string bench_results_csv(const std::vector<BenchPoint>& points) {
         p.solve_seconds, p.image_seconds, p.memory_bytes, number(p.display_error, "%.6f").c_str(),
         number(p.unclamped_error, "%.6f").c_str(), number(p.surface_error, "%.6g").c_str(),
         o.vertex_gather_rays, o.shadow_rays,
-        p.kind == BenchKind::two_pass ? diffuse_mode_name(p.trace_diffuse) : "");
+        p.kind == BenchKind::two_pass ? diffuse_mode_name(p.trace_diffuse) : "",
+        p.kind == BenchKind::radiosity ? p.supersample : 0);
     csv += row;
   }
   return csv;
@@ -133,6 +178,8 @@ std::string bench_scene_report(const std::string& scene, const std::string& trut
                     "x sooner than 100 Mitsuba renders (goal: 100x)\n"
               : std::string("- 100-view fly-through at 5 %: not reached\n");
   }
+
+  md += adaptive_report(points);
 
   // Every configuration's last point.
   md +=

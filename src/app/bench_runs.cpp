@@ -27,13 +27,12 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// For its error, the Gouraud view is rendered this many times larger in each direction and
-// box-filtered down, as the reference's pixels are box-filtered. Fewer samples quantise the
-// coverage of the light's edge pixels (radiance 18 against 0.2, so a few percent of coverage
-// decides whether the clamped pixel reads 1 or 0.2): at 4 × 4 those pixels alone made 90 % of
-// the Cornell box's squared error. The time counted is that of this supersampled render, the
-// image whose error is measured (`render --supersample 16` makes the same one).
-constexpr int kSupersample = 16;
+// The Gouraud view is rendered with BenchConfig::supersample samples a pixel (16 × 16 unless a
+// configuration says otherwise), box-filtered, as the reference's pixels are. Fewer samples
+// quantise the coverage of the light's edge pixels (radiance 18 against 0.2, so a few percent
+// of coverage decides whether the clamped pixel reads 1 or 0.2): at 4 × 4 those pixels alone
+// made 90 % of the Cornell box's squared error. The time counted is that of this supersampled
+// render, the image whose error is measured (`render --supersample N` makes the same one).
 
 std::size_t memory_bytes(const RadiosityMesh& mesh, SolverMethod method) {
   return mesh.positions.size() * sizeof(glm::vec3) + mesh.patches.size() * sizeof(Patch) +
@@ -189,7 +188,8 @@ std::vector<BenchPoint> run_bench_config(const std::string& path, const BenchCon
       // Step 4a: the Gouraud view, as `radlab render --supersample 16` draws it.
       DisplayMesh display = radiosity_display_mesh(mesh, shown);
       if (gathered) display.colors = gathered->total;
-      const int n = truth.reference.pixels.empty() ? 1 : kSupersample;
+      const int n = truth.reference.pixels.empty() ? 1 : config.supersample;
+      p.supersample = n;
       const RenderedFrame frame = renderer.render(display, camera, scene_bounds(scene), size, size,
                                                   ShadingSettings{}, DisplaySettings{}, n);
       p.image_seconds = seconds_since(view_start);
@@ -296,8 +296,17 @@ std::vector<BenchConfig> bench_grid(const Scene& scene, const BenchTruth& truth,
     grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, 2));
   } else {
     grid.push_back(gathered("southwell raycast vertex-gather", 2.0f, 8));
-    grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, 4));
-    grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, 8));
+    for (int k : {2, 3, 4, 8}) grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, k));
+    // Adaptive meshing where the gather's point values are what Gouraud interpolates: 2 × 2
+    // elements a patch, split to 4 × 4 where the radiosity varies.
+    BenchConfig adaptive = gathered("southwell raycast vertex-gather adaptive", 1.0f, 2);
+    adaptive.radiosity.adaptive = true;
+    adaptive.name += " adaptive";
+    grid.push_back(adaptive);
+    // For views after the first (a fly-through), fewer samples a pixel: a quarter the time.
+    BenchConfig fast = gathered("southwell raycast vertex-gather ss8", 1.0f, 8);
+    fast.supersample = 8;
+    grid.push_back(fast);
   }
   // Image-space modes only where there is an image to compare with.
   if (truth.reference.pixels.empty()) return grid;

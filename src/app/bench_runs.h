@@ -36,6 +36,9 @@ struct BenchConfig {
   std::vector<double> tolerances;
   // Two-pass and path tracing: an image at each of these samples per pixel.
   std::vector<int> spp;
+  // The Gouraud view: N × N samples a pixel, as `render --supersample N`, when there is a
+  // reference image to match its box pixel filter.
+  int supersample = 16;
   TraceParams trace;
 };
 
@@ -48,6 +51,7 @@ struct BenchPoint {
   int steps = 0;
   double tolerance = 0.0;  // the checkpoint reached (radiosity, two-pass)
   int spp = 0;
+  int supersample = 1;  // the Gouraud view's samples a pixel, across
   DiffuseMode trace_diffuse =
       DiffuseMode::radiosity;    // two-pass: where its diffuse term comes from
   double seconds = 0.0;          // load → this image, everything included

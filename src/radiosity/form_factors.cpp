@@ -133,8 +133,9 @@ class RaycastFormFactors final : public AnalyticFormFactors {
       // Stop just short of the target: the patch's own surface is not an occluder.
       if (!rays_.occluded(origin, target - origin, 0.0f, 0.9999f)) visible += f;
     }
-    // No sample in front (a sliver the grid missed): trust the analytic factor.
-    return weight > 0.0 ? visible / weight : 1.0;
+    // No sample in front (a sliver the grid missed): no evidence of a way through, and light
+    // leaking into closed boxes is worse than a sliver's worth of light lost.
+    return weight > 0.0 ? visible / weight : 0.0;
   }
 
   const RayQueries& rays_;

@@ -418,6 +418,9 @@ TEST(BenchCli, ErrorSuiteWritesResultsReportAndPlot) {
   EXPECT_NE(md.find("## parallel_plates.gltf"), std::string::npos);
   EXPECT_NE(md.find("Goals"), std::string::npos);
   EXPECT_NE(md.find("# Ray tracer speed"), std::string::npos);
+  EXPECT_NE(md.find("# Skipping what a scene does not need"), std::string::npos);
+  EXPECT_NE(md.find("hidden inside the tall block"), std::string::npos);
+  EXPECT_NE(md.find("A material edit"), std::string::npos);
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0)
     EXPECT_TRUE(std::filesystem::exists(dir / "error_vs_time.png"));
   // A reference of the wrong size is refused, in one line.
