@@ -95,13 +95,14 @@ std::string bench_results_csv(const std::vector<BenchPoint>& points) {
       "scene,config,family,kind,method,form_factors,hemicube_resolution,overshooting,patch_size,"
       "elements_per_patch,elements,steps,tolerance,spp,seconds,solve_seconds,image_seconds,"
       "memory_bytes,display_error,unclamped_error,surface_error,vertex_gather_rays,shadow_rays,"
-      "diffuse,supersample\n";
+      "diffuse,supersample,view_seconds\n";
   for (const BenchPoint& p : points) {
     const RadiosityOptions& o = p.radiosity;
     char row[1024];
     std::snprintf(
         row, sizeof row,
-        "%s,%s,%s,%s,%s,%s,%d,%d,%.6g,%d,%zu,%d,%.6g,%d,%.4f,%.4f,%.4f,%zu,%s,%s,%s,%d,%d,%s,%d\n",
+        "%s,%s,%s,%s,%s,%s,%d,%d,%.6g,%d,%zu,%d,%.6g,%d,%.4f,%.4f,%.4f,%zu,%s,%s,%s,%d,%d,%s,%d,"
+        "%.4f\n",
         p.scene.c_str(), p.config.c_str(), p.family.c_str(), bench_kind_name(p.kind),
         p.kind == BenchKind::pathtrace ? "" : solver_method_name(o.solver.method),
         p.kind == BenchKind::pathtrace ? "" : form_factor_method_name(o.form_factors),
@@ -111,7 +112,7 @@ std::string bench_results_csv(const std::vector<BenchPoint>& points) {
         number(p.unclamped_error, "%.6f").c_str(), number(p.surface_error, "%.6g").c_str(),
         o.vertex_gather_rays, o.shadow_rays,
         p.kind == BenchKind::two_pass ? diffuse_mode_name(p.trace_diffuse) : "",
-        p.kind == BenchKind::radiosity ? p.supersample : 0);
+        p.kind == BenchKind::radiosity ? p.supersample : 0, p.view_seconds);
     csv += row;
   }
   return csv;
@@ -152,11 +153,10 @@ std::string bench_scene_report(const std::string& scene, const std::string& trut
       double best_time = 0.0;
       for (const BenchPoint& p : points) {
         if (!(p.display_error <= target)) continue;
-        // A 100-view fly-through: the view-independent part once, the image 100 times.
-        const double t =
-            per_view ? (p.kind == BenchKind::pathtrace ? 100.0 * p.seconds
-                                                       : p.solve_seconds + 100.0 * p.image_seconds)
-                     : p.seconds;
+        // A 100-view fly-through: the first view as measured, then 99 more views (for the
+        // Gouraud view a redraw of the mesh already on the GPU; a traced view traces again;
+        // a path-traced view is a whole run).
+        const double t = per_view ? p.seconds + 99.0 * p.view_seconds : p.seconds;
         if (!best || t < best_time) {
           best = &p;
           best_time = t;

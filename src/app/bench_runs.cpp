@@ -93,6 +93,8 @@ void trace_points(const TraceScene& trace_scene, const Camera& camera, const Ben
     BenchPoint p = base;
     p.spp = spp;
     p.image_seconds = seconds_since(start);
+    p.view_seconds =
+        config.kind == BenchKind::pathtrace ? already + p.image_seconds : p.image_seconds;
     p.seconds = already + p.image_seconds;
     measure_image(trace.image(), truth, &p);
     out->push_back(p);
@@ -195,6 +197,13 @@ std::vector<BenchPoint> run_bench_config(const std::string& path, const BenchCon
       p.image_seconds = seconds_since(view_start);
       p.seconds = p.solve_seconds + p.image_seconds;
       measure_image(frame.radiance, truth, &p);
+      // The next view of a fly-through, a little closer: the mesh stays on the GPU.
+      Camera next = camera;
+      next.eye += 0.01f * (camera.target - camera.eye);
+      const auto again = Clock::now();
+      renderer.render_view(next, scene_bounds(scene), size, size, ShadingSettings{},
+                           DisplaySettings{}, n);
+      p.view_seconds = seconds_since(again);
       if (truth.has_analytic) p.surface_error = surface_error(scene, mesh, shown);
       points.push_back(p);
     } else {
@@ -303,10 +312,13 @@ std::vector<BenchConfig> bench_grid(const Scene& scene, const BenchTruth& truth,
     adaptive.radiosity.adaptive = true;
     adaptive.name += " adaptive";
     grid.push_back(adaptive);
-    // For views after the first (a fly-through), fewer samples a pixel: a quarter the time.
-    BenchConfig fast = gathered("southwell raycast vertex-gather ss8", 1.0f, 8);
-    fast.supersample = 8;
-    grid.push_back(fast);
+    // Fewer samples a pixel make every view cheaper (a fly-through): 12 × 12 on shifted
+    // grids still resolves the light's edge to 1/48 of a pixel; 8 × 8 (1/32) did not.
+    for (int k : {3, 4}) {
+      BenchConfig fast = gathered("southwell raycast vertex-gather ss12", 1.0f, k);
+      fast.supersample = 12;
+      grid.push_back(fast);
+    }
   }
   // Image-space modes only where there is an image to compare with.
   if (truth.reference.pixels.empty()) return grid;

@@ -53,10 +53,13 @@ struct BenchPoint {
   int spp = 0;
   int supersample = 1;  // the Gouraud view's samples a pixel, across
   DiffuseMode trace_diffuse =
-      DiffuseMode::radiosity;    // two-pass: where its diffuse term comes from
-  double seconds = 0.0;          // load → this image, everything included
-  double image_seconds = 0.0;    // of which making the image from the solution (per view)
-  double solve_seconds = 0.0;    // of which load, mesh and solve (view-independent)
+      DiffuseMode::radiosity;  // two-pass: where its diffuse term comes from
+  double seconds = 0.0;        // load → this image, everything included
+  double image_seconds = 0.0;  // of which making the image from the solution (per view)
+  double solve_seconds = 0.0;  // of which load, mesh and solve (view-independent)
+  // Each view after the first, the solution kept: a Gouraud redraw with the mesh on the GPU,
+  // a traced image (image_seconds), or a whole path-traced run.
+  double view_seconds = 0.0;
   std::size_t memory_bytes = 0;  // mesh, solver state and matrix
   static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
   double display_error = kNone;    // display-referred relative RMSE against the reference

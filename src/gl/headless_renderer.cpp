@@ -21,6 +21,14 @@ RenderedFrame HeadlessRenderer::render(const DisplayMesh& mesh, const Camera& ca
   return RenderedFrame{renderer_->read_radiance(), renderer_->read_display()};
 }
 
+RenderedFrame HeadlessRenderer::render_view(const Camera& camera, const Bounds& bounds, int width,
+                                            int height, const ShadingSettings& shading,
+                                            const DisplaySettings& display, int supersample) {
+  context_->make_current();
+  renderer_->render(camera, bounds, width, height, shading, display, supersample);
+  return RenderedFrame{renderer_->read_radiance(), renderer_->read_display()};
+}
+
 std::string HeadlessRenderer::context_description() const { return context_->description(); }
 
 }  // namespace radlab

@@ -28,6 +28,11 @@ class HeadlessRenderer {
   RenderedFrame render(const DisplayMesh& mesh, const Camera& camera, const Bounds& bounds,
                        int width, int height, const ShadingSettings& shading,
                        const DisplaySettings& display, int supersample = 1);
+  // Another view of the mesh the last render() drew, which stays on the GPU: what each view
+  // after the first costs in a fly-through.
+  RenderedFrame render_view(const Camera& camera, const Bounds& bounds, int width, int height,
+                            const ShadingSettings& shading, const DisplaySettings& display,
+                            int supersample = 1);
   std::string context_description() const;
 
  private:
