@@ -139,7 +139,8 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
                   "than this share of its brightness (default 0.15)");
   app->add_option("--vertex-gather", s->vertex_gather,
                   "Vertex values by final gathering, N rays a vertex, with exact direct light, "
-                  "instead of averaging the elements (render, solve --export; default 0: off)");
+                  "instead of averaging the elements (render, solve --export, view once converged; "
+                  "default 0: off)");
   app->add_option("--max-elements", s->max_elements,
                   "Refuse to mesh into more than N elements (default 4000000)");
   app->add_option(

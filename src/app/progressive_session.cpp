@@ -6,7 +6,9 @@
 
 #include <glm/common.hpp>
 
+#include "app/radiosity_field.h"
 #include "app/radiosity_pipeline.h"
+#include "radiosity/indirect_radiosity.h"
 
 namespace radlab {
 namespace {
@@ -78,6 +80,7 @@ void ProgressiveSession::rebuild_form_factors(const RadiosityOptions& options) {
 }
 
 void ProgressiveSession::reset() {
+  ++version_;
   solver_ = make_solver(*mesh_, *form_factors_, options_.solver);
   solve_seconds_ = 0.0;
   history_.clear();
@@ -86,6 +89,7 @@ void ProgressiveSession::reset() {
 
 Invalidation ProgressiveSession::apply_options(const RadiosityOptions& options) {
   const Invalidation change = invalidation_between(options_, options);
+  if (change != Invalidation::none || options.ambient != options_.ambient) ++version_;
   switch (change) {
     case Invalidation::remesh:
       rebuild(options);
@@ -111,6 +115,7 @@ Invalidation ProgressiveSession::apply_options(const RadiosityOptions& options) 
 
 void ProgressiveSession::edit_surface(int surface, const SurfaceEdit& edit) {
   if (surface < 0 || surface >= static_cast<int>(mesh_->surface_reflectance.size())) return;
+  ++version_;
   edits_.emplace_back(surface, edit);
   apply_edit(mesh_.get(), surface, edit);
   solver_->surface_changed(surface);
@@ -158,6 +163,7 @@ int ProgressiveSession::advance(double budget_seconds, int max_steps) {
     if (spent + step_seconds_ >= budget_seconds) break;
   }
   if (taken > 0) {
+    ++version_;
     solve_seconds_ += seconds_since(start);
     record_sample();
   }
@@ -166,10 +172,27 @@ int ProgressiveSession::advance(double budget_seconds, int max_steps) {
 
 void ProgressiveSession::step_once() {
   if (solver_->finished()) return;
+  ++version_;
   const auto start = std::chrono::steady_clock::now();
   solver_->step();
   solve_seconds_ += seconds_since(start);
   record_sample();
+}
+
+const std::vector<glm::vec3>& ProgressiveSession::gathered_vertex_radiance(int rays) {
+  if (gathered_.version == version_ && gathered_.rays == rays) return gathered_.colors;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<glm::dvec3> shown = shown_radiosity();
+  VertexGatherParams params;
+  params.gather_rays = rays;
+  gathered_.colors =
+      gather_vertices(scene_, *mesh_, shown,
+                      indirect_radiosity(*mesh_, solver_->state(), shown, *form_factors_), params)
+          .total;
+  gathered_.version = version_;
+  gathered_.rays = rays;
+  gathered_.seconds = seconds_since(start);
+  return gathered_.colors;
 }
 
 DisplayMesh ProgressiveSession::display_mesh() const {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -77,6 +78,11 @@ class ProgressiveSession {
   std::vector<SurfaceRadiosity> surface_table() const;
   // Per element, as shown: B, with the ambient term when it is on.
   std::vector<glm::dvec3> shown_radiosity() const;
+  // Final gathering at the vertices over the current solution (app/radiosity_field.h): the
+  // Gouraud view's colours with exact direct light, `rays` a vertex. Kept until the solution
+  // changes; a fraction of a second on the default mesh.
+  const std::vector<glm::vec3>& gathered_vertex_radiance(int rays);
+  double gather_seconds() const { return gathered_.seconds; }
   const SolverState& state() const { return solver_->state(); }
 
   const Scene& scene() const { return scene_; }
@@ -106,6 +112,13 @@ class ProgressiveSession {
   double solve_seconds_ = 0.0;
   double step_seconds_ = 0.0;  // a running mean, to stop before a step would overrun
   std::vector<ConvergenceSample> history_;
+  std::uint64_t version_ = 0;  // counts changes to the solution, for the gather's cache
+  struct {
+    std::uint64_t version = ~std::uint64_t{0};
+    int rays = 0;
+    std::vector<glm::vec3> colors;
+    double seconds = 0.0;
+  } gathered_;
 };
 
 }  // namespace radlab

@@ -3,8 +3,11 @@
 #include <cstdio>
 #include <memory>
 #include <numbers>
+#include <optional>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "gl/gl_context.h"
 #include "radiosity/indirect_radiosity.h"
@@ -27,6 +30,43 @@ DiffuseField radiosity_field(const RadiosityMesh& mesh,
   }
   return field;
 }
+
+namespace {
+
+// The scene as the mesh has it: the viewer's material edits live in the mesh's per-surface ρ
+// and E, which the tracer's shading must see too. Each edited surface gets its own material.
+// Equal but for float rounding: the mesh keeps exitance, π × the material's radiance.
+bool same(const glm::vec3& a, const glm::vec3& b) {
+  return glm::all(glm::lessThanEqual(glm::abs(a - b), 1e-6f * glm::max(glm::abs(b), 1e-30f)));
+}
+
+bool same_material(const Material& m, const RadiosityMesh& mesh, std::size_t s) {
+  return same(mesh.surface_reflectance[s], m.reflectance) &&
+         same(mesh.surface_emission[s] * std::numbers::inv_pi_v<float>, m.emission);
+}
+
+Scene scene_with_mesh_materials(const Scene& scene, const RadiosityMesh& mesh) {
+  Scene out = scene;
+  for (std::size_t s = 0; s < scene.surfaces.size() && s < mesh.surface_reflectance.size(); ++s) {
+    const Material& m = scene.materials[scene.surfaces[s].material];
+    if (same_material(m, mesh, s)) continue;
+    Material edited = m;
+    edited.reflectance = mesh.surface_reflectance[s];
+    edited.emission = mesh.surface_emission[s] * std::numbers::inv_pi_v<float>;
+    out.materials.push_back(edited);
+    out.surfaces[s].material = static_cast<int>(out.materials.size()) - 1;
+  }
+  return out;
+}
+
+bool mesh_materials_differ(const Scene& scene, const RadiosityMesh& mesh) {
+  for (std::size_t s = 0; s < scene.surfaces.size() && s < mesh.surface_reflectance.size(); ++s) {
+    if (!same_material(scene.materials[scene.surfaces[s].material], mesh, s)) return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
                                  const std::vector<glm::dvec3>& shown,
@@ -65,8 +105,11 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
     vertex_of_point.push_back(static_cast<std::uint32_t>(i));
   }
 
-  // Step 2: gather over the indirect field, element values unsmoothed.
-  const TraceScene trace_scene(scene, radiosity_field(mesh, indirect));
+  // Step 2: gather over the indirect field, element values unsmoothed, with the mesh's
+  // materials (edits included).
+  std::optional<Scene> edited;
+  if (mesh_materials_differ(scene, mesh)) edited = scene_with_mesh_materials(scene, mesh);
+  const TraceScene trace_scene(edited ? *edited : scene, radiosity_field(mesh, indirect));
   const std::vector<GatheredRadiance> gathered = gather_at_points(trace_scene, points, params);
   for (std::size_t k = 0; k < points.size(); ++k) {
     if (gathered[k].enclosed) continue;

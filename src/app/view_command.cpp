@@ -296,6 +296,8 @@ int run_view(const ViewOptions& options) {
           renderer->set_colors(comparison->snapshots()[ui.selected_snapshot].vertex_radiance);
         else if (ui.false_color)
           renderer->set_colors(session.unshot_false_color());
+        else if (ui.radiosity.vertex_gather_rays > 0 && (session.converged() || !session.running()))
+          renderer->set_colors(session.gathered_vertex_radiance(ui.radiosity.vertex_gather_rays));
         else
           renderer->set_colors(session.vertex_radiance());
         colors_dirty = false;
@@ -323,13 +325,16 @@ int run_view(const ViewOptions& options) {
     controls.toggle_panels = false;
     gui->begin_frame();
     const bool false_color_before = ui.false_color;
+    const int gather_before = ui.radiosity.vertex_gather_rays;
     const int selected_before = ui.selected_snapshot;
     if (show_panels) {
       draw_viewer_panels(&ui, &controls, session, clock.stats(), comparison.get(), thumbnails,
                          kThumbnailWidth, thumbnail_height);
     }
     gui->render();
-    colors_dirty |= ui.false_color != false_color_before || ui.selected_snapshot != selected_before;
+    colors_dirty |= ui.false_color != false_color_before ||
+                    ui.selected_snapshot != selected_before ||
+                    ui.radiosity.vertex_gather_rays != gather_before;
     const bool waiting = options.until_converged && !session.converged();
     const bool last_frame = options.frames > 0 && clock.frames() + 1 >= options.frames && !waiting;
     if (last_frame && !options.window_screenshot.empty()) {

@@ -127,7 +127,7 @@ void solver_panel(ViewerUiState* ui, ViewerControls* controls, const Progressive
   if (ImGui::Button("Run N steps")) controls->steps_requested += ui->steps_to_run;
 }
 
-void display_panel(ViewerUiState* ui, ViewerControls* controls) {
+void display_panel(ViewerUiState* ui, ViewerControls* controls, const ProgressiveSession& session) {
   ImGui::SliderFloat("exposure (EV)", &ui->display.exposure_ev, -10.0f, 10.0f, "%.1f");
   int tone = ui->display.tone_map == ToneMap::reinhard ? 1 : 0;
   const char* tones[] = {"clamp", "Reinhard"};
@@ -139,6 +139,16 @@ void display_panel(ViewerUiState* ui, ViewerControls* controls) {
   ui->edges = static_cast<EdgeOverlay>(edges);
   ImGui::Checkbox("false colour: unshot power", &ui->false_color);
   help_marker("log scale over four decades below the largest: blue none, yellow most");
+  bool gather = ui->radiosity.vertex_gather_rays > 0;
+  if (ImGui::Checkbox("final gather at the vertices", &gather))
+    ui->radiosity.vertex_gather_rays = gather ? 256 : 0;
+  help_marker(
+      "once the solve has converged (or is paused): each vertex's value from its own shadow rays "
+      "and a gather over the solution, instead of the average of its elements");
+  if (gather) {
+    ImGui::SliderInt("gather rays", &ui->radiosity.vertex_gather_rays, 16, 1024);
+    if (session.gather_seconds() > 0.0) ImGui::Text("gathered in %.2f s", session.gather_seconds());
+  }
   if (ImGui::Button("Screenshot (F12)")) controls->screenshot = true;
   ImGui::SameLine();
   if (ImGui::Button(ui->raytraced ? "Gouraud view (R)" : "Ray-traced view (R)"))
@@ -260,7 +270,7 @@ void draw_viewer_panels(ViewerUiState* ui, ViewerControls* controls,
     if (ImGui::CollapsingHeader("Solver", ImGuiTreeNodeFlags_DefaultOpen))
       solver_panel(ui, controls, session);
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen))
-      display_panel(ui, controls);
+      display_panel(ui, controls, session);
     if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen))
       stats_panel(session, stats);
     if (ImGui::CollapsingHeader("Surfaces")) surfaces_panel(ui, session);

@@ -223,6 +223,48 @@ TEST(ProgressiveSessionFalseColor, BrightestWhereTheUnshotPowerIs) {
   }
 }
 
+// The viewer's "final gather at the vertices": computed once per solution and kept, it puts
+// the blocks' shadows on the floor (traced) even where the solution has none (analytic form
+// factors see through the blocks), and an edit of the floor's ρ redoes it.
+TEST(ProgressiveSessionGather, TracesTheShadowsOnceASolutionAndRedoesThemAfterAnEdit) {
+  const Scene scene = load_asset("cornell_box.gltf");
+  RadiosityOptions o = analytic_options();
+  o.stop.tolerance = 1e-3;
+  ProgressiveSession session(scene, o);
+  run_to_convergence(&session);
+  const std::vector<glm::vec3> averaged = session.vertex_radiance();
+  const std::vector<glm::vec3>* first = &session.gathered_vertex_radiance(32);
+  const std::vector<glm::vec3> gathered = *first;
+  ASSERT_EQ(gathered.size(), averaged.size());
+  EXPECT_EQ(&session.gathered_vertex_radiance(32), first);  // kept, not redone
+  EXPECT_EQ(session.gathered_vertex_radiance(32), gathered);
+  const RadiosityMesh& mesh = session.mesh();
+  const int floor = 1;
+  int shadowed = 0;
+  for (const Element& e : mesh.elements) {
+    if (e.surface != floor || e.covered) continue;
+    for (int v = 0; v < e.vertex_count; ++v) {
+      const std::uint32_t i = e.vertices[v];
+      if (gathered[i].x < 0.7f * averaged[i].x) ++shadowed;
+    }
+  }
+  EXPECT_GT(shadowed, 10);
+
+  SurfaceEdit darker = session.surface_material(floor);
+  darker.reflectance *= 0.5f;
+  session.edit_surface(floor, darker);
+  const std::vector<glm::vec3>& again = session.gathered_vertex_radiance(32);
+  double before = 0.0, after = 0.0;
+  for (const Element& e : mesh.elements) {
+    if (e.surface != floor || e.covered) continue;
+    before += gathered[e.vertices[0]].x;
+    after += again[e.vertices[0]].x;
+  }
+  // Direct light halves with ρ; the indirect part a little more (the floor lights itself less).
+  EXPECT_LT(after, 0.52 * before);
+  EXPECT_GT(after, 0.40 * before);
+}
+
 TEST(StepComparisonTest, GaussSeidelLightsARowAStepWhileShootingLightsTheRoom) {
   const Scene scene = load_asset("cornell_box.gltf");
   ProgressiveSession session(scene, analytic_options());

@@ -54,6 +54,16 @@ grep -q "^error: .*buffer_view_overrun.gltf: " "$out/bad-drop.err" \
   || { echo "FAILED: no one-line error for the bad drop"; cat "$out/bad-drop.err"; exit 1; }
 "$radlab" render --size 320x240 -o "$out/headless.png" --compare "$out/after-bad-drop.png" >/dev/null \
   || { echo "FAILED: the scene changed after a bad drop"; exit 1; }
+# Final gathering at the vertices (--vertex-gather, the Display panel's checkbox): once
+# converged the window shows what `render --vertex-gather` shows, which is not the plain view.
+xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 320x240 --frames 3 --until-converged \
+  --vertex-gather 64 --screenshot "$out/gathered.png" >/dev/null \
+  || { echo "FAILED: the viewer exited with $?"; exit 1; }
+"$radlab" render --size 320x240 --vertex-gather 64 -o "$out/headless.png" \
+  --compare "$out/gathered.png" >/dev/null \
+  || { echo "FAILED: the gathered window differs from render --vertex-gather"; exit 1; }
+"$radlab" render --size 320x240 -o "$out/headless.png" --compare "$out/gathered.png" >/dev/null
+if [ $? -ne 3 ]; then echo "FAILED: the gathered window looks like the plain one"; exit 1; fi
 echo "window: converged picture matches headless, early picture differs, panels drawn over it,"
 echo "        the ray-traced view differs from the Gouraud one and is not black, a bad drop"
-echo "        is reported and keeps the scene"
+echo "        is reported and keeps the scene, the final gather shows as render draws it"
