@@ -18,13 +18,15 @@ class SouthwellSolver final : public Solver {
         form_factors_(form_factors),
         params_(params),
         column_(mesh.elements.size()),
-        patch_unshot_(mesh.patches.size(), glm::dvec3(0.0)) {
+        patch_unshot_(mesh.patches.size(), glm::dvec3(0.0)),
+        shooting_area_(mesh.patches.size(), 0.0) {
     state_ = initial_state(mesh, form_factors);
     state_.shooting = true;
     state_.shot_power = state_.light_power;  // the lights were shot in initial_state
     for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
       const Element& e = mesh.elements[i];
       patch_unshot_[e.patch] += state_.unshot[i] * static_cast<double>(e.area);
+      if (!e.covered) shooting_area_[e.patch] += e.area;
     }
   }
 
@@ -57,9 +59,14 @@ class SouthwellSolver final : public Solver {
     if (p < 0) return;
     const Patch& patch = mesh_.patches[p];
 
-    // Step 1: how much to shoot. The patch's unshot power spread over its area, plus the
-    // overshoot when asked for.
-    glm::dvec3 shoot = patch_unshot_[p] / static_cast<double>(patch.area);
+    // Step 1: how much to shoot. The patch's unshot power spread over its uncovered area, plus
+    // the overshoot when asked for. Covered elements hold no light, and no form factor sees
+    // them (they lie under other geometry), so spreading the power over the whole patch would
+    // lose the covered share of every shot: 1.5 % of the Cornell box's light at the default
+    // patch size, 3 % at twice it (the floor around the blocks, the ceiling around the light).
+    // The gathering solvers' patch radiosity is the same uncovered mean.
+    const double area = shooting_area_[p];
+    glm::dvec3 shoot = patch_unshot_[p] / area;
     glm::dvec3 overshoot(0.0);
     if (params_.overshooting) overshoot = overshoot_for(p, shoot);
     shoot += overshoot;
@@ -71,8 +78,8 @@ class SouthwellSolver final : public Solver {
          ++i) {
       if (!mesh_.elements[i].covered) state_.unshot[i] = -overshoot;
     }
-    patch_unshot_[p] = -overshoot * static_cast<double>(patch.area);
-    state_.shot_power += shoot * static_cast<double>(patch.area);
+    patch_unshot_[p] = -overshoot * area;
+    state_.shot_power += shoot * area;
 
     // Step 3: every element receives ρ·F·ΔB and adds it to what it has to shoot.
     form_factors_.from_patch(p, column_);
@@ -118,7 +125,7 @@ class SouthwellSolver final : public Solver {
     int best = -1;
     double best_power = 0.0;
     for (std::size_t p = 0; p < mesh_.patches.size(); ++p) {
-      if (mesh_.patches[p].area <= 0.0f) continue;  // zero-area patches are never shot
+      if (shooting_area_[p] <= 0.0) continue;  // zero-area or covered patches are never shot
       const glm::dvec3 u = glm::abs(patch_unshot_[p]);
       const double power = u.x + u.y + u.z;
       if (power > best_power) {
@@ -136,6 +143,7 @@ class SouthwellSolver final : public Solver {
   SolverParams params_;
   std::vector<float> column_;
   std::vector<glm::dvec3> patch_unshot_;  // Σ ΔB·A over each patch's uncovered elements
+  std::vector<double> shooting_area_;     // Σ A over each patch's uncovered elements
 };
 
 }  // namespace

@@ -224,6 +224,43 @@ TEST(Solvers, AgreeOnTheCornellBoxLikeScene) {
   }
 }
 
+TEST(Solvers, AgreeWhereABlockCoversPartOfAPatch) {
+  // A block standing on the floor of a lit box: the floor elements under it are covered and
+  // hold no light, inside patches that are partly lit. Shooting must spread a patch's power
+  // over its uncovered part only, as the gathering solvers and the direct solve do; spread
+  // over the whole patch, the covered share of every shot was lost (1.5 % of the Cornell
+  // box's light).
+  Scene scene;
+  const int white = add_material(&scene, glm::vec3(0.7f));
+  const int lamp = add_material(&scene, glm::vec3(0.5f), glm::vec3(5.0f));
+  add_closed_box(&scene, white, 1.0f, lamp);
+  const glm::vec3 a(0.3f, 0.0f, 0.3f), b(0.62f, 0.3f, 0.62f);
+  add_quad(&scene, "block_top", white, {a.x, b.y, a.z}, {a.x, b.y, b.z}, {b.x, b.y, b.z},
+           {b.x, b.y, a.z});
+  add_quad(&scene, "block_x0", white, {a.x, a.y, a.z}, {a.x, a.y, b.z}, {a.x, b.y, b.z},
+           {a.x, b.y, a.z});
+  add_quad(&scene, "block_x1", white, {b.x, a.y, a.z}, {b.x, b.y, a.z}, {b.x, b.y, b.z},
+           {b.x, a.y, b.z});
+  add_quad(&scene, "block_z0", white, {a.x, a.y, a.z}, {a.x, b.y, a.z}, {b.x, b.y, a.z},
+           {b.x, a.y, a.z});
+  add_quad(&scene, "block_z1", white, {a.x, a.y, b.z}, {b.x, a.y, b.z}, {b.x, b.y, b.z},
+           {a.x, b.y, b.z});
+  const MeshingParams meshing{0.5f, 4};
+  const auto reference = solve_scene(scene, meshing, SolverMethod::direct);
+  std::size_t covered = 0;
+  for (const Element& e : reference.mesh.elements) covered += e.covered;
+  ASSERT_GT(covered, 0u);
+  for (SolverMethod method : kIterative) {
+    const auto s = solve_scene(scene, meshing, method, Backend::raycast, 1e-9);
+    ASSERT_TRUE(s.run.converged) << solver_method_name(method);
+    for (std::size_t k = 0; k < s.surfaces.size(); ++k) {
+      EXPECT_NEAR(s.surfaces[k].radiosity.x, reference.surfaces[k].radiosity.x,
+                  1e-5 * reference.surfaces[k].radiosity.x)
+          << solver_method_name(method) << " " << s.surfaces[k].name;
+    }
+  }
+}
+
 TEST(Solvers, OvershootingNeedsFewerShotsInABrightRoom) {
   Scene scene;
   const int m = add_material(&scene, glm::vec3(0.9f));
