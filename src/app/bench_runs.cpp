@@ -291,14 +291,20 @@ std::vector<BenchConfig> bench_grid(const Scene& scene, const BenchTruth& truth,
   // Final gathering at the vertices: the radiosity solution only needs to be good enough to
   // light what the gather rays land on, so few shadow rays and a loose tolerance, and
   // elements finer than patches (the gather's point values are what Gouraud interpolates).
-  auto gathered = [&](const std::string& family, float patch_scale, int k) {
+  // Past a second, more shadow rays a form factor (one ray estimates a patch's visible area,
+  // not its visible form factor: 2 % of the light lost at twice the default patch) and more
+  // gather rays (the gather's noise) pay.
+  auto gathered = [&](const std::string& family, float patch_scale, int k, int shadow_rays = 1,
+                      int gather_rays = 256) {
     BenchConfig c = radiosity(family, SolverMethod::southwell, FormFactorMethod::raycast, 256,
                               false, patch_scale);
-    c.radiosity.shadow_rays = 1;
+    c.radiosity.shadow_rays = shadow_rays;
     c.radiosity.meshing.elements_per_patch = k;
-    c.radiosity.vertex_gather_rays = 256;
-    c.tolerances = quick ? std::vector<double>{0.1} : std::vector<double>{0.1, 0.05, 0.01};
+    c.radiosity.vertex_gather_rays = gather_rays;
+    c.tolerances = quick ? std::vector<double>{0.1} : std::vector<double>{0.1, 0.05, 0.02, 0.01};
     c.name += " k" + std::to_string(k);
+    if (shadow_rays != 1) c.name += " sr" + std::to_string(shadow_rays);
+    if (gather_rays != 256) c.name += " g" + std::to_string(gather_rays);
     return c;
   };
   if (quick) {
@@ -306,6 +312,13 @@ std::vector<BenchConfig> bench_grid(const Scene& scene, const BenchTruth& truth,
   } else {
     grid.push_back(gathered("southwell raycast vertex-gather", 2.0f, 8));
     for (int k : {2, 3, 4, 8}) grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, k));
+    grid.push_back(gathered("southwell raycast vertex-gather", 2.0f, 8, 16));
+    grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, 4, 4, 512));
+    for (int g : {256, 1024}) {
+      grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, 6, 4, g));
+      grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, 8, 4, g));
+    }
+    grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, 8, 16, 1024));
     // Adaptive meshing where the gather's point values are what Gouraud interpolates: 2 × 2
     // elements a patch, split to 4 × 4 where the radiosity varies.
     BenchConfig adaptive = gathered("southwell raycast vertex-gather adaptive", 1.0f, 2);

@@ -17,39 +17,35 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   radiosity->form_factors = FormFactorMethod::raycast;
   radiosity->solver.method = SolverMethod::southwell;
   // From the bench's Pareto front (the Cornell box at 128², against Mitsuba): final gathering
-  // at the vertices beats every finer mesh, and it only needs a rough solution underneath
-  // (one shadow ray per form factor, a loose tolerance) to light what its rays land on.
-  radiosity->shadow_rays = 1;
-  radiosity->vertex_gather_rays = 256;
-  std::string choice;
-  if (solve < 0.3) {
-    radiosity->meshing.patch_size = 2.0f * patch;
-    radiosity->meshing.elements_per_patch = 4;
-    radiosity->stop.tolerance = 0.05;
-    radiosity->vertex_gather_rays = 64;
-    choice = "coarse patches, 4x4 elements each, to 5 %, vertex gather 64 rays";
-  } else if (solve < 0.6) {
-    radiosity->meshing.patch_size = patch;
-    radiosity->meshing.elements_per_patch = 3;
-    radiosity->stop.tolerance = 0.05;
-    radiosity->vertex_gather_rays = 128;
-    choice = "default patches, 3x3 elements each, to 5 %, vertex gather 128 rays";
-  } else if (solve < 2.0) {
-    radiosity->meshing.patch_size = patch;
-    radiosity->meshing.elements_per_patch = 4;
-    radiosity->stop.tolerance = 0.05;
-    choice = "default patches, 4x4 elements each, to 5 %, vertex gather 256 rays";
-  } else if (solve < 6.0) {
-    radiosity->meshing.patch_size = patch;
-    radiosity->meshing.elements_per_patch = 8;
-    radiosity->stop.tolerance = 0.01;
-    choice = "default patches, 8x8 elements each, to 1 %, vertex gather 256 rays";
-  } else {
-    radiosity->meshing.patch_size = 0.5f * patch;
-    radiosity->meshing.elements_per_patch = 4;
-    radiosity->stop.tolerance = 0.01;
-    choice = "fine patches, 4x4 elements each, to 1 %, vertex gather 256 rays";
-  }
+  // at the vertices beats every finer mesh, and it needs only a rough solution underneath to
+  // light what its rays land on; past a second, more gather rays and shadow rays a form factor
+  // pay (the gather's noise and the one-ray visibility's bias are then what is left).
+  struct Row {
+    double below;  // solve budget, seconds
+    float patch_scale;
+    int elements_per_patch, shadow_rays;
+    double tolerance;
+    int gather_rays;
+    const char* what;
+  };
+  static constexpr Row kRows[] = {
+      {0.3, 2.0f, 4, 1, 0.05, 64, "coarse patches, 4x4 elements, to 5 %, vertex gather 64 rays"},
+      {0.6, 1.0f, 3, 1, 0.05, 128, "3x3 elements, to 5 %, vertex gather 128 rays"},
+      {1.2, 1.0f, 4, 1, 0.02, 256, "4x4 elements, to 2 %, vertex gather 256 rays"},
+      {2.5, 1.0f, 4, 4, 0.01, 512, "4x4 elements, 4 shadow rays, to 1 %, vertex gather 512 rays"},
+      {4.0, 1.0f, 6, 4, 0.01, 256, "6x6 elements, 4 shadow rays, to 1 %, vertex gather 256 rays"},
+      {7.0, 1.0f, 6, 4, 0.01, 1024, "6x6 elements, 4 shadow rays, to 1 %, vertex gather 1024 rays"},
+      {1e300, 1.0f, 8, 4, 0.01, 1024,
+       "8x8 elements, 4 shadow rays, to 1 %, vertex gather 1024 rays"},
+  };
+  const Row* row = &kRows[0];
+  while (solve >= row->below) ++row;
+  radiosity->meshing.patch_size = row->patch_scale * patch;
+  radiosity->meshing.elements_per_patch = row->elements_per_patch;
+  radiosity->shadow_rays = row->shadow_rays;
+  radiosity->stop.tolerance = row->tolerance;
+  radiosity->vertex_gather_rays = row->gather_rays;
+  std::string choice = row->what;
   if (traced) {
     // The solve's own stop: a third of S counted from the start, so the passes get the rest.
     radiosity->stop.time_limit_s = solve;

@@ -12,10 +12,10 @@ namespace radlab {
 // budget, scaled to the scene by its default patch size. The solve still stops at S whatever
 // happens; this only chooses what to spend S on. Returns what was chosen, for the log.
 //
-// From the front (display-referred error against Mitsuba's reference):
-//   under 1 s   coarse patches (2 × the default), ray-cast, to 1 %     ~ 20 %
-//   1 to 8 s    default patches, ray-cast, to 0.3 %                   ~ 10 %
-//   8 s and up  default patches, adaptive meshing, ray-cast            ~ 7.5 %
+// From the front (display-referred error against Mitsuba's reference), every row final
+// gathering at the vertices over a ray-cast Southwell solve (see time_budget.cpp's table):
+//   0.15 s ~ 7 %, 0.27 s ~ 4.5 %, 0.6 s ~ 3.2 %, 1.1 s ~ 2.6 %, 1.8 s ~ 2.4 %, 3.1 s ~ 2.0 %,
+//   5.3 s ~ 1.9 %.
 // Traced modes give the solve a third of S (raytrace's diffuse field) and the passes the rest.
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
                                   RadiosityOptions* radiosity, TraceParams* trace);

@@ -292,8 +292,7 @@ TEST(RenderTimeLimit, ChoosesAConfigurationOnlyWhenTheQualityIsLeftAlone) {
   const CommandRun chosen =
       run_radlab("render " + kCornell + " --time-limit 0.5 --size 16x16 -o " + out);
   ASSERT_EQ(chosen.exit_code, 0) << chosen.output;
-  EXPECT_NE(chosen.output.find("time limit 0.5 s: default patches, 3x3 elements each"),
-            std::string::npos)
+  EXPECT_NE(chosen.output.find("time limit 0.5 s: 3x3 elements, to 5 %"), std::string::npos)
       << chosen.output;
   const CommandRun longer =
       run_radlab("render " + kCornell + " --time-limit 20 --size 16x16 --steps 5 -o " + out);
