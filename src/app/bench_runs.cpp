@@ -327,8 +327,10 @@ std::vector<BenchConfig> bench_grid(const Scene& scene, const BenchTruth& truth,
     grid.push_back(adaptive);
     // Fewer samples a pixel make every view cheaper (a fly-through): 12 × 12 on shifted
     // grids still resolves the light's edge to 1/48 of a pixel; 8 × 8 (1/32) did not.
-    for (int k : {3, 4}) {
-      BenchConfig fast = gathered("southwell raycast vertex-gather ss12", 1.0f, k);
+    // A view's cost grows with the triangles (16 shifted passes each draw them all), so the
+    // coarsest mesh with more gather rays too.
+    for (const auto& [k, g] : {std::pair{2, 512}, {3, 256}, {4, 256}}) {
+      BenchConfig fast = gathered("southwell raycast vertex-gather ss12", 1.0f, k, 1, g);
       fast.supersample = 12;
       grid.push_back(fast);
     }
