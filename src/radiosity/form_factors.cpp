@@ -84,6 +84,7 @@ class RaycastFormFactors final : public AnalyticFormFactors {
   }
 
   const char* name() const override { return "raycast"; }
+  bool columns_include_covered_parts() const override { return false; }
 
  private:
   // One shadow ray: a point source casts hard shadows.

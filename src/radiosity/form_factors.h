@@ -28,6 +28,12 @@ class FormFactors {
   // Whether rows are the back end's natural (accurate) unit, so that the full-matrix solvers
   // build their matrix from rows: a hemicube at each element's centre sees F(i → p) directly.
   virtual bool prefers_rows() const { return false; }
+  // Whether a column F(· → p) treats the whole patch polygon as the emitter, covered parts
+  // included (analytic; the hemicube, which places its cube on the patch), so that shooting
+  // spreads p's power over all of p; false where only the parts a receiver can see count
+  // (ray-cast visibility never reaches what lies under other geometry), so that the power
+  // spreads over p's uncovered elements. Either way, no shot loses or gains light.
+  virtual bool columns_include_covered_parts() const { return true; }
 };
 
 // Lambert's exact point-to-polygon formula with no occlusion at all: exact for convex scenes

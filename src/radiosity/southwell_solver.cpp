@@ -26,7 +26,8 @@ class SouthwellSolver final : public Solver {
     for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
       const Element& e = mesh.elements[i];
       patch_unshot_[e.patch] += state_.unshot[i] * static_cast<double>(e.area);
-      if (!e.covered) shooting_area_[e.patch] += e.area;
+      if (!e.covered || form_factors.columns_include_covered_parts())
+        shooting_area_[e.patch] += e.area;
     }
   }
 
@@ -59,12 +60,12 @@ class SouthwellSolver final : public Solver {
     if (p < 0) return;
     const Patch& patch = mesh_.patches[p];
 
-    // Step 1: how much to shoot. The patch's unshot power spread over its uncovered area, plus
-    // the overshoot when asked for. Covered elements hold no light, and no form factor sees
-    // them (they lie under other geometry), so spreading the power over the whole patch would
-    // lose the covered share of every shot: 1.5 % of the Cornell box's light at the default
-    // patch size, 3 % at twice it (the floor around the blocks, the ceiling around the light).
-    // The gathering solvers' patch radiosity is the same uncovered mean.
+    // Step 1: how much to shoot. The patch's unshot power spread over the area its column
+    // counts as emitting (FormFactors::columns_include_covered_parts), plus the overshoot when
+    // asked for. Ray-cast columns never see covered elements (they lie under other geometry):
+    // spread over the whole patch, their share of every shot was lost, 1.5 % of the Cornell
+    // box's light at the default patch size and 3 % at twice it (the floor around the blocks,
+    // the ceiling around the light).
     const double area = shooting_area_[p];
     glm::dvec3 shoot = patch_unshot_[p] / area;
     glm::dvec3 overshoot(0.0);
@@ -143,7 +144,7 @@ class SouthwellSolver final : public Solver {
   SolverParams params_;
   std::vector<float> column_;
   std::vector<glm::dvec3> patch_unshot_;  // Σ ΔB·A over each patch's uncovered elements
-  std::vector<double> shooting_area_;     // Σ A over each patch's uncovered elements
+  std::vector<double> shooting_area_;     // Σ A over the elements each patch's column counts
 };
 
 }  // namespace

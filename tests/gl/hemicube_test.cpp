@@ -190,6 +190,28 @@ TEST_F(HemicubeTest, AgreesWithRaycastOnTheCornellBox) {
   }
 }
 
+TEST_F(HemicubeTest, ShootingAndGatheringAgreeWhereCoveredElementsSharePatches) {
+  // The Cornell box on coarse patches: the ceiling's patches around the light and the floor's
+  // around the blocks are partly covered. The hemicube's columns scale by the whole patch's
+  // area, so Southwell must spread a patch's power over the whole patch too (ray-cast columns,
+  // which never see covered parts, spread it over the uncovered part); spread the other way,
+  // the covered share of each shot came back as extra light.
+  std::vector<std::string> warnings;
+  const Scene scene = load_gltf(RADLAB_ASSETS_DIR "/cornell_box.gltf", &warnings);
+  const MeshingParams meshing{0.2f, 2};
+  const Solved shot = solve(scene, meshing, SolverMethod::southwell, 128, 1e-4);
+  const Solved gathered = solve(scene, meshing, SolverMethod::jacobi, 128, 1e-4);
+  // Shooting from one point a patch sees a little less of what is near it than gathering from
+  // every element does (1–4 % here), never more; spread over the uncovered part only, the
+  // shots came out 1–11 % brighter than gathering.
+  for (std::size_t s = 0; s < shot.surfaces.size(); ++s) {
+    if (shot.surfaces[s].name == "light") continue;
+    const double ratio = shot.surfaces[s].radiosity.x / gathered.surfaces[s].radiosity.x;
+    EXPECT_LT(ratio, 1.01) << shot.surfaces[s].name;
+    EXPECT_GT(ratio, 0.94) << shot.surfaces[s].name;
+  }
+}
+
 TEST_F(HemicubeTest, ExactCoplanarCornellLightNeitherSpecklesNorLeaks) {
   // The official Cornell light lies in the ceiling's plane. Z-fighting in the id buffer would
   // scatter outliers over the light and the ceiling around it; a leak would let the ceiling

@@ -48,13 +48,11 @@ Accumulated southwell_accumulating_in(const RadiosityMesh& mesh, const std::vect
   using V = glm::vec<3, T>;
   const std::size_t n = mesh.elements.size(), np = mesh.patches.size();
   std::vector<V> b(n, V(0)), unshot(n, V(0)), patch_unshot(np, V(0));
-  std::vector<T> shooting_area(np, T(0));  // each patch's uncovered area
   double emitted = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Element& e = mesh.elements[i];
     b[i] = V(mesh.emission(e));
     if (e.covered) continue;
-    shooting_area[e.patch] += static_cast<T>(e.area);
     unshot[i] = b[i];
     patch_unshot[e.patch] += unshot[i] * static_cast<T>(e.area);
     emitted += stress::sum(glm::dvec3(mesh.emission(e))) * e.area;
@@ -66,14 +64,14 @@ Accumulated southwell_accumulating_in(const RadiosityMesh& mesh, const std::vect
     for (std::size_t p = 0; p < np; ++p) {
       const V u = glm::abs(patch_unshot[p]);
       total += u.x + u.y + u.z;
-      if (shooting_area[p] > T(0) && u.x + u.y + u.z > best_power) {
+      if (mesh.patches[p].area > 0.0f && u.x + u.y + u.z > best_power) {
         best_power = u.x + u.y + u.z;
         best = static_cast<int>(p);
       }
     }
     if (best < 0 || static_cast<double>(total) <= tolerance * emitted) break;
     const Patch& patch = mesh.patches[best];
-    const V shoot = patch_unshot[best] / shooting_area[best];
+    const V shoot = patch_unshot[best] / static_cast<T>(patch.area);
     for (std::uint32_t i = patch.first_element; i < patch.first_element + patch.element_count; ++i)
       unshot[i] = V(0);
     patch_unshot[best] = V(0);
