@@ -161,11 +161,13 @@ std::string ray_section(const std::string& path, const Scene& scene, std::size_t
     // Without the test every camera hit would trace 4 rays to each area light (one to a
     // punctual light): an upper bound, as rays that miss everything shade nothing.
     const double without = static_cast<double>(run.counts.camera) * 4.0 * run.area_lights;
-    md += "| " + name + " | " + std::to_string(run.counts.camera) + " | " +
-          std::to_string(run.counts.shadow) + " | " +
-          format("%.0f (%.0f %% saved)", without, 100.0 * (1.0 - run.counts.shadow / without)) +
-          " | " + std::to_string(run.counts.secondary) + " | " + format("%.3f", run.seconds) +
-          " |\n";
+    md +=
+        "| " + name + " | " + std::to_string(run.counts.camera) + " | " +
+        std::to_string(run.counts.shadow) + " | " +
+        (without > 0.0
+             ? format("%.0f (%.0f %% saved)", without, 100.0 * (1.0 - run.counts.shadow / without))
+             : std::string("-")) +
+        " | " + std::to_string(run.counts.secondary) + " | " + format("%.3f", run.seconds) + " |\n";
   }
   return md;
 }
@@ -210,10 +212,11 @@ std::string view_and_edit_section(const Scene& scene) {
   const auto fresh_start = Clock::now();
   const SolveRun fresh = run_solver(*fresh_solver, mesh, options.stop, fresh_start);
   const double fresh_s = seconds_since(fresh_start);
-  md += "\n**A material edit** (the red wall's ρ 10 % lower) continues from the solution: " +
-        format("%.0f shots in %.3f s, against %.0f shots in %.3f s started over", continued_shots,
-               continue_s, fresh.iterations, fresh_s) +
-        format(" (%.0f %% of the shots).\n", 100.0 * continued_shots / fresh.iterations);
+  md +=
+      "\n**A material edit** (the red wall's ρ 10 % lower) continues from the solution: " +
+      format("%.0f shots in %.3f s, against %.0f shots in %.3f s started over", continued_shots,
+             continue_s, fresh.iterations, fresh_s) +
+      format(" (%.0f %% of the shots).\n", 100.0 * continued_shots / std::max(1, fresh.iterations));
   return md;
 }
 

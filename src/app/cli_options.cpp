@@ -490,7 +490,7 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     render.quality_from_time_limit = r.time_limit && !r.patch_size && !r.elements_per_patch &&
                                      r.form_factors.empty() && r.method.empty() &&
                                      !r.hemicube_res && !r.tolerance && !r.steps && !r.adaptive &&
-                                     !render_trace.spp;
+                                     !r.shadow_rays && !r.vertex_gather && !render_trace.spp;
     if (!(render.compare_settings.threshold >= 0.0 && render.compare_settings.threshold <= 1.0)) {
       return usage_error("--compare-threshold must be a share between 0 and 1");
     }

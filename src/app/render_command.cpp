@@ -79,6 +79,7 @@ DiffuseField diffuse_field(const Scene& scene, const RadiosityOptions& options,
     GatheredVertices g = gathered_vertices(scene, options, solved);
     DiffuseField field = radiosity_field(solved.mesh, solved.shown);
     field.vertex_radiance = indirect ? std::move(g.indirect) : std::move(g.total);
+    field.triangle_radiance.clear();  // element totals: not what the gathered vertices hold
     return field;
   }
   if (!indirect) return radiosity_field(solved.mesh, solved.shown);

@@ -40,19 +40,37 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   };
   const Row* row = &kRows[0];
   while (solve >= row->below) ++row;
+  // The rows were measured on the Cornell box. A scene of many small triangles (each its own
+  // patch) would make millions of elements on the finer rows: step down while the mesh is
+  // large, and give the gather (which runs after the solve, at about 7 M rays a second on 2
+  // cores) a third of S: the solve stops at 60 % of it, the render takes the rest.
+  constexpr double kMaxElements = 150000;
+  auto elements = [&](const Row* r, int k) {
+    return estimate_element_count(scene, MeshingParams{r->patch_scale * patch, k});
+  };
+  while (row > kRows && elements(row, row->elements_per_patch) > kMaxElements) --row;
+  int k = row->elements_per_patch;
+  while (k > 1 && elements(row, k) > kMaxElements) --k;
   radiosity->meshing.patch_size = row->patch_scale * patch;
-  radiosity->meshing.elements_per_patch = row->elements_per_patch;
+  radiosity->meshing.elements_per_patch = k;
   radiosity->shadow_rays = row->shadow_rays;
   radiosity->stop.tolerance = row->tolerance;
-  radiosity->vertex_gather_rays = row->gather_rays;
+  const double affordable = 0.3 * solve * 7e6 / std::max(1.0, elements(row, k));
+  radiosity->vertex_gather_rays =
+      static_cast<int>(std::clamp(affordable, 16.0, static_cast<double>(row->gather_rays)));
   std::string choice = row->what;
+  if (k != row->elements_per_patch || radiosity->vertex_gather_rays != row->gather_rays) {
+    choice += " (for this scene: " + std::to_string(k) + "x" + std::to_string(k) + " elements, " +
+              std::to_string(radiosity->vertex_gather_rays) + " gather rays)";
+  }
   if (traced) {
     // The solve's own stop: a third of S counted from the start, so the passes get the rest.
     radiosity->stop.time_limit_s = solve;
     choice += ", then tracing until the time is up";
   } else {
-    // Room for the render after the solve (a headless context, one frame, the file).
-    radiosity->stop.time_limit_s = std::max(0.5 * seconds, 0.9 * seconds - 0.05);
+    // Room for the gather and the render after the solve (a headless context, one frame, the
+    // file). The Cornell box converges well before this stop.
+    radiosity->stop.time_limit_s = std::max(0.3 * seconds, 0.6 * seconds - 0.05);
   }
   return choice;
 }

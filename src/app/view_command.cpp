@@ -208,7 +208,10 @@ int run_view(const ViewOptions& options) {
     ui.edits.clear();
 
     // Step 3: keys and buttons.
-    if (controls.toggle_running) session.set_running(!session.running());
+    if (controls.toggle_running) {
+      session.set_running(!session.running());
+      colors_dirty = true;  // paused, the final gather may be due (and running, the live view)
+    }
     if (controls.reset) {
       session.reset();
       colors_dirty = true;

@@ -116,8 +116,9 @@ DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& p,
     glm::vec3 highlight(0.0f);
     for (int i = 0; i < k; ++i) {
       for (int j = 0; j < k; ++j) {
-        const glm::vec3 q = area_light_point(e, scene.emitters(), (i + sampler.uniform()) / k,
-                                             (j + sampler.uniform()) / k);
+        const float u1 = (i + sampler.uniform()) / k;  // named: argument order is unspecified
+        const float u2 = (j + sampler.uniform()) / k;
+        const glm::vec3 q = area_light_point(e, scene.emitters(), u1, u2);
         // From the offset origin, so the shadow ray stops short of the emitter itself.
         const glm::vec3 d = q - origin;
         const float r2 = glm::dot(d, d);
@@ -152,7 +153,9 @@ glm::vec3 sampled_irradiance(const TraceScene& scene, const ShadingPoint& p, Sam
         std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin(), cdf.size() - 1);
     const EmitterTriangle& e = scene.emitters()[index];
     const float p_emitter = cdf[index] - (index > 0 ? cdf[index - 1] : 0.0f);
-    const glm::vec3 q = triangle_point(e, sampler.uniform(), sampler.uniform());
+    const float u1 = sampler.uniform();  // named: argument order is unspecified
+    const float u2 = sampler.uniform();
+    const glm::vec3 q = triangle_point(e, u1, u2);
     // Step 2: the area-measure estimate L·cos θ·cos θ'/r² / pdf, if visible.
     const glm::vec3 origin = spawn_origin(p, scene);
     const glm::vec3 d = q - origin;

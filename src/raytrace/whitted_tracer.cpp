@@ -63,6 +63,7 @@ glm::vec3 WhittedTracer::gathered_radiance(const ShadingPoint& point, Sampler& s
       if (!(max_component(response.diffuse) > 0.0f)) continue;
       bool front = false;
       const ShadingPoint y = shading_point(hit, w, &front);
+      if (!front) continue;  // inside a solid, or behind a one-sided wall: no light comes out
       SurfaceResponse lambert = response;
       lambert.phong_exponent = 0.0f;  // the diffuse part only: glossy paths are the tracer's
       const DirectLight direct = whitted_direct_light(scene_, y, lambert, 1, sampler);

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "app/time_budget.h"
 #include "core/image_error.h"
 #include "core/image_io.h"
 #include "radiosity/howell_view_factors.h"
@@ -323,6 +324,40 @@ TEST(RenderVertexGather, BringsTheGouraudViewCloserToTheReference) {
                        " --mode raytrace --diffuse gather --gather-rays 0 -o " + gathered)
                 .exit_code,
             2);
+}
+
+// The chooser's rows were measured on the Cornell box; a scene of many small triangles (each
+// its own patch) must not be meshed into millions of elements, and the gather must fit S.
+TEST(RenderTimeLimit, StaysModestOnASceneOfManySmallTriangles) {
+  Scene scene;
+  Material grey;
+  grey.reflectance = glm::vec3(0.5f);
+  scene.materials.push_back(grey);
+  Surface floor;
+  floor.name = "floor";
+  const int n = 100;  // 20 000 triangles
+  for (int j = 0; j <= n; ++j) {
+    for (int i = 0; i <= n; ++i) {
+      floor.positions.emplace_back(i / float(n), 0.0f, j / float(n));
+      floor.normals.emplace_back(0.0f, 1.0f, 0.0f);
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const unsigned a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      floor.triangles.emplace_back(a, c, b);
+      floor.triangles.emplace_back(b, c, d);
+    }
+  }
+  scene.surfaces.push_back(floor);
+  for (double seconds : {0.2, 1.0, 8.0, 60.0}) {
+    RadiosityOptions radiosity;
+    TraceParams trace;
+    choose_for_time_limit(scene, RenderMode::radiosity, seconds, &radiosity, &trace);
+    EXPECT_LE(estimate_element_count(scene, radiosity.meshing), 150000.0) << seconds;
+    EXPECT_GE(radiosity.vertex_gather_rays, 16) << seconds;
+    EXPECT_LT(radiosity.stop.time_limit_s, seconds) << seconds;
+  }
 }
 
 // --supersample N renders N × N samples a pixel and box-filters them (on the GPU): the large
