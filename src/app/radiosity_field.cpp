@@ -33,37 +33,28 @@ DiffuseField radiosity_field(const RadiosityMesh& mesh,
 
 namespace {
 
-// The scene as the mesh has it: the viewer's material edits live in the mesh's per-surface ρ
-// and E, which the tracer's shading must see too. Each edited surface gets its own material.
 // Equal but for float rounding: the mesh keeps exitance, π × the material's radiance.
 bool same(const glm::vec3& a, const glm::vec3& b) {
   return glm::all(glm::lessThanEqual(glm::abs(a - b), 1e-6f * glm::max(glm::abs(b), 1e-30f)));
 }
 
-bool same_material(const Material& m, const RadiosityMesh& mesh, std::size_t s) {
-  return same(mesh.surface_reflectance[s], m.reflectance) &&
-         same(mesh.surface_emission[s] * std::numbers::inv_pi_v<float>, m.emission);
-}
-
-Scene scene_with_mesh_materials(const Scene& scene, const RadiosityMesh& mesh) {
-  Scene out = scene;
+// The scene as the mesh has it, where the two differ: the viewer's material edits live in the
+// mesh's per-surface ρ and E, which the tracer's shading must see too. Each edited surface
+// gets its own material; no edit, no copy.
+std::optional<Scene> scene_with_mesh_materials(const Scene& scene, const RadiosityMesh& mesh) {
+  std::optional<Scene> out;
   for (std::size_t s = 0; s < scene.surfaces.size() && s < mesh.surface_reflectance.size(); ++s) {
     const Material& m = scene.materials[scene.surfaces[s].material];
-    if (same_material(m, mesh, s)) continue;
+    const glm::vec3 emission = mesh.surface_emission[s] * std::numbers::inv_pi_v<float>;
+    if (same(mesh.surface_reflectance[s], m.reflectance) && same(emission, m.emission)) continue;
+    if (!out) out = scene;
     Material edited = m;
     edited.reflectance = mesh.surface_reflectance[s];
-    edited.emission = mesh.surface_emission[s] * std::numbers::inv_pi_v<float>;
-    out.materials.push_back(edited);
-    out.surfaces[s].material = static_cast<int>(out.materials.size()) - 1;
+    edited.emission = emission;
+    out->materials.push_back(edited);
+    out->surfaces[s].material = static_cast<int>(out->materials.size()) - 1;
   }
   return out;
-}
-
-bool mesh_materials_differ(const Scene& scene, const RadiosityMesh& mesh) {
-  for (std::size_t s = 0; s < scene.surfaces.size() && s < mesh.surface_reflectance.size(); ++s) {
-    if (!same_material(scene.materials[scene.surfaces[s].material], mesh, s)) return true;
-  }
-  return false;
 }
 
 }  // namespace
@@ -107,8 +98,7 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
 
   // Step 2: gather over the indirect field, element values unsmoothed, with the mesh's
   // materials (edits included).
-  std::optional<Scene> edited;
-  if (mesh_materials_differ(scene, mesh)) edited = scene_with_mesh_materials(scene, mesh);
+  const std::optional<Scene> edited = scene_with_mesh_materials(scene, mesh);
   const TraceScene trace_scene(edited ? *edited : scene, radiosity_field(mesh, indirect));
   const std::vector<GatheredRadiance> gathered = gather_at_points(trace_scene, points, params);
   for (std::size_t k = 0; k < points.size(); ++k) {
