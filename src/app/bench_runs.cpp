@@ -139,8 +139,8 @@ std::vector<BenchPoint> run_bench_config(const std::string& path, const BenchCon
   auto mesh_holder = std::make_unique<RadiosityMesh>(std::move(prepared.mesh));
   std::unique_ptr<FormFactors> form_factors =
       make_form_factors(*mesh_holder, *prepared.rays, config.radiosity, prepared.scene_radius);
-  std::unique_ptr<Solver> solver =
-      make_solver(*mesh_holder, *form_factors, config.radiosity.solver);
+  std::unique_ptr<Solver> solver = make_configured_solver(
+      *mesh_holder, *form_factors, *prepared.rays, config.radiosity, prepared.scene_radius);
   if (config.radiosity.adaptive) {
     // Adaptive meshing: a first solve shows where the radiosity varies; the checkpoints are
     // those of the second, on the refined mesh (the first one's time counts).
@@ -156,7 +156,8 @@ std::vector<BenchPoint> run_bench_config(const std::string& path, const BenchCon
     mesh_holder = std::move(fine);
     form_factors =
         make_form_factors(*mesh_holder, *prepared.rays, config.radiosity, prepared.scene_radius);
-    solver = make_solver(*mesh_holder, *form_factors, config.radiosity.solver);
+    solver = make_configured_solver(*mesh_holder, *form_factors, *prepared.rays, config.radiosity,
+                                    prepared.scene_radius);
   }
   const RadiosityMesh& mesh = *mesh_holder;
   base.elements = mesh.elements.size();

@@ -179,7 +179,8 @@ std::string view_and_edit_section(const Scene& scene) {
   PreparedRadiosity prepared = prepare_radiosity(scene, options);
   RadiosityMesh& mesh = prepared.mesh;
   auto form_factors = make_form_factors(mesh, *prepared.rays, options, prepared.scene_radius);
-  auto solver = make_solver(mesh, *form_factors, options.solver);
+  auto solver =
+      make_configured_solver(mesh, *form_factors, *prepared.rays, options, prepared.scene_radius);
   const SolveRun first = run_solver(*solver, mesh, options.stop, solve_start);
   const double solve_s = seconds_since(solve_start);
 
@@ -208,7 +209,8 @@ std::string view_and_edit_section(const Scene& scene) {
   const SolveRun continued = run_solver(*solver, mesh, options.stop, continue_start);
   const double continue_s = seconds_since(continue_start);
   const int continued_shots = continued.iterations - first.iterations;  // the count runs on
-  auto fresh_solver = make_solver(mesh, *form_factors, options.solver);
+  auto fresh_solver =
+      make_configured_solver(mesh, *form_factors, *prepared.rays, options, prepared.scene_radius);
   const auto fresh_start = Clock::now();
   const SolveRun fresh = run_solver(*fresh_solver, mesh, options.stop, fresh_start);
   const double fresh_s = seconds_since(fresh_start);
@@ -228,7 +230,8 @@ std::string matrix_section(const Scene& scene) {
   auto form_factors =
       make_form_factors(prepared.mesh, *prepared.rays, options, prepared.scene_radius);
   const auto matrix_start = Clock::now();
-  auto solver = make_solver(prepared.mesh, *form_factors, options.solver);
+  auto solver = make_configured_solver(prepared.mesh, *form_factors, *prepared.rays, options,
+                                       prepared.scene_radius);
   const double matrix_s = seconds_since(matrix_start);
   const auto sweeps_start = Clock::now();
   const SolveRun run = run_solver(*solver, prepared.mesh, options.stop, sweeps_start);

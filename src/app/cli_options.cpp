@@ -108,10 +108,17 @@ struct RadiosityStrings {
   std::optional<int> vertex_gather;
   std::optional<long long> max_elements;
   std::optional<double> max_matrix_gib;
+  std::optional<double> hierarchical_threshold;
+  std::optional<int> link_rays;
 };
 
 void add_radiosity(CLI::App* app, RadiosityStrings* s) {
-  app->add_option("--method", s->method, "southwell (default), gauss-seidel, jacobi or direct");
+  app->add_option("--method", s->method,
+                  "southwell (default), gauss-seidel, jacobi, direct or hierarchical");
+  app->add_option("--hierarchical-threshold", s->hierarchical_threshold,
+                  "Hierarchical: refine a link while the power it could carry wrong is over "
+                  "this share of the emitted power (default 2e-5; smaller is finer)");
+  app->add_option("--link-rays", s->link_rays, "Hierarchical: visibility rays a link (default 4)");
   app->add_option("--form-factors", s->form_factors,
                   "hemicube (default; OpenGL), raycast (Embree shadow rays) or analytic (no "
                   "occlusion)");
@@ -168,7 +175,16 @@ bool parse_on_off(const std::string& text, bool* out) {
 
 std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
   if (!s.method.empty() && !parse_solver_method(s.method, &o->solver.method)) {
-    return "--method must be southwell, gauss-seidel, jacobi or direct";
+    return "--method must be southwell, gauss-seidel, jacobi, direct or hierarchical";
+  }
+  if (s.hierarchical_threshold) {
+    if (!(*s.hierarchical_threshold > 0.0 && *s.hierarchical_threshold < 1.0))
+      return "--hierarchical-threshold must be > 0 and < 1";
+    o->solver.hierarchical_threshold = *s.hierarchical_threshold;
+  }
+  if (s.link_rays) {
+    if (*s.link_rays < 1 || *s.link_rays > 1024) return "--link-rays must be between 1 and 1024";
+    o->solver.link_rays = *s.link_rays;
   }
   if (s.form_factors == "hemicube") {
     o->form_factors = FormFactorMethod::hemicube;
@@ -178,6 +194,9 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     o->form_factors = FormFactorMethod::raycast;
   } else if (!s.form_factors.empty()) {
     return "--form-factors must be raycast, hemicube or analytic";
+  } else if (o->solver.method == SolverMethod::hierarchical) {
+    // Hierarchical links cast their own rays; the hemicube would only draw the point lights.
+    o->form_factors = FormFactorMethod::raycast;
   }
   if (s.patch_size) {
     if (!(*s.patch_size > 0.0f && std::isfinite(*s.patch_size))) return "--patch-size must be > 0";

@@ -81,7 +81,7 @@ void ProgressiveSession::rebuild_form_factors(const RadiosityOptions& options) {
 
 void ProgressiveSession::reset() {
   ++version_;
-  solver_ = make_solver(*mesh_, *form_factors_, options_.solver);
+  solver_ = make_configured_solver(*mesh_, *form_factors_, *rays_, options_, scene_radius_);
   solve_seconds_ = 0.0;
   history_.clear();
   record_sample();

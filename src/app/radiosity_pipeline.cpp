@@ -78,6 +78,16 @@ std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const 
   return make_raycast_form_factors(mesh, rays, RaycastParams{options.shadow_rays, scene_radius});
 }
 
+std::unique_ptr<Solver> make_configured_solver(const RadiosityMesh& mesh, FormFactors& form_factors,
+                                               const RayQueries& rays,
+                                               const RadiosityOptions& options,
+                                               float scene_radius) {
+  SolverParams params = options.solver;
+  params.rays = options.form_factors == FormFactorMethod::analytic ? nullptr : &rays;
+  params.scene_radius = scene_radius;
+  return make_solver(mesh, form_factors, params);
+}
+
 RadiosityMesh refined_mesh(const Scene& scene, const RadiosityMesh& mesh,
                            const std::vector<glm::dvec3>& radiosity, const RayQueries& rays,
                            const RadiosityOptions& options, std::size_t* split_count) {
@@ -117,7 +127,8 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
   const std::unique_ptr<GlContext> context = context_for_form_factors(options);
   std::unique_ptr<FormFactors> form_factors =
       make_form_factors(out.mesh, *prepared.rays, options, prepared.scene_radius);
-  std::unique_ptr<Solver> solver = make_solver(out.mesh, *form_factors, options.solver);
+  std::unique_ptr<Solver> solver = make_configured_solver(out.mesh, *form_factors, *prepared.rays,
+                                                          options, prepared.scene_radius);
   if (options.adaptive) {
     // The first solve only has to show where the radiosity varies.
     StopCriteria coarse = options.stop;
@@ -133,7 +144,8 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
     form_factors.reset();
     out.mesh = std::move(fine);
     form_factors = make_form_factors(out.mesh, *prepared.rays, options, prepared.scene_radius);
-    solver = make_solver(out.mesh, *form_factors, options.solver);
+    solver = make_configured_solver(out.mesh, *form_factors, *prepared.rays, options,
+                                    prepared.scene_radius);
   }
   out.run = run_solver(*solver, out.mesh, options.stop, started);
   out.solve_seconds = seconds_since(solve_start);

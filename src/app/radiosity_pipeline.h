@@ -51,6 +51,12 @@ std::unique_ptr<GlContext> context_for_form_factors(const RadiosityOptions& opti
 std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const RayQueries& rays,
                                                const RadiosityOptions& options, float scene_radius);
 
+// The solver the options ask for; hierarchical links cast their visibility rays against
+// `rays` (none with analytic form factors, which see no occlusion).
+std::unique_ptr<Solver> make_configured_solver(const RadiosityMesh& mesh, FormFactors& form_factors,
+                                               const RayQueries& rays,
+                                               const RadiosityOptions& options, float scene_radius);
+
 // Adaptive meshing's second mesh: `mesh` with the elements split where `radiosity` varies
 // most, covered elements marked again. Throws Error(scene file) over options.max_elements.
 RadiosityMesh refined_mesh(const Scene& scene, const RadiosityMesh& mesh,

@@ -1,5 +1,7 @@
 #include "app/solve_command.h"
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -16,6 +18,13 @@ namespace radlab {
 namespace {
 
 using json = nlohmann::ordered_json;
+
+// The process's largest resident set so far (Linux reports kilobytes).
+std::size_t peak_resident_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<std::size_t>(usage.ru_maxrss) * 1024;
+}
 
 json rgb(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 
@@ -40,6 +49,15 @@ json make_report(const SolveOptions& options, const Scene& scene, const Radiosit
                           {"split_elements", out.refined_elements},
                           {"threshold", r.refinement.threshold}};
   }
+  if (r.solver.method == SolverMethod::hierarchical) {
+    report["links"] = out.state.links;
+    report["clusters"] = out.state.clusters;
+    report["hierarchical"] = {{"threshold", r.solver.hierarchical_threshold},
+                              {"link_rays", r.solver.link_rays},
+                              {"nodes", out.state.nodes},
+                              {"memory_bytes", out.state.hierarchy_bytes}};
+  }
+  report["memory"] = {{"peak_rss_bytes", peak_resident_bytes()}};
   report["iterations"] = out.run.iterations;
   report["converged"] = out.run.converged;
   report["stopped_by"] = out.run.stopped_by;

@@ -2,9 +2,11 @@
 # scene/ray_queries.h, the GPU hemicube plugs in through radiosity/form_factors.h.
 add_library(radlab_radiosity
   adaptive_mesh.cpp
+  cluster_tree.cpp
   covered_elements.cpp
   form_factors.cpp
   gathering_solvers.cpp
+  hierarchical_solver.cpp
   indirect_radiosity.cpp
   patch_gauss_seidel.cpp
   polygon_form_factor.cpp

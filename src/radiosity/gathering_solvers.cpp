@@ -13,6 +13,9 @@ namespace radlab {
 
 std::unique_ptr<Solver> make_southwell_solver(const RadiosityMesh& mesh, FormFactors& form_factors,
                                               const SolverParams& params);
+std::unique_ptr<Solver> make_hierarchical_solver(const RadiosityMesh& mesh,
+                                                 FormFactors& form_factors,
+                                                 const SolverParams& params);
 
 namespace {
 
@@ -209,6 +212,7 @@ std::size_t solver_matrix_bytes(SolverMethod method, const RadiosityMesh& mesh) 
   const std::size_t e = mesh.elements.size(), p = mesh.patches.size();
   switch (method) {
     case SolverMethod::southwell:
+    case SolverMethod::hierarchical:  // links, not a matrix; it reports what it uses
       return 0;
     case SolverMethod::gauss_seidel:
     case SolverMethod::jacobi:
@@ -231,6 +235,8 @@ std::unique_ptr<Solver> make_solver(const RadiosityMesh& mesh, FormFactors& form
       return std::make_unique<GatheringSolver>(mesh, form_factors, false);
     case SolverMethod::direct:
       return std::make_unique<DirectSolver>(mesh, form_factors);
+    case SolverMethod::hierarchical:
+      return make_hierarchical_solver(mesh, form_factors, params);
   }
   return nullptr;
 }

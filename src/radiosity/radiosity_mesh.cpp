@@ -187,10 +187,10 @@ struct PendingElement {
   long long patch_key;
 };
 
-void subdivide_quad(const Face& f, int nu, int nv, int k, VertexWelder* welder,
+void subdivide_quad(const Face& f, int nu, int nv, int ku, int kv, VertexWelder* welder,
                     std::vector<PendingElement>* out) {
   const auto& q = f.corners;
-  const int NU = nu * k, NV = nv * k;
+  const int NU = nu * ku, NV = nv * kv;
   const glm::vec3 normal = unit_or(glm::cross(q[2] - q[0], q[3] - q[1]));
   std::vector<std::uint32_t> grid((NU + 1) * (NV + 1));
   for (int j = 0; j <= NV; ++j) {
@@ -204,7 +204,7 @@ void subdivide_quad(const Face& f, int nu, int nv, int k, VertexWelder* welder,
       pe.element.vertex_count = 4;
       pe.element.vertices = {grid[j * (NU + 1) + i], grid[j * (NU + 1) + i + 1],
                              grid[(j + 1) * (NU + 1) + i + 1], grid[(j + 1) * (NU + 1) + i]};
-      const int a = i / k, b = j / k;
+      const int a = i / ku, b = j / kv;
       pe.patch_key = static_cast<long long>(b) * nu + a;
       pe.patch_corners = {bilinear(q, float(a) / nu, float(b) / nv),
                           bilinear(q, float(a + 1) / nu, float(b) / nv),
@@ -287,30 +287,65 @@ void add_face(int surface, std::vector<PendingElement>& pending, RadiosityMesh* 
       mesh->elements.push_back(e);
     }
     const auto& c = patch.corners;
-    patch.normal = patch.corner_count == 4 ? unit_or(glm::cross(c[2] - c[0], c[3] - c[1]))
-                                           : triangle_normal(c[0], c[1], c[2]);
+    if (patch.is_grouped()) {
+      // No polygon: the area-weighted mean normal, and the centre of the elements.
+      glm::vec3 normal_sum(0.0f);
+      for (std::uint32_t i = patch.first_element; i < patch.first_element + patch.element_count;
+           ++i) {
+        normal_sum += mesh->elements[i].area * mesh->elements[i].normal;
+      }
+      patch.normal = unit_or(normal_sum, mesh->elements[patch.first_element].normal);
+    } else {
+      patch.normal = patch.corner_count == 4 ? unit_or(glm::cross(c[2] - c[0], c[3] - c[1]))
+                                             : triangle_normal(c[0], c[1], c[2]);
+    }
     patch.center = patch.area > 0.0f ? weighted_center / patch.area : c[0];
+    if (patch.is_grouped() && !(patch.area > 0.0f)) {
+      patch.center = mesh->positions[mesh->elements[patch.first_element].vertices[0]];
+    }
+    for (std::uint32_t i = patch.first_element; i < patch.first_element + patch.element_count;
+         ++i) {
+      const Element& e = mesh->elements[i];
+      for (int v = 0; v < e.vertex_count; ++v) {
+        patch.radius =
+            std::max(patch.radius, glm::length(mesh->positions[e.vertices[v]] - patch.center));
+      }
+    }
     mesh->patches.push_back(patch);
   }
 }
 
-// How one surface is split: patches along each face's two directions (a triangle's n × n
-// barycentric grid has n² patches).
+// How one surface is split. A face longer than the patch size is cut into patches along its
+// two directions (a triangle's n × n barycentric grid has n² patches), each into k × k
+// elements. A face no longer than the patch size is a "small" face: it is cut only as far as
+// the element size asks (k_small × k_small elements, 1 for a triangle smaller than an
+// element), and small faces of one surface group with their neighbours into patches of about
+// the patch size, so that a model of many small triangles gets patches and elements by its
+// area, not by its triangle count.
 struct PlannedFace {
   Face face;
-  long long nu = 1, nv = 1;
+  long long nu = 1, nv = 1;  // patches along each direction
+  long long ku = 1, kv = 1;  // elements a patch along each direction
+  bool small = false;
 };
 
-std::vector<PlannedFace> plan_surface(const Surface& surface, float patch_size) {
+float longest_edge(const Face& f) {
+  if (f.count == 4) {
+    const auto& q = f.corners;
+    return std::max({glm::length(q[1] - q[0]), glm::length(q[2] - q[3]), glm::length(q[3] - q[0]),
+                     glm::length(q[2] - q[1])});
+  }
+  return std::max({glm::length(f.corners[1] - f.corners[0]),
+                   glm::length(f.corners[2] - f.corners[1]),
+                   glm::length(f.corners[0] - f.corners[2])});
+}
+
+std::vector<PlannedFace> plan_surface(const Surface& surface, float patch_size, int k) {
   const std::vector<Face> faces = faces_of(surface);
+  const float element_size = patch_size / static_cast<float>(k);
   // One subdivision count for all the surface's triangles, so that shared edges are split
   // alike and no T-vertex appears between them; unless their sizes differ so much (a mesh
   // refined in one corner) that the small ones would explode into needless elements.
-  auto longest_edge = [](const Face& f) {
-    return std::max({glm::length(f.corners[1] - f.corners[0]),
-                     glm::length(f.corners[2] - f.corners[1]),
-                     glm::length(f.corners[0] - f.corners[2])});
-  };
   float longest = 0.0f, shortest = std::numeric_limits<float>::max();
   for (const Face& f : faces) {
     if (f.count != 3) continue;
@@ -319,18 +354,50 @@ std::vector<PlannedFace> plan_surface(const Surface& surface, float patch_size) 
   }
   const bool uniform = longest <= 4.0f * shortest;
   std::vector<PlannedFace> plan;
+  plan.reserve(faces.size());
   for (const Face& f : faces) {
     PlannedFace p{f};
     const auto& q = f.corners;
     if (f.count == 4) {
-      p.nu = segments(std::max(glm::length(q[1] - q[0]), glm::length(q[2] - q[3])), patch_size);
-      p.nv = segments(std::max(glm::length(q[3] - q[0]), glm::length(q[2] - q[1])), patch_size);
+      const float u = std::max(glm::length(q[1] - q[0]), glm::length(q[2] - q[3]));
+      const float v = std::max(glm::length(q[3] - q[0]), glm::length(q[2] - q[1]));
+      p.nu = segments(u, patch_size);
+      p.nv = segments(v, patch_size);
+      p.small = p.nu == 1 && p.nv == 1;
+      p.ku = p.small ? segments(u, element_size) : k;
+      p.kv = p.small ? segments(v, element_size) : k;
     } else {
-      p.nu = p.nv = segments(uniform ? longest : longest_edge(f), patch_size);
+      const float length = uniform ? longest : longest_edge(f);
+      p.nu = p.nv = segments(length, patch_size);
+      p.small = p.nu == 1;
+      p.ku = p.kv = p.small ? segments(length, element_size) : k;
     }
     plan.push_back(p);
   }
   return plan;
+}
+
+// Which group a small face joins: the patch-sized grid cell of its centroid and one of 24
+// direction bins of its normal (the cube's six faces, each cut in four), so that a group's
+// normals stay within about 55° of each other and a thin object's two sides never share a
+// patch.
+long long group_key(const Face& f, float patch_size) {
+  glm::vec3 centroid(0.0f);
+  for (int c = 0; c < f.count; ++c) centroid += f.corners[c];
+  centroid /= static_cast<float>(f.count);
+  const glm::vec3 n =
+      f.count == 4 ? unit_or(glm::cross(f.corners[2] - f.corners[0], f.corners[3] - f.corners[1]))
+                   : triangle_normal(f.corners[0], f.corners[1], f.corners[2]);
+  const glm::vec3 a = glm::abs(n);
+  const int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+  const int side = n[axis] >= 0.0f ? 0 : 1;
+  const int u = n[(axis + 1) % 3] >= 0.0f ? 1 : 0, v = n[(axis + 2) % 3] >= 0.0f ? 1 : 0;
+  const long long bin = ((axis * 2 + side) * 2 + u) * 2 + v;
+  const glm::vec3 cell = glm::floor(centroid / patch_size);
+  auto h = [](float c) {
+    return static_cast<long long>(std::clamp(c, -1e6f, 1e6f)) & 0x1fffff;  // 21 bits each
+  };
+  return (((h(cell.x) << 21 | h(cell.y)) << 21 | h(cell.z)) << 5) | bin;
 }
 
 float effective_patch_size(const Scene& scene, const MeshingParams& params) {
@@ -341,11 +408,11 @@ float effective_patch_size(const Scene& scene, const MeshingParams& params) {
 
 double estimate_element_count(const Scene& scene, const MeshingParams& params) {
   const float patch_size = effective_patch_size(scene, params);
-  const double k2 = static_cast<double>(params.elements_per_patch) * params.elements_per_patch;
   double count = 0.0;
   for (const Surface& surface : scene.surfaces) {
-    for (const PlannedFace& p : plan_surface(surface, patch_size)) {
-      count += static_cast<double>(p.nu) * static_cast<double>(p.nv) * k2;
+    for (const PlannedFace& p : plan_surface(surface, patch_size, params.elements_per_patch)) {
+      count += static_cast<double>(p.nu) * static_cast<double>(p.nv) * static_cast<double>(p.ku) *
+               static_cast<double>(p.kv);
     }
   }
   return count;
@@ -374,15 +441,39 @@ RadiosityMesh build_radiosity_mesh(const Scene& scene, const MeshingParams& para
     mesh.surface_emission.push_back(material.emission * std::numbers::pi_v<float>);
 
     welder.start_surface();
-    for (const PlannedFace& p : plan_surface(surface, patch_size)) {
+    // Small faces wait for their group; the rest become patches at once.
+    std::unordered_map<long long, std::size_t> group_of_key;
+    std::vector<std::vector<PendingElement>> groups;
+    for (const PlannedFace& p : plan_surface(surface, patch_size, k)) {
       std::vector<PendingElement> pending;
       if (p.face.count == 4) {
-        subdivide_quad(p.face, static_cast<int>(p.nu), static_cast<int>(p.nv), k, &welder,
-                       &pending);
+        subdivide_quad(p.face, static_cast<int>(p.nu), static_cast<int>(p.nv),
+                       static_cast<int>(p.ku), static_cast<int>(p.kv), &welder, &pending);
       } else {
-        subdivide_triangle(p.face, static_cast<int>(p.nu), k, &welder, &pending);
+        subdivide_triangle(p.face, static_cast<int>(p.nu), static_cast<int>(p.ku), &welder,
+                           &pending);
       }
-      add_face(static_cast<int>(s), pending, &mesh);
+      if (!p.small) {
+        add_face(static_cast<int>(s), pending, &mesh);
+        continue;
+      }
+      const auto [it, added] =
+          group_of_key.try_emplace(group_key(p.face, patch_size), groups.size());
+      if (added) groups.emplace_back();
+      for (PendingElement& pe : pending) {
+        pe.patch_key = 0;
+        groups[it->second].push_back(pe);
+      }
+    }
+    for (std::vector<PendingElement>& group : groups) {
+      // A group of one face's elements keeps that face as its patch polygon.
+      const bool one_face = std::all_of(group.begin(), group.end(), [&](const PendingElement& pe) {
+        return pe.patch_corners == group.front().patch_corners;
+      });
+      if (!one_face) {
+        for (PendingElement& pe : group) pe.patch_corner_count = 0;
+      }
+      add_face(static_cast<int>(s), group, &mesh);
     }
   }
   return mesh;

@@ -17,11 +17,15 @@ namespace radlab {
 struct Patch {
   int surface = 0;
   // The patch polygon (counter-clockwise seen from its front), the shooter in form factors.
+  // A patch grouped from several small input triangles has no single polygon: corner_count
+  // is 0 and the shooter is the union of its elements' polygons (see is_grouped()).
   std::array<glm::vec3, 4> corners{};
-  int corner_count = 4;  // 3 or 4
+  int corner_count = 4;  // 3 or 4; 0 for a grouped patch
   glm::vec3 center{0.0f};
-  glm::vec3 normal{0.0f, 0.0f, 1.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};  // grouped: the area-weighted mean of its elements'
   float area = 0.0f;
+  float radius = 0.0f;  // of a sphere about `center` holding the whole patch
+  bool is_grouped() const { return corner_count == 0; }
   std::uint32_t first_element = 0;  // its elements are [first, first + count)
   std::uint32_t element_count = 0;
 };

@@ -9,10 +9,11 @@
 
 #include "radiosity/form_factors.h"
 #include "radiosity/radiosity_mesh.h"
+#include "scene/ray_queries.h"
 
 namespace radlab {
 
-enum class SolverMethod { southwell, gauss_seidel, jacobi, direct };
+enum class SolverMethod { southwell, gauss_seidel, jacobi, direct, hierarchical };
 
 const char* solver_method_name(SolverMethod method);
 bool parse_solver_method(const std::string& text, SolverMethod* method);
@@ -23,6 +24,15 @@ struct SolverParams {
   // what it will still receive (Feda & Purgathofer 1992); its unshot goes negative and is
   // paid back as light arrives.
   bool overshooting = false;
+  // Hierarchical: a link stays as it is while ρ_R · B_S · A_R · F̂ (the power it could carry
+  // wrong, F̂ an upper bound of its form factor) is under this share of the emitted power
+  // (BF refinement; Hanrahan et al. 1991); smaller is finer and slower.
+  double hierarchical_threshold = 2e-5;
+  int link_rays = 4;  // hierarchical: visibility rays (and samples) per link
+  // Hierarchical: what visibility rays are cast against (null: nothing occludes), and the
+  // scene's size, for ray offsets.
+  const RayQueries* rays = nullptr;
+  float scene_radius = 1.0f;
 };
 
 // Everything a solver knows, per element, in exitance (W/m²), RGB, accumulated in double.
@@ -37,6 +47,9 @@ struct SolverState {
   glm::dvec3 light_power{0.0};    // of the point and spot lights alone
   glm::dvec3 shot_power{0.0};     // Southwell: Σ of everything shot, lights included
   bool shooting = false;          // Southwell (else a gathering or direct solve)
+  // Hierarchical: the links, the cluster nodes (holding more than one patch), all nodes, and
+  // the bytes the hierarchy and its links take.
+  std::size_t links = 0, clusters = 0, nodes = 0, hierarchy_bytes = 0;
 };
 
 // Cohen et al. 1988: the unshot power, spread over the scene as if it had been reflected

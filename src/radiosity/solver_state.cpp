@@ -20,13 +20,15 @@ const char* solver_method_name(SolverMethod method) {
       return "jacobi";
     case SolverMethod::direct:
       return "direct";
+    case SolverMethod::hierarchical:
+      return "hierarchical";
   }
   return "?";
 }
 
 bool parse_solver_method(const std::string& text, SolverMethod* method) {
   for (SolverMethod m : {SolverMethod::southwell, SolverMethod::gauss_seidel, SolverMethod::jacobi,
-                         SolverMethod::direct}) {
+                         SolverMethod::direct, SolverMethod::hierarchical}) {
     if (text == solver_method_name(m)) {
       *method = m;
       return true;

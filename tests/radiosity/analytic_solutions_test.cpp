@@ -19,12 +19,17 @@ using testing::add_disk;
 using testing::add_material;
 using testing::add_quad;
 using testing::Backend;
+using testing::kExactCaseThreshold;
 using testing::solve_scene;
 using testing::surface;
 
 constexpr double kPi = std::numbers::pi;
 const SolverMethod kIterative[] = {SolverMethod::southwell, SolverMethod::gauss_seidel,
-                                   SolverMethod::jacobi};
+                                   SolverMethod::jacobi, SolverMethod::hierarchical};
+// The solvers of one discrete system (element × patch form factors), which agree to rounding;
+// the hierarchical solver links elements to elements and clusters, a finer system of its own.
+const SolverMethod kShootingAndGathering[] = {SolverMethod::southwell, SolverMethod::gauss_seidel,
+                                              SolverMethod::jacobi};
 
 // --- The furnace: every surface of a closed box emits E and reflects ρ, so B = E/(1 − ρ). ---
 
@@ -53,7 +58,8 @@ TEST_P(Furnace, RadiosityIsEmissionOverOneMinusReflectance) {
 INSTANTIATE_TEST_SUITE_P(
     AllSolvers, Furnace,
     ::testing::Combine(::testing::Values(SolverMethod::southwell, SolverMethod::gauss_seidel,
-                                         SolverMethod::jacobi, SolverMethod::direct),
+                                         SolverMethod::jacobi, SolverMethod::direct,
+                                         SolverMethod::hierarchical),
                        ::testing::Values(0.3f, 0.6f, 0.9f)),
     [](const auto& info) {
       std::string name = solver_method_name(std::get<0>(info.param));
@@ -134,18 +140,20 @@ TEST(ViewFactors, DifferentialAreaToADisk) {
 // --- CIE 171:2006 test case 5.8: in a closed room of uniform ρ, Σ AᵢBᵢ = Φ/(1 − ρ). ---
 
 TEST(IntegratingCube, TotalRadiosityIsEmittedPowerOverOneMinusReflectance) {
-  for (float rho : {0.5f, 0.8f}) {
+  for (const auto [rho, method] :
+       {std::pair{0.5f, SolverMethod::southwell}, std::pair{0.8f, SolverMethod::southwell},
+        std::pair{0.5f, SolverMethod::hierarchical}, std::pair{0.8f, SolverMethod::hierarchical}}) {
     Scene scene;
     const int wall = add_material(&scene, glm::vec3(rho));
     const int lamp = add_material(&scene, glm::vec3(rho), glm::vec3(10.0f));
     add_closed_box(&scene, wall, 2.0f, lamp);
-    const auto solved =
-        solve_scene(scene, {0.5f, 2}, SolverMethod::southwell, Backend::raycast, 1e-6);
+    const auto solved = solve_scene(scene, {0.5f, 2}, method, Backend::raycast, 1e-6);
     double total = 0.0;
     for (const auto& s : solved.surfaces) total += s.radiosity.x * s.area;
     const double emitted = solved.power.emitted.x;
     EXPECT_NEAR(emitted, kPi * 10.0 * 4.0, 1e-3);  // exitance π·L over the 2 × 2 ceiling
-    EXPECT_NEAR(total / (emitted / (1.0 - rho)), 1.0, 0.005) << "ρ=" << rho;
+    EXPECT_NEAR(total / (emitted / (1.0 - rho)), 1.0, 0.005)
+        << "ρ=" << rho << " " << solver_method_name(method);
   }
 }
 
@@ -179,8 +187,9 @@ TEST(EnergyBalance, AbsorbedPlusEscapedPlusUnshotIsEmitted) {
   scene.materials[0].reflectance = glm::vec3(0.3f, 0.6f, 0.9f);  // a reflecting emitter
   add_quad(&scene, "receiver", 1, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
   add_quad(&scene, "emitter", 0, {0, 0, 0.5f}, {0, 1, 0.5f}, {1, 1, 0.5f}, {1, 0, 0.5f});
-  for (SolverMethod method : {SolverMethod::southwell, SolverMethod::gauss_seidel,
-                              SolverMethod::jacobi, SolverMethod::direct}) {
+  for (SolverMethod method :
+       {SolverMethod::southwell, SolverMethod::gauss_seidel, SolverMethod::jacobi,
+        SolverMethod::direct, SolverMethod::hierarchical}) {
     for (int steps : {1, 3, 50}) {
       const auto s = solve_scene(scene, {0.25f, 2}, method, Backend::raycast, 0.0, false, steps);
       const glm::dvec3 sum = s.power.absorbed + s.power.escaped + s.power.unshot;
@@ -207,7 +216,7 @@ TEST(Solvers, AgreeOnTheCornellBoxLikeScene) {
   add_quad(&scene, "panel", white, {0.3f, 0.5f, 0.3f}, {0.3f, 0.5f, 0.7f}, {0.7f, 0.5f, 0.7f},
            {0.7f, 0.5f, 0.3f});
   const auto reference = solve_scene(scene, {0.34f, 1}, SolverMethod::direct);
-  for (SolverMethod method : kIterative) {
+  for (SolverMethod method : kShootingAndGathering) {
     for (bool overshooting : {false, true}) {
       if (overshooting && method != SolverMethod::southwell) continue;
       const auto s = solve_scene(scene, {0.34f, 1}, method, Backend::raycast, 1e-8, overshooting);
@@ -250,13 +259,40 @@ TEST(Solvers, AgreeWhereABlockCoversPartOfAPatch) {
   std::size_t covered = 0;
   for (const Element& e : reference.mesh.elements) covered += e.covered;
   ASSERT_GT(covered, 0u);
-  for (SolverMethod method : kIterative) {
+  for (SolverMethod method : kShootingAndGathering) {
     const auto s = solve_scene(scene, meshing, method, Backend::raycast, 1e-9);
     ASSERT_TRUE(s.run.converged) << solver_method_name(method);
     for (std::size_t k = 0; k < s.surfaces.size(); ++k) {
       EXPECT_NEAR(s.surfaces[k].radiosity.x, reference.surfaces[k].radiosity.x,
                   1e-5 * reference.surfaces[k].radiosity.x)
           << solver_method_name(method) << " " << s.surfaces[k].name;
+    }
+  }
+}
+
+// The hierarchical solver solves its own, finer system; at the default threshold its surface
+// means stay within 2 % of the direct solve's wherever light arrives, occlusion included.
+TEST(Solvers, HierarchicalAgreesWithTheDirectSolveOnSurfaceMeans) {
+  Scene scene;
+  const int white = add_material(&scene, glm::vec3(0.7f, 0.7f, 0.7f));
+  const int lamp = add_material(&scene, glm::vec3(0.5f), glm::vec3(5.0f));
+  add_closed_box(&scene, white, 1.0f, lamp);
+  const int red = add_material(&scene, glm::vec3(0.8f, 0.1f, 0.1f));
+  scene.surfaces[2].material = red;
+  add_quad(&scene, "panel", white, {0.3f, 0.5f, 0.3f}, {0.3f, 0.5f, 0.7f}, {0.7f, 0.5f, 0.7f},
+           {0.7f, 0.5f, 0.3f});
+  const MeshingParams meshing{0.25f, 2};
+  const auto reference = solve_scene(scene, meshing, SolverMethod::direct);
+  for (double threshold : {kExactCaseThreshold, SolverParams{}.hierarchical_threshold}) {
+    const auto s = solve_scene(scene, meshing, SolverMethod::hierarchical, Backend::raycast, 1e-6,
+                               false, 0, threshold);
+    ASSERT_TRUE(s.run.converged);
+    EXPECT_GT(s.state.links, 0u);
+    for (std::size_t k = 0; k < s.surfaces.size(); ++k) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(s.surfaces[k].radiosity[c] / reference.surfaces[k].radiosity[c], 1.0, 0.02)
+            << s.surfaces[k].name << " channel " << c << " threshold " << threshold;
+      }
     }
   }
 }
@@ -279,8 +315,9 @@ TEST(Solvers, NoEmitterGivesBlackWithoutNaN) {
   Scene scene;
   const int m = add_material(&scene, glm::vec3(0.5f));
   add_closed_box(&scene, m, 1.0f);
-  for (SolverMethod method : {SolverMethod::southwell, SolverMethod::gauss_seidel,
-                              SolverMethod::jacobi, SolverMethod::direct}) {
+  for (SolverMethod method :
+       {SolverMethod::southwell, SolverMethod::gauss_seidel, SolverMethod::jacobi,
+        SolverMethod::direct, SolverMethod::hierarchical}) {
     const auto s = solve_scene(scene, {0.5f, 1}, method, Backend::raycast, 1e-3, false, 5);
     EXPECT_EQ(s.run.unshot_fraction, 0.0);
     for (const auto& b : s.state.radiosity) EXPECT_EQ(b, glm::dvec3(0.0));

@@ -13,6 +13,8 @@ namespace radlab::testing {
 
 enum class Backend { analytic, raycast };
 
+constexpr double kExactCaseThreshold = 1e-7;
+
 struct Solved {
   RadiosityMesh mesh;
   SolverState state;
@@ -24,7 +26,8 @@ struct Solved {
 // The whole pipeline short of the command line: mesh, covered elements, form factors, solve.
 inline Solved solve_scene(const Scene& scene, const MeshingParams& meshing, SolverMethod method,
                           Backend backend = Backend::raycast, double tolerance = 1e-7,
-                          bool overshooting = false, int max_steps = 0) {
+                          bool overshooting = false, int max_steps = 0,
+                          double hierarchical_threshold = kExactCaseThreshold) {
   Solved out;
   out.mesh = build_radiosity_mesh(scene, meshing);
   const auto rays = build_embree_ray_queries(scene);
@@ -36,6 +39,12 @@ inline Solved solve_scene(const Scene& scene, const MeshingParams& meshing, Solv
   SolverParams params;
   params.method = method;
   params.overshooting = overshooting;
+  params.rays = backend == Backend::raycast ? rays.get() : nullptr;
+  params.scene_radius = radius;
+  // Fine enough that links reach the elements wherever light flows: the exact cases test the
+  // hierarchical solver's links and push–pull, as they test the others' form factors; its
+  // default threshold has tests of its own.
+  params.hierarchical_threshold = hierarchical_threshold;
   auto solver = make_solver(out.mesh, *ff, params);
   StopCriteria stop;
   stop.tolerance = tolerance;
