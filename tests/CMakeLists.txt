@@ -35,6 +35,7 @@ radlab_test(scene_test scene
   scene/gltf_builder.cpp
   scene/gltf_loader_test.cpp
   scene/gltf_rejection_test.cpp
+  scene/procedural_scenes_test.cpp
   scene/scene_assets_test.cpp)
 target_link_libraries(scene_test PRIVATE radlab_scene nlohmann_json::nlohmann_json)
 
@@ -74,7 +75,9 @@ radlab_test(radiosity_test radiosity
   radiosity/adaptive_mesh_test.cpp
   radiosity/analytic_solutions_test.cpp
   radiosity/covered_elements_test.cpp
+  radiosity/hierarchical_solver_test.cpp
   radiosity/patch_gauss_seidel_test.cpp
+  radiosity/physical_bound_test.cpp
   radiosity/polygon_form_factor_test.cpp
   radiosity/punctual_lights_test.cpp
   radiosity/radiosity_mesh_test.cpp

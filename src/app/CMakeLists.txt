@@ -8,6 +8,7 @@ add_library(radlab_app_lib
   bench_skips.cpp
   bench_trace_speed.cpp
   cli_options.cpp
+  generate_command.cpp
   radiosity_field.cpp
   radiosity_pipeline.cpp
   raytraced_view.cpp

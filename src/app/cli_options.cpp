@@ -118,7 +118,7 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
   app->add_option("--hierarchical-threshold", s->hierarchical_threshold,
                   "Hierarchical: refine a link while the power it could carry wrong is over "
                   "this share of the emitted power (default 2e-5; smaller is finer)");
-  app->add_option("--link-rays", s->link_rays, "Hierarchical: visibility rays a link (default 4)");
+  app->add_option("--link-rays", s->link_rays, "Hierarchical: visibility rays a link (default 16)");
   app->add_option("--form-factors", s->form_factors,
                   "hemicube (default; OpenGL), raycast (Embree shadow rays) or analytic (no "
                   "occlusion)");
@@ -462,6 +462,23 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
       ->check(CLI::PositiveNumber);
   add_load_limits(bench_cmd, &bench.max_triangles);
 
+  CLI::App* generate_cmd = app.add_subcommand(
+      "generate", "Write a generated test scene of many small triangles as .glb or .gltf");
+  GenerateOptions generate;
+  std::optional<int> generate_detail;
+  std::optional<std::size_t> generate_triangles;
+  generate_cmd
+      ->add_option("kind", generate.kind, "sphere-box, teapot-box, furnished-room or object-grid")
+      ->required()
+      ->check(CLI::IsMember({"sphere-box", "teapot-box", "furnished-room", "object-grid"}));
+  generate_cmd->add_option("-o,--output", generate.output, "Output scene: .glb or .gltf")
+      ->required();
+  generate_cmd->add_option("--detail", generate_detail,
+                           "sphere-box: segments (3-2048, default 64); teapot-box: quads along a "
+                           "patch's side (2-256, default 10); furnished-room: 1-64 (default 5)");
+  generate_cmd->add_option("--triangles", generate_triangles,
+                           "object-grid: about N triangles (1-20000000, default 1000000)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -519,6 +536,28 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     }
     if (render.scene.empty()) render.scene = RADLAB_DEFAULT_SCENE;
     result.command = render;
+  } else if (generate_cmd->parsed()) {
+    const std::string ext = std::filesystem::path(generate.output).extension().string();
+    if (ext != ".glb" && ext != ".gltf") return usage_error("-o must name a .glb or .gltf file");
+    const bool grid = generate.kind == "object-grid";
+    if (generate_triangles) {
+      if (!grid) return usage_error("--triangles is for object-grid; the others take --detail");
+      if (*generate_triangles < 1 || *generate_triangles > 20'000'000) {
+        return usage_error("--triangles must be between 1 and 20000000");
+      }
+      generate.triangles = *generate_triangles;
+    }
+    if (generate_detail) {
+      if (grid) return usage_error("--detail is not for object-grid, which takes --triangles");
+      const bool sphere = generate.kind == "sphere-box", teapot = generate.kind == "teapot-box";
+      const int lo = sphere ? 3 : teapot ? 2 : 1, hi = sphere ? 2048 : teapot ? 256 : 64;
+      if (*generate_detail < lo || *generate_detail > hi) {
+        return usage_error("--detail for " + generate.kind + " must be between " +
+                           std::to_string(lo) + " and " + std::to_string(hi));
+      }
+      generate.detail = *generate_detail;
+    }
+    result.command = generate;
   } else if (bench_cmd->parsed()) {
     if (bench.scenes.empty()) {
       // The Cornell box against its reference image, and a scene with a closed-form answer.

@@ -117,8 +117,19 @@ struct BenchOptions {
   std::size_t max_triangles = GltfLoadLimits{}.max_triangles;  // --max-triangles
 };
 
+// `radlab generate KIND -o OUT`: a generated test scene (scene/procedural_scenes.h) as glTF.
+struct GenerateOptions {
+  std::string kind;    // sphere-box, teapot-box, furnished-room or object-grid
+  std::string output;  // OUT.glb or OUT.gltf
+  // --detail: sphere-box segments, teapot-box tessellation, furnished-room detail; 0: default.
+  int detail = 0;
+  std::size_t triangles = 1'000'000;  // --triangles: object-grid's target
+};
+
 struct ParsedCommandLine {
-  std::variant<std::monostate, ViewOptions, RenderOptions, SolveOptions, BenchOptions> command;
+  std::variant<std::monostate, ViewOptions, RenderOptions, SolveOptions, BenchOptions,
+               GenerateOptions>
+      command;
   int exit_code = 0;   // meaningful when command is monostate: help/version (0), usage (2)
   std::string output;  // what to print for help, version or a usage error
 };

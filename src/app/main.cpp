@@ -6,6 +6,7 @@
 
 #include "app/bench_command.h"
 #include "app/cli_options.h"
+#include "app/generate_command.h"
 #include "app/render_command.h"
 #include "app/solve_command.h"
 #include "app/view_command.h"
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
       return run_render(*render);
     if (const auto* solve = std::get_if<SolveOptions>(&parsed.command)) return run_solve(*solve);
     if (const auto* bench = std::get_if<BenchOptions>(&parsed.command)) return run_bench(*bench);
+    if (const auto* generate = std::get_if<GenerateOptions>(&parsed.command))
+      return run_generate(*generate);
     return run_view(std::get<ViewOptions>(parsed.command));
   } catch (const Error& e) {
     std::fprintf(stderr, "error: %s: %s\n", printable(e.subject()).c_str(),

@@ -15,7 +15,9 @@ Invalidation invalidation_between(const RadiosityOptions& before, const Radiosit
     return Invalidation::form_factors;
   }
   if (before.solver.method != after.solver.method ||
-      before.solver.overshooting != after.solver.overshooting) {
+      before.solver.overshooting != after.solver.overshooting ||
+      before.solver.hierarchical_threshold != after.solver.hierarchical_threshold ||
+      before.solver.link_rays != after.solver.link_rays) {
     return Invalidation::restart;
   }
   if (before.ambient != after.ambient) return Invalidation::recolor;

@@ -78,11 +78,22 @@ void convergence_plot(const char* id, const std::vector<ConvergenceSample>& hist
 
 void solver_panel(ViewerUiState* ui, ViewerControls* controls, const ProgressiveSession& session) {
   RadiosityOptions& o = ui->radiosity;
-  int method = static_cast<int>(o.solver.method);
-  const char* methods[] = {"Southwell (shooting)", "Gauss-Seidel", "Jacobi"};
-  if (method > 2) method = 0;  // the direct solve is the CLI's, not a live method
-  if (ImGui::Combo("method", &method, methods, 3))
-    o.solver.method = static_cast<SolverMethod>(method);
+  // The direct solve is the CLI's, not a live method.
+  const SolverMethod live[] = {SolverMethod::southwell, SolverMethod::gauss_seidel,
+                               SolverMethod::jacobi, SolverMethod::hierarchical};
+  const char* methods[] = {"Southwell (shooting)", "Gauss-Seidel", "Jacobi", "Hierarchical"};
+  int method = 0;
+  for (int i = 0; i < 4; ++i)
+    if (live[i] == o.solver.method) method = i;
+  if (ImGui::Combo("method", &method, methods, 4)) o.solver.method = live[method];
+  if (o.solver.method == SolverMethod::hierarchical) {
+    // Log scale: the threshold spans decades.
+    float exponent = static_cast<float>(std::log10(o.solver.hierarchical_threshold));
+    if (ImGui::SliderFloat("log10 threshold", &exponent, -7.0f, -2.0f, "%.1f"))
+      o.solver.hierarchical_threshold = std::pow(10.0, static_cast<double>(exponent));
+    ImGui::SliderInt("link rays", &o.solver.link_rays, 1, 64);
+    ImGui::Text("%zu links, %zu clusters", session.state().links, session.state().clusters);
+  }
   int back_end = o.form_factors == FormFactorMethod::hemicube ? 0 : 1;
   const char* back_ends[] = {"hemicube (GL)", "ray-cast"};
   if (ImGui::Combo("form factors", &back_end, back_ends, 2))

@@ -1,11 +1,14 @@
 #include "gl/hemicube_form_factors.h"
 
+#include <algorithm>
+#include <array>
 #include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
+#include <span>
 
 #include <glm/common.hpp>
 #include <glm/ext/matrix_clip_space.hpp>
@@ -14,11 +17,21 @@
 
 #include "gl/gl_api.h"
 #include "gl/shader_program.h"
+#include "radiosity/polygon_form_factor.h"
 
 namespace radlab {
 namespace {
 
 constexpr double kFixedOne = 2147483648.0;  // 2^31: a whole hemicube in fixed point
+
+// Where a receiver counts as near a shooting patch: its centre closer to the patch's centre
+// than this many times the patch's bounding radius. There the hemicube's point sample at the
+// patch centre stands for the whole patch badly (see from_patch).
+constexpr double kNearField = 3.0;
+
+// A receiving element that the hemicube missed is taken for one it could not resolve, rather
+// than one in shadow, when it would have covered fewer than this many cells.
+constexpr double kUnresolvedCells = 2.0;
 
 // Unit vectors completing `n` to an orthonormal basis (Duff et al. 2017).
 void basis(const glm::vec3& n, glm::vec3* t, glm::vec3* b) {
@@ -47,6 +60,7 @@ class HemicubeFormFactors final : public FormFactors {
       lo_ = glm::min(lo_, v);
       hi_ = glm::max(hi_, v);
     }
+    create_shooters();
     RADLAB_CHECK_GL("HemicubeFormFactors");
   }
 
@@ -61,17 +75,59 @@ class HemicubeFormFactors final : public FormFactors {
   const char* name() const override { return "hemicube"; }
   bool prefers_rows() const override { return true; }
 
+  // The hemicube measures F(patch → element) from one point, the patch's centre; the solvers
+  // want F(element → patch), which reciprocity gives: F(i → p) = F(p → i) · A_p / A_i. Two
+  // cases break that point sample, and both break the physics (Σ_p F(i → p) ≤ 1, so that no
+  // element's irradiance exceeds the brightest radiosity in the scene):
+  // - near the shooter (within kNearField radii), F(p → i) from the centre is nothing like its
+  //   mean over the patch, so an element close under the patch gets many times what the patch
+  //   can give (F(i → p) ≈ A_p / (π d²) ≫ 1). There the exact unoccluded F(i → p) (Lambert's
+  //   formula at the element's centre) replaces it wherever the hemicube saw the element;
+  // - elsewhere, an element smaller than what a cell covers gets a whole cell's ΔF over its
+  //   own area, many times its share, or nothing: the value is capped at the exact unoccluded
+  //   one.
+  // Both alone lose power that the hemicube did see arrive: capping cuts the aliasing noise
+  // of every element off on one side only, and in the near field the elements that the
+  // centre saw too much of had stood in for those it could not see (a block's side faces,
+  // from a floor patch beside it); the Cornell box came out 5–8 % too dark. So, per receiving
+  // surface, what its elements gave up (their hemicube values less their new ones, summed:
+  // the surface still gets no more than the cells carried) is handed on to those of its
+  // elements still below their exact value: seen ones that were not capped, near ones that
+  // the centre did not see, and far ones it could not have resolved (kUnresolvedCells), in
+  // proportion to how far below they are, none past its exact value. What no element has
+  // room for is lost: that is the excess physics forbids. Only elements that the hemicube
+  // saw, and a few unseen ones of surfaces with power to hand on, cost a formula. Grouped
+  // patches far away are capped by their bounding sphere's form factor (which only blow-ups
+  // exceed) and take no power handed on.
   void from_patch(int patch, std::span<float> out) override {
     assert(out.size() == mesh_.elements.size());
     const Patch& p = mesh_.patches[patch];
-    const std::vector<std::uint32_t>& sums = render(shooting_center(p), p.normal, kElements);
-    // The hemicube measures F(patch → element); the solvers want F(element → patch), which
-    // reciprocity gives: F(i → p) = F(p → i) · A_p / A_i.
+    const Shooter& s = shooters_[patch];
+    const glm::vec3 eye = shooting_center(p);
+    const std::vector<std::uint32_t>& sums = render(eye, p.normal, kElements);
+    std::fill(excess_.begin(), excess_.end(), 0.0);
     for (std::size_t i = 0; i < out.size(); ++i) {
       const Element& e = mesh_.elements[i];
-      out[i] = (e.covered || e.patch == patch || e.area <= 0.0f)
-                   ? 0.0f
-                   : static_cast<float>(sums[i] / kFixedOne * p.area / e.area);
+      out[i] = 0.0f;
+      room_[i] = 0.0f;
+      if (e.covered || e.patch == patch || e.area <= 0.0f || sums[i] == 0) continue;
+      const double seen = sums[i] / kFixedOne * p.area / e.area;
+      const bool near = is_near(e, s);
+      double value;
+      if (near) {
+        value = unoccluded(e, patch, /*near=*/true);
+      } else if (s.corner_count == 0) {
+        value = std::min(seen, sphere_bound(e, s));
+      } else {
+        const double exact = unoccluded(e, patch, /*near=*/false);
+        value = std::min(seen, exact);
+        room_[i] = static_cast<float>(exact - value);
+      }
+      out[i] = static_cast<float>(value);
+      excess_[e.surface] += (seen - value) * e.area;
+    }
+    for (std::size_t surface = 0; surface < excess_.size(); ++surface) {
+      if (excess_[surface] > 0.0) hand_on(surface, excess_[surface], patch, eye, sums, out);
     }
   }
 
@@ -106,6 +162,14 @@ class HemicubeFormFactors final : public FormFactors {
     render(shooting_center(p), p.normal, kElements, /*reduce=*/false);
   }
 
+  // A row: the hemicube at the element's own centre reads F(i → p) directly, occlusion
+  // included; none of from_patch's corrections applies. The point-sample error at the
+  // shooter's centre does not arise, and a row's values share one hemicube's cells, so they
+  // sum to at most 1 by construction: the physical bound holds as it is. A value can still
+  // exceed the exact unoccluded F(i → p) by aliasing (a patch seen edge-on in a few cells),
+  // but capping that would cut the noise off on one side only: the caps took most from the
+  // brightest patches (the light, seen in most rows) and, even handed on to the other
+  // patches, darkened the Cornell box's blocks by 2 % under Jacobi.
   void to_patches(int element, std::span<float> out) override {
     assert(out.size() == mesh_.patches.size());
     const Element& e = mesh_.elements[element];
@@ -119,6 +183,175 @@ class HemicubeFormFactors final : public FormFactors {
 
  private:
   enum Receivers { kElements = 0, kPatches = 1 };
+
+  // What the near field, the caps and the hand-on need of a patch, computed once.
+  struct Shooter {
+    glm::dvec3 center{0.0};
+    double near2 = 0.0;    // (kNearField · bounding radius)²: nearer receivers are "near"
+    double radius = 0.0;   // of a sphere about `center` holding the whole patch
+    int corner_count = 0;  // 0: grouped (the shooter is the union of its elements' polygons)
+    std::array<glm::dvec3, 4> corners{};
+    glm::dvec3 normal{0.0};
+    // Part of the patch lies under other geometry: A_p over its uncovered area, else 1.
+    double uncovered_scale = 1.0;
+    bool partly_covered = false;
+  };
+
+  // The patches' polygons in double and their bounding radii: the mesh's own `radius` where
+  // it has one, else (or where it is smaller) the farthest corner, or element vertex for a
+  // grouped patch, from the centre.
+  void create_shooters() {
+    shooters_.resize(mesh_.patches.size());
+    for (std::size_t k = 0; k < mesh_.patches.size(); ++k) {
+      const Patch& p = mesh_.patches[k];
+      Shooter& s = shooters_[k];
+      s.center = glm::dvec3(p.center);
+      s.normal = glm::dvec3(p.normal);
+      s.corner_count = p.is_grouped() ? 0 : p.corner_count;
+      double radius = std::max(0.0, static_cast<double>(p.radius));
+      for (int c = 0; c < s.corner_count; ++c) {
+        s.corners[c] = glm::dvec3(p.corners[c]);
+        radius = std::max(radius, glm::length(s.corners[c] - s.center));
+      }
+      double uncovered = 0.0, all = 0.0;
+      for (std::uint32_t i = p.first_element; i < p.first_element + p.element_count; ++i) {
+        const Element& e = mesh_.elements[i];
+        if (p.is_grouped()) {
+          for (int v = 0; v < e.vertex_count; ++v) {
+            radius = std::max(radius,
+                              glm::length(glm::dvec3(mesh_.positions[e.vertices[v]]) - s.center));
+          }
+        }
+        if (e.area <= 0.0f) continue;
+        all += e.area;
+        if (!e.covered) uncovered += e.area;
+      }
+      s.radius = radius;
+      s.near2 = (kNearField * radius) * (kNearField * radius);
+      if (uncovered > 0.0 && uncovered < all) {
+        s.partly_covered = true;
+        s.uncovered_scale = p.area / uncovered;
+      }
+    }
+    excess_.assign(mesh_.surface_reflectance.size(), 0.0);
+    surface_elements_.assign(mesh_.surface_reflectance.size(), {});
+    for (std::uint32_t i = 0; i < mesh_.elements.size(); ++i) {
+      const Element& e = mesh_.elements[i];
+      if (!e.covered && e.area > 0.0f) surface_elements_[e.surface].push_back(i);
+    }
+    room_.assign(mesh_.elements.size(), 0.0f);
+  }
+
+  bool is_near(const Element& e, const Shooter& s) const {
+    const glm::dvec3 offset = glm::dvec3(e.center) - s.center;
+    return glm::dot(offset, offset) < s.near2;
+  }
+
+  // The exact unoccluded F(e → patch) at the element's centre: Lambert's formula for the
+  // patch polygon, or the sum over a grouped patch's elements (exact too, as they do not
+  // overlap). Near a partly covered patch only its uncovered elements count, A_p / A_uncovered
+  // times: the hemicube's columns spread a shot over the whole patch area
+  // (FormFactors::columns_include_covered_parts), while the light leaves from the uncovered
+  // part only. Without this a block's faces beside a floor patch half under the block got
+  // half their light. Far away the difference is small and the patch polygon does.
+  double unoccluded(const Element& e, int patch, bool near) const {
+    const Shooter& s = shooters_[patch];
+    const glm::dvec3 x(e.center), n(e.normal);
+    const bool uncovered_only = near && s.partly_covered;
+    if (s.corner_count > 0 && !uncovered_only) {
+      return point_to_polygon_form_factor(
+          x, n, std::span<const glm::dvec3>(s.corners.data(), s.corner_count), s.normal);
+    }
+    const Patch& p = mesh_.patches[patch];
+    double sum = 0.0;
+    glm::dvec3 polygon[4];
+    for (std::uint32_t m = p.first_element; m < p.first_element + p.element_count; ++m) {
+      const Element& member = mesh_.elements[m];
+      if (member.area <= 0.0f || member.vertex_count < 3) continue;
+      if (uncovered_only && member.covered) continue;
+      for (int v = 0; v < member.vertex_count; ++v) {
+        polygon[v] = glm::dvec3(mesh_.positions[member.vertices[v]]);
+      }
+      sum += point_to_polygon_form_factor(x, n,
+                                          std::span<const glm::dvec3>(polygon, member.vertex_count),
+                                          glm::dvec3(member.normal));
+    }
+    return std::min(sum, 1.0) * (uncovered_only ? s.uncovered_scale : 1.0);
+  }
+
+  // An upper bound on F(e → anything inside the patch's bounding sphere): a sphere of radius
+  // r at distance d, its centre θ_c off the element's normal, subtends a cone of half-angle α
+  // (sin α = r / d) whose projected solid angle is at most sin²α · cos(max(0, θ_c − α)) (the
+  // exact sphere factor sin²α cos θ_c where the whole cone is above the horizon). For grouped
+  // patches far away, where summing their elements would cost a formula per element.
+  double sphere_bound(const Element& e, const Shooter& s) const {
+    const glm::dvec3 to_center = s.center - glm::dvec3(e.center);
+    const double d = glm::length(to_center);
+    if (d <= s.radius) return 1.0;
+    const double sin_alpha = s.radius / d;
+    const double alpha = std::asin(sin_alpha);
+    const double cos_c = std::clamp(glm::dot(glm::dvec3(e.normal), to_center) / d, -1.0, 1.0);
+    const double off_axis = std::max(0.0, std::acos(cos_c) - alpha);
+    if (off_axis >= 0.5 * std::numbers::pi) return 0.0;
+    return sin_alpha * sin_alpha * std::cos(off_axis);
+  }
+
+  // The delta form factor of the last hemicube's cell that direction `w` (unit, from the eye)
+  // falls in, by the formulas of hemicube_delta_form_factors; 0 below the horizon.
+  double cell_delta_form_factor(const glm::dvec3& w) const {
+    const double x = glm::dot(w, t_), y = glm::dot(w, b_), z = glm::dot(w, n_axis_);
+    if (z <= 0.0) return 0.0;
+    const double cell = 2.0 / n_, area = cell * cell;
+    if (z >= std::abs(x) && z >= std::abs(y)) {  // the top face
+      const double u = x / z, v = y / z, d = u * u + v * v + 1.0;
+      return area / (std::numbers::pi * d * d);
+    }
+    const double side = std::max(std::abs(x), std::abs(y));
+    const double u = std::min(std::abs(x), std::abs(y)) / side, h = z / side;
+    const double d = u * u + h * h + 1.0;
+    return h * area / (std::numbers::pi * d * d);
+  }
+
+  // Hands `excess` (power per unit shot radiosity) on to the surface's elements below their
+  // exact value (see from_patch), in proportion to their room (exact − value) · A.
+  void hand_on(std::size_t surface, double excess, int shooter, const glm::vec3& eye,
+               const std::vector<std::uint32_t>& sums, std::span<float> out) {
+    const Patch& p = mesh_.patches[shooter];
+    const Shooter& s = shooters_[shooter];
+    double room = 0.0;
+    for (std::uint32_t i : surface_elements_[surface]) {
+      const Element& e = mesh_.elements[i];
+      // Seen ones: from_patch left their room.
+      if (sums[i] == 0 && e.patch != shooter) {
+        const glm::dvec3 to = glm::dvec3(e.center) - glm::dvec3(eye);
+        const double d2 = glm::dot(to, to);
+        const double cos_p = glm::dot(to, s.normal), cos_e = -glm::dot(to, glm::dvec3(e.normal));
+        if (!(d2 > 0.0) || (cos_p <= 0.0 && s.corner_count > 0)) continue;  // behind it
+        const bool near = is_near(e, s);
+        double cell = 0.0;
+        if (!near) {
+          if (s.corner_count == 0 || cos_e <= 0.0) continue;
+          // Could the hemicube have resolved it? F(p → i) ≈ A_i cos cos / (π d²) against the
+          // share of the cell it falls in (twice over: a first guess); those it could have,
+          // it saw in shadow.
+          cell = cell_delta_form_factor(to / std::sqrt(d2));
+          const double share = e.area * cos_p * cos_e / (std::numbers::pi * d2 * d2);
+          if (!(cell > 0.0) || share >= 2.0 * kUnresolvedCells * cell) continue;
+        }
+        const double exact = unoccluded(e, shooter, near);
+        if (!(exact > 0.0)) continue;
+        // The same test on the exact value, by reciprocity F(p → i) = F(i → p) · A_i / A_p.
+        if (!near && exact * e.area / p.area >= kUnresolvedCells * cell) continue;
+        room_[i] = static_cast<float>(exact);
+      }
+      room += room_[i] * e.area;
+    }
+    if (!(room > 0.0)) return;
+    const double share = std::min(1.0, excess / room);
+    for (std::uint32_t i : surface_elements_[surface]) {
+      if (room_[i] > 0.0f) out[i] += static_cast<float>(share * room_[i]);
+    }
+  }
 
   // Every uncovered element's triangles, with element ids and with patch ids.
   void create_geometry() {
@@ -225,6 +458,9 @@ class HemicubeFormFactors final : public FormFactors {
       b = glm::cross(normal, t2);
       t = t2;
     }
+    t_ = glm::dvec3(t);
+    b_ = glm::dvec3(b);
+    n_axis_ = glm::dvec3(normal);
     // Lifted off the surface so that its own plane is never hit, by far less than any gap
     // between touching surfaces worth resolving.
     const float lift = params_.scene_radius * 1e-4f;
@@ -327,6 +563,13 @@ class HemicubeFormFactors final : public FormFactors {
   GLuint sums_buffer_ = 0;
   std::vector<std::uint32_t> sums_;
   std::vector<std::uint32_t> ids_;
+  std::vector<Shooter> shooters_;  // per patch, for the near field and the caps
+  // Scratch for from_patch: per receiving surface, the power its elements gave up; per
+  // element, its room below its exact value.
+  std::vector<double> excess_;
+  std::vector<float> room_;
+  std::vector<std::vector<std::uint32_t>> surface_elements_;  // uncovered, of positive area
+  glm::dvec3 t_{1, 0, 0}, b_{0, 1, 0}, n_axis_{0, 0, 1};      // the last hemicube's frame
 };
 
 }  // namespace

@@ -11,8 +11,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <numbers>
 
 #include <tbb/parallel_for.h>
@@ -361,30 +359,61 @@ class HierarchicalSolver final : public Solver {
     const int n = std::max(1, params_.link_rays);
     PairRandom rng{(static_cast<std::uint64_t>(ri) << 32) ^ si ^ 0x5DEECE66Dull};
     double unoccluded = 0.0, weight = 0.0, visible_weight = 0.0;
-    for (int k = 0; k < n; ++k) {
-      const Element& re = mesh_.elements[leaf_at(r, (k + rng.next()) / n)];
-      // The geometry at the element's centre, as the other back ends take it: a leaf's
-      // factors to a partition of the scene then sum to exactly 1, where random points
-      // near a shared edge would scatter them by ±15 %. A leaf needs it once.
-      if (k == 0 || !r.is_leaf()) {
-        unoccluded += s.is_leaf() ? leaf_factor(re.center, re.normal, mesh_.elements[s.element])
-                                  : point_to_node(re.center, re.normal, si);
-      }
-      // Visibility from a random point of the element to one on an element of S; the
-      // source's strata run in another order, so that pairs do not line up.
-      const glm::vec3 x = point_in(re, rng.next(), rng.next());
+    // The geometry at n stratified element centres of R, as the other back ends take it: a
+    // leaf's factors to a partition of the scene then sum to exactly 1, where random points
+    // near a shared edge would scatter them by ±15 %. A leaf needs it once.
+    const int centres = r.is_leaf() ? 1 : n;
+    for (int k = 0; k < centres; ++k) {
+      const Element& re = mesh_.elements[leaf_at(r, (k + rng.next()) / centres)];
+      unoccluded += s.is_leaf() ? leaf_factor(re.center, re.normal, mesh_.elements[s.element])
+                                : point_to_node(re.center, re.normal, si);
+    }
+    unoccluded /= centres;
+    if (!(unoccluded > 0.0)) return 0.0f;
+    // Visibility: rays from R's element centres to random points on S's elements, each
+    // weighted by the integrand. A pair facing away tells nothing, and a cluster may face x with
+    // few of its elements: pairs are drawn until n count, or 4n were tried.
+    int counted = 0, trials = 0;
+    double occluded = 0.0;  // Σ of the integrand over the pairs that were blocked
+    const int side = std::max(1, static_cast<int>(std::lround(std::sqrt(n))));
+    for (int k = 0; k < 4 * n && counted < n; ++k) {
+      ++trials;
+      const Element& re = mesh_.elements[leaf_at(r, ((k % n) + rng.next()) / n)];
+      const glm::vec3 x = re.center;
+      // The source's strata run in another order, so that pairs do not line up.
       const int ks = (k * 7 + 3) % n;
       const Element& se = mesh_.elements[leaf_at(s, (ks + rng.next()) / n)];
-      const glm::vec3 y = point_in(se, rng.next(), rng.next());
-      const double g = leaf_factor(x, re.normal, se);
+      // On a leaf source, jittered strata of a side × side grid over the element.
+      const int cell = k % (side * side);
+      const glm::vec3 y = s.is_leaf() ? point_in(se, (cell % side + rng.next()) / side,
+                                                 (cell / side + rng.next()) / side)
+                                      : point_in(se, rng.next(), rng.next());
+      // The pair's weight is the form factor's integrand cos θ cos θ' / r²: points behind the
+      // receiver's plane (which the exact factor has already clipped away) must not count
+      // as shadow.
+      const glm::vec3 d = y - x;
+      const float r2 = glm::dot(d, d);
+      const double g = static_cast<double>(std::max(0.0f, glm::dot(d, re.normal))) *
+                       std::max(0.0f, -glm::dot(d, se.normal)) / (static_cast<double>(r2) * r2);
       if (!(g > 0.0)) continue;
+      ++counted;
       weight += g;
-      if (visible(x, re.normal, y, se.normal)) visible_weight += g;
+      if (visible(x, re.normal, y, se.normal))
+        visible_weight += g;
+      else
+        occluded += g;
     }
-    if (!r.is_leaf()) unoccluded /= n;
-    // No sample in front: no evidence of a way through (as the ray-cast back end decides).
-    if (!(weight > 0.0)) return 0.0f;
-    return static_cast<float>(unoccluded * (visible_weight / weight));
+    // No sample in front: no evidence of a way through (as the ray-cast back end decides);
+    // none blocked, or all: the exact factor, or none of it.
+    if (!(weight > 0.0) || visible_weight == 0.0) return 0.0f;
+    if (occluded == 0.0) return static_cast<float>(unoccluded);
+    // Partly blocked: the exact factor less a Monte Carlo estimate of its blocked part (the
+    // pairs are uniform over S's area, so each stands for A_S / π of the integral). The ratio
+    // visible / all, the obvious estimate, is biased low with few rays: near pairs, which
+    // weigh most, are also the likeliest to be unblocked (−2.4 % on the Cornell floor at 4
+    // rays against 64).
+    const double blocked = occluded * s.area / (std::numbers::pi * trials);
+    return static_cast<float>(std::clamp(unoccluded - blocked, 0.0, unoccluded));
   }
 
   std::vector<Link> make_links(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
@@ -462,23 +491,6 @@ class HierarchicalSolver final : public Solver {
       state_.unshot[i] = glm::dvec3(mesh_.emission(e)) +
                          glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i] -
                          state_.radiosity[i];
-    }
-    if (std::getenv("RADLAB_DEBUG_HR")) {
-      double lo = 1e9, hi = 0, mean = 0;
-      int n = 0, over = 0;
-      for (std::size_t k = 0; k < tree_.nodes.size(); ++k) {
-        if (!tree_.nodes[k].is_leaf()) continue;
-        lo = std::min<double>(lo, total_factor[k]);
-        hi = std::max<double>(hi, total_factor[k]);
-        mean += total_factor[k];
-        ++n;
-        over += total_factor[k] > 1.0f;
-      }
-      std::size_t leaf_leaf = 0;
-      for (const Link& l : links_)
-        leaf_leaf += tree_.nodes[l.receiver].is_leaf() && tree_.nodes[l.source].is_leaf();
-      std::fprintf(stderr, "F sums: min %.4f mean %.4f max %.4f over1 %d links %zu leaf-leaf %zu\n",
-                   lo, mean / n, hi, over, links_.size(), leaf_leaf);
     }
   }
 

@@ -28,7 +28,7 @@ struct SolverParams {
   // wrong, F̂ an upper bound of its form factor) is under this share of the emitted power
   // (BF refinement; Hanrahan et al. 1991); smaller is finer and slower.
   double hierarchical_threshold = 2e-5;
-  int link_rays = 4;  // hierarchical: visibility rays (and samples) per link
+  int link_rays = 16;  // hierarchical: visibility rays (and samples) per link
   // Hierarchical: what visibility rays are cast against (null: nothing occludes), and the
   // scene's size, for ray offsets.
   const RayQueries* rays = nullptr;

@@ -9,7 +9,9 @@ add_library(radlab_scene
   gltf_preflight.cpp
   gltf_writer.cpp
   light_falloff.cpp
+  procedural_scenes.cpp
   scene.cpp
+  teapot_patches.cpp
 )
 target_link_libraries(radlab_scene
   PUBLIC radlab_core

@@ -1,12 +1,20 @@
 #include "scene/gltf_writer.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
+#include <set>
+#include <sstream>
 
 #include <tiny_gltf.h>
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
 
 #include "core/error.h"
 
@@ -59,6 +67,103 @@ int add_index_accessor(tinygltf::Model* model, const std::vector<glm::uvec3>& tr
   return static_cast<int>(model->accessors.size()) - 1;
 }
 
+int add_index_accessor_16(tinygltf::Model* model, const std::vector<glm::uvec3>& triangles) {
+  std::vector<std::uint16_t> flat;
+  flat.reserve(triangles.size() * 3);
+  for (const glm::uvec3& t : triangles) {
+    flat.insert(flat.end(), {static_cast<std::uint16_t>(t.x), static_cast<std::uint16_t>(t.y),
+                             static_cast<std::uint16_t>(t.z)});
+  }
+  tinygltf::Accessor a;
+  a.bufferView = add_view(model, flat.data(), flat.size() * sizeof(std::uint16_t),
+                          TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+  a.type = TINYGLTF_TYPE_SCALAR;
+  a.count = flat.size();
+  model->accessors.push_back(a);
+  return static_cast<int>(model->accessors.size()) - 1;
+}
+
+tinygltf::Value object_value(tinygltf::Value::Object members) {
+  return tinygltf::Value(std::move(members));
+}
+
+tinygltf::Value rgb_value(glm::vec3 v) {
+  return tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(static_cast<double>(v.x)),
+                                                tinygltf::Value(static_cast<double>(v.y)),
+                                                tinygltf::Value(static_cast<double>(v.z))});
+}
+
+// A node rotation (glTF's x, y, z, w) turning local -Z to `forward` and local +Y towards `up`.
+std::vector<double> look_rotation(glm::vec3 forward, glm::vec3 up) {
+  const glm::vec3 f = glm::normalize(forward);
+  glm::vec3 r = glm::cross(f, up);
+  if (glm::length(r) < 1e-6f) {
+    r = glm::cross(f, std::abs(f.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0));
+  }
+  r = glm::normalize(r);
+  const glm::vec3 u = glm::cross(r, f);
+  const glm::quat q = glm::normalize(glm::quat_cast(glm::mat3(r, u, -f)));
+  return {q.x, q.y, q.z, q.w};
+}
+
+tinygltf::Material write_material(const Material& m, std::set<std::string>* extensions) {
+  tinygltf::Material g;
+  g.name = m.name;
+  g.pbrMetallicRoughness.baseColorFactor = {m.base_color.x, m.base_color.y, m.base_color.z, 1.0};
+  g.pbrMetallicRoughness.metallicFactor = m.metallic;
+  g.pbrMetallicRoughness.roughnessFactor = m.roughness;
+  const float strength = std::max({m.emission.x, m.emission.y, m.emission.z});
+  if (strength > 1.0f) {
+    const glm::vec3 factor = m.emission / strength;
+    g.emissiveFactor = {factor.x, factor.y, factor.z};
+    g.extensions["KHR_materials_emissive_strength"] =
+        object_value({{"emissiveStrength", tinygltf::Value(static_cast<double>(strength))}});
+    extensions->insert("KHR_materials_emissive_strength");
+  } else if (strength > 0.0f) {
+    g.emissiveFactor = {m.emission.x, m.emission.y, m.emission.z};
+  }
+  if (m.transmission > 0.0f) {
+    g.extensions["KHR_materials_transmission"] = object_value(
+        {{"transmissionFactor", tinygltf::Value(static_cast<double>(m.transmission))}});
+    extensions->insert("KHR_materials_transmission");
+  }
+  if (m.ior != 1.5f) {
+    g.extensions["KHR_materials_ior"] =
+        object_value({{"ior", tinygltf::Value(static_cast<double>(m.ior))}});
+    extensions->insert("KHR_materials_ior");
+  }
+  return g;
+}
+
+const char* light_type(Light::Type type) {
+  switch (type) {
+    case Light::Type::point:
+      return "point";
+    case Light::Type::spot:
+      return "spot";
+    case Light::Type::directional:
+      return "directional";
+  }
+  return "point";
+}
+
+// Serialises to memory (buffers embedded) and writes the file itself: tinygltf's own file
+// writer does not report a file that cannot be opened.
+void write_model(tinygltf::Model* model, const std::string& path) {
+  const bool binary = std::filesystem::path(path).extension() == ".glb";
+  tinygltf::TinyGLTF writer;
+  std::ostringstream bytes;
+  if (!writer.WriteGltfSceneToStream(model, bytes, /*prettyPrint=*/!binary, binary)) {
+    throw Error(path, "cannot serialise glTF");
+  }
+  std::ofstream out(path, std::ios::binary);
+  const std::string data = bytes.str();
+  out.write(data.data(), static_cast<std::streamsize>(data.size()));
+  out.close();
+  if (!out) throw Error(path, "cannot write the file");
+}
+
 }  // namespace
 
 void write_baked_gltf(const std::string& path, const std::vector<BakedSurface>& surfaces) {
@@ -107,13 +212,89 @@ void write_baked_gltf(const std::string& path, const std::vector<BakedSurface>& 
   model.buffers[0].name = "baked";
   model.scenes.push_back(scene);
   model.defaultScene = 0;
+  write_model(&model, path);
+}
 
-  const bool binary = std::filesystem::path(path).extension() == ".glb";
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToFile(&model, path, /*embedImages=*/true, /*embedBuffers=*/true,
-                                   /*prettyPrint=*/!binary, binary)) {
-    throw Error(path, "cannot write glTF");
+void write_scene_gltf(const Scene& scene, const std::string& path) {
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "radlab (" + scene.source + ")";
+  model.buffers.resize(1);
+  std::set<std::string> extensions;
+  for (const Material& m : scene.materials)
+    model.materials.push_back(write_material(m, &extensions));
+
+  tinygltf::Scene root;
+  const auto add_node = [&](tinygltf::Node node) {
+    model.nodes.push_back(std::move(node));
+    root.nodes.push_back(static_cast<int>(model.nodes.size()) - 1);
+  };
+  for (const Surface& s : scene.surfaces) {
+    if (s.triangles.empty()) continue;
+    tinygltf::Primitive primitive;
+    primitive.mode = TINYGLTF_MODE_TRIANGLES;
+    primitive.material = s.material;
+    primitive.attributes["POSITION"] = add_vec3_accessor(&model, s.positions, true);
+    if (s.normals.size() == s.positions.size()) {
+      primitive.attributes["NORMAL"] = add_vec3_accessor(&model, s.normals, false);
+    }
+    primitive.indices = s.positions.size() <= 0xFFFF ? add_index_accessor_16(&model, s.triangles)
+                                                     : add_index_accessor(&model, s.triangles);
+    tinygltf::Mesh mesh;
+    mesh.name = s.name;
+    mesh.primitives.push_back(primitive);
+    model.meshes.push_back(mesh);
+    tinygltf::Node node;
+    node.name = s.name;
+    node.mesh = static_cast<int>(model.meshes.size()) - 1;
+    tinygltf::Value::Object radlab;
+    if (s.sphere) radlab["sphere"] = tinygltf::Value(true);
+    if (s.analytic_radiance) radlab["analytic_radiance"] = rgb_value(*s.analytic_radiance);
+    if (!radlab.empty()) node.extras = object_value({{"radlab", object_value(std::move(radlab))}});
+    add_node(std::move(node));
   }
+
+  const Bounds bounds = scene_bounds(scene);
+  const double size = std::max(static_cast<double>(bounds.radius()), 1e-3);
+  for (const Camera& c : scene.cameras) {
+    tinygltf::Camera camera;
+    camera.name = c.name;
+    camera.type = "perspective";
+    camera.perspective.yfov = c.yfov;
+    camera.perspective.znear = 1e-3 * size;
+    camera.perspective.zfar =
+        100.0 * size + static_cast<double>(glm::length(c.eye - bounds.center()));
+    model.cameras.push_back(camera);
+    tinygltf::Node node;
+    node.name = c.name;
+    node.camera = static_cast<int>(model.cameras.size()) - 1;
+    node.translation = {c.eye.x, c.eye.y, c.eye.z};
+    node.rotation = look_rotation(c.target - c.eye, c.up);
+    add_node(std::move(node));
+  }
+  for (const Light& l : scene.lights) {
+    tinygltf::Light light;
+    light.name = l.name;
+    light.type = light_type(l.type);
+    light.color = {l.color.x, l.color.y, l.color.z};
+    light.intensity = l.intensity;
+    light.range = l.range;
+    light.spot.innerConeAngle = l.inner_cone;
+    light.spot.outerConeAngle = l.outer_cone;
+    model.lights.push_back(light);
+    tinygltf::Node node;
+    node.name = l.name;
+    node.translation = {l.position.x, l.position.y, l.position.z};
+    node.rotation = look_rotation(l.direction, glm::vec3(0, 1, 0));
+    node.extensions["KHR_lights_punctual"] =
+        object_value({{"light", tinygltf::Value(static_cast<int>(model.lights.size()) - 1)}});
+    add_node(std::move(node));
+  }
+  model.extensionsUsed.assign(extensions.begin(), extensions.end());
+  if (model.buffers[0].data.empty()) model.buffers.clear();
+  model.scenes.push_back(root);
+  model.defaultScene = 0;
+  write_model(&model, path);
 }
 
 }  // namespace radlab

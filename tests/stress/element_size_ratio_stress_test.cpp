@@ -20,7 +20,9 @@ using testing::Backend;
 using testing::solve_scene;
 using testing::surface;
 
-constexpr float kSide = 1.0f, kTiny = 1e-4f, kHeight = 0.5f;
+// The plate is one element (a face smaller than the element size is never cut), the floor
+// 16 × 16: elements of 1/16 m and 6.25e-6 m, 1e4 apart.
+constexpr float kSide = 1.0f, kTiny = 6.25e-6f, kHeight = 0.5f;
 
 // Howell B-3: from a differential area to a parallel rectangle a × b whose corner lies on its
 // normal at distance c; four of them make a square centred under the area.
@@ -58,7 +60,7 @@ TEST(ElementSizeRatioStress, ReciprocityHoldsAcrossA1e4SizeRatio) {
     smallest = std::min(smallest, std::sqrt(double(e.area)));
     largest = std::max(largest, std::sqrt(double(e.area)));
   }
-  // 1e-4 m elements at 0.5 m from the origin are sized to float's 6e-8 m steps: ~1 % off.
+  // 6.25e-6 m elements at 0.5 m from the origin are sized to float's 6e-8 m steps: ~1 % off.
   EXPECT_NEAR(largest / smallest, 1e4, 200.0);
   auto ff = make_analytic_form_factors(mesh);
   std::vector<float> to_floor(mesh.elements.size()), to_plate(mesh.elements.size());
@@ -95,7 +97,8 @@ TEST(ElementSizeRatioStress, BothDirectionsSolveFiniteAndConserveEnergy) {
         EXPECT_NEAR(surface(s, "plate").radiosity.x / (0.5 * e * f), 1.0, 1e-4);
       } else {
         // The floor receives E A_plate F(plate → floor) and shows ρ times it, over its area.
-        const double expected = 0.5 * e * double(kTiny) * kTiny * f / (kSide * kSide);
+        // The plate's area as meshed: its float corners round it by ~1 %.
+        const double expected = 0.5 * e * surface(s, "plate").area * f / surface(s, "floor").area;
         EXPECT_NEAR(surface(s, "floor").radiosity.x / expected, 1.0, 5e-3);
       }
       for (int c = 0; c < 3; ++c) {
