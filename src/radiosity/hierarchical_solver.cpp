@@ -24,18 +24,22 @@
 namespace radlab {
 namespace {
 
-// A receiver must be this flat (its normals within 30° of its axis) for one irradiance to
-// stand for all of it: what arrives is pushed down unchanged.
+// A receiver this flat (its normals within 30° of its axis) lets one irradiance stand for all
+// of it (what arrives is pushed down unchanged); a more curved one only on weak links.
 constexpr float kReceiverConeCos = 0.866f;
 
-// Σ A·max(0, ±n_axis) over a node's elements, for its projected area.
-struct NormalCube {
-  glm::vec3 positive{0.0f}, negative{0.0f};
-};
+// A link's form factor where its receiver lies wholly behind a leaf source or the reverse.
+constexpr float kNoLight = -1.0f;
 
 struct Link {
   std::uint32_t receiver, source;
-  float form_factor;  // F(receiver → source), area-averaged over the receiver, visibility in
+  float form_factor;   // F(receiver → source), area-averaged over the receiver, visibility in
+  std::uint32_t rays;  // what its form factor was estimated with
+};
+
+// A pair the oracle accepted, with the rays its form factor deserves.
+struct AcceptedPair {
+  std::uint32_t receiver, source, rays;
 };
 
 // SplitMix64: the same pair always draws the same samples.
@@ -73,20 +77,6 @@ class HierarchicalSolver final : public Solver {
       } else {
         node_reflectance_[k] =
             std::max(node_reflectance_[node.child[0]], node_reflectance_[node.child[1]]);
-      }
-    }
-    normal_cube_.assign(n, NormalCube{});
-    for (std::size_t k = n; k-- > 0;) {
-      const ClusterNode& node = tree_.nodes[k];
-      if (node.is_leaf()) {
-        const Element& e = mesh.elements[node.element];
-        normal_cube_[k].positive = e.area * glm::max(e.normal, 0.0f);
-        normal_cube_[k].negative = e.area * glm::max(-e.normal, 0.0f);
-      } else {
-        for (std::int32_t c : node.child) {
-          normal_cube_[k].positive += normal_cube_[c].positive;
-          normal_cube_[k].negative += normal_cube_[c].negative;
-        }
       }
     }
     pull();
@@ -132,7 +122,7 @@ class HierarchicalSolver final : public Solver {
     // Step 1, the first time: the links, made from the root's link to itself, and what they
     // bring from the sources as they are.
     if (!linked_) {
-      std::vector<std::pair<std::uint32_t, std::uint32_t>> accepted;
+      std::vector<AcceptedPair> accepted;
       refine_self(0, &accepted);
       links_ = make_links(accepted);
       linked_ = true;
@@ -214,19 +204,38 @@ class HierarchicalSolver final : public Solver {
   }
 
   // Whether the link R ← S may stay as it is.
-  bool acceptable(std::uint32_t ri, std::uint32_t si) const {
+  // The power the link R ← S could carry wrong, over what the oracle allows it: 0 for a dark
+  // source (at first, every surface not lit yet: its link stays as coarse as it is, to be
+  // revisited once the source is lit), infinite for overlapping nodes (they have no bound).
+  // A curved receiver gets one irradiance for all its elements, however they face: it is
+  // allowed a sixteenth of what a flat one is.
+  double link_error(std::uint32_t ri, std::uint32_t si) const {
     const ClusterNode& r = tree_.nodes[ri];
     const ClusterNode& s = tree_.nodes[si];
-    if (r.is_leaf() && s.is_leaf()) return true;
-    if (!r.is_leaf() && r.cone_cos < kReceiverConeCos) return false;
-    // Overlapping nodes have no bound: a link between them stays only while its source is
-    // dark (at first, surfaces not lit yet), to be revisited once it is lit.
-    const float bound = form_factor_bound(r, s);
     const double b = brightness(si);
-    if (!std::isfinite(bound)) return b <= 0.0;
+    if (b <= 0.0) return 0.0;
+    const float bound = form_factor_bound(r, s);
+    if (!std::isfinite(bound)) return std::numeric_limits<double>::infinity();
     const double error =
         static_cast<double>(node_reflectance_[ri]) * b * r.area * std::min(bound, 1.0f);
-    return error <= params_.hierarchical_threshold * emitted_total();
+    const bool flat = r.is_leaf() || r.cone_cos >= kReceiverConeCos;
+    const double allowed =
+        params_.hierarchical_threshold * emitted_total() * (flat ? 1.0 : 1.0 / 16);
+    return allowed > 0.0 ? error / allowed : std::numeric_limits<double>::infinity();
+  }
+
+  // Whether the link R ← S may stay as it is: two elements always may.
+  bool acceptable(std::uint32_t ri, std::uint32_t si) const {
+    if (tree_.nodes[ri].is_leaf() && tree_.nodes[si].is_leaf()) return true;
+    return link_error(ri, si) <= 1.0;
+  }
+
+  // The rays a link's visibility deserves: all of --link-rays for one that carries as much as
+  // the oracle allows, fewer (down to 1) for weaker ones, whose noise matters less.
+  std::uint32_t rays_for(std::uint32_t ri, std::uint32_t si) const {
+    const double share = std::min(1.0, link_error(ri, si));
+    const int n = std::max(1, params_.link_rays);
+    return static_cast<std::uint32_t>(std::clamp(static_cast<int>(std::ceil(n * share)), 1, n));
   }
 
   double emitted_total() const {
@@ -242,13 +251,12 @@ class HierarchicalSolver final : public Solver {
     return r.radius >= s.radius;
   }
 
-  void refine(std::uint32_t ri, std::uint32_t si,
-              std::vector<std::pair<std::uint32_t, std::uint32_t>>* accepted) const {
+  void refine(std::uint32_t ri, std::uint32_t si, std::vector<AcceptedPair>* accepted) const {
     const ClusterNode& r = tree_.nodes[ri];
     const ClusterNode& s = tree_.nodes[si];
     if (culled(r, s)) return;
     if (acceptable(ri, si)) {
-      accepted->emplace_back(ri, si);
+      accepted->push_back(AcceptedPair{ri, si, rays_for(ri, si)});
       return;
     }
     if (split_receiver(r, s)) {
@@ -259,8 +267,7 @@ class HierarchicalSolver final : public Solver {
   }
 
   // A node's light on itself: between its children, and within each.
-  void refine_self(std::uint32_t node,
-                   std::vector<std::pair<std::uint32_t, std::uint32_t>>* accepted) const {
+  void refine_self(std::uint32_t node, std::vector<AcceptedPair>* accepted) const {
     const ClusterNode& n = tree_.nodes[node];
     if (n.is_leaf() || n.planar) return;  // a flat node does not see itself
     const auto a = static_cast<std::uint32_t>(n.child[0]);
@@ -305,20 +312,6 @@ class HierarchicalSolver final : public Solver {
     return !params_.rays->occluded(origin, target - origin, 0.0f, 0.9999f);
   }
 
-  // T's area projected on the plane across `towards` (from T's side): exact for a flat node,
-  // and for a curved one Σ over the axes of its area facing each way times the direction's
-  // component (its normals' "ambient cube"; never 0 where some of T faces that way).
-  float projected_area(std::uint32_t t, const glm::vec3& towards) const {
-    const ClusterNode& n = tree_.nodes[t];
-    if (n.cone_cos >= 0.95f) return n.area * std::max(0.0f, glm::dot(n.cone_axis, towards));
-    const NormalCube& cube = normal_cube_[t];
-    float sum = 0.0f;
-    for (int a = 0; a < 3; ++a) {
-      sum += towards[a] > 0.0f ? cube.positive[a] * towards[a] : cube.negative[a] * -towards[a];
-    }
-    return sum;
-  }
-
   // Lambert's exact factor from the point x (normal nx) to element e.
   double leaf_factor(const glm::vec3& x, const glm::vec3& nx, const Element& e) const {
     glm::dvec3 polygon[4];
@@ -329,100 +322,82 @@ class HierarchicalSolver final : public Solver {
                                         glm::dvec3(e.normal));
   }
 
-  // The unoccluded F from the point x (normal nx) to node T: Lambert's exact formula for an
-  // element; a node small against its distance is a small source of its projected area; a
-  // larger one is the sum of its children.
-  double point_to_node(const glm::vec3& x, const glm::vec3& nx, std::uint32_t t) const {
-    const ClusterNode& n = tree_.nodes[t];
-    if (n.is_leaf()) return leaf_factor(x, nx, mesh_.elements[n.element]);
-    const glm::vec3 d = n.center - x;
-    const float d2 = glm::dot(d, d);
-    if (n.radius * n.radius < 0.0625f * d2) {  // radius under a quarter of the distance
-      const float length = std::sqrt(d2);
-      const glm::vec3 w = d / length;
-      const float cosine = glm::dot(nx, w);
-      if (cosine <= 0.0f) return 0.0;
-      const float projected = projected_area(t, -w);
-      return cosine * projected / (std::numbers::pi_v<float> * d2 + projected);
-    }
-    return point_to_node(x, nx, static_cast<std::uint32_t>(n.child[0])) +
-           point_to_node(x, nx, static_cast<std::uint32_t>(n.child[1]));
-  }
-
-  // F(R → S): the unoccluded factor at stratified points x on R's elements (by area), averaged
-  // (point_to_node: no sampling noise in the geometry), times the visible share of S seen
-  // from them: each x is paired with a point y on an element of S (by area), and one ray
-  // between them counts with that element's point-to-polygon factor as its weight.
-  float link_form_factor(std::uint32_t ri, std::uint32_t si) const {
+  // F(R → S), averaged over R, from `rays` pairs of points: x an element centre of R (by
+  // area), y uniform over S. From a leaf source, Lambert's exact factor at the centres less a
+  // Monte Carlo estimate of its blocked part; from a cluster, the Monte Carlo estimate of the
+  // visible factor itself.
+  float link_form_factor(std::uint32_t ri, std::uint32_t si, std::uint32_t rays) const {
     const ClusterNode& r = tree_.nodes[ri];
     const ClusterNode& s = tree_.nodes[si];
-    const int n = std::max(1, params_.link_rays);
+    const int n = static_cast<int>(std::max(1u, rays));
     PairRandom rng{(static_cast<std::uint64_t>(ri) << 32) ^ si ^ 0x5DEECE66Dull};
-    double unoccluded = 0.0, weight = 0.0, visible_weight = 0.0;
+    double unoccluded = 0.0;
     // The geometry at n stratified element centres of R, as the other back ends take it: a
     // leaf's factors to a partition of the scene then sum to exactly 1, where random points
     // near a shared edge would scatter them by ±15 %. A leaf needs it once.
-    const int centres = r.is_leaf() ? 1 : n;
-    for (int k = 0; k < centres; ++k) {
-      const Element& re = mesh_.elements[leaf_at(r, (k + rng.next()) / centres)];
-      unoccluded += s.is_leaf() ? leaf_factor(re.center, re.normal, mesh_.elements[s.element])
-                                : point_to_node(re.center, re.normal, si);
+    if (s.is_leaf()) {
+      const int centres = r.is_leaf() ? 1 : n;
+      for (int k = 0; k < centres; ++k) {
+        const Element& re = mesh_.elements[leaf_at(r, (k + rng.next()) / centres)];
+        unoccluded += leaf_factor(re.center, re.normal, mesh_.elements[s.element]);
+      }
+      unoccluded /= centres;
+      if (!(unoccluded > 0.0)) return kNoLight;
     }
-    unoccluded /= centres;
-    if (!(unoccluded > 0.0)) return 0.0f;
-    // Visibility: rays from R's element centres to random points on S's elements, each
-    // weighted by the integrand. A pair facing away tells nothing, and a cluster may face x with
-    // few of its elements: pairs are drawn until n count, or 4n were tried.
-    int counted = 0, trials = 0;
-    double occluded = 0.0;  // Σ of the integrand over the pairs that were blocked
-    const int side = std::max(1, static_cast<int>(std::lround(std::sqrt(n))));
-    for (int k = 0; k < 4 * n && counted < n; ++k) {
-      ++trials;
-      const Element& re = mesh_.elements[leaf_at(r, ((k % n) + rng.next()) / n)];
+    // Visibility: rays from R's element centres to points uniform over S's area (an element
+    // by area, Latin-hypercube strata within a leaf source). The blocked pairs' integrand
+    // cos θ cos θ' / (π r²), times A_S over the number of pairs, is taken off the
+    // exact factor: unbiased at any n. The ratio visible / all, the obvious estimate, is
+    // not: with few rays it tends to the visible share of the area, and near pairs, which
+    // weigh most, are the likeliest to be unblocked (the Cornell floor came out 3.5 % dark
+    // at 4 rays, 14 % at 1).
+    // A cluster may face x with few of its elements: it gets twice the pairs (only those that
+    // face each other cost a ray). The number of pairs is fixed beforehand: drawn until some
+    // count faced each other, the blocked share would come out 40 % high for a cluster half
+    // facing away (E[1/tries] is not 1/E[tries]).
+    const int trials = s.is_leaf() ? n : 2 * n;
+    int counted = 0;
+    double occluded = 0.0, seen = 0.0;  // Σ cos θ cos θ' / r² over blocked and clear pairs
+    for (int k = 0; k < trials; ++k) {
+      const int stratum = k % n;
+      const Element& re = mesh_.elements[leaf_at(r, (stratum + rng.next()) / n)];
       const glm::vec3 x = re.center;
       // The source's strata run in another order, so that pairs do not line up.
-      const int ks = (k * 7 + 3) % n;
+      const int ks = (stratum * 7 + 3) % n;
       const Element& se = mesh_.elements[leaf_at(s, (ks + rng.next()) / n)];
-      // On a leaf source, jittered strata of a side × side grid over the element.
-      const int cell = k % (side * side);
-      const glm::vec3 y = s.is_leaf() ? point_in(se, (cell % side + rng.next()) / side,
-                                                 (cell / side + rng.next()) / side)
-                                      : point_in(se, rng.next(), rng.next());
-      // The pair's weight is the form factor's integrand cos θ cos θ' / r²: points behind the
-      // receiver's plane (which the exact factor has already clipped away) must not count
-      // as shadow.
+      const int kv = (stratum * 5 + 1) % n;
+      const glm::vec3 y = s.is_leaf()
+                              ? point_in(se, (stratum + rng.next()) / n, (kv + rng.next()) / n)
+                              : point_in(se, rng.next(), rng.next());
       const glm::vec3 d = y - x;
       const float r2 = glm::dot(d, d);
       const double g = static_cast<double>(std::max(0.0f, glm::dot(d, re.normal))) *
                        std::max(0.0f, -glm::dot(d, se.normal)) / (static_cast<double>(r2) * r2);
       if (!(g > 0.0)) continue;
       ++counted;
-      weight += g;
       if (visible(x, re.normal, y, se.normal))
-        visible_weight += g;
+        seen += g;
       else
         occluded += g;
     }
-    // No sample in front: no evidence of a way through (as the ray-cast back end decides);
-    // none blocked, or all: the exact factor, or none of it.
-    if (!(weight > 0.0) || visible_weight == 0.0) return 0.0f;
-    if (occluded == 0.0) return static_cast<float>(unoccluded);
-    // Partly blocked: the exact factor less a Monte Carlo estimate of its blocked part (the
-    // pairs are uniform over S's area, so each stands for A_S / π of the integral). The ratio
-    // visible / all, the obvious estimate, is biased low with few rays: near pairs, which
-    // weigh most, are also the likeliest to be unblocked (−2.4 % on the Cornell floor at 4
-    // rays against 64).
-    const double blocked = occluded * s.area / (std::numbers::pi * trials);
-    return static_cast<float>(std::clamp(unoccluded - blocked, 0.0, unoccluded));
+    // No pair in front: no evidence of a way through (as the ray-cast back end decides).
+    if (counted == 0) return 0.0f;
+    const double per_pair = s.area / (std::numbers::pi * trials);
+    // From a cluster the whole factor is the estimate: approximations of a cluster's projected
+    // area from its bounds came out 7 % low on the Cornell box, which no ray count mends.
+    if (!s.is_leaf()) return static_cast<float>(std::min(1.0, seen * per_pair));
+    return static_cast<float>(std::clamp(unoccluded - occluded * per_pair, 0.0, unoccluded));
   }
 
-  std::vector<Link> make_links(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
+  std::vector<Link> make_links(const std::vector<AcceptedPair>& pairs) {
     std::vector<Link> links(pairs.size());
     tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t k) {
-      links[k] =
-          Link{pairs[k].first, pairs[k].second, link_form_factor(pairs[k].first, pairs[k].second)};
+      const AcceptedPair& p = pairs[k];
+      links[k] = Link{p.receiver, p.source, link_form_factor(p.receiver, p.source, p.rays), p.rays};
     });
-    std::erase_if(links, [](const Link& l) { return !(l.form_factor > 0.0f); });
+    // A link estimated at 0 stays (a few rays may all have been blocked; it is revisited as
+    // its source brightens); only one that no light can cross goes.
+    std::erase_if(links, [](const Link& l) { return l.form_factor == kNoLight; });
     return links;
   }
 
@@ -433,15 +408,23 @@ class HierarchicalSolver final : public Solver {
   }
 
   // BF refinement with the current radiosities: a link the oracle now rejects is replaced by
-  // its refinement. Stable once a pass changes fewer than 1 % of the links.
+  // its refinement, one that now deserves more rays is estimated again. Stable once a pass
+  // changes fewer than 1 % of the links.
   void revisit_links() {
     std::vector<Link> kept;
     kept.reserve(links_.size());
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> accepted;
+    std::vector<AcceptedPair> accepted;
     std::size_t replaced = 0;
     for (const Link& l : links_) {
       if (acceptable(l.receiver, l.source)) {
-        kept.push_back(l);
+        // A link that now carries more than its rays were drawn for is estimated again.
+        const std::uint32_t rays = rays_for(l.receiver, l.source);
+        if (rays > 2 * l.rays) {
+          accepted.push_back(AcceptedPair{l.receiver, l.source, rays});
+          ++replaced;
+        } else {
+          kept.push_back(l);
+        }
         continue;
       }
       ++replaced;
@@ -514,8 +497,7 @@ class HierarchicalSolver final : public Solver {
     state_.links = links_.size();
     state_.hierarchy_bytes = tree_.bytes() + links_.capacity() * sizeof(Link) +
                              node_radiosity_.capacity() * sizeof(glm::vec3) * 2 +
-                             node_form_factor_.capacity() * sizeof(float) * 2 +
-                             normal_cube_.capacity() * sizeof(NormalCube);
+                             node_form_factor_.capacity() * sizeof(float) * 2;
   }
 
   const RadiosityMesh& mesh_;
@@ -526,7 +508,6 @@ class HierarchicalSolver final : public Solver {
   std::vector<glm::vec3> node_irradiance_;  // what each node's own links bring
   std::vector<float> node_form_factor_;     // Σ F of each node's own links
   std::vector<float> node_reflectance_;     // the largest ρ channel of any of its leaves
-  std::vector<NormalCube> normal_cube_;
   float offset_ = 1e-5f;
   bool linked_ = false;
   bool stable_ = false;

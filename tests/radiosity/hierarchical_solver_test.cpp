@@ -51,15 +51,15 @@ TEST(ClusterTree, HoldsEveryUncoveredElementOnceWithParentsFirst) {
   }
 }
 
-// Surface means against Southwell's on a mesh fine enough for Southwell's patch-to-element
-// factors (its grouped patches at the default size are too coarse on the curved teapot: it
-// shows the teapot 3.5 % too bright there). The issue asks for 2 %; the hierarchical solver
-// is still 2–3 % dark where the light is all indirect (the ceiling), hence 3.5 % here until
-// that is found (3.0 % on the ceiling's blue now).
+// Surface means against Southwell's on the same mesh (patches at 0.12, where Southwell's
+// patch-to-element factors resolve the curved teapot better than at the default size). The
+// issue asks for 2 %; this coarse teapot still differs by up to 3 % on the teapot and the
+// ceiling (on assets/teapot_box.glb at a fine threshold the two agree to 0.1 % on the
+// ceiling), hence 3.5 % here until the rest is understood.
 TEST(Hierarchical, AgreesWithSouthwellOnTheTeapotBox) {
   const Scene scene = make_teapot_box(4);
-  const auto hierarchical = solve_scene(scene, {}, SolverMethod::hierarchical, Backend::raycast,
-                                        1e-4, false, 0, kDefaultThreshold);
+  const auto hierarchical = solve_scene(scene, {0.12f, 2}, SolverMethod::hierarchical,
+                                        Backend::raycast, 1e-4, false, 0, kDefaultThreshold);
   const auto southwell =
       solve_scene(scene, {0.12f, 2}, SolverMethod::southwell, Backend::raycast, 1e-4);
   ASSERT_TRUE(hierarchical.run.converged);
