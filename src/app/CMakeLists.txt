@@ -5,6 +5,7 @@ add_library(radlab_app_lib
   bench_reference.cpp
   bench_report.cpp
   bench_runs.cpp
+  bench_scale.cpp
   bench_skips.cpp
   bench_trace_speed.cpp
   cli_options.cpp

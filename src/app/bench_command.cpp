@@ -9,6 +9,7 @@
 #include "app/bench_reference.h"
 #include "app/bench_report.h"
 #include "app/bench_runs.h"
+#include "app/bench_scale.h"
 #include "app/bench_skips.h"
 #include "app/bench_trace_speed.h"
 #include "app/scene_setup.h"
@@ -132,13 +133,16 @@ int run_bench(const BenchOptions& options) {
   if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\rbench: skips                ");
   const std::string skips_md = bench_skips_report(options.scenes.front(), options);
 
+  const std::vector<ScaleRow> scale_rows = run_scale_suite(options);
+  write_text(out / "scale.csv", scale_csv(scale_rows));
+
   const std::vector<HemicubeRow> rows = hemicube_suite(options);
   std::string csv = "scene,elements,patches,resolution,shots_per_s,bare_loop_per_s,ratio\n";
   std::string md =
       "# radlab bench\n\n# Error against time\n\n" +
       std::string(plotted ? "![error against time](error_vs_time.png)\n\n"
                           : "(no plot: " + why + ")\n\n") +
-      error_md + skips_md + trace_speed_report(trace_rows) +
+      error_md + skips_md + trace_speed_report(trace_rows) + scale_report(scale_rows) +
       "# Hemicube shots per second\n\nThe real path (five faces, GPU "
       "reduction, one value per element read back) against the bare loop that draws the five "
       "faces and reads the whole id buffer back. Goal: ratio >= 0.9.\n\n"
@@ -159,7 +163,7 @@ int run_bench(const BenchOptions& options) {
   }
   write_text(out / "hemicube.csv", csv);
   write_text(out / "report.md", md);
-  std::printf("wrote %s/results.csv, hemicube.csv, report.md%s\n", options.out.c_str(),
+  std::printf("wrote %s/results.csv, hemicube.csv, scale.csv, report.md%s\n", options.out.c_str(),
               plotted ? " and error_vs_time.png" : "");
   return 0;
 }

@@ -266,6 +266,18 @@ std::vector<BenchConfig> bench_grid(const Scene& scene, const BenchTruth& truth,
                                FormFactorMethod::hemicube, 256, false, s));
     }
   }
+  // Hierarchical radiosity at three thresholds: its links reach down from the root as far as
+  // the light asks, so the patch size only sets the leaves.
+  for (double threshold :
+       quick ? std::vector<double>{2e-5} : std::vector<double>{1e-4, 2e-5, 5e-6}) {
+    BenchConfig c = radiosity("hierarchical raycast", SolverMethod::hierarchical,
+                              FormFactorMethod::raycast, 256, false, 1.0f);
+    c.radiosity.solver.hierarchical_threshold = threshold;
+    char suffix[32];
+    std::snprintf(suffix, sizeof suffix, " t%.0e", threshold);
+    c.name += suffix;
+    grid.push_back(c);
+  }
   // Adaptive meshing against the uniform mesh it refines towards: the same patches, elements
   // split once (2 × 2 → up to 4 × 4 a patch) where the radiosity varies.
   if (!quick) {
@@ -311,6 +323,11 @@ std::vector<BenchConfig> bench_grid(const Scene& scene, const BenchTruth& truth,
   if (quick) {
     grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, 2));
   } else {
+    for (int k : {2, 4}) {
+      BenchConfig h = gathered("hierarchical raycast vertex-gather", 1.0f, k);
+      h.radiosity.solver.method = SolverMethod::hierarchical;
+      grid.push_back(h);
+    }
     grid.push_back(gathered("southwell raycast vertex-gather", 2.0f, 8));
     for (int k : {2, 3, 4, 8}) grid.push_back(gathered("southwell raycast vertex-gather", 1.0f, k));
     grid.push_back(gathered("southwell raycast vertex-gather", 2.0f, 8, 16));

@@ -560,11 +560,13 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     result.command = generate;
   } else if (bench_cmd->parsed()) {
     if (bench.scenes.empty()) {
-      // The Cornell box against its reference image, and a scene with a closed-form answer.
+      // The Cornell box against its reference image, a scene with a closed-form answer, and
+      // a model of many small triangles (against a path-traced reference).
+      const std::filesystem::path assets =
+          std::filesystem::path(RADLAB_DEFAULT_SCENE).parent_path();
       bench.scenes.push_back(RADLAB_DEFAULT_SCENE);
-      bench.scenes.push_back(
-          (std::filesystem::path(RADLAB_DEFAULT_SCENE).parent_path() / "parallel_plates.gltf")
-              .string());
+      bench.scenes.push_back((assets / "parallel_plates.gltf").string());
+      bench.scenes.push_back((assets / "teapot_box.glb").string());
     }
     result.command = bench;
   } else if (solve_cmd->parsed()) {

@@ -79,7 +79,8 @@ class HierarchicalSolver final : public Solver {
             std::max(node_reflectance_[node.child[0]], node_reflectance_[node.child[1]]);
       }
     }
-    pull();
+    next_radiosity_ = state_.radiosity;
+    pull(state_.radiosity);
     offset_ = params.scene_radius * 1e-5f;
     state_.clusters = tree_.cluster_count();
     state_.nodes = tree_.nodes.size();
@@ -117,31 +118,79 @@ class HierarchicalSolver final : public Solver {
     }
   }
 
+  // A step is a batch of link estimates while there are some to make (so that the viewer's
+  // frames stay short), else one iteration: B = E + ρH, pulled up the tree, the links
+  // revisited with it until they are stable, then a gather. Until an iteration's new links
+  // are all in, the state keeps the last iteration's B and residual.
   void step() override {
     if (tree_.nodes.empty()) return;
-    // Step 1, the first time: the links, made from the root's link to itself, and what they
-    // bring from the sources as they are.
+    // The first time: the links, refined from the root's link to itself, and what they bring
+    // from the sources as they are.
     if (!linked_) {
-      std::vector<AcceptedPair> accepted;
-      refine_self(0, &accepted);
-      links_ = make_links(accepted);
+      refine_self(0, &pending_);
       linked_ = true;
-      finish_links();
-      gather();
+      first_gather_due_ = true;
     }
-    // Step 2: B = E + ρH with what arrived, pulled up the tree.
+    if (!pending_.empty()) {
+      estimate_pending_batch();
+      if (!pending_.empty()) return;
+      finish_links();
+      if (first_gather_due_) {
+        first_gather_due_ = false;
+        gather();
+        update_stats();
+      } else {
+        complete_iteration();
+      }
+      return;
+    }
     for (std::size_t i = 0; i < mesh_.elements.size(); ++i) {
       const Element& e = mesh_.elements[i];
-      if (e.covered) continue;
-      state_.radiosity[i] =
-          glm::dvec3(mesh_.emission(e)) + glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i];
+      next_radiosity_[i] = e.covered ? state_.radiosity[i]
+                                     : glm::dvec3(mesh_.emission(e)) +
+                                           glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i];
     }
-    pull();
-    // Step 3: until a pass changes almost nothing, the links are revisited with the new
-    // radiosities (BF refinement).
+    pull(next_radiosity_);
+    // BF refinement: until a pass changes almost nothing, the links are revisited with the
+    // new radiosities; the new ones are estimated in the next steps.
     if (!stable_) revisit_links();
-    // Step 4: gather what the new radiosities send; the residual E + ρH − B is what the next
-    // step will add (the gathering solvers' "unshot"; it keeps the power balance exact).
+    if (pending_.empty()) {
+      finish_links();
+      complete_iteration();
+    }
+  }
+
+ private:
+  static constexpr std::size_t kBatch = 8192;  // link estimates a step
+
+  void estimate_pending_batch() {
+    const std::size_t end = std::min(pending_.size(), pending_done_ + kBatch);
+    const std::size_t first = pending_done_;
+    const std::size_t old = links_.size();
+    links_.resize(old + (end - first));
+    tbb::parallel_for(first, end, [&](std::size_t k) {
+      const AcceptedPair& p = pending_[k];
+      links_[old + (k - first)] =
+          Link{p.receiver, p.source, link_form_factor(p.receiver, p.source, p.rays), p.rays};
+    });
+    // A link estimated at 0 stays (a few rays may all have been blocked; it is revisited as
+    // its source brightens); only one that no light can cross goes.
+    links_.erase(std::remove_if(links_.begin() + static_cast<std::ptrdiff_t>(old), links_.end(),
+                                [](const Link& l) { return l.form_factor == kNoLight; }),
+                 links_.end());
+    pending_done_ = end;
+    if (pending_done_ == pending_.size()) {
+      pending_.clear();
+      pending_.shrink_to_fit();
+      pending_done_ = 0;
+    }
+  }
+
+  // The iteration's end: its B becomes the state's, and what it sends is gathered. The
+  // residual E + ρH − B is what the next iteration will add (the gathering solvers'
+  // "unshot"; it keeps the power balance exact).
+  void complete_iteration() {
+    state_.radiosity = next_radiosity_;
     gather();
     ++state_.iterations;
     update_stats();
@@ -389,18 +438,6 @@ class HierarchicalSolver final : public Solver {
     return static_cast<float>(std::clamp(unoccluded - occluded * per_pair, 0.0, unoccluded));
   }
 
-  std::vector<Link> make_links(const std::vector<AcceptedPair>& pairs) {
-    std::vector<Link> links(pairs.size());
-    tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t k) {
-      const AcceptedPair& p = pairs[k];
-      links[k] = Link{p.receiver, p.source, link_form_factor(p.receiver, p.source, p.rays), p.rays};
-    });
-    // A link estimated at 0 stays (a few rays may all have been blocked; it is revisited as
-    // its source brightens); only one that no light can cross goes.
-    std::erase_if(links, [](const Link& l) { return l.form_factor == kNoLight; });
-    return links;
-  }
-
   // Each node's Σ F over its own links, for the normalisation in gather().
   void finish_links() {
     std::fill(node_form_factor_.begin(), node_form_factor_.end(), 0.0f);
@@ -413,14 +450,13 @@ class HierarchicalSolver final : public Solver {
   void revisit_links() {
     std::vector<Link> kept;
     kept.reserve(links_.size());
-    std::vector<AcceptedPair> accepted;
     std::size_t replaced = 0;
     for (const Link& l : links_) {
       if (acceptable(l.receiver, l.source)) {
         // A link that now carries more than its rays were drawn for is estimated again.
         const std::uint32_t rays = rays_for(l.receiver, l.source);
         if (rays > 2 * l.rays) {
-          accepted.push_back(AcceptedPair{l.receiver, l.source, rays});
+          pending_.push_back(AcceptedPair{l.receiver, l.source, rays});
           ++replaced;
         } else {
           kept.push_back(l);
@@ -431,15 +467,12 @@ class HierarchicalSolver final : public Solver {
       const ClusterNode& r = tree_.nodes[l.receiver];
       const ClusterNode& s = tree_.nodes[l.source];
       if (split_receiver(r, s)) {
-        for (std::int32_t c : r.child) refine(static_cast<std::uint32_t>(c), l.source, &accepted);
+        for (std::int32_t c : r.child) refine(static_cast<std::uint32_t>(c), l.source, &pending_);
       } else {
-        for (std::int32_t c : s.child) refine(l.receiver, static_cast<std::uint32_t>(c), &accepted);
+        for (std::int32_t c : s.child) refine(l.receiver, static_cast<std::uint32_t>(c), &pending_);
       }
     }
-    std::vector<Link> added = make_links(accepted);
-    kept.insert(kept.end(), added.begin(), added.end());
     links_ = std::move(kept);
-    finish_links();
     stable_ = replaced <= links_.size() / 100;
   }
 
@@ -477,12 +510,12 @@ class HierarchicalSolver final : public Solver {
     }
   }
 
-  // Pull: a node's radiosity is the area-weighted mean of its children's.
-  void pull() {
+  // Pull: a node's radiosity is the area-weighted mean of its children's; a leaf's is `b`'s.
+  void pull(const std::vector<glm::dvec3>& b) {
     for (std::size_t k = tree_.nodes.size(); k-- > 0;) {
       const ClusterNode& node = tree_.nodes[k];
       if (node.is_leaf()) {
-        node_radiosity_[k] = glm::vec3(state_.radiosity[static_cast<std::size_t>(node.element)]);
+        node_radiosity_[k] = glm::vec3(b[static_cast<std::size_t>(node.element)]);
         continue;
       }
       const ClusterNode& a = tree_.nodes[node.child[0]];
@@ -509,6 +542,10 @@ class HierarchicalSolver final : public Solver {
   std::vector<float> node_form_factor_;     // Σ F of each node's own links
   std::vector<float> node_reflectance_;     // the largest ρ channel of any of its leaves
   float offset_ = 1e-5f;
+  std::vector<glm::dvec3> next_radiosity_;  // the iteration's B until its links are in
+  std::vector<AcceptedPair> pending_;       // links to estimate, pending_done_ of them done
+  std::size_t pending_done_ = 0;
+  bool first_gather_due_ = false;
   bool linked_ = false;
   bool stable_ = false;
 };

@@ -86,10 +86,14 @@ TEST(SolveCli, ReportHasEveryContractField) {
 TEST(SolveCli, FurnaceReportsEmissionOverOneMinusReflectance) {
   // assets/furnace.gltf: ρ = 0.5, emitted radiance 1, so B = π/(1 − 0.5) everywhere.
   const auto dir = testing::fresh_output_dir();
-  for (const char* method : {"southwell", "gauss-seidel", "jacobi", "direct"}) {
+  for (const char* method : {"southwell", "gauss-seidel", "jacobi", "direct", "hierarchical"}) {
     const auto report = dir / (std::string(method) + ".json");
+    const bool hierarchical = std::string(method) == "hierarchical";
+    // The hierarchical links fine enough to reach the elements (its default threshold leaves
+    // the furnace 1 % dark: each curved or coarse receiver gets its links' mean).
     const CommandRun run = run_radlab("solve " + kFurnace + " --report " + report.string() +
-                                      " --method " + method + " --ambient off --tolerance 1e-7");
+                                      " --method " + method + " --ambient off --tolerance 1e-7" +
+                                      (hierarchical ? " --hierarchical-threshold 1e-7" : ""));
     ASSERT_EQ(run.exit_code, 0) << run.output;
     const nlohmann::json r = read_json(report);
     EXPECT_EQ(r["method"], method);
@@ -102,7 +106,18 @@ TEST(SolveCli, FurnaceReportsEmissionOverOneMinusReflectance) {
     }
     // Closed: nothing escapes, what is emitted is absorbed.
     EXPECT_NEAR(r["power"]["absorbed"][0].get<double>() / r["power"]["emitted"][0].get<double>(),
-                1.0, 1e-5);
+                1.0, hierarchical ? 1e-3 : 1e-5);
+    EXPECT_GT(r["memory"]["peak_rss_bytes"].get<double>(), 0.0);
+    if (hierarchical) {
+      EXPECT_GT(r["links"].get<int>(), 0);
+      EXPECT_GT(r["clusters"].get<int>(), 0);
+      EXPECT_EQ(r["hierarchical"]["threshold"].get<double>(), 1e-7);
+      EXPECT_EQ(r["hierarchical"]["link_rays"].get<int>(), 16);
+      EXPECT_GT(r["hierarchical"]["memory_bytes"].get<double>(), 0.0);
+      EXPECT_EQ(r["form_factors"], "raycast");  // its links cast their own rays
+    } else {
+      EXPECT_FALSE(r.contains("links"));
+    }
   }
 }
 
