@@ -9,6 +9,8 @@
 #include "radiosity/solve_run.h"
 #include "raytrace/embree_ray_queries.h"
 
+#include "radiosity/physical_bound.h"
+
 namespace radlab::testing {
 
 enum class Backend { analytic, raycast };
@@ -53,6 +55,14 @@ inline Solved solve_scene(const Scene& scene, const MeshingParams& meshing, Solv
   out.state = solver->state();
   out.power = power_balance(out.mesh, out.state);
   out.surfaces = surface_radiosity(scene, out.mesh, out.state.radiosity);
+  // Physics as an invariant: no element brighter than E + ρ·π·L_max, on every scene a test
+  // solves with occlusion (unoccluded analytic factors overlap wherever something casts a
+  // shadow, so they may sum past 1 there) and lit by emitting surfaces (the bound counts
+  // point lights' direct light only, not what their lit surfaces pass on).
+  if (backend == Backend::raycast && out.mesh.lights.empty()) {
+    expect_physical_bound(out.mesh, out.state,
+                          std::string(solver_method_name(method)) + " on a test scene");
+  }
   return out;
 }
 
