@@ -7,6 +7,7 @@ add_library(radlab_radiosity
   form_factors.cpp
   gathering_solvers.cpp
   hierarchical_solver.cpp
+  link_form_factor.cpp
   indirect_radiosity.cpp
   patch_gauss_seidel.cpp
   polygon_form_factor.cpp

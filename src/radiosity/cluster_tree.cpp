@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -190,6 +191,58 @@ class TreeBuilder {
 };
 
 }  // namespace
+
+namespace {
+
+float angle_between(const glm::vec3& a, const glm::vec3& b) {
+  return std::acos(std::clamp(glm::dot(a, b), -1.0f, 1.0f));
+}
+
+// The largest cosine a node's normals can make with directions within `spread` of `towards`.
+float max_cosine(const ClusterNode& n, const glm::vec3& towards, float spread) {
+  if (n.cone_cos <= 0.0f) return 1.0f;
+  const float angle = angle_between(n.cone_axis, towards) - spread - std::acos(n.cone_cos);
+  return angle <= 0.0f ? 1.0f : std::max(0.0f, std::cos(angle));
+}
+
+}  // namespace
+
+bool cannot_exchange_light(const ClusterNode& r, const ClusterNode& s, float tolerance) {
+  auto behind_plane = [&](const ClusterNode& flat, const ClusterNode& other) {
+    float highest = -std::numeric_limits<float>::max();
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec3 corner((c & 1) ? other.box_max.x : other.box_min.x,
+                             (c & 2) ? other.box_max.y : other.box_min.y,
+                             (c & 4) ? other.box_max.z : other.box_min.z);
+      highest = std::max(highest, glm::dot(flat.cone_axis, corner) - flat.plane_offset);
+    }
+    return highest <= tolerance;
+  };
+  if (r.planar && behind_plane(r, s)) return true;
+  if (s.planar && behind_plane(s, r)) return true;
+  const glm::vec3 between = s.center - r.center;
+  const float distance = glm::length(between);
+  if (distance <= r.radius + s.radius) return false;
+  const glm::vec3 direction = between / distance;
+  const float spread = std::asin(std::min(1.0f, (r.radius + s.radius) / distance));
+  constexpr float kQuarter = std::numbers::pi_v<float> / 2;
+  auto facing_away = [&](const ClusterNode& n, const glm::vec3& towards) {
+    if (n.cone_cos <= 0.0f) return false;
+    return angle_between(n.cone_axis, towards) - spread >= kQuarter + std::acos(n.cone_cos);
+  };
+  return facing_away(r, direction) || facing_away(s, -direction);
+}
+
+float form_factor_bound(const ClusterNode& r, const ClusterNode& s) {
+  const glm::vec3 between = s.center - r.center;
+  const float distance = glm::length(between);
+  const float gap = distance - r.radius - s.radius;
+  if (!(gap > 0.0f)) return std::numeric_limits<float>::infinity();
+  const glm::vec3 direction = between / distance;
+  const float spread = std::asin(std::min(1.0f, (r.radius + s.radius) / distance));
+  return s.area * max_cosine(r, direction, spread) * max_cosine(s, -direction, spread) /
+         (std::numbers::pi_v<float> * gap * gap);
+}
 
 std::size_t ClusterTree::cluster_count() const {
   return static_cast<std::size_t>(

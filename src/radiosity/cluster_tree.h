@@ -46,6 +46,15 @@ struct ClusterTree {
   std::size_t bytes() const;
 };
 
+// Nothing of S can reach R, nor the reverse: S lies wholly behind (or in) a flat R's plane
+// (within `tolerance`), or the reverse, or every direction between them lies behind one's
+// normal cone. Conservative: false whenever some light might pass.
+bool cannot_exchange_light(const ClusterNode& r, const ClusterNode& s, float tolerance);
+
+// An upper bound of F(R → S) from the nodes' bounding spheres, areas and normal cones;
+// infinite where the spheres overlap.
+float form_factor_bound(const ClusterNode& r, const ClusterNode& s);
+
 // The tree over `mesh`'s uncovered elements of positive area.
 ClusterTree build_cluster_tree(const RadiosityMesh& mesh);
 

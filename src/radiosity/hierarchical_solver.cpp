@@ -18,7 +18,7 @@
 #include <glm/geometric.hpp>
 
 #include "radiosity/cluster_tree.h"
-#include "radiosity/polygon_form_factor.h"
+#include "radiosity/link_form_factor.h"
 #include "radiosity/solver.h"
 
 namespace radlab {
@@ -27,9 +27,6 @@ namespace {
 // A receiver this flat (its normals within 30° of its axis) lets one irradiance stand for all
 // of it (what arrives is pushed down unchanged); a more curved one only on weak links.
 constexpr float kReceiverConeCos = 0.866f;
-
-// A link's form factor where its receiver lies wholly behind a leaf source or the reverse.
-constexpr float kNoLight = -1.0f;
 
 struct Link {
   std::uint32_t receiver, source;
@@ -42,27 +39,14 @@ struct AcceptedPair {
   std::uint32_t receiver, source, rays;
 };
 
-// SplitMix64: the same pair always draws the same samples.
-struct PairRandom {
-  std::uint64_t state;
-  float next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return static_cast<float>(z >> 40) * (1.0f / 16777216.0f);
-  }
-};
-
-float angle_between(const glm::vec3& a, const glm::vec3& b) {
-  return std::acos(std::clamp(glm::dot(a, b), -1.0f, 1.0f));
-}
-
 class HierarchicalSolver final : public Solver {
  public:
   HierarchicalSolver(const RadiosityMesh& mesh, FormFactors& form_factors,
                      const SolverParams& params)
-      : mesh_(mesh), params_(params), tree_(build_cluster_tree(mesh)) {
+      : mesh_(mesh),
+        params_(params),
+        tree_(build_cluster_tree(mesh)),
+        link_form_factor_(mesh, tree_, params.rays, params.scene_radius * 1e-5f) {
     state_ = initial_state(mesh, form_factors);
     const std::size_t n = tree_.nodes.size();
     node_radiosity_.assign(n, glm::vec3(0.0f));
@@ -171,13 +155,14 @@ class HierarchicalSolver final : public Solver {
     tbb::parallel_for(first, end, [&](std::size_t k) {
       const AcceptedPair& p = pending_[k];
       links_[old + (k - first)] =
-          Link{p.receiver, p.source, link_form_factor(p.receiver, p.source, p.rays), p.rays};
+          Link{p.receiver, p.source, link_form_factor_(p.receiver, p.source, p.rays), p.rays};
     });
     // A link estimated at 0 stays (a few rays may all have been blocked; it is revisited as
     // its source brightens); only one that no light can cross goes.
-    links_.erase(std::remove_if(links_.begin() + static_cast<std::ptrdiff_t>(old), links_.end(),
-                                [](const Link& l) { return l.form_factor == kNoLight; }),
-                 links_.end());
+    links_.erase(
+        std::remove_if(links_.begin() + static_cast<std::ptrdiff_t>(old), links_.end(),
+                       [](const Link& l) { return l.form_factor == LinkFormFactor::kNoLight; }),
+        links_.end());
     pending_done_ = end;
     if (pending_done_ == pending_.size()) {
       pending_.clear();
@@ -198,54 +183,6 @@ class HierarchicalSolver final : public Solver {
 
  private:
   // --- The oracle ------------------------------------------------------------------------
-
-  // Nothing of S can reach R: S lies wholly behind (or in) a flat R's plane, or the reverse,
-  // or every direction between them is behind the other's normal cone.
-  bool culled(const ClusterNode& r, const ClusterNode& s) const {
-    const float tolerance = offset_;
-    auto behind_plane = [&](const ClusterNode& flat, const ClusterNode& other) {
-      float highest = -std::numeric_limits<float>::max();
-      for (int c = 0; c < 8; ++c) {
-        const glm::vec3 corner((c & 1) ? other.box_max.x : other.box_min.x,
-                               (c & 2) ? other.box_max.y : other.box_min.y,
-                               (c & 4) ? other.box_max.z : other.box_min.z);
-        highest = std::max(highest, glm::dot(flat.cone_axis, corner) - flat.plane_offset);
-      }
-      return highest <= tolerance;
-    };
-    if (r.planar && behind_plane(r, s)) return true;
-    if (s.planar && behind_plane(s, r)) return true;
-    const glm::vec3 between = s.center - r.center;
-    const float distance = glm::length(between);
-    if (distance <= r.radius + s.radius) return false;
-    const glm::vec3 direction = between / distance;
-    const float spread = std::asin(std::min(1.0f, (r.radius + s.radius) / distance));
-    constexpr float kQuarter = std::numbers::pi_v<float> / 2;
-    auto facing_away = [&](const ClusterNode& n, const glm::vec3& towards) {
-      if (n.cone_cos <= 0.0f) return false;
-      return angle_between(n.cone_axis, towards) - spread >= kQuarter + std::acos(n.cone_cos);
-    };
-    return facing_away(r, direction) || facing_away(s, -direction);
-  }
-
-  // The largest cosine a node's normals can make with directions within `spread` of `towards`.
-  static float max_cosine(const ClusterNode& n, const glm::vec3& towards, float spread) {
-    if (n.cone_cos <= 0.0f) return 1.0f;
-    const float angle = angle_between(n.cone_axis, towards) - spread - std::acos(n.cone_cos);
-    return angle <= 0.0f ? 1.0f : std::max(0.0f, std::cos(angle));
-  }
-
-  // An upper bound of F(R → S) from the nodes' bounds (infinite where their spheres overlap).
-  float form_factor_bound(const ClusterNode& r, const ClusterNode& s) const {
-    const glm::vec3 between = s.center - r.center;
-    const float distance = glm::length(between);
-    const float gap = distance - r.radius - s.radius;
-    if (!(gap > 0.0f)) return std::numeric_limits<float>::infinity();
-    const glm::vec3 direction = between / distance;
-    const float spread = std::asin(std::min(1.0f, (r.radius + s.radius) / distance));
-    return s.area * max_cosine(r, direction, spread) * max_cosine(s, -direction, spread) /
-           (std::numbers::pi_v<float> * gap * gap);
-  }
 
   float brightness(std::uint32_t node) const {
     const glm::vec3 b = node_radiosity_[node];
@@ -303,7 +240,7 @@ class HierarchicalSolver final : public Solver {
   void refine(std::uint32_t ri, std::uint32_t si, std::vector<AcceptedPair>* accepted) const {
     const ClusterNode& r = tree_.nodes[ri];
     const ClusterNode& s = tree_.nodes[si];
-    if (culled(r, s)) return;
+    if (cannot_exchange_light(r, s, offset_)) return;
     if (acceptable(ri, si)) {
       accepted->push_back(AcceptedPair{ri, si, rays_for(ri, si)});
       return;
@@ -325,117 +262,6 @@ class HierarchicalSolver final : public Solver {
     refine(b, a, accepted);
     refine_self(a, accepted);
     refine_self(b, accepted);
-  }
-
-  // --- Form factors of links -------------------------------------------------------------
-
-  std::uint32_t leaf_at(const ClusterNode& n, float u) const {
-    const auto first = tree_.cumulative_area.begin() + n.first_leaf;
-    const auto last = first + n.leaf_count;
-    const float before = n.first_leaf > 0 ? tree_.cumulative_area[n.first_leaf - 1] : 0.0f;
-    const float target = before + u * (*(last - 1) - before);
-    const auto it = std::upper_bound(first, last, target);
-    const std::size_t index =
-        std::min<std::size_t>(it - tree_.cumulative_area.begin(), n.first_leaf + n.leaf_count - 1);
-    return tree_.leaf_elements[index];
-  }
-
-  glm::vec3 point_in(const Element& e, float u, float v) const {
-    const auto& p = mesh_.positions;
-    if (e.vertex_count == 4) {
-      const glm::vec3 a = p[e.vertices[0]], b = p[e.vertices[1]], c = p[e.vertices[2]],
-                      d = p[e.vertices[3]];
-      return (1 - u) * (1 - v) * a + u * (1 - v) * b + u * v * c + (1 - u) * v * d;
-    }
-    const bool fold = u + v > 1.0f;
-    const float s = fold ? 1.0f - u : u, t = fold ? 1.0f - v : v;
-    const glm::vec3 a = p[e.vertices[0]];
-    return a + s * (p[e.vertices[1]] - a) + t * (p[e.vertices[2]] - a);
-  }
-
-  bool visible(const glm::vec3& x, const glm::vec3& nx, const glm::vec3& y,
-               const glm::vec3& ny) const {
-    if (params_.rays == nullptr) return true;
-    const glm::vec3 origin = x + offset_ * nx;
-    const glm::vec3 target = y + offset_ * ny;
-    return !params_.rays->occluded(origin, target - origin, 0.0f, 0.9999f);
-  }
-
-  // Lambert's exact factor from the point x (normal nx) to element e.
-  double leaf_factor(const glm::vec3& x, const glm::vec3& nx, const Element& e) const {
-    glm::dvec3 polygon[4];
-    for (int c = 0; c < e.vertex_count; ++c)
-      polygon[c] = glm::dvec3(mesh_.positions[e.vertices[c]]);
-    return point_to_polygon_form_factor(glm::dvec3(x), glm::dvec3(nx),
-                                        std::span<const glm::dvec3>(polygon, e.vertex_count),
-                                        glm::dvec3(e.normal));
-  }
-
-  // F(R → S), averaged over R, from `rays` pairs of points: x an element centre of R (by
-  // area), y uniform over S. From a leaf source, Lambert's exact factor at the centres less a
-  // Monte Carlo estimate of its blocked part; from a cluster, the Monte Carlo estimate of the
-  // visible factor itself.
-  float link_form_factor(std::uint32_t ri, std::uint32_t si, std::uint32_t rays) const {
-    const ClusterNode& r = tree_.nodes[ri];
-    const ClusterNode& s = tree_.nodes[si];
-    const int n = static_cast<int>(std::max(1u, rays));
-    PairRandom rng{(static_cast<std::uint64_t>(ri) << 32) ^ si ^ 0x5DEECE66Dull};
-    double unoccluded = 0.0;
-    // The geometry at n stratified element centres of R, as the other back ends take it: a
-    // leaf's factors to a partition of the scene then sum to exactly 1, where random points
-    // near a shared edge would scatter them by ±15 %. A leaf needs it once.
-    if (s.is_leaf()) {
-      const int centres = r.is_leaf() ? 1 : n;
-      for (int k = 0; k < centres; ++k) {
-        const Element& re = mesh_.elements[leaf_at(r, (k + rng.next()) / centres)];
-        unoccluded += leaf_factor(re.center, re.normal, mesh_.elements[s.element]);
-      }
-      unoccluded /= centres;
-      if (!(unoccluded > 0.0)) return kNoLight;
-    }
-    // Visibility: rays from R's element centres to points uniform over S's area (an element
-    // by area, Latin-hypercube strata within a leaf source). The blocked pairs' integrand
-    // cos θ cos θ' / (π r²), times A_S over the number of pairs, is taken off the
-    // exact factor: unbiased at any n. The ratio visible / all, the obvious estimate, is
-    // not: with few rays it tends to the visible share of the area, and near pairs, which
-    // weigh most, are the likeliest to be unblocked (the Cornell floor came out 3.5 % dark
-    // at 4 rays, 14 % at 1).
-    // A cluster may face x with few of its elements: it gets twice the pairs (only those that
-    // face each other cost a ray). The number of pairs is fixed beforehand: drawn until some
-    // count faced each other, the blocked share would come out 40 % high for a cluster half
-    // facing away (E[1/tries] is not 1/E[tries]).
-    const int trials = s.is_leaf() ? n : 2 * n;
-    int counted = 0;
-    double occluded = 0.0, seen = 0.0;  // Σ cos θ cos θ' / r² over blocked and clear pairs
-    for (int k = 0; k < trials; ++k) {
-      const int stratum = k % n;
-      const Element& re = mesh_.elements[leaf_at(r, (stratum + rng.next()) / n)];
-      const glm::vec3 x = re.center;
-      // The source's strata run in another order, so that pairs do not line up.
-      const int ks = (stratum * 7 + 3) % n;
-      const Element& se = mesh_.elements[leaf_at(s, (ks + rng.next()) / n)];
-      const int kv = (stratum * 5 + 1) % n;
-      const glm::vec3 y = s.is_leaf()
-                              ? point_in(se, (stratum + rng.next()) / n, (kv + rng.next()) / n)
-                              : point_in(se, rng.next(), rng.next());
-      const glm::vec3 d = y - x;
-      const float r2 = glm::dot(d, d);
-      const double g = static_cast<double>(std::max(0.0f, glm::dot(d, re.normal))) *
-                       std::max(0.0f, -glm::dot(d, se.normal)) / (static_cast<double>(r2) * r2);
-      if (!(g > 0.0)) continue;
-      ++counted;
-      if (visible(x, re.normal, y, se.normal))
-        seen += g;
-      else
-        occluded += g;
-    }
-    // No pair in front: no evidence of a way through (as the ray-cast back end decides).
-    if (counted == 0) return 0.0f;
-    const double per_pair = s.area / (std::numbers::pi * trials);
-    // From a cluster the whole factor is the estimate: approximations of a cluster's projected
-    // area from its bounds came out 7 % low on the Cornell box, which no ray count mends.
-    if (!s.is_leaf()) return static_cast<float>(std::min(1.0, seen * per_pair));
-    return static_cast<float>(std::clamp(unoccluded - occluded * per_pair, 0.0, unoccluded));
   }
 
   // Each node's Σ F over its own links, for the normalisation in gather().
@@ -535,12 +361,13 @@ class HierarchicalSolver final : public Solver {
 
   const RadiosityMesh& mesh_;
   SolverParams params_;
-  ClusterTree tree_;
+  ClusterTree tree_;  // before link_form_factor_, which keeps a reference to it
   std::vector<Link> links_;
   std::vector<glm::vec3> node_radiosity_;   // area-weighted mean B of each node's leaves
   std::vector<glm::vec3> node_irradiance_;  // what each node's own links bring
   std::vector<float> node_form_factor_;     // Σ F of each node's own links
   std::vector<float> node_reflectance_;     // the largest ρ channel of any of its leaves
+  LinkFormFactor link_form_factor_;
   float offset_ = 1e-5f;
   std::vector<glm::dvec3> next_radiosity_;  // the iteration's B until its links are in
   std::vector<AcceptedPair> pending_;       // links to estimate, pending_done_ of them done
