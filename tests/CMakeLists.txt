@@ -41,6 +41,7 @@ target_link_libraries(scene_test PRIVATE radlab_scene nlohmann_json::nlohmann_js
 
 radlab_test(gl_test gl
   gl/headless_render_test.cpp
+  gl/hemicube_physical_bound_test.cpp
   gl/hemicube_test.cpp
   gl/screenshot_test.cpp)
 target_link_libraries(gl_test PRIVATE radlab_gl radlab_raytrace)

@@ -33,6 +33,13 @@ constexpr double kNearField = 3.0;
 // than one in shadow, when it would have covered fewer than this many cells.
 constexpr double kUnresolvedCells = 2.0;
 
+// How far above the exact values (at element centres) a receiving surface's total may go to
+// keep the power that the hemicube's cells carried to it: the centre values fall a few per
+// cent short next to a shared edge, where F(x → p) climbs steeply. Beyond it the cells
+// carried more than the patch can give (a point sample next to the shooter), and the
+// surplus is dropped.
+constexpr double kExactSlack = 0.25;
+
 // Unit vectors completing `n` to an orthonormal basis (Duff et al. 2017).
 void basis(const glm::vec3& n, glm::vec3* t, glm::vec3* b) {
   const float sign = std::copysign(1.0f, n.z);
@@ -86,48 +93,50 @@ class HemicubeFormFactors final : public FormFactors {
   // - elsewhere, an element smaller than what a cell covers gets a whole cell's ΔF over its
   //   own area, many times its share, or nothing: the value is capped at the exact unoccluded
   //   one.
-  // Both alone lose power that the hemicube did see arrive: capping cuts the aliasing noise
-  // of every element off on one side only, and in the near field the elements that the
-  // centre saw too much of had stood in for those it could not see (a block's side faces,
-  // from a floor patch beside it); the Cornell box came out 5–8 % too dark. So, per receiving
-  // surface, what its elements gave up (their hemicube values less their new ones, summed:
-  // the surface still gets no more than the cells carried) is handed on to those of its
-  // elements still below their exact value: seen ones that were not capped, near ones that
-  // the centre did not see, and far ones it could not have resolved (kUnresolvedCells), in
-  // proportion to how far below they are, none past its exact value. What no element has
-  // room for is lost: that is the excess physics forbids. Only elements that the hemicube
-  // saw, and a few unseen ones of surfaces with power to hand on, cost a formula. Grouped
-  // patches far away are capped by their bounding sphere's form factor (which only blow-ups
-  // exceed) and take no power handed on.
+  // Alone, both would change how much power each surface receives, which the hemicube gets
+  // right where it is not blowing up (all of it, in a closed room): capping cuts the aliasing
+  // noise off on one side only, and in the near field the elements that the centre saw too
+  // much of had stood in for those it could not see (a block's side faces, from a floor patch
+  // beside it): the Cornell box came out 5–8 % too dark, the closed furnace lost 0.6 % of its
+  // light.
+  // So each receiving surface keeps the power its cells carried (balance_surface): a surplus
+  // of the corrected values is scaled away; a shortfall is handed on to its elements below
+  // their exact value, first up to it (seen ones that were not capped, near ones that the
+  // centre did not see, far ones too small for it to have resolved, kUnresolvedCells), then,
+  // where that is not enough, up to (1 + kExactSlack) times it. What is left after that is
+  // what physics forbids, and is dropped. Only elements that the hemicube saw, and a few
+  // unseen ones of surfaces short of power, cost a formula. Grouped patches far away are
+  // capped by their bounding sphere's form factor (which only blow-ups exceed) and take no
+  // power handed on.
   void from_patch(int patch, std::span<float> out) override {
     assert(out.size() == mesh_.elements.size());
     const Patch& p = mesh_.patches[patch];
     const Shooter& s = shooters_[patch];
     const glm::vec3 eye = shooting_center(p);
     const std::vector<std::uint32_t>& sums = render(eye, p.normal, kElements);
-    std::fill(excess_.begin(), excess_.end(), 0.0);
+    std::fill(carried_.begin(), carried_.end(), 0.0);
+    std::fill(corrected_.begin(), corrected_.end(), 0.0);
     for (std::size_t i = 0; i < out.size(); ++i) {
       const Element& e = mesh_.elements[i];
       out[i] = 0.0f;
-      room_[i] = 0.0f;
+      exact_[i] = 0.0f;
       if (e.covered || e.patch == patch || e.area <= 0.0f || sums[i] == 0) continue;
       const double seen = sums[i] / kFixedOne * p.area / e.area;
       const bool near = is_near(e, s);
       double value;
-      if (near) {
-        value = unoccluded(e, patch, /*near=*/true);
-      } else if (s.corner_count == 0) {
-        value = std::min(seen, sphere_bound(e, s));
+      if (s.corner_count == 0 && !near) {
+        value = std::min(seen, sphere_bound(e, s));  // no exact value: takes nothing handed on
       } else {
-        const double exact = unoccluded(e, patch, /*near=*/false);
-        value = std::min(seen, exact);
-        room_[i] = static_cast<float>(exact - value);
+        const double exact = unoccluded(e, patch, near);
+        value = near ? exact : std::min(seen, exact);
+        exact_[i] = static_cast<float>(exact);
       }
       out[i] = static_cast<float>(value);
-      excess_[e.surface] += (seen - value) * e.area;
+      carried_[e.surface] += seen * e.area;
+      corrected_[e.surface] += value * e.area;
     }
-    for (std::size_t surface = 0; surface < excess_.size(); ++surface) {
-      if (excess_[surface] > 0.0) hand_on(surface, excess_[surface], patch, eye, sums, out);
+    for (std::size_t surface = 0; surface < carried_.size(); ++surface) {
+      if (carried_[surface] > 0.0) balance_surface(surface, patch, eye, sums, out);
     }
   }
 
@@ -233,13 +242,14 @@ class HemicubeFormFactors final : public FormFactors {
         s.uncovered_scale = p.area / uncovered;
       }
     }
-    excess_.assign(mesh_.surface_reflectance.size(), 0.0);
+    carried_.assign(mesh_.surface_reflectance.size(), 0.0);
+    corrected_.assign(mesh_.surface_reflectance.size(), 0.0);
     surface_elements_.assign(mesh_.surface_reflectance.size(), {});
     for (std::uint32_t i = 0; i < mesh_.elements.size(); ++i) {
       const Element& e = mesh_.elements[i];
       if (!e.covered && e.area > 0.0f) surface_elements_[e.surface].push_back(i);
     }
-    room_.assign(mesh_.elements.size(), 0.0f);
+    exact_.assign(mesh_.elements.size(), 0.0f);
   }
 
   bool is_near(const Element& e, const Shooter& s) const {
@@ -312,45 +322,65 @@ class HemicubeFormFactors final : public FormFactors {
     return h * area / (std::numbers::pi * d * d);
   }
 
-  // Hands `excess` (power per unit shot radiosity) on to the surface's elements below their
-  // exact value (see from_patch), in proportion to their room (exact − value) · A.
-  void hand_on(std::size_t surface, double excess, int shooter, const glm::vec3& eye,
-               const std::vector<std::uint32_t>& sums, std::span<float> out) {
+  // Gives the surface the power (per unit shot radiosity, Σ F · A) that the hemicube's cells
+  // carried to it, as far as physics allows (see from_patch).
+  void balance_surface(std::size_t surface, int shooter, const glm::vec3& eye,
+                       const std::vector<std::uint32_t>& sums, std::span<float> out) {
+    const std::vector<std::uint32_t>& elements = surface_elements_[surface];
+    const double carried = carried_[surface], corrected = corrected_[surface];
+    if (corrected >= carried) {
+      const float scale = static_cast<float>(carried / corrected);
+      for (std::uint32_t i : elements) out[i] *= scale;
+      return;
+    }
+    // Short: the unseen elements that may take some get their exact value as their room.
     const Patch& p = mesh_.patches[shooter];
     const Shooter& s = shooters_[shooter];
-    double room = 0.0;
-    for (std::uint32_t i : surface_elements_[surface]) {
+    double room = 0.0, exact_total = 0.0;
+    for (std::uint32_t i : elements) {
       const Element& e = mesh_.elements[i];
-      // Seen ones: from_patch left their room.
-      if (sums[i] == 0 && e.patch != shooter) {
-        const glm::dvec3 to = glm::dvec3(e.center) - glm::dvec3(eye);
-        const double d2 = glm::dot(to, to);
-        const double cos_p = glm::dot(to, s.normal), cos_e = -glm::dot(to, glm::dvec3(e.normal));
-        if (!(d2 > 0.0) || (cos_p <= 0.0 && s.corner_count > 0)) continue;  // behind it
-        const bool near = is_near(e, s);
-        double cell = 0.0;
-        if (!near) {
-          if (s.corner_count == 0 || cos_e <= 0.0) continue;
-          // Could the hemicube have resolved it? F(p → i) ≈ A_i cos cos / (π d²) against the
-          // share of the cell it falls in (twice over: a first guess); those it could have,
-          // it saw in shadow.
-          cell = cell_delta_form_factor(to / std::sqrt(d2));
-          const double share = e.area * cos_p * cos_e / (std::numbers::pi * d2 * d2);
-          if (!(cell > 0.0) || share >= 2.0 * kUnresolvedCells * cell) continue;
-        }
-        const double exact = unoccluded(e, shooter, near);
-        if (!(exact > 0.0)) continue;
-        // The same test on the exact value, by reciprocity F(p → i) = F(i → p) · A_i / A_p.
-        if (!near && exact * e.area / p.area >= kUnresolvedCells * cell) continue;
-        room_[i] = static_cast<float>(exact);
+      if (sums[i] == 0 && e.patch != shooter) exact_[i] = unseen_room(e, shooter, s, p, eye);
+      if (exact_[i] > out[i]) room += (exact_[i] - out[i]) * e.area;
+      exact_total += exact_[i] * e.area;
+    }
+    const double short_by = carried - corrected;
+    if (room > 0.0) {
+      const double share = std::min(1.0, short_by / room);
+      for (std::uint32_t i : elements) {
+        if (exact_[i] > out[i]) out[i] += static_cast<float>(share * (exact_[i] - out[i]));
       }
-      room += room_[i] * e.area;
     }
-    if (!(room > 0.0)) return;
-    const double share = std::min(1.0, excess / room);
-    for (std::uint32_t i : surface_elements_[surface]) {
-      if (room_[i] > 0.0f) out[i] += static_cast<float>(share * room_[i]);
+    // Still short: a little past the exact values, or, if that is not enough, not at all.
+    const double left = short_by - room;
+    if (left > 0.0 && left <= kExactSlack * exact_total) {
+      const double share = left / exact_total;
+      for (std::uint32_t i : elements) out[i] += static_cast<float>(share * exact_[i]);
     }
+  }
+
+  // The exact F(e → shooter) of an element the hemicube did not see, where it may still
+  // receive: near the shooter (the centre missed what other parts of the patch see), or far
+  // from it but too small to have covered kUnresolvedCells cells; 0 elsewhere (in shadow).
+  double unseen_room(const Element& e, int shooter, const Shooter& s, const Patch& p,
+                     const glm::vec3& eye) const {
+    const glm::dvec3 to = glm::dvec3(e.center) - glm::dvec3(eye);
+    const double d2 = glm::dot(to, to);
+    const double cos_p = glm::dot(to, s.normal), cos_e = -glm::dot(to, glm::dvec3(e.normal));
+    if (!(d2 > 0.0) || (cos_p <= 0.0 && s.corner_count > 0)) return 0.0;  // behind it
+    const bool near = is_near(e, s);
+    double cell = 0.0;
+    if (!near) {
+      if (s.corner_count == 0 || cos_e <= 0.0) return 0.0;
+      // Could the hemicube have resolved it? F(p → i) ≈ A_i cos cos / (π d²) against the
+      // share of the cell it falls in (a first guess, with a factor 2 to spare).
+      cell = cell_delta_form_factor(to / std::sqrt(d2));
+      const double share = e.area * cos_p * cos_e / (std::numbers::pi * d2 * d2);
+      if (!(cell > 0.0) || share >= 2.0 * kUnresolvedCells * cell) return 0.0;
+    }
+    const double exact = unoccluded(e, shooter, near);
+    // The same test on the exact value, by reciprocity F(p → i) = F(i → p) · A_i / A_p.
+    if (!near && exact * e.area / p.area >= kUnresolvedCells * cell) return 0.0;
+    return exact;
   }
 
   // Every uncovered element's triangles, with element ids and with patch ids.
@@ -564,10 +594,10 @@ class HemicubeFormFactors final : public FormFactors {
   std::vector<std::uint32_t> sums_;
   std::vector<std::uint32_t> ids_;
   std::vector<Shooter> shooters_;  // per patch, for the near field and the caps
-  // Scratch for from_patch: per receiving surface, the power its elements gave up; per
-  // element, its room below its exact value.
-  std::vector<double> excess_;
-  std::vector<float> room_;
+  // Scratch for from_patch: per receiving surface, the power (Σ F · A) its cells carried and
+  // its corrected values hold; per element, its exact value where it takes power handed on.
+  std::vector<double> carried_, corrected_;
+  std::vector<float> exact_;
   std::vector<std::vector<std::uint32_t>> surface_elements_;  // uncovered, of positive area
   glm::dvec3 t_{1, 0, 0}, b_{0, 1, 0}, n_axis_{0, 0, 1};      // the last hemicube's frame
 };

@@ -18,6 +18,12 @@ struct HemicubeParams {
 // drawn with their ids into an R32UI buffer over the five faces; a compute shader sums each
 // cell's delta form factor per id and one value per receiver is read back. Needs a current
 // OpenGL 4.5 context for its whole life (OSMesa headless, or the viewer's window).
+// Columns (from_patch) keep to physics where that point sample fails: near the shooter an
+// element the hemicube saw gets the exact unoccluded form factor, elsewhere at most that, and
+// each receiving surface still gets the power the cells carried to it where that is within a
+// quarter of the exact values' total (so a closed room loses nothing); no element's
+// irradiance exceeds the brightest radiosity in the scene. Rows (to_patches) are bounded by
+// their own cells and stay as the hemicube sees them.
 std::unique_ptr<FormFactors> make_hemicube_form_factors(const RadiosityMesh& mesh,
                                                         const HemicubeParams& params);
 

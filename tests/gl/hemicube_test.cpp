@@ -250,7 +250,11 @@ TEST_F(HemicubeTest, ExactCoplanarCornellLightNeitherSpecklesNorLeaks) {
   const auto ray = raycast_surfaces(exact, {0.1f, 2}, 16, 1e-3);
   for (std::size_t s = 0; s < ray.size(); ++s) {
     // A leak would light the ceiling directly, far beyond the near-field error allowed here.
-    EXPECT_NEAR(b.surfaces[s].radiosity.x / ray[s].radiosity.x, 1.0, 0.05) << ray[s].name;
+    // The hemicube sits 2–6 % under the ray-cast back end on this mesh at resolution 128, the
+    // blocks lowest: a hemicube at the centre of a floor patch beside a block sees up to a
+    // third more of its faces than the exact form factors give, and what passes their total
+    // by over a quarter is dropped (see HemicubeFormFactors::from_patch).
+    EXPECT_NEAR(b.surfaces[s].radiosity.x / ray[s].radiosity.x, 1.0, 0.065) << ray[s].name;
   }
 }
 

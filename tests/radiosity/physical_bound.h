@@ -97,9 +97,9 @@ inline PhysicalBound expect_physical_bound(const RadiosityMesh& mesh, const Solv
 
 // A near-field stress scene: a bright 1 × 1 emitter facing down (one patch at patch size 1,
 // ρ 0.5 so it takes part in the bounces) with a 0.5 × 0.5 receiver tilted by 30° close under
-// it, from 0.22 below its centre up to 0.03 below it. A hemicube at the emitter's centre sees
-// the receiver's middle at 0.15 and by reciprocity gives it F(i → p) ≈ A_p cos / (π d²) ≈ 12,
-// where no form factor can exceed 1.
+// it, from 0.28 below its plane up to 0.03 below it. A hemicube at the emitter's centre sees
+// the receiver's middle 0.155 away and by reciprocity gives it F(i → p) ≈ A_p cos / (π d²)
+// ≈ 11, where no form factor can exceed 1.
 inline Scene near_field_scene() {
   Scene scene;
   const int lamp = add_material(&scene, glm::vec3(0.5f), glm::vec3(4.0f));
