@@ -140,7 +140,7 @@ TEST(ViewFactors, DifferentialAreaToADisk) {
 // --- CIE 171:2006 test case 5.8: in a closed room of uniform ρ, Σ AᵢBᵢ = Φ/(1 − ρ). ---
 
 TEST(IntegratingCube, TotalRadiosityIsEmittedPowerOverOneMinusReflectance) {
-  for (const auto [rho, method] :
+  for (const auto& [rho, method] :
        {std::pair{0.5f, SolverMethod::southwell}, std::pair{0.8f, SolverMethod::southwell},
         std::pair{0.5f, SolverMethod::hierarchical}, std::pair{0.8f, SolverMethod::hierarchical}}) {
     Scene scene;
