@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "radiosity/radiosity_mesh.h"
+
 namespace radlab {
 namespace {
 
@@ -49,10 +51,14 @@ void convergence_plot(const char* id, const std::vector<ConvergenceSample>& hist
         origin.x + pad + static_cast<float>(x / x_max) * (size.x - 2 * pad),
         origin.y + pad + static_cast<float>((y_max - y) / (y_max - y_min)) * (size.y - 2 * pad));
   };
-  // A grid line per decade, labelled.
+  // A grid line per decade; labels only as often as they fit above one another (a line of
+  // text is about 14 px, and ten decades in 80 px drew 1e1 over 1e0).
+  const float decade_pixels = (size.y - 2 * pad) / static_cast<float>(y_max - y_min);
+  const int label_every = std::max(1, static_cast<int>(std::ceil(15.0f / decade_pixels)));
   for (double decade = y_min; decade <= y_max; decade += 1.0) {
     const ImVec2 a = to_screen(0.0, decade), b = to_screen(x_max, decade);
     draw->AddLine(a, b, IM_COL32(50, 50, 65, 255));
+    if (static_cast<int>(y_max - decade) % label_every != 0) continue;
     char label[16];
     std::snprintf(label, sizeof label, "1e%d", static_cast<int>(decade));
     const float text_y = a.y - 14.0f > origin.y ? a.y - 14.0f : a.y + 1.0f;
@@ -110,9 +116,12 @@ void solver_panel(ViewerUiState* ui, ViewerControls* controls, const Progressive
     ImGui::SliderInt("shadow rays", &o.shadow_rays, 1, 64);
   }
   // Both re-mesh, so they apply on Enter (or a +/- click), not on every keystroke.
-  float patch = o.meshing.patch_size;
-  if (ImGui::InputFloat("patch size", &patch, 0.0f, 0.0f, "%.4f",
-                        ImGuiInputTextFlags_EnterReturnsTrue))
+  // The size in use: the scene's default where none was given (shown, not set, until Enter).
+  const float default_patch = default_patch_size(session.scene());
+  float patch = o.meshing.patch_size > 0.0f ? o.meshing.patch_size : default_patch;
+  if (ImGui::InputFloat("patch size", &patch, 0.0f, 0.0f, "%.4g",
+                        ImGuiInputTextFlags_EnterReturnsTrue) &&
+      (o.meshing.patch_size > 0.0f || patch != default_patch))
     o.meshing.patch_size = std::max(patch, 0.0f);
   help_marker("longest patch edge in scene units; 0: a fifth of the scene's radius. Enter applies");
   int k = o.meshing.elements_per_patch;
