@@ -6,6 +6,7 @@ add_library(radlab_radiosity
   covered_elements.cpp
   form_factors.cpp
   gathering_solvers.cpp
+  hemicube_column_correction.cpp
   hierarchical_solver.cpp
   link_form_factor.cpp
   indirect_radiosity.cpp

@@ -1,8 +1,9 @@
 // The hemicube back end against the physical bound B ≤ E + ρ · max_emitter_B (see
 // tests/radiosity/physical_bound.h): a hemicube at a patch's centre, turned into F(i → p) by
 // reciprocity, blows up for receivers near the shooter and for elements smaller than a cell;
-// from_patch replaces the near field by the exact form factor, caps the rest at it, and keeps
-// each receiving surface's power where it is within kExactSlack of the exact values' total.
+// HemicubeColumnCorrection (radiosity/hemicube_column_correction.h) replaces the near field by the
+// exact form factor, caps the rest at it, and keeps each receiving surface's power where it is
+// within kExactSlack of the exact values' total.
 
 #include <algorithm>
 #include <chrono>

@@ -253,7 +253,7 @@ TEST_F(HemicubeTest, ExactCoplanarCornellLightNeitherSpecklesNorLeaks) {
     // The hemicube sits 2–6 % under the ray-cast back end on this mesh at resolution 128, the
     // blocks lowest: a hemicube at the centre of a floor patch beside a block sees up to a
     // third more of its faces than the exact form factors give, and what passes their total
-    // by over a quarter is dropped (see HemicubeFormFactors::from_patch).
+    // by over a quarter is dropped (see HemicubeColumnCorrection::correct).
     EXPECT_NEAR(b.surfaces[s].radiosity.x / ray[s].radiosity.x, 1.0, 0.065) << ray[s].name;
   }
 }
