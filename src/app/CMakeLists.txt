@@ -1,29 +1,34 @@
 # app: the `radlab` command. Parses the command line in one place (cli_options), runs one
 # command, and turns radlab::Error into "error: SUBJECT: what is wrong" and exit 1.
 add_library(radlab_app_lib
-  bench_command.cpp
-  bench_reference.cpp
-  bench_report.cpp
-  bench_runs.cpp
-  bench_scale.cpp
-  bench_skips.cpp
-  bench_trace_speed.cpp
+  # The commands, and the one place their options are parsed.
   cli_options.cpp
   generate_command.cpp
-  radiosity_field.cpp
-  radiosity_pipeline.cpp
-  raytraced_view.cpp
-  scene_setup.cpp
-  viewer_controls.cpp
-  orbit_camera.cpp
-  progressive_session.cpp
   render_command.cpp
   solve_command.cpp
-  solve_invalidation.cpp
-  step_comparison.cpp
-  time_budget.cpp
-  view_command.cpp
-  viewer_panels.cpp
+  # The scene -> solve -> field -> image pipeline that commands, viewer and bench share.
+  pipeline/radiosity_field.cpp
+  pipeline/radiosity_pipeline.cpp
+  pipeline/scene_setup.cpp
+  pipeline/time_budget.cpp
+  # The interactive viewer: its frame loop, session, controls and panels (ImGui only in
+  # viewer_panels.cpp).
+  viewer/orbit_camera.cpp
+  viewer/progressive_session.cpp
+  viewer/raytraced_view.cpp
+  viewer/solve_invalidation.cpp
+  viewer/step_comparison.cpp
+  viewer/view_command.cpp
+  viewer/viewer_controls.cpp
+  viewer/viewer_panels.cpp
+  # radlab bench: the error-against-time grid, its references and report, and the suites.
+  bench/bench_command.cpp
+  bench/bench_reference.cpp
+  bench/bench_report.cpp
+  bench/bench_runs.cpp
+  bench/bench_scale.cpp
+  bench/bench_skips.cpp
+  bench/bench_trace_speed.cpp
 )
 target_link_libraries(radlab_app_lib
   PUBLIC radlab_gl radlab_radiosity radlab_raytrace

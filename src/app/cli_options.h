@@ -48,7 +48,8 @@ struct RadiosityOptions {
   std::size_t max_elements = 4'000'000;                     // about 1 GB of mesh
   bool adaptive = false;  // solve, refine where the radiosity varies, solve again
   RefinementParams refinement;
-  // Final gathering at the vertices for display (app/radiosity_field.h): rays a vertex; 0 off.
+  // Final gathering at the vertices for display (app/pipeline/radiosity_field.h): rays a vertex; 0
+  // off.
   int vertex_gather_rays = 0;
 };
 
@@ -89,7 +90,7 @@ struct RenderOptions {
   CompareSettings compare_settings;
   std::size_t max_triangles = GltfLoadLimits{}.max_triangles;  // --max-triangles
   // --time-limit given and no quality option (mesh, form factors, method, tolerance, steps,
-  // spp): render picks what to spend the time on (app/time_budget.h).
+  // spp): render picks what to spend the time on (app/pipeline/time_budget.h).
   bool quality_from_time_limit = false;
   double time_limit_s = 0.0;  // --time-limit: the whole render, load to image (0: none)
   int supersample = 1;        // radiosity, albedo: n × n samples a pixel, box-filtered

@@ -4,12 +4,12 @@
 #include <cstdio>
 #include <exception>
 
-#include "app/bench_command.h"
+#include "app/bench/bench_command.h"
 #include "app/cli_options.h"
 #include "app/generate_command.h"
 #include "app/render_command.h"
 #include "app/solve_command.h"
-#include "app/view_command.h"
+#include "app/viewer/view_command.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {

@@ -7,10 +7,10 @@
 #include <numbers>
 #include <optional>
 
-#include "app/radiosity_field.h"
-#include "app/radiosity_pipeline.h"
-#include "app/scene_setup.h"
-#include "app/time_budget.h"
+#include "app/pipeline/radiosity_field.h"
+#include "app/pipeline/radiosity_pipeline.h"
+#include "app/pipeline/scene_setup.h"
+#include "app/pipeline/time_budget.h"
 #include "core/display_transform.h"
 #include "core/error.h"
 #include "core/image_compare.h"

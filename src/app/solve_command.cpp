@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/radiosity_field.h"
-#include "app/radiosity_pipeline.h"
-#include "app/scene_setup.h"
+#include "app/pipeline/radiosity_field.h"
+#include "app/pipeline/radiosity_pipeline.h"
+#include "app/pipeline/scene_setup.h"
 #include "core/error.h"
 #include "radiosity/radiosity_result.h"
 

@@ -9,7 +9,7 @@ namespace radlab {
 class Window;
 
 // Dear ImGui on the viewer's window: its GLFW and OpenGL 3 back ends, set up once. The panels
-// (src/app/viewer_panels.cpp) issue ImGui calls between begin_frame() and render(); nothing
+// (src/app/viewer/viewer_panels.cpp) issue ImGui calls between begin_frame() and render(); nothing
 // outside these two files sees an ImGui type.
 class GuiOverlay {
  public:

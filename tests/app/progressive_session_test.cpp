@@ -1,6 +1,6 @@
 // The viewer's frame logic without a window: budgeted stepping, pause, single steps, reset.
 
-#include "app/progressive_session.h"
+#include "app/viewer/progressive_session.h"
 
 #include <gtest/gtest.h>
 

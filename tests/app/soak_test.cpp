@@ -15,8 +15,8 @@
 
 #include <gtest/gtest.h>
 
-#include "app/progressive_session.h"
-#include "app/scene_setup.h"
+#include "app/pipeline/scene_setup.h"
+#include "app/viewer/progressive_session.h"
 #include "gl/gl_context.h"
 #include "gl/gl_object_census.h"
 #include "gl/renderer.h"

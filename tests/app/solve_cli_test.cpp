@@ -16,7 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/time_budget.h"
+#include "app/pipeline/time_budget.h"
 #include "core/image_error.h"
 #include "core/image_io.h"
 #include "radiosity/howell_view_factors.h"

@@ -1,4 +1,4 @@
-#include "app/viewer_controls.h"
+#include "app/viewer/viewer_controls.h"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

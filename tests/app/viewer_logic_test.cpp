@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "app/progressive_session.h"
-#include "app/solve_invalidation.h"
-#include "app/step_comparison.h"
-#include "app/viewer_controls.h"
+#include "app/viewer/progressive_session.h"
+#include "app/viewer/solve_invalidation.h"
+#include "app/viewer/step_comparison.h"
+#include "app/viewer/viewer_controls.h"
 #include "core/error.h"
 #include "scene/gltf_loader.h"
 

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "app/radiosity_pipeline.h"
+#include "app/pipeline/radiosity_pipeline.h"
 #include "core/error.h"
 #include "stress_support.h"
 

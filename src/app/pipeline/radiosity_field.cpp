@@ -1,4 +1,4 @@
-#include "app/radiosity_field.h"
+#include "app/pipeline/radiosity_field.h"
 
 #include <cstdio>
 #include <memory>

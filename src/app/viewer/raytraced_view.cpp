@@ -1,6 +1,6 @@
-#include "app/raytraced_view.h"
+#include "app/viewer/raytraced_view.h"
 
-#include "app/radiosity_field.h"
+#include "app/pipeline/radiosity_field.h"
 #include "radiosity/indirect_radiosity.h"
 #include "raytrace/whitted_tracer.h"
 #include "scene/camera.h"

@@ -1,4 +1,4 @@
-#include "app/scene_setup.h"
+#include "app/pipeline/scene_setup.h"
 
 #include <cstdio>
 

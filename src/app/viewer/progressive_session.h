@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "app/cli_options.h"
-#include "app/solve_invalidation.h"
+#include "app/viewer/solve_invalidation.h"
 #include "gl/gl_context.h"
 #include "radiosity/form_factors.h"
 #include "radiosity/radiosity_mesh.h"

@@ -1,7 +1,7 @@
 // The viewer's Dear ImGui panels. Together with src/gl/gui_overlay.cpp, the only place that
 // speaks ImGui.
 
-#include "app/viewer_panels.h"
+#include "app/viewer/viewer_panels.h"
 
 #include <imgui.h>
 

@@ -1,4 +1,4 @@
-#include "app/bench_command.h"
+#include "app/bench/bench_command.h"
 
 #include <unistd.h>
 #include <cmath>
@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/bench_reference.h"
-#include "app/bench_report.h"
-#include "app/bench_runs.h"
-#include "app/bench_scale.h"
-#include "app/bench_skips.h"
-#include "app/bench_trace_speed.h"
-#include "app/scene_setup.h"
+#include "app/bench/bench_reference.h"
+#include "app/bench/bench_report.h"
+#include "app/bench/bench_runs.h"
+#include "app/bench/bench_scale.h"
+#include "app/bench/bench_skips.h"
+#include "app/bench/bench_trace_speed.h"
+#include "app/pipeline/scene_setup.h"
 #include "core/error.h"
 #include "gl/gl_context.h"
 #include "gl/headless_renderer.h"

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "app/bench_runs.h"
+#include "app/bench/bench_runs.h"
 
 namespace radlab {
 

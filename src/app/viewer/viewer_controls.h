@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "app/orbit_camera.h"
+#include "app/viewer/orbit_camera.h"
 #include "gl/window.h"
 
 namespace radlab {

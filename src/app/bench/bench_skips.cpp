@@ -1,4 +1,4 @@
-#include "app/bench_skips.h"
+#include "app/bench/bench_skips.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,8 +7,8 @@
 #include <limits>
 #include <memory>
 
-#include "app/radiosity_pipeline.h"
-#include "app/scene_setup.h"
+#include "app/pipeline/radiosity_pipeline.h"
+#include "app/pipeline/scene_setup.h"
 #include "gl/headless_renderer.h"
 #include "radiosity/radiosity_result.h"
 #include "raytrace/tile_renderer.h"

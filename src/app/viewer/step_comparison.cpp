@@ -1,4 +1,4 @@
-#include "app/step_comparison.h"
+#include "app/viewer/step_comparison.h"
 
 #include <algorithm>
 #include <cassert>

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "app/bench_runs.h"
+#include "app/bench/bench_runs.h"
 #include "app/cli_options.h"
 #include "scene/scene.h"
 

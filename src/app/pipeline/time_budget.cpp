@@ -1,4 +1,4 @@
-#include "app/time_budget.h"
+#include "app/pipeline/time_budget.h"
 
 #include <algorithm>
 

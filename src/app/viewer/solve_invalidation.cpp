@@ -1,4 +1,4 @@
-#include "app/solve_invalidation.h"
+#include "app/viewer/solve_invalidation.h"
 
 namespace radlab {
 

@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "app/cli_options.h"
-#include "app/progressive_session.h"
-#include "app/step_comparison.h"
-#include "app/viewer_controls.h"
+#include "app/viewer/progressive_session.h"
+#include "app/viewer/step_comparison.h"
+#include "app/viewer/viewer_controls.h"
 #include "core/display_transform.h"
 #include "gl/renderer.h"
 

@@ -1,4 +1,4 @@
-#include "app/bench_trace_speed.h"
+#include "app/bench/bench_trace_speed.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -13,7 +13,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "app/scene_setup.h"
+#include "app/pipeline/scene_setup.h"
 #include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
 #include "raytrace/whitted_tracer.h"

@@ -1,4 +1,4 @@
-#include "app/bench_scale.h"
+#include "app/bench/bench_scale.h"
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/radiosity_pipeline.h"
+#include "app/pipeline/radiosity_pipeline.h"
 #include "scene/procedural_scenes.h"
 
 namespace radlab {

@@ -1,4 +1,4 @@
-#include "app/bench_reference.h"
+#include "app/bench/bench_reference.h"
 
 #include <chrono>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "app/progressive_session.h"
+#include "app/viewer/progressive_session.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,8 +6,8 @@
 
 #include <glm/common.hpp>
 
-#include "app/radiosity_field.h"
-#include "app/radiosity_pipeline.h"
+#include "app/pipeline/radiosity_field.h"
+#include "app/pipeline/radiosity_pipeline.h"
 #include "radiosity/indirect_radiosity.h"
 
 namespace radlab {

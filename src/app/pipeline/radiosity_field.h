@@ -4,7 +4,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "app/radiosity_pipeline.h"
+#include "app/pipeline/radiosity_pipeline.h"
 #include "radiosity/radiosity_mesh.h"
 #include "raytrace/diffuse_field.h"
 #include "raytrace/vertex_gather.h"

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <memory>
 
-#include "app/progressive_session.h"
+#include "app/viewer/progressive_session.h"
 #include "core/image.h"
 #include "raytrace/integrator.h"
 #include "raytrace/progressive_trace.h"

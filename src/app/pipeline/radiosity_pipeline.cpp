@@ -1,4 +1,4 @@
-#include "app/radiosity_pipeline.h"
+#include "app/pipeline/radiosity_pipeline.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "app/bench_runs.h"
+#include "app/bench/bench_runs.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,9 +7,9 @@
 #include <numbers>
 #include <optional>
 
-#include "app/radiosity_field.h"
-#include "app/radiosity_pipeline.h"
-#include "app/scene_setup.h"
+#include "app/pipeline/radiosity_field.h"
+#include "app/pipeline/radiosity_pipeline.h"
+#include "app/pipeline/scene_setup.h"
 #include "core/image_error.h"
 #include "radiosity/indirect_radiosity.h"
 #include "radiosity/radiosity_result.h"

@@ -1,4 +1,4 @@
-#include "app/view_command.h"
+#include "app/viewer/view_command.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,12 +7,12 @@
 #include <filesystem>
 #include <memory>
 
-#include "app/progressive_session.h"
-#include "app/raytraced_view.h"
-#include "app/scene_setup.h"
-#include "app/step_comparison.h"
-#include "app/viewer_controls.h"
-#include "app/viewer_panels.h"
+#include "app/pipeline/scene_setup.h"
+#include "app/viewer/progressive_session.h"
+#include "app/viewer/raytraced_view.h"
+#include "app/viewer/step_comparison.h"
+#include "app/viewer/viewer_controls.h"
+#include "app/viewer/viewer_panels.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "gl/gui_overlay.h"

@@ -1,4 +1,4 @@
-#include "app/bench_report.h"
+#include "app/bench/bench_report.h"
 
 #include <fcntl.h>
 #include <spawn.h>
