@@ -238,10 +238,15 @@ void Renderer::display_pass(const DisplaySettings& display) {
   RADLAB_CHECK_GL("display pass");
 }
 
-void Renderer::present(int window_width, int window_height) const {
-  const bool scaled = window_width != shown_->width() || window_height != shown_->height();
+void Renderer::present(int x, int width, int height) const {
+  const bool scaled = width != shown_->width() || height != shown_->height();
+  if (x > 0) {
+    // The strip beside the picture (where the panels are docked) starts dark each frame.
+    const float dark[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    glClearNamedFramebufferfv(0, GL_COLOR, 0, dark);
+  }
   glBlitNamedFramebuffer(shown_->display_framebuffer(), 0, 0, 0, shown_->width(), shown_->height(),
-                         0, 0, window_width, window_height, GL_COLOR_BUFFER_BIT,
+                         x, 0, x + width, height, GL_COLOR_BUFFER_BIT,
                          scaled ? GL_LINEAR : GL_NEAREST);
   RADLAB_CHECK_GL("present");
 }

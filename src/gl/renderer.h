@@ -49,8 +49,12 @@ class Renderer {
   // the targets, sized as the image.
   void show_image(const Image& radiance, const DisplaySettings& display);
 
-  // Copies the display target into the default framebuffer (the window), scaled to fit.
-  void present(int window_width, int window_height) const;
+  // Copies the display target into the default framebuffer (the window), scaled to fit the
+  // rectangle from (x, 0) of width × height; the rest of the window is cleared.
+  void present(int window_width, int window_height) const {
+    present(0, window_width, window_height);
+  }
+  void present(int x, int width, int height) const;
 
   Image read_radiance() const;
   Image8 read_display() const;

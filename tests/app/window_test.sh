@@ -23,7 +23,7 @@ xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 320x240 --frames 1 -
   --screenshot "$out/window-early.png" >/dev/null || { echo "FAILED: the viewer exited with $?"; exit 1; }
 "$radlab" render --size 320x240 -o "$out/headless.png" --compare "$out/window-early.png" >/dev/null
 if [ $? -ne 3 ]; then echo "FAILED: the first frame already looks converged"; exit 1; fi
-# The panels are drawn over the picture, and only over it: hidden (--hide-panels), the window
+# The panels are drawn in the window, beside the picture: hidden (--hide-panels), the window
 # holds exactly the rendered picture.
 xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 480x360 --frames 3 \
   --screenshot "$out/picture.png" --window-screenshot "$out/with-panels.png" >/dev/null \
@@ -31,6 +31,12 @@ xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 480x360 --frames 3 \
 if cmp -s "$out/picture.png" "$out/with-panels.png"; then
   echo "FAILED: no panels in the window"; exit 1
 fi
+# The panels are docked beside the picture, never over it: the window is the picture (at
+# --size) and a 396-pixel column to its left (PNG widths sit at bytes 16-19 of the header).
+png_width() { python3 -c 'import struct,sys; print(struct.unpack(">I", open(sys.argv[1],"rb").read()[16:20])[0])' "$1"; }
+[ "$(png_width "$out/picture.png")" = 480 ] || { echo "FAILED: the picture is not 480 wide"; exit 1; }
+[ "$(png_width "$out/with-panels.png")" = 876 ] \
+  || { echo "FAILED: the window is not the picture plus the panels' column"; exit 1; }
 xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view --size 480x360 --frames 3 --hide-panels \
   --screenshot "$out/picture.png" --window-screenshot "$out/no-panels.png" >/dev/null \
   || { echo "FAILED: the viewer exited with $?"; exit 1; }

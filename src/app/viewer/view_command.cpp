@@ -121,7 +121,11 @@ class FrameClock {
 int run_view(const ViewOptions& options) {
   // Set-up, in the order the cleanup at the end reverses: window (and its GL context), the
   // GUI on it, the scene with its solve (the hemicube draws in that context), the renderer.
-  Window window(options.width, options.height, "radlab");
+  // The panels are docked in a strip left of the picture, so that they never cover it: the
+  // window is that much wider than --size (and the picture keeps --size) unless they start
+  // hidden. Hidden with Tab, the picture takes the whole window.
+  const int strip = options.hide_panels ? 0 : kPanelStripWidth;
+  Window window(options.width + strip, options.height, "radlab");
   auto gui = std::make_unique<GuiOverlay>(window);
   std::unique_ptr<LoadedScene> current =
       load(options.scene, options.radiosity, options.max_triangles);
@@ -158,8 +162,10 @@ int run_view(const ViewOptions& options) {
   auto colors_uploaded = std::chrono::steady_clock::now();
   bool show_panels = !options.hide_panels;
   while (!window.should_close() && !controls.quit) {
-    const int width = std::max(window.framebuffer_width(), 1);
+    const int window_width = std::max(window.framebuffer_width(), 1);
     const int height = std::max(window.framebuffer_height(), 1);
+    const int picture_x = show_panels ? std::min(strip, window_width - 1) : 0;
+    const int width = window_width - picture_x;  // the picture's
     for (const InputEvent& e : window.poll_events()) {
       if (!gui_takes_event(e, gui->wants_mouse(), gui->wants_keyboard()))
         handle_input(&controls, e, height);
@@ -314,7 +320,7 @@ int run_view(const ViewOptions& options) {
       }
       ui.raytrace_status.clear();
     }
-    renderer->present(width, height);
+    renderer->present(picture_x, width, height);
     if (controls.screenshot) {
       const std::string path = timestamped_screenshot_name();
       write_png(path, renderer->read_display());
@@ -341,7 +347,7 @@ int run_view(const ViewOptions& options) {
     const bool waiting = options.until_converged && !session.converged();
     const bool last_frame = options.frames > 0 && clock.frames() + 1 >= options.frames && !waiting;
     if (last_frame && !options.window_screenshot.empty()) {
-      write_png(options.window_screenshot, read_window_pixels(width, height));
+      write_png(options.window_screenshot, read_window_pixels(window_width, height));
       std::printf("window screenshot: %s\n", options.window_screenshot.c_str());
     }
     window.swap_buffers();

@@ -273,7 +273,7 @@ void draw_viewer_panels(ViewerUiState* ui, ViewerControls* controls,
                         const std::vector<std::uintptr_t>& thumbnails, int thumbnail_width,
                         int thumbnail_height) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kPanelStripWidth - 16, 0), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.85f);
   if (ImGui::Begin("radlab")) {
     char path[1024];

@@ -13,6 +13,10 @@
 
 namespace radlab {
 
+// The panels' column at the window's left, beside the picture (view_command.cpp lays the
+// picture out right of it): the main panel is this wide less a margin on either side.
+constexpr int kPanelStripWidth = 396;
+
 // What the panels edit. The frame loop owns it, compares it with what is in effect and acts:
 // radiosity options through ProgressiveSession::apply_options (which re-solves only what they
 // invalidate), display settings directly (they never re-solve).
