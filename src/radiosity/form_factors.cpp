@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "radiosity/polygon_form_factor.h"
+#include "radiosity/split_mix.h"
 
 namespace radlab {
 namespace {
@@ -107,19 +108,6 @@ class AnalyticFormFactors : public FormFactors {
   virtual float point_visibility(const Element&, const glm::vec3&) const { return 1.0f; }
   const RadiosityMesh& mesh_;
   std::vector<glm::vec3> vector_area_;  // per patch: Σ A·n over its elements
-};
-
-// A small counter-based generator (SplitMix64): the same pair always gets the same jitter,
-// whatever the thread or the order of shots.
-struct SplitMix {
-  std::uint64_t state;
-  float next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return static_cast<float>(z >> 40) * (1.0f / 16777216.0f);
-  }
 };
 
 class RaycastFormFactors final : public AnalyticFormFactors {

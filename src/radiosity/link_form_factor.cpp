@@ -10,23 +10,9 @@
 #include <glm/geometric.hpp>
 
 #include "radiosity/polygon_form_factor.h"
+#include "radiosity/split_mix.h"
 
 namespace radlab {
-namespace {
-
-// SplitMix64: the same pair always draws the same samples.
-struct PairRandom {
-  std::uint64_t state;
-  float next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return static_cast<float>(z >> 40) * (1.0f / 16777216.0f);
-  }
-};
-
-}  // namespace
 
 std::uint32_t LinkFormFactor::leaf_at(const ClusterNode& n, float u) const {
   const auto first = tree_.cumulative_area.begin() + n.first_leaf;
@@ -78,7 +64,7 @@ float LinkFormFactor::operator()(std::uint32_t ri, std::uint32_t si, std::uint32
   const ClusterNode& r = tree_.nodes[ri];
   const ClusterNode& s = tree_.nodes[si];
   const int n = static_cast<int>(std::max(1u, rays));
-  PairRandom rng{(static_cast<std::uint64_t>(ri) << 32) ^ si ^ 0x5DEECE66Dull};
+  SplitMix rng{(static_cast<std::uint64_t>(ri) << 32) ^ si ^ 0x5DEECE66Dull};
   double unoccluded = 0.0;
   // The geometry at n stratified element centres of R, as the other back ends take it: a
   // leaf's factors to a partition of the scene then sum to exactly 1, where random points

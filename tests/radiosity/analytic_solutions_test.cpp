@@ -205,8 +205,8 @@ TEST(EnergyBalance, AbsorbedPlusEscapedPlusUnshotIsEmitted) {
 
 // --- All solvers find the same discrete solution. ---
 
-TEST(Solvers, AgreeOnTheCornellBoxLikeScene) {
-  // A closed box with a coloured wall and a lamp, occlusion by a floating panel.
+// A closed box with a coloured wall and a lamp, occlusion by a floating panel.
+Scene box_with_a_red_wall_and_a_panel() {
   Scene scene;
   const int white = add_material(&scene, glm::vec3(0.7f, 0.7f, 0.7f));
   const int lamp = add_material(&scene, glm::vec3(0.5f), glm::vec3(5.0f));
@@ -215,6 +215,11 @@ TEST(Solvers, AgreeOnTheCornellBoxLikeScene) {
   scene.surfaces[2].material = red;
   add_quad(&scene, "panel", white, {0.3f, 0.5f, 0.3f}, {0.3f, 0.5f, 0.7f}, {0.7f, 0.5f, 0.7f},
            {0.7f, 0.5f, 0.3f});
+  return scene;
+}
+
+TEST(Solvers, AgreeOnTheCornellBoxLikeScene) {
+  const Scene scene = box_with_a_red_wall_and_a_panel();
   const auto reference = solve_scene(scene, {0.34f, 1}, SolverMethod::direct);
   for (SolverMethod method : kShootingAndGathering) {
     for (bool overshooting : {false, true}) {
@@ -273,14 +278,7 @@ TEST(Solvers, AgreeWhereABlockCoversPartOfAPatch) {
 // The hierarchical solver solves its own, finer system; at the default threshold its surface
 // means stay within 2 % of the direct solve's wherever light arrives, occlusion included.
 TEST(Solvers, HierarchicalAgreesWithTheDirectSolveOnSurfaceMeans) {
-  Scene scene;
-  const int white = add_material(&scene, glm::vec3(0.7f, 0.7f, 0.7f));
-  const int lamp = add_material(&scene, glm::vec3(0.5f), glm::vec3(5.0f));
-  add_closed_box(&scene, white, 1.0f, lamp);
-  const int red = add_material(&scene, glm::vec3(0.8f, 0.1f, 0.1f));
-  scene.surfaces[2].material = red;
-  add_quad(&scene, "panel", white, {0.3f, 0.5f, 0.3f}, {0.3f, 0.5f, 0.7f}, {0.7f, 0.5f, 0.7f},
-           {0.7f, 0.5f, 0.3f});
+  const Scene scene = box_with_a_red_wall_and_a_panel();
   const MeshingParams meshing{0.25f, 2};
   const auto reference = solve_scene(scene, meshing, SolverMethod::direct);
   for (double threshold : {kExactCaseThreshold, SolverParams{}.hierarchical_threshold}) {
