@@ -101,7 +101,22 @@ class HemicubeFormFactors final : public FormFactors {
       sum += e.area * e.center;
       area += e.area;
     }
-    return area > 0.0f ? sum / area : p.center;
+    const glm::vec3 centroid = area > 0.0f ? sum / area : p.center;
+    if (!p.is_grouped()) return centroid;
+    // A grouped patch's centroid lies off its curved surface (inside a teapot), where the
+    // hemicube would see the model from within: the nearest of its own element centres.
+    glm::vec3 best = centroid;
+    float best_distance = std::numeric_limits<float>::max();
+    for (std::uint32_t i = p.first_element; i < p.first_element + p.element_count; ++i) {
+      const Element& e = mesh_.elements[i];
+      if (e.covered || e.area <= 0.0f) continue;
+      const float d = glm::length(e.center - centroid);
+      if (d < best_distance) {
+        best_distance = d;
+        best = e.center;
+      }
+    }
+    return best;
   }
 
   // The rasteriser's limit for a shot: the five faces drawn and their ids read back.
