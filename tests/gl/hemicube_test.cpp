@@ -20,6 +20,7 @@
 #include "radiosity/solve_run.h"
 #include "raytrace/embree_ray_queries.h"
 #include "scene/gltf_loader.h"
+#include "scene/procedural_scenes.h"
 
 namespace radlab {
 namespace {
@@ -255,6 +256,22 @@ TEST_F(HemicubeTest, ExactCoplanarCornellLightNeitherSpecklesNorLeaks) {
     // third more of its faces than the exact form factors give, and what passes their total
     // by over a quarter is dropped (see HemicubeColumnCorrection::correct).
     EXPECT_NEAR(b.surfaces[s].radiosity.x / ray[s].radiosity.x, 1.0, 0.065) << ray[s].name;
+  }
+}
+
+// A model of many small triangles is shot from grouped patches with no polygon of their own:
+// each looks out from its own surface, not from its centroid (inside the teapot, where the
+// floor came out 9 % dark). The ray-cast back end is the comparison.
+TEST_F(HemicubeTest, GroupedPatchesOfACurvedModelShootFromTheirSurface) {
+  const Scene scene = make_teapot_box(4);
+  const Solved hemicube = solve(scene, {}, SolverMethod::southwell, 256, 1e-3);
+  std::size_t grouped = 0;
+  for (const Patch& p : hemicube.mesh.patches) grouped += p.is_grouped() ? 1 : 0;
+  ASSERT_GT(grouped, 10u);
+  const auto ray = raycast_surfaces(scene, {}, 16, 1e-3);
+  for (std::size_t k = 0; k < ray.size(); ++k) {
+    if (ray[k].radiosity.x < 1e-3) continue;
+    EXPECT_NEAR(hemicube.surfaces[k].radiosity.x / ray[k].radiosity.x, 1.0, 0.04) << ray[k].name;
   }
 }
 
