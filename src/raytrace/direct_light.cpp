@@ -2,13 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include <glm/geometric.hpp>
-
-#include "scene/light_falloff.h"
 
 namespace radlab {
 namespace {
@@ -37,31 +35,24 @@ glm::vec3 triangle_point(const EmitterTriangle& e, float u1, float u2) {
 // spot's cone.
 void add_punctual_lights(const TraceScene& scene, const ShadingPoint& p,
                          const SurfaceResponse* response, DirectLight* out) {
-  for (const Light& light : scene.scene().lights) {
+  for (const PunctualLight& light : scene.punctual_lights()) {
     glm::vec3 to_light;
-    float distance, attenuation = 1.0f;
-    if (light.type == Light::Type::directional) {
-      to_light = -glm::normalize(light.direction);
-      distance = std::numeric_limits<float>::infinity();
-    } else {
-      const glm::vec3 d = light.position - p.position;
-      distance = glm::length(d);
-      if (!(distance > 0.0f)) continue;
-      to_light = d / distance;
-      attenuation =
-          static_cast<float>(spot_attenuation(light, -d) * range_window(light, distance)) /
-          (distance * distance);
-    }
-    const float cos_r = glm::dot(p.normal, to_light);
-    if (cos_r <= 0.0f || glm::dot(p.offset_normal, to_light) <= 0.0f || attenuation <= 0.0f)
+    float distance, strength;
+    if (!punctual_shadow_ray(light, p.position, p.normal, p.offset_normal, &to_light, &distance,
+                             &strength))
       continue;
     ++out->shadow_rays;
     if (scene.occluded(spawn_origin(p, scene), to_light, distance * (1.0f - 1e-4f))) continue;
-    const glm::vec3 e = light.color * (light.intensity * attenuation * cos_r);
+    const glm::vec3 e = light.color * strength;
     out->irradiance += e;
     if (response && response->phong_exponent > 0.0f)
       out->highlight += phong_brdf(*response, p, to_light) * e;
   }
+}
+
+// The stratified grid of whitted_direct_light's area-light samples: k × k cells.
+int area_light_grid(int light_samples) {
+  return std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(light_samples)))));
 }
 
 }  // namespace
@@ -104,8 +95,7 @@ DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& p,
                                  Sampler& sampler) {
   DirectLight out;
   add_punctual_lights(scene, p, &response, &out);
-  const int k =
-      std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(light_samples)))));
+  const int k = area_light_grid(light_samples);
   const bool highlights = response.phong_exponent > 0.0f;
   const glm::vec3 origin = spawn_origin(p, scene);
   for (const AreaLight& e : scene.area_lights()) {
@@ -139,6 +129,109 @@ DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& p,
     out.highlight += e.radiance * highlight * (e.area / static_cast<float>(k * k));
   }
   return out;
+}
+
+void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* points,
+                                 const SurfaceResponse* const* responses, const bool* active,
+                                 int count, int light_samples, Sampler* samplers,
+                                 DirectLight* out) {
+  constexpr int kN = TraceScene::kPacketSize;
+  assert(count >= 1 && count <= kN);
+  // One packet of shadow rays at a time, one ray a point at most.
+  std::array<glm::vec3, kN> origins, directions;
+  std::array<float, kN> t_max;
+  std::array<bool, kN> traced, occluded;
+  for (int i = 0; i < count; ++i) {
+    out[i] = DirectLight{};
+    if (active[i]) origins[i] = spawn_origin(points[i], scene);
+  }
+
+  // Step 1: each punctual light, its constants shared by the packet; in the lights' order, as
+  // add_punctual_lights() sums them.
+  std::array<float, kN> strength;
+  for (const PunctualLight& light : scene.punctual_lights()) {
+    bool any = false;
+    for (int i = 0; i < count; ++i) {
+      const ShadingPoint& p = points[i];
+      float distance = 0.0f;
+      traced[i] = active[i] && punctual_shadow_ray(light, p.position, p.normal, p.offset_normal,
+                                                   &directions[i], &distance, &strength[i]);
+      if (!traced[i]) continue;
+      t_max[i] = distance * (1.0f - 1e-4f);
+      ++out[i].shadow_rays;
+      any = true;
+    }
+    if (!any) continue;
+    scene.occluded_packet(origins.data(), directions.data(), t_max.data(), traced.data(), count,
+                          occluded.data());
+    for (int i = 0; i < count; ++i) {
+      if (!traced[i] || occluded[i]) continue;
+      const glm::vec3 e = light.color * strength[i];
+      out[i].irradiance += e;
+      if (responses[i]->phong_exponent > 0.0f)
+        out[i].highlight += phong_brdf(*responses[i], points[i], directions[i]) * e;
+    }
+  }
+
+  // Step 2: each area light, one packet per cell of the stratified grid; every point draws
+  // its jitter from its own sampler in the order whitted_direct_light() does.
+  const int k = area_light_grid(light_samples);
+  std::array<glm::vec3, kN> exact, highlight;
+  std::array<double, kN> weight, visible;
+  std::array<float, kN> f;
+  std::array<bool, kN> on;
+  for (const AreaLight& e : scene.area_lights()) {
+    bool any_on = false;
+    for (int i = 0; i < count; ++i) {
+      on[i] = false;
+      if (!active[i]) continue;
+      exact[i] = area_light_irradiance(e, scene.emitters(), points[i].position, points[i].normal);
+      on[i] = !(max_component(exact[i]) <= 0.0f) || responses[i]->phong_exponent > 0.0f;
+      weight[i] = visible[i] = 0.0;
+      highlight[i] = glm::vec3(0.0f);
+      any_on = any_on || on[i];
+    }
+    if (!any_on) continue;
+    for (int a = 0; a < k; ++a) {
+      for (int b = 0; b < k; ++b) {
+        bool any = false;
+        for (int i = 0; i < count; ++i) {
+          traced[i] = false;
+          if (!on[i]) continue;
+          const ShadingPoint& p = points[i];
+          const float u1 = (a + samplers[i].uniform()) / k;  // named: argument order is unspecified
+          const float u2 = (b + samplers[i].uniform()) / k;
+          const glm::vec3 q = area_light_point(e, scene.emitters(), u1, u2);
+          const glm::vec3 d = q - origins[i];
+          const float r2 = glm::dot(d, d);
+          if (!(r2 > 0.0f)) continue;
+          const glm::vec3 w = d / std::sqrt(r2);
+          const float cos_r = glm::dot(p.normal, w), cos_e = -glm::dot(e.normal, w);
+          if (cos_r <= 0.0f || cos_e <= 0.0f || glm::dot(p.offset_normal, w) <= 0.0f) continue;
+          f[i] = cos_r * cos_e / r2;
+          weight[i] += f[i];
+          ++out[i].shadow_rays;
+          directions[i] = w;
+          t_max[i] = std::sqrt(r2) * (1.0f - 1e-4f);
+          traced[i] = any = true;
+        }
+        if (!any) continue;
+        scene.occluded_packet(origins.data(), directions.data(), t_max.data(), traced.data(), count,
+                              occluded.data());
+        for (int i = 0; i < count; ++i) {
+          if (!traced[i] || occluded[i]) continue;
+          visible[i] += f[i];
+          if (responses[i]->phong_exponent > 0.0f)
+            highlight[i] += phong_brdf(*responses[i], points[i], directions[i]) * f[i];
+        }
+      }
+    }
+    for (int i = 0; i < count; ++i) {
+      if (!on[i] || weight[i] <= 0.0) continue;
+      out[i].irradiance += exact[i] * static_cast<float>(visible[i] / weight[i]);
+      out[i].highlight += e.radiance * highlight[i] * (e.area / static_cast<float>(k * k));
+    }
+  }
 }
 
 glm::vec3 sampled_irradiance(const TraceScene& scene, const ShadingPoint& p, Sampler& sampler,

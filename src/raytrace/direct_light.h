@@ -19,15 +19,21 @@ struct ShadingPoint {
 };
 
 // The point a ray hit, turned to face the way the ray came; `front` says whether that is the
-// side glTF's winding calls front.
-inline ShadingPoint shading_point(const TraceHit& hit, const glm::vec3& direction, bool* front) {
+// side glTF's winding calls front. Written in place (a packet's points go straight into their
+// array).
+inline void face_the_ray(const TraceHit& hit, const glm::vec3& direction, ShadingPoint* point,
+                         bool* front) {
   *front = glm::dot(direction, hit.geometric_normal) < 0.0f;
   const float side = *front ? 1.0f : -1.0f;
+  point->position = hit.position;
+  point->normal = side * hit.shading_normal;
+  point->offset_normal = side * hit.geometric_normal;
+  point->to_viewer = -direction;
+}
+
+inline ShadingPoint shading_point(const TraceHit& hit, const glm::vec3& direction, bool* front) {
   ShadingPoint point;
-  point.position = hit.position;
-  point.normal = side * hit.shading_normal;
-  point.offset_normal = side * hit.geometric_normal;
-  point.to_viewer = -direction;
+  face_the_ray(hit, direction, &point, front);
   return point;
 }
 
@@ -51,6 +57,16 @@ glm::vec3 triangle_irradiance(const EmitterTriangle& emitter, const glm::vec3& p
 DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& point,
                                  const SurfaceResponse& response, int light_samples,
                                  Sampler& sampler);
+
+// whitted_direct_light() for a packet of up to TraceScene::kPacketSize points (neighbouring
+// camera hits), where active[i]: the shadow rays towards each light, and towards each cell of
+// an area light's grid, go to Embree as one packet, and a light's constants are worked out
+// once for them all. Each point's sampler draws what whitted_direct_light() would draw, in the
+// same order, and out[i] is what it would return (the same arithmetic, operation for
+// operation); out[i] is zero where the point is inactive.
+void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* points,
+                                 const SurfaceResponse* const* responses, const bool* active,
+                                 int count, int light_samples, Sampler* samplers, DirectLight* out);
 
 // The power heuristic (Veach 1997, β = 2) for a sample drawn with density `a` where the other
 // strategy would have had density `b`.

@@ -43,6 +43,17 @@ class Integrator {
     (void)hit;
     return radiance(origin, direction, sampler, counts);
   }
+  // radiance_from_hit() for a packet of `count` camera rays (at most TraceScene::kPacketSize)
+  // from `origin`: hits[i] counts where found[i]; samplers[i] is ray i's own; the radiance goes
+  // to out[i]. One by one here; an integrator may share work across the packet.
+  virtual void radiance_from_hits(const glm::vec3& origin, const glm::vec3* directions,
+                                  const TraceHit* hits, const bool* found, int count,
+                                  Sampler* samplers, RayCounts* counts, glm::vec3* out) const {
+    for (int i = 0; i < count; ++i) {
+      out[i] = radiance_from_hit(origin, directions[i], found[i] ? &hits[i] : nullptr, samplers[i],
+                                 counts);
+    }
+  }
 };
 
 }  // namespace radlab

@@ -79,16 +79,22 @@ void render_pass(const Integrator& integrator, const PinholeCamera& camera, std:
           std::array<bool, TraceScene::kPacketSize> found{};
           std::array<glm::vec3, TraceScene::kPacketSize> origins;
           origins.fill(camera.eye());
-          if (packets)
+          std::array<glm::vec3, TraceScene::kPacketSize> radiance;
+          if (packets) {
             packets->intersect_packet(origins.data(), &directions[first], count, hits.data(),
                                       found.data());
+            integrator.radiance_from_hits(camera.eye(), &directions[first], hits.data(),
+                                          found.data(), count, &samplers[first], &local,
+                                          radiance.data());
+          } else {
+            for (int i = 0; i < count; ++i) {
+              radiance[i] = integrator.radiance(camera.eye(), directions[first + i],
+                                                samplers[first + i], &local);
+            }
+          }
           for (int i = 0; i < count; ++i) {
             const int k = first + i;
-            glm::vec3 l =
-                packets ? integrator.radiance_from_hit(camera.eye(), directions[k],
-                                                       found[i] ? &hits[i] : nullptr, samplers[k],
-                                                       &local)
-                        : integrator.radiance(camera.eye(), directions[k], samplers[k], &local);
+            glm::vec3 l = radiance[i];
             if (!finite_rgb(l)) {
               l = glm::vec3(0.0f);
               ++local.non_finite;

@@ -183,6 +183,8 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
   }
   for (float& c : emitter_cdf_) c = static_cast<float>(c / power);
   area_lights_ = group_area_lights(emitters_, emitter_surface);
+  punctual_lights_.reserve(scene.lights.size());
+  for (const Light& l : scene.lights) punctual_lights_.push_back(make_punctual_light(l));
   for (const Light& l : scene.lights) {
     if (l.type == Light::Type::directional) continue;
     const double solid_angle =
@@ -294,6 +296,44 @@ bool TraceScene::occluded(const glm::vec3& origin, const glm::vec3& direction, f
   rtcOccluded1(embree_->scene, &context, &ray);
   // Embree marks an occluded ray by setting tfar to −∞.
   return ray.tfar == -std::numeric_limits<float>::infinity();
+}
+
+void TraceScene::occluded_packet(const glm::vec3* origins, const glm::vec3* directions,
+                                 const float* t_max, const bool* active, int count,
+                                 bool* occluded) const {
+  assert(count >= 1 && count <= kPacketSize);
+  int first = -1;
+  for (int i = 0; i < count; ++i) {
+    occluded[i] = false;
+    if (first < 0 && active[i]) first = i;
+  }
+  if (first < 0) return;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(64) int valid[kPacketSize];
+  alignas(64) RTCRay16 rays;
+  for (int i = 0; i < kPacketSize; ++i) {
+    const bool on = i < count && active[i];
+    const int k = on ? i : first;  // inactive lanes copy an active one and are masked off
+    valid[i] = on ? -1 : 0;
+    rays.org_x[i] = origins[k].x;
+    rays.org_y[i] = origins[k].y;
+    rays.org_z[i] = origins[k].z;
+    rays.dir_x[i] = directions[k].x;
+    rays.dir_y[i] = directions[k].y;
+    rays.dir_z[i] = directions[k].z;
+    rays.tnear[i] = 0.0f;
+    rays.tfar[i] = t_max[k];
+    rays.time[i] = 0.0f;
+    rays.mask[i] = 0xFFFFFFFFu;
+    rays.id[i] = static_cast<unsigned>(i);
+    rays.flags[i] = 0;
+  }
+  rtcOccluded16(valid, embree_->scene, &context, &rays);
+  // Embree marks an occluded ray by setting tfar to −∞.
+  for (int i = 0; i < count; ++i)
+    occluded[i] = active[i] && rays.tfar[i] == -std::numeric_limits<float>::infinity();
 }
 
 bool TraceScene::has_field() const { return !embree_->field.empty(); }

@@ -8,6 +8,7 @@
 #include "raytrace/area_lights.h"
 #include "raytrace/diffuse_field.h"
 #include "raytrace/emitter_triangle.h"
+#include "raytrace/punctual_lights.h"
 #include "scene/scene.h"
 
 namespace radlab {
@@ -53,6 +54,12 @@ class TraceScene {
                         TraceHit* hits, bool* found) const;
   // Whether anything lies on the segment (0, t_max) of the ray.
   bool occluded(const glm::vec3& origin, const glm::vec3& direction, float t_max) const;
+  // Shadow rays in a packet of up to kPacketSize (neighbouring points towards one light: they
+  // travel together): occluded[i] says whether anything lies on (0, t_max[i]) of ray i, for
+  // the rays where active[i]; false for the others, which cost nothing. The same answers as
+  // occluded() one at a time.
+  void occluded_packet(const glm::vec3* origins, const glm::vec3* directions, const float* t_max,
+                       const bool* active, int count, bool* occluded) const;
 
   bool has_field() const;
   // The field's radiance at a hit, on the hit's own surface; 0 without a field or off it.
@@ -60,6 +67,8 @@ class TraceScene {
   // field has it) instead of the interpolation.
   glm::vec3 field_radiance(const TraceHit& hit, bool constant = false) const;
 
+  // The scene's point, spot and directional lights, their falloff constants worked out.
+  const std::vector<PunctualLight>& punctual_lights() const { return punctual_lights_; }
   const std::vector<EmitterTriangle>& emitters() const { return emitters_; }
   // The emitters grouped into planar area lights, for the Whitted tracer's direct light.
   const std::vector<AreaLight>& area_lights() const { return area_lights_; }
@@ -86,6 +95,7 @@ class TraceScene {
   struct Embree;
   const Scene& scene_;
   std::unique_ptr<Embree> embree_;
+  std::vector<PunctualLight> punctual_lights_;
   std::vector<EmitterTriangle> emitters_;
   std::vector<AreaLight> area_lights_;
   std::vector<float> emitter_cdf_;

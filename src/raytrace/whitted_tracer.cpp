@@ -1,6 +1,7 @@
 #include "raytrace/whitted_tracer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -13,7 +14,12 @@
 namespace radlab {
 
 WhittedTracer::WhittedTracer(const TraceScene& scene, const TraceParams& params)
-    : scene_(scene), params_(params) {}
+    : scene_(scene), params_(params) {
+  const std::size_t surfaces = scene.scene().surfaces.size();
+  responses_.reserve(surfaces);
+  for (std::size_t s = 0; s < surfaces; ++s)
+    responses_.push_back(surface_response(scene.material(static_cast<int>(s))));
+}
 
 glm::vec3 WhittedTracer::radiance(const glm::vec3& origin, const glm::vec3& direction,
                                   Sampler& sampler, RayCounts* counts) const {
@@ -39,6 +45,45 @@ glm::vec3 WhittedTracer::radiance_from_hit(const glm::vec3& origin, const glm::v
   return hit ? shade(*hit, direction, 1.0f, 0, sampler, counts) : glm::vec3(0.0f);
 }
 
+void WhittedTracer::radiance_from_hits(const glm::vec3& origin, const glm::vec3* directions,
+                                       const TraceHit* hits, const bool* found, int count,
+                                       Sampler* samplers, RayCounts* counts, glm::vec3* out) const {
+  (void)origin;
+  constexpr int kN = TraceScene::kPacketSize;
+  // Step 1: the points the packet lights, as shade() sees them.
+  std::array<ShadingPoint, kN> points;
+  std::array<const SurfaceResponse*, kN> responses;
+  std::array<bool, kN> front, lit;
+  bool any = false;
+  for (int i = 0; i < count; ++i) {
+    lit[i] = false;
+    if (!found[i]) continue;
+    face_the_ray(hits[i], directions[i], &points[i], &front[i]);
+    responses[i] = &responses_[hits[i].surface];
+    lit[i] = wants_direct_light(*responses[i]);
+    any = any || lit[i];
+  }
+  // Step 2: their direct light, the shadow rays in packets; each sampler draws for it first,
+  // as in shade().
+  std::array<DirectLight, kN> direct;
+  if (any) {
+    whitted_direct_light_packet(scene_, points.data(), responses.data(), lit.data(), count,
+                                params_.light_samples, samplers, direct.data());
+  }
+  // Step 3: the rest of each one's shading (gathers, reflections) one by one.
+  for (int i = 0; i < count; ++i) {
+    ++counts->camera;
+    out[i] = found[i] ? shade_point(hits[i], points[i], front[i], directions[i], 1.0f, 0,
+                                    samplers[i], counts, lit[i] ? &direct[i] : nullptr)
+                      : glm::vec3(0.0f);
+  }
+}
+
+bool WhittedTracer::wants_direct_light(const SurfaceResponse& response) const {
+  return params_.diffuse != DiffuseMode::gouraud &&
+         (max_component(response.diffuse) > 0.0f || response.phong_exponent > 0.0f);
+}
+
 glm::vec3 WhittedTracer::gathered_radiance(const ShadingPoint& point, Sampler& sampler,
                                            RayCounts* counts) const {
   // With cosine-weighted directions, ρ/π ∫ L cos θ dω is ρ times the mean incoming radiance;
@@ -59,7 +104,7 @@ glm::vec3 WhittedTracer::gathered_radiance(const ShadingPoint& point, Sampler& s
       ++counts->secondary;
       TraceHit hit;
       if (!scene_.intersect(origin, w, std::numeric_limits<float>::infinity(), &hit)) continue;
-      const SurfaceResponse response = surface_response(scene_.material(hit.surface));
+      const SurfaceResponse& response = responses_[hit.surface];
       if (!(max_component(response.diffuse) > 0.0f)) continue;
       bool front = false;
       const ShadingPoint y = shading_point(hit, w, &front);
@@ -77,22 +122,29 @@ glm::vec3 WhittedTracer::gathered_radiance(const ShadingPoint& point, Sampler& s
 
 glm::vec3 WhittedTracer::shade(const TraceHit& hit, const glm::vec3& direction, float weight,
                                int depth, Sampler& sampler, RayCounts* counts) const {
-  const Material& material = scene_.material(hit.surface);
-  const SurfaceResponse response = surface_response(material);
   bool front = false;
-  const ShadingPoint point = shading_point(hit, direction, &front);
+  ShadingPoint point;
+  face_the_ray(hit, direction, &point, &front);
+  return shade_point(hit, point, front, direction, weight, depth, sampler, counts, nullptr);
+}
+
+glm::vec3 WhittedTracer::shade_point(const TraceHit& hit, const ShadingPoint& point, bool front,
+                                     const glm::vec3& direction, float weight, int depth,
+                                     Sampler& sampler, RayCounts* counts,
+                                     const DirectLight* precomputed) const {
+  const SurfaceResponse& response = responses_[hit.surface];
   glm::vec3 l(0.0f);
 
   // Step 1: emission, seen from the emitting side (the Gouraud field already holds it).
-  if (front && params_.diffuse != DiffuseMode::gouraud) l += material.emission;
+  if (front && params_.diffuse != DiffuseMode::gouraud) l += scene_.material(hit.surface).emission;
 
   // Step 2: the diffuse term and the highlights.
-  const bool diffuse = max_component(response.diffuse) > 0.0f;
   if (params_.diffuse == DiffuseMode::gouraud) {
     l += scene_.field_radiance(hit);
-  } else if (diffuse || response.phong_exponent > 0.0f) {
+  } else if (wants_direct_light(response)) {
     const DirectLight direct =
-        whitted_direct_light(scene_, point, response, params_.light_samples, sampler);
+        precomputed ? *precomputed
+                    : whitted_direct_light(scene_, point, response, params_.light_samples, sampler);
     counts->shadow += static_cast<std::uint64_t>(direct.shadow_rays);
     l += response.diffuse * direct.irradiance * std::numbers::inv_pi_v<float> + direct.highlight;
     if (params_.diffuse == DiffuseMode::radiosity)

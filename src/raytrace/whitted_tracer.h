@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "raytrace/direct_light.h"
 #include "raytrace/integrator.h"
 #include "raytrace/trace_params.h"
@@ -20,17 +22,30 @@ class WhittedTracer final : public Integrator {
   glm::vec3 radiance_from_hit(const glm::vec3& origin, const glm::vec3& direction,
                               const TraceHit* hit, Sampler& sampler,
                               RayCounts* counts) const override;
+  // The packet's direct light at its first hits goes to whitted_direct_light_packet(): the
+  // shadow rays in packets, the same image as one ray at a time.
+  void radiance_from_hits(const glm::vec3& origin, const glm::vec3* directions,
+                          const TraceHit* hits, const bool* found, int count, Sampler* samplers,
+                          RayCounts* counts, glm::vec3* out) const override;
 
  private:
   glm::vec3 trace(const glm::vec3& origin, const glm::vec3& direction, float weight, int depth,
                   Sampler& sampler, RayCounts* counts) const;
   // DiffuseMode::gather: the mean radiance the field sends towards `point` (see TraceParams).
   glm::vec3 gathered_radiance(const ShadingPoint& point, Sampler& sampler, RayCounts* counts) const;
+  // Whether shade() takes direct light at a surface of this response.
+  bool wants_direct_light(const SurfaceResponse& response) const;
   glm::vec3 shade(const TraceHit& hit, const glm::vec3& direction, float weight, int depth,
                   Sampler& sampler, RayCounts* counts) const;
+  // shade() at the hit turned towards the ray (`point`, `front`: face_the_ray()); `direct`,
+  // when given, is its direct light, already computed (by the packet).
+  glm::vec3 shade_point(const TraceHit& hit, const ShadingPoint& point, bool front,
+                        const glm::vec3& direction, float weight, int depth, Sampler& sampler,
+                        RayCounts* counts, const DirectLight* direct) const;
 
   const TraceScene& scene_;
   TraceParams params_;
+  std::vector<SurfaceResponse> responses_;  // per surface: surface_response() of its material
 };
 
 }  // namespace radlab

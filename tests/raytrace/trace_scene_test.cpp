@@ -10,8 +10,11 @@
 #include <glm/geometric.hpp>
 
 #include "raytrace/direct_light.h"
+#include "raytrace/punctual_lights.h"
+#include "raytrace/sampler.h"
 #include "raytrace/trace_test_scenes.h"
 #include "scene/gltf_loader.h"
+#include "scene/light_falloff.h"
 
 namespace radlab {
 namespace {
@@ -82,6 +85,72 @@ TEST(TraceScene, DiffuseFieldIsInterpolatedOnTheHitsOwnSurface) {
   ASSERT_TRUE(trace.intersect({1.0f, 0.5f, 0.5f}, {-1, 0, 0}, 10.0f, &hit));
   EXPECT_EQ(hit.surface, 1);
   EXPECT_EQ(trace.field_radiance(hit), glm::vec3(0.0f));  // the wall has no field
+}
+
+// Shadow rays 16 at a time, some lanes off: each answer is occluded()'s for the same ray, and
+// the lanes that are off say false.
+TEST(TraceScene, OccludedPacketAnswersAsOneRayAtATime) {
+  Scene scene;
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  add_quad(&scene, "floor", grey, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+  add_quad(&scene, "card", grey, {-0.3f, -0.3f, 0.5f}, {0.3f, -0.3f, 0.5f}, {0.3f, 0.3f, 0.5f},
+           {-0.3f, 0.3f, 0.5f});
+  const TraceScene trace(scene);
+  Sampler sampler(1, 2, 3);
+  const glm::vec3 light(0.1f, 0.0f, 1.0f);
+  int blocked = 0, clear = 0;
+  for (int round = 0; round < 200; ++round) {
+    const int count = 1 + round % TraceScene::kPacketSize;
+    glm::vec3 origins[TraceScene::kPacketSize], directions[TraceScene::kPacketSize];
+    float t_max[TraceScene::kPacketSize];
+    bool active[TraceScene::kPacketSize], occluded[TraceScene::kPacketSize];
+    for (int i = 0; i < count; ++i) {
+      // Points on the floor towards the light, a few aimed past the floor's edge.
+      origins[i] = {2.4f * sampler.uniform() - 1.2f, 2.4f * sampler.uniform() - 1.2f, 1e-4f};
+      const glm::vec3 d = light - origins[i];
+      directions[i] = glm::normalize(d);
+      t_max[i] = glm::length(d) * (1.0f - 1e-4f);
+      active[i] = sampler.uniform() < 0.8f;
+      occluded[i] = true;
+    }
+    trace.occluded_packet(origins, directions, t_max, active, count, occluded);
+    for (int i = 0; i < count; ++i) {
+      const bool one = trace.occluded(origins[i], directions[i], t_max[i]);
+      EXPECT_EQ(occluded[i], active[i] && one) << round << " " << i;
+      if (active[i]) (one ? blocked : clear) += 1;
+    }
+  }
+  EXPECT_GT(blocked, 100);
+  EXPECT_GT(clear, 100);
+}
+
+// The tracer's falloff, its constants worked out once a light, is scene/light_falloff.h's
+// (which the radiosity solver shoots with) to the last bit.
+TEST(TraceScene, PunctualLightFalloffIsLightFalloffsExactly) {
+  Light spot;
+  spot.type = Light::Type::spot;
+  spot.direction = glm::normalize(glm::vec3(0.2f, -0.3f, -1.0f));
+  spot.inner_cone = 0.25f;
+  spot.outer_cone = 0.6f;
+  spot.range = 3.0f;
+  Light point;
+  point.range = 2.0f;
+  Light narrow = spot;  // inner and outer cones equal: the 0.001 floor of the divisor
+  narrow.inner_cone = narrow.outer_cone = 0.4f;
+  narrow.range = 0.0f;
+  Sampler sampler(4, 5, 6);
+  for (const Light& light : {spot, point, narrow}) {
+    const PunctualLight p = make_punctual_light(light);
+    for (int i = 0; i < 2000; ++i) {
+      const glm::vec3 from(2.0f * sampler.uniform() - 1.0f, 2.0f * sampler.uniform() - 1.0f,
+                           -2.0f * sampler.uniform());
+      const float distance = glm::length(from) * 2.0f;
+      if (!(distance > 0.0f)) continue;
+      const glm::vec3 offset = from * 2.0f;
+      EXPECT_EQ(punctual_falloff(p, offset, distance),
+                spot_attenuation(light, offset) * range_window(light, distance));
+    }
+  }
 }
 
 TEST(DirectLight, TriangleIrradianceIsClippedToTheHorizonAndOneSided) {

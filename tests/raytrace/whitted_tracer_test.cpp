@@ -12,6 +12,7 @@
 #include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
 #include "raytrace/trace_test_scenes.h"
+#include "scene/light_falloff.h"
 
 namespace radlab {
 namespace {
@@ -191,6 +192,121 @@ TEST(Whitted, AreaLightDirectLightMatchesLambertsFormulaWhereUnoccluded) {
   const double x = 0.5, s = x / std::sqrt(1 + x * x);
   const double e = 4.0 * s * std::atan(s);
   for (const glm::vec3& p : image.pixels) EXPECT_NEAR(p.x, 0.5 * e / std::numbers::pi, 1e-4);
+}
+
+// The plane under a point light and under a spot light (with a range), closed form: the
+// radiance is ρ/π · I · falloff · cos θ / r², the falloff scene/light_falloff.h's. The packet
+// path (render_image traces the shadow rays 16 at a time) must give it to float precision.
+TEST(Whitted, PunctualLightsOverADiffusePlaneMatchTheClosedFormThroughPackets) {
+  for (const Light::Type type : {Light::Type::point, Light::Type::spot}) {
+    Scene scene = lit_plane();
+    Light& light = scene.lights[0];
+    light.type = type;
+    light.color = glm::vec3(1.0f, 0.5f, 0.25f);
+    if (type == Light::Type::spot) {
+      light.direction = glm::normalize(glm::vec3(0.2f, -0.1f, -1.0f));
+      light.inner_cone = 0.3f;
+      light.outer_cone = 0.7f;
+      light.range = 2.5f;
+    }
+    const TraceScene trace(scene);
+    const WhittedTracer tracer(trace, direct_params());
+    const Camera camera = looking({0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 1.2f);
+    constexpr int kSize = 37;  // partial tiles at the edges: packets of fewer than 16 rays
+    RayCounts counts;
+    const Image image = render_image(tracer, camera, kSize, kSize, 1, 0, &counts);
+    const PinholeCamera cam(camera, kSize, kSize);
+    int lit = 0, dark = 0;
+    for (int y = 0; y < kSize; ++y) {
+      for (int x = 0; x < kSize; ++x) {
+        const glm::dvec3 p(floor_point(cam, x, y));
+        const glm::dvec3 to_light = glm::dvec3(light.position) - p;
+        const double d = glm::length(to_light);
+        const double falloff =
+            spot_attenuation(light, glm::vec3(-to_light)) * range_window(light, d);
+        const double e = light.intensity * falloff * (to_light.z / d) / (d * d);
+        const double expected = 0.5 * e / std::numbers::pi;
+        for (int c = 0; c < 3; ++c) {
+          const double want = expected * light.color[c];
+          // Relative 1e-5, and as much again of the peak where the spot's edge is steep.
+          EXPECT_NEAR(image.at(x, y)[c], want, 1e-5 * want + 1e-6) << x << "," << y << " " << c;
+        }
+        (expected > 0.0 ? lit : dark) += 1;
+      }
+    }
+    EXPECT_GT(lit, 100);
+    if (type == Light::Type::spot) EXPECT_GT(dark, 100);
+    EXPECT_EQ(counts.shadow, static_cast<std::uint64_t>(lit));
+  }
+}
+
+// A room open to the sky under point, spot and directional lights and a square emitter, with
+// occluders, a glossy block (highlights) and a mirror wall (secondary rays): the image the tile
+// renderer makes from packets (camera rays and shadow rays 16 at a time) is the image one ray
+// at a time gives, pixel by pixel, ray count for ray count.
+TEST(Whitted, PacketShadowRaysGiveTheImageOfOneRayAtATime) {
+  Scene scene;
+  const int white = add_material(&scene, glm::vec3(0.7f));
+  const int red = add_material(&scene, glm::vec3(0.6f, 0.1f, 0.1f));
+  const int glossy = add_material(&scene, glm::vec3(0.3f, 0.5f, 0.7f));
+  scene.materials[glossy].roughness = 0.3f;
+  const int mirror = add_mirror(&scene, glm::vec3(0.9f));
+  const int emitter = add_material(&scene, glm::vec3(0.0f), glm::vec3(4.0f, 3.0f, 2.0f));
+  add_quad(&scene, "floor", white, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+  add_quad(&scene, "back", red, {-1, 1, 0}, {1, 1, 0}, {1, 1, 1.5f}, {-1, 1, 1.5f});
+  add_quad(&scene, "mirror", mirror, {1, -1, 0}, {1, -1, 1.5f}, {1, 1, 1.5f}, {1, 1, 0});
+  add_solid_box(&scene, "block", white, {-0.6f, -0.2f, 0.0f}, {-0.2f, 0.2f, 0.6f});
+  add_solid_box(&scene, "glossy", glossy, {0.2f, 0.1f, 0.0f}, {0.5f, 0.4f, 0.3f});
+  add_quad(&scene, "emitter", emitter, {-0.2f, -0.2f, 1.4f}, {-0.2f, 0.2f, 1.4f},
+           {0.2f, 0.2f, 1.4f}, {0.2f, -0.2f, 1.4f});
+  Light point;
+  point.position = {0.3f, -0.3f, 1.0f};
+  point.intensity = 0.8f;
+  Light spot;
+  spot.type = Light::Type::spot;
+  spot.position = {-0.5f, -0.6f, 1.2f};
+  spot.direction = glm::normalize(glm::vec3(0.3f, 0.5f, -1.0f));
+  spot.color = {0.4f, 0.6f, 1.0f};
+  spot.intensity = 1.5f;
+  spot.inner_cone = 0.2f;
+  spot.outer_cone = 0.5f;
+  spot.range = 2.0f;
+  Light sun;
+  sun.type = Light::Type::directional;
+  sun.direction = glm::normalize(glm::vec3(-0.4f, 0.3f, -1.0f));
+  sun.intensity = 0.5f;
+  scene.lights = {point, spot, sun};
+
+  const TraceScene trace(scene);
+  TraceParams params = direct_params();
+  params.light_samples = 4;  // each pixel's sampler draws for the emitter: the order must hold
+  params.ambient = glm::vec3(0.01f);
+  const WhittedTracer tracer(trace, params);
+  const Camera camera = looking({0.1f, -2.2f, 1.6f}, {0, 0, 0.4f}, {0, 0, 1}, 1.0f);
+  constexpr int kWidth = 43, kHeight = 37;  // partial tiles: packets of 16, 8, 3 ...
+  constexpr std::uint32_t kSeed = 7;
+  RayCounts packet_counts, single_counts;
+  const Image packets = render_image(tracer, camera, kWidth, kHeight, 1, kSeed, &packet_counts);
+  const PinholeCamera cam(camera, kWidth, kHeight);
+  int lit = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      Sampler sampler(kSeed, static_cast<std::uint32_t>(y * kWidth + x), 0);
+      const glm::vec3 one =
+          tracer.radiance(cam.eye(), cam.direction(x + 0.5f, y + 0.5f), sampler, &single_counts);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(packets.at(x, y)[c], one[c], 1e-5f * std::fabs(one[c]) + 1e-9f)
+            << x << "," << y << " " << c;
+      }
+      if (max_component(one) > 0.05f) ++lit;
+    }
+  }
+  EXPECT_GT(lit, kWidth * kHeight / 2);
+  EXPECT_EQ(packet_counts.camera, single_counts.camera);
+  EXPECT_EQ(packet_counts.shadow, single_counts.shadow);
+  EXPECT_EQ(packet_counts.secondary, single_counts.secondary);
+  EXPECT_GT(packet_counts.secondary, 0u);
+  EXPECT_GT(packet_counts.shadow, 3u * kWidth * kHeight);
 }
 
 }  // namespace
