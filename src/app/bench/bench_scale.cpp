@@ -23,7 +23,7 @@ std::size_t peak_resident_bytes() {
 std::vector<ScaleRow> run_scale_suite(const BenchOptions& options) {
   std::vector<ScaleRow> rows;
   const std::vector<std::size_t> sizes =
-      options.quick ? std::vector<std::size_t>{1000, 10000}
+      options.quick ? std::vector<std::size_t>{1000}
                     : std::vector<std::size_t>{1000, 10000, 100000, 1000000};
   const bool progress = isatty(STDERR_FILENO);
   bool southwell_in_time = true;  // past the size where it missed the cap, it is not run
