@@ -24,7 +24,10 @@ SolveRun run_solver(Solver& solver, const RadiosityMesh& mesh, const StopCriteri
       run.stopped_by = "steps";
       break;
     }
-    if (stop.time_limit_s > 0.0 && seconds() >= stop.time_limit_s) {
+    // The first iteration always completes, so that there is a solution to show: the
+    // hierarchical solver's first one makes its links in many steps and counts once.
+    if (stop.time_limit_s > 0.0 && solver.state().iterations > 0 &&
+        seconds() >= stop.time_limit_s) {
       run.stopped_by = "time";
       break;
     }

@@ -12,7 +12,9 @@ namespace radlab {
 struct StopCriteria {
   int max_steps = 0;          // 0: no limit
   double tolerance = 1e-3;    // unshot (or residual) power over emitted power
-  double time_limit_s = 0.0;  // 0: no limit; counted from `started`, so set-up counts too
+  // 0: no limit; counted from `started`, so set-up counts too. Checked once the first
+  // iteration is complete (there is always a solution to show).
+  double time_limit_s = 0.0;
 };
 
 struct HistoryEntry {

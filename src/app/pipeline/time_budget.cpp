@@ -6,9 +6,6 @@
 
 namespace radlab {
 
-// From this many triangles, render --time-limit solves hierarchically.
-constexpr std::size_t kHierarchicalFromTriangles = 2000;
-
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
                                   RadiosityOptions* radiosity, TraceParams* trace) {
   const bool traced = mode == RenderMode::raytrace || mode == RenderMode::pathtrace;
@@ -62,14 +59,6 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   radiosity->vertex_gather_rays =
       static_cast<int>(std::clamp(affordable, 16.0, static_cast<double>(row->gather_rays)));
   std::string choice = row->what;
-  // A model of many small triangles (grouped into patches): the hierarchical solver gets
-  // there in a fraction of Southwell's time (the generated teapot box: 0.7 s against 3.5 s
-  // to 0.1 %), coarser links when the budget is short.
-  if (triangle_count(scene) >= kHierarchicalFromTriangles) {
-    radiosity->solver.method = SolverMethod::hierarchical;
-    radiosity->solver.hierarchical_threshold = solve < 1.0 ? 1e-4 : 2e-5;
-    choice += solve < 1.0 ? ", hierarchical (threshold 1e-4)" : ", hierarchical";
-  }
   if (k != row->elements_per_patch || radiosity->vertex_gather_rays != row->gather_rays) {
     choice += " (for this scene: " + std::to_string(k) + "x" + std::to_string(k) + " elements, " +
               std::to_string(radiosity->vertex_gather_rays) + " gather rays)";
