@@ -14,7 +14,9 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
 #include <glm/geometric.hpp>
+#include "gl_context_fixture.h"
 
 #include "core/error.h"
 #include "gl/gl_context.h"
@@ -30,21 +32,8 @@ namespace {
 
 using testing::expect_physical_bound;
 
-class HemicubePhysicalBound : public ::testing::Test {
+class HemicubePhysicalBound : public testing::GlContextTest {
  protected:
-  static void SetUpTestSuite() {
-    try {
-      context_ = create_headless_context().release();
-    } catch (const Error& e) {
-      FAIL() << "cannot create an OSMesa OpenGL 4.5 core context: " << e.what();
-    }
-  }
-  static void TearDownTestSuite() {
-    delete context_;
-    context_ = nullptr;
-  }
-  void SetUp() override { ASSERT_NE(context_, nullptr); }
-
   // The mesh with its covered elements marked; `group_emitters` turns the emitting patches
   // into grouped ones (no polygon: the shooter is the union of their elements), with no
   // radius, which the back end must then work out itself.
@@ -86,10 +75,7 @@ class HemicubePhysicalBound : public ::testing::Test {
                 name.c_str(), bound.worst_ratio, bound.worst_irradiance_ratio);
     return bound.worst_ratio;
   }
-
-  static GlContext* context_;
 };
-GlContext* HemicubePhysicalBound::context_ = nullptr;
 
 TEST_F(HemicubePhysicalBound, HoldsOnTheCornellBox) {
   std::vector<std::string> warnings;

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "gl_context_fixture.h"
+
 #include "core/error.h"
 #include "gl/gl_context.h"
 #include "radiosity/covered_elements.h"
@@ -32,21 +34,8 @@ using testing::add_quad;
 
 constexpr double kPi = std::numbers::pi;
 
-class HemicubeTest : public ::testing::Test {
+class HemicubeTest : public testing::GlContextTest {
  protected:
-  static void SetUpTestSuite() {
-    try {
-      context_ = create_headless_context().release();
-    } catch (const Error& e) {
-      FAIL() << "cannot create an OSMesa OpenGL 4.5 core context: " << e.what();
-    }
-  }
-  static void TearDownTestSuite() {
-    delete context_;
-    context_ = nullptr;
-  }
-  void SetUp() override { ASSERT_NE(context_, nullptr); }
-
   struct Solved {
     RadiosityMesh mesh;
     SolverState state;
@@ -104,10 +93,7 @@ class HemicubeTest : public ::testing::Test {
     add_material(&scene, glm::vec3(0.5f));
     return scene;
   }
-
-  static GlContext* context_;
 };
-GlContext* HemicubeTest::context_ = nullptr;
 
 TEST(HemicubeWeights, SumToOneWithTheTopFaceHoldingItsExactShare) {
   // The top face is a 2 × 2 square at distance 1: F = 4 · F_corner(1, 1, 1) (Howell B-3).
