@@ -51,6 +51,8 @@ struct RadiosityOptions {
   // Final gathering at the vertices for display (app/pipeline/radiosity_field.h): rays a vertex; 0
   // off.
   int vertex_gather_rays = 0;
+  // ... and the stratified shadow samples an area light of its direct light at each vertex.
+  int vertex_gather_light_samples = 64;
 };
 
 const char* form_factor_method_name(FormFactorMethod method);

@@ -127,6 +127,7 @@ GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& o
                                    const RadiosityOutcome& solved) {
   VertexGatherParams params;
   params.gather_rays = options.vertex_gather_rays;
+  params.light_samples = options.vertex_gather_light_samples;
   GatheredVertices g = gather_vertices(scene, solved.mesh, solved.shown,
                                        element_indirect(scene, options, solved), params);
   std::printf("vertex gather: %zu of %zu vertices, %d rays each\n", g.gathered,

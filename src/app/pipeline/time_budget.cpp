@@ -5,6 +5,16 @@
 #include "radiosity/radiosity_mesh.h"
 
 namespace radlab {
+namespace {
+
+std::size_t emitting_surfaces(const Scene& scene) {
+  std::size_t n = 0;
+  for (const Surface& s : scene.surfaces)
+    n += scene.materials[s.material].emission != glm::vec3(0.0f) ? 1 : 0;
+  return n;
+}
+
+}  // namespace
 
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
                                   RadiosityOptions* radiosity, TraceParams* trace) {
@@ -55,13 +65,24 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   radiosity->meshing.elements_per_patch = k;
   radiosity->shadow_rays = row->shadow_rays;
   radiosity->stop.tolerance = row->tolerance;
-  const double affordable = 0.3 * solve * 7e6 / std::max(1.0, elements(row, k));
+  // The gather's rays a vertex (7 M a second counts a gather ray with what it costs where it
+  // lands), less its own direct light: light_samples shadow rays an area light. On a model
+  // with several lights and tens of thousands of vertices that alone took twice the budget
+  // (the furnished room: S = 0.5 took 1.16 s): then fewer samples a light, down to 8.
+  const double lights = std::max<double>(1.0, static_cast<double>(emitting_surfaces(scene)) +
+                                                  static_cast<double>(scene.lights.size()));
+  const double per_vertex = 0.3 * solve * 7e6 / std::max(1.0, elements(row, k));
+  const int light_samples = static_cast<int>(std::clamp(per_vertex / (2.0 * lights), 8.0, 64.0));
+  radiosity->vertex_gather_light_samples = light_samples;
+  const double affordable = per_vertex - lights * light_samples;
   radiosity->vertex_gather_rays =
       static_cast<int>(std::clamp(affordable, 16.0, static_cast<double>(row->gather_rays)));
   std::string choice = row->what;
-  if (k != row->elements_per_patch || radiosity->vertex_gather_rays != row->gather_rays) {
+  if (k != row->elements_per_patch || radiosity->vertex_gather_rays != row->gather_rays ||
+      light_samples < 64) {
     choice += " (for this scene: " + std::to_string(k) + "x" + std::to_string(k) + " elements, " +
-              std::to_string(radiosity->vertex_gather_rays) + " gather rays)";
+              std::to_string(radiosity->vertex_gather_rays) + " gather rays, " +
+              std::to_string(light_samples) + " light samples)";
   }
   if (traced) {
     // The solve's own stop: a third of S counted from the start, so the passes get the rest.
