@@ -166,6 +166,23 @@ void write_model(tinygltf::Model* model, const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// A mesh of one primitive, named, and the node that instances it.
+tinygltf::Node mesh_node(tinygltf::Model* model, const std::string& name,
+                         tinygltf::Primitive primitive) {
+  tinygltf::Mesh mesh;
+  mesh.name = name;
+  mesh.primitives.push_back(std::move(primitive));
+  model->meshes.push_back(std::move(mesh));
+  tinygltf::Node node;
+  node.name = name;
+  node.mesh = static_cast<int>(model->meshes.size()) - 1;
+  return node;
+}
+
+}  // namespace
+
 void write_baked_gltf(const std::string& path, const std::vector<BakedSurface>& surfaces) {
   tinygltf::Model model;
   model.asset.version = "2.0";
@@ -199,14 +216,7 @@ void write_baked_gltf(const std::string& path, const std::vector<BakedSurface>& 
     primitive.attributes["COLOR_0"] = add_vec3_accessor(&model, clamped, false);
     primitive.attributes["_RADIANCE"] = add_vec3_accessor(&model, s.colors, false);
     primitive.indices = add_index_accessor(&model, s.triangles);
-    tinygltf::Mesh mesh;
-    mesh.name = s.name;
-    mesh.primitives.push_back(primitive);
-    model.meshes.push_back(mesh);
-    tinygltf::Node node;
-    node.name = s.name;
-    node.mesh = static_cast<int>(model.meshes.size()) - 1;
-    model.nodes.push_back(node);
+    model.nodes.push_back(mesh_node(&model, s.name, std::move(primitive)));
     scene.nodes.push_back(static_cast<int>(model.nodes.size()) - 1);
   }
   model.buffers[0].name = "baked";
@@ -240,13 +250,7 @@ void write_scene_gltf(const Scene& scene, const std::string& path) {
     }
     primitive.indices = s.positions.size() <= 0xFFFF ? add_index_accessor_16(&model, s.triangles)
                                                      : add_index_accessor(&model, s.triangles);
-    tinygltf::Mesh mesh;
-    mesh.name = s.name;
-    mesh.primitives.push_back(primitive);
-    model.meshes.push_back(mesh);
-    tinygltf::Node node;
-    node.name = s.name;
-    node.mesh = static_cast<int>(model.meshes.size()) - 1;
+    tinygltf::Node node = mesh_node(&model, s.name, std::move(primitive));
     tinygltf::Value::Object radlab;
     if (s.sphere) radlab["sphere"] = tinygltf::Value(true);
     if (s.analytic_radiance) radlab["analytic_radiance"] = rgb_value(*s.analytic_radiance);
