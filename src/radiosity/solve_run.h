@@ -10,8 +10,8 @@ namespace radlab {
 
 // When to stop a solve: the first of these to be reached.
 struct StopCriteria {
-  int max_steps = 0;          // 0: no limit
-  double tolerance = 1e-3;    // unshot (or residual) power over emitted power
+  int max_steps = 0;        // 0: no limit
+  double tolerance = 1e-3;  // unshot (or residual) power over emitted power
   // 0: no limit; counted from `started`, so set-up counts too. Checked once the first
   // iteration is complete (there is always a solution to show).
   double time_limit_s = 0.0;

@@ -11,6 +11,7 @@ add_library(radlab_scene
   light_falloff.cpp
   procedural_scenes.cpp
   scene.cpp
+  teapot_mesh.cpp
   teapot_patches.cpp
 )
 target_link_libraries(radlab_scene
