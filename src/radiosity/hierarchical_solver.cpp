@@ -264,10 +264,15 @@ class HierarchicalSolver final : public Solver {
     refine_self(b, accepted);
   }
 
-  // Each node's Σ F over its own links, for the normalisation in gather().
+  // Each node's Σ F over its own links and its ancestors', for the normalisation in gather().
   void finish_links() {
     std::fill(node_form_factor_.begin(), node_form_factor_.end(), 0.0f);
     for (const Link& l : links_) node_form_factor_[l.receiver] += l.form_factor;
+    for (std::size_t k = 0; k < tree_.nodes.size(); ++k) {
+      const ClusterNode& node = tree_.nodes[k];
+      if (node.is_leaf()) continue;
+      for (std::int32_t c : node.child) node_form_factor_[c] += node_form_factor_[k];
+    }
   }
 
   // BF refinement with the current radiosities: a link the oracle now rejects is replaced by
@@ -314,21 +319,18 @@ class HierarchicalSolver final : public Solver {
     // factors, whose sum over a leaf's ancestors and itself is at most 1 for exact factors.
     // Sampled ones may exceed it by noise, and then what arrives is scaled down, so that no
     // element ever receives more than the brightest source could give it.
-    std::vector<float> total_factor(node_form_factor_);
+    // (The factors' sums are pushed down once a link set is made, in finish_links.)
     for (std::size_t k = 0; k < tree_.nodes.size(); ++k) {
       const ClusterNode& node = tree_.nodes[k];
       if (node.is_leaf()) continue;
-      for (std::int32_t c : node.child) {
-        node_irradiance_[c] += node_irradiance_[k];
-        total_factor[c] += total_factor[k];
-      }
+      for (std::int32_t c : node.child) node_irradiance_[c] += node_irradiance_[k];
     }
     for (std::size_t k = 0; k < tree_.nodes.size(); ++k) {
       const ClusterNode& node = tree_.nodes[k];
       if (!node.is_leaf()) continue;
       const std::size_t i = static_cast<std::size_t>(node.element);
       const Element& e = mesh_.elements[i];
-      const double scale = total_factor[k] > 1.0f ? 1.0 / total_factor[k] : 1.0;
+      const double scale = node_form_factor_[k] > 1.0f ? 1.0 / node_form_factor_[k] : 1.0;
       state_.irradiance[i] = state_.direct_irradiance[i] + glm::dvec3(node_irradiance_[k]) * scale;
       state_.unshot[i] = glm::dvec3(mesh_.emission(e)) +
                          glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i] -
@@ -365,7 +367,7 @@ class HierarchicalSolver final : public Solver {
   std::vector<Link> links_;
   std::vector<glm::vec3> node_radiosity_;   // area-weighted mean B of each node's leaves
   std::vector<glm::vec3> node_irradiance_;  // what each node's own links bring
-  std::vector<float> node_form_factor_;     // Σ F of each node's own links
+  std::vector<float> node_form_factor_;     // Σ F of its links and its ancestors'
   std::vector<float> node_reflectance_;     // the largest ρ channel of any of its leaves
   LinkFormFactor link_form_factor_;
   float offset_ = 1e-5f;
