@@ -36,8 +36,9 @@ radlab_test(scene_test scene
   scene/gltf_loader_test.cpp
   scene/gltf_rejection_test.cpp
   scene/procedural_scenes_test.cpp
-  scene/scene_assets_test.cpp)
 target_link_libraries(scene_test PRIVATE radlab_scene nlohmann_json::nlohmann_json)
+  scene/scene_assets_test.cpp
+  scene/sky_test.cpp)
 
 radlab_test(gl_test gl
   gl/headless_render_test.cpp
@@ -50,6 +51,8 @@ radlab_test(app_test app
   app/cli_test.cpp
   app/limits_cli_test.cpp
   app/progressive_session_test.cpp
+  app/sky_agreement_test.cpp
+  app/sky_cli_test.cpp
   app/solve_cli_test.cpp
   app/viewer_controls_test.cpp
   app/viewer_logic_test.cpp)
@@ -82,13 +85,15 @@ radlab_test(radiosity_test radiosity
   radiosity/polygon_form_factor_test.cpp
   radiosity/punctual_lights_test.cpp
   radiosity/radiosity_mesh_test.cpp
-  radiosity/raycast_form_factors_test.cpp)
+  radiosity/raycast_form_factors_test.cpp
+  radiosity/sky_light_test.cpp)
 target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)
 
 radlab_test(raytrace_test raytrace
   raytrace/area_lights_test.cpp
   raytrace/optics_test.cpp
   raytrace/path_tracer_test.cpp
+  raytrace/sky_trace_test.cpp
   raytrace/trace_scene_test.cpp
   raytrace/vertex_gather_test.cpp
   raytrace/whitted_tracer_test.cpp)

@@ -3,6 +3,7 @@
 add_library(radlab_app_lib
   # The commands, and the one place their options are parsed.
   cli_options.cpp
+  sky_options.cpp
   generate_command.cpp
   render_command.cpp
   solve_command.cpp

@@ -110,6 +110,7 @@ struct RadiosityStrings {
   std::optional<double> max_matrix_gib;
   std::optional<double> hierarchical_threshold;
   std::optional<int> link_rays;
+  std::optional<int> sky_rays;
 };
 
 void add_radiosity(CLI::App* app, RadiosityStrings* s) {
@@ -153,6 +154,8 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
   app->add_option(
       "--max-matrix-gib", s->max_matrix_gib,
       "Memory budget of the jacobi, gauss-seidel and direct matrices in GiB (default 4)");
+  app->add_option("--sky-rays", s->sky_rays,
+                  "Rays an element for the sky's visibility, stratified (default 64)");
 }
 
 // --max-triangles, for every command that loads a scene but the viewer (whose loading belongs
@@ -185,6 +188,10 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
   if (s.link_rays) {
     if (*s.link_rays < 1 || *s.link_rays > 1024) return "--link-rays must be between 1 and 1024";
     o->solver.link_rays = *s.link_rays;
+  }
+  if (s.sky_rays) {
+    if (*s.sky_rays < 1 || *s.sky_rays > 4096) return "--sky-rays must be between 1 and 4096";
+    o->solver.sky_rays = *s.sky_rays;
   }
   if (s.form_factors == "hemicube") {
     o->form_factors = FormFactorMethod::hemicube;
@@ -398,6 +405,8 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
                      "With --frames: keep refining past N frames until the solve converges");
   RadiosityStrings view_radiosity;
   add_radiosity(view_cmd, &view_radiosity);
+  SkyStrings view_sky;
+  add_sky_options(view_cmd, &view_sky);
 
   CLI::App* render_cmd = app.add_subcommand("render", "Render a headless image (no display)");
   RenderOptions render;
@@ -419,6 +428,8 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
                          "Largest share of differing pixels that still passes (default 0.01)");
   RadiosityStrings render_radiosity;
   add_radiosity(render_cmd, &render_radiosity);
+  SkyStrings render_sky;
+  add_sky_options(render_cmd, &render_sky);
   add_load_limits(render_cmd, &render.max_triangles);
   TraceStrings render_trace;
   add_trace(render_cmd, &render_trace);
@@ -432,6 +443,8 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
                         "Write the meshed scene with baked per-vertex radiance (COLOR_0) as .glb "
                         "or .gltf");
   add_radiosity(solve_cmd, &solve_radiosity);
+  SkyStrings solve_sky;
+  add_sky_options(solve_cmd, &solve_sky);
   add_load_limits(solve_cmd, &solve.max_triangles);
 
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks: hemicube shots per second");
@@ -503,6 +516,8 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     if (!problem.empty()) return usage_error(problem);
     problem = finish_radiosity(render_radiosity, &render.radiosity);
     if (!problem.empty()) return usage_error(problem);
+    problem = finish_sky_options(render_sky, &render.sky);
+    if (!problem.empty()) return usage_error(problem);
     if (!mode.empty()) {
       if (mode == "albedo")
         render.mode = RenderMode::albedo;
@@ -570,7 +585,9 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     }
     result.command = bench;
   } else if (solve_cmd->parsed()) {
-    const std::string problem = finish_radiosity(solve_radiosity, &solve.radiosity);
+    std::string problem = finish_radiosity(solve_radiosity, &solve.radiosity);
+    if (!problem.empty()) return usage_error(problem);
+    problem = finish_sky_options(solve_sky, &solve.sky);
     if (!problem.empty()) return usage_error(problem);
     if (!solve.export_path.empty()) {
       const std::string ext = std::filesystem::path(solve.export_path).extension().string();
@@ -589,6 +606,8 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
     if (!problem.empty()) return usage_error(problem);
     if (view_cmd->parsed()) {
       problem = finish_radiosity(view_radiosity, &view.radiosity);
+      if (!problem.empty()) return usage_error(problem);
+      problem = finish_sky_options(view_sky, &view.sky);
       if (!problem.empty()) return usage_error(problem);
     }
     if (view.scene.empty()) view.scene = RADLAB_DEFAULT_SCENE;

@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "app/sky_options.h"
 #include "core/display_transform.h"
 #include "core/image_compare.h"
 #include "radiosity/adaptive_mesh.h"
@@ -64,6 +65,8 @@ struct ViewOptions {
   int height = 768;
   DisplaySettings display;
   RadiosityOptions radiosity;
+  // --sky, --sky-radiance, --sun: for the scene and every scene opened later.
+  SkyOptions sky;
   int frames = 0;                 // quit after this many frames (0: run until closed); for tests
   bool until_converged = false;   // with frames: keep going until the solve has converged
   std::string screenshot;         // write the last frame here on exit
@@ -84,6 +87,7 @@ struct RenderOptions {
   int height = 512;
   RenderMode mode = RenderMode::radiosity;
   RadiosityOptions radiosity;
+  SkyOptions sky;  // --sky, --sky-radiance, --sun
   // --mode raytrace|pathtrace: --spp, --max-depth (pathtrace: unbounded unless given; Russian
   // roulette ends paths), --min-weight, --diffuse, --light-samples, --seed.
   TraceParams trace;
@@ -103,6 +107,8 @@ struct SolveOptions {
   std::string report;       // OUT.json
   std::string export_path;  // OUT.glb or OUT.gltf: the meshed scene with baked COLOR_0
   RadiosityOptions radiosity;
+  SkyOptions sky;  // --sky, --sky-radiance, --sun
+
   std::size_t max_triangles = GltfLoadLimits{}.max_triangles;  // --max-triangles
 };
 

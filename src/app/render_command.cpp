@@ -160,7 +160,9 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
 
 int run_render(const RenderOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  const Scene scene = load_scene_for_command(options.scene, options.max_triangles);
+  Scene scene = load_scene_for_command(options.scene, options.max_triangles);
+  // The albedo view shows no light at all: no note for it.
+  apply_sky_options(&scene, options.sky, options.mode == RenderMode::albedo);
   RenderOptions chosen = options;
   if (options.quality_from_time_limit && options.mode != RenderMode::albedo) {
     const std::string choice = choose_for_time_limit(

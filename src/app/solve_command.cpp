@@ -28,6 +28,21 @@ std::size_t peak_resident_bytes() {
 
 json rgb(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 
+// The light from outside: the sky's model, its zenith radiance in effect, the rays an element
+// its visibility took, and the sun (null without one).
+json sky_report(const Sky& sky, int rays) {
+  json sun = nullptr;
+  if (sky.sun.on) {
+    sun = {{"azimuth_deg", sky.sun.azimuth_deg},
+           {"elevation_deg", sky.sun.elevation_deg},
+           {"irradiance", sky.sun.irradiance}};
+  }
+  return {{"model", sky_model_name(sky.model)},
+          {"zenith_radiance", sky.has_sky() ? sky.zenith() : 0.0f},
+          {"rays", rays},
+          {"sun", sun}};
+}
+
 // The report is a contract (see the README): fields may be added, never renamed or dropped.
 json make_report(const SolveOptions& options, const Scene& scene, const RadiosityOutcome& out,
                  double load_s, double total_s) {
@@ -57,6 +72,7 @@ json make_report(const SolveOptions& options, const Scene& scene, const Radiosit
                               {"nodes", out.state.nodes},
                               {"memory_bytes", out.state.hierarchy_bytes}};
   }
+  report["sky"] = sky_report(scene.sky, r.solver.sky_rays);
   report["memory"] = {{"peak_rss_bytes", peak_resident_bytes()}};
   report["iterations"] = out.run.iterations;
   report["converged"] = out.run.converged;
@@ -69,7 +85,8 @@ json make_report(const SolveOptions& options, const Scene& scene, const Radiosit
   report["power"] = {{"emitted", rgb(out.power.emitted)},
                      {"absorbed", rgb(out.power.absorbed)},
                      {"unshot", rgb(out.power.unshot)},
-                     {"escaped", rgb(out.power.escaped)}};
+                     {"escaped", rgb(out.power.escaped)},
+                     {"sky", rgb(out.state.sky_power)}};
   json surfaces = json::array();
   for (const SurfaceRadiosity& s : surface_radiosity(scene, out.mesh, out.shown)) {
     surfaces.push_back({{"name", s.name},
@@ -97,7 +114,8 @@ int run_solve(const SolveOptions& options) {
   auto since_start = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
-  const Scene scene = load_scene_for_command(options.scene, options.max_triangles);
+  Scene scene = load_scene_for_command(options.scene, options.max_triangles);
+  apply_sky_options(&scene, options.sky);
   const double load_s = since_start();
   const RadiosityOutcome out = solve_radiosity(scene, options.radiosity, started);
 

@@ -15,6 +15,7 @@ add_library(radlab_radiosity
   punctual_lights.cpp
   radiosity_mesh.cpp
   radiosity_result.cpp
+  sky_light.cpp
   solve_run.cpp
   solver_state.cpp
   southwell_solver.cpp

@@ -87,9 +87,10 @@ void update_irradiance_and_residual(const RadiosityMesh& mesh, const FormFactorM
 
 class GatheringSolver : public Solver {
  public:
-  GatheringSolver(const RadiosityMesh& mesh, FormFactors& form_factors, bool gauss_seidel)
+  GatheringSolver(const RadiosityMesh& mesh, FormFactors& form_factors, const SolverParams& params,
+                  bool gauss_seidel)
       : mesh_(mesh), matrix_(mesh, form_factors), gauss_seidel_(gauss_seidel) {
-    state_ = initial_state(mesh, form_factors);
+    state_ = initial_state(mesh, form_factors, params);
     update_residual();
   }
 
@@ -155,9 +156,9 @@ class GatheringSolver : public Solver {
 // partial-pivoting LU. Covered elements keep B = E.
 class DirectSolver final : public Solver {
  public:
-  DirectSolver(const RadiosityMesh& mesh, FormFactors& form_factors)
+  DirectSolver(const RadiosityMesh& mesh, FormFactors& form_factors, const SolverParams& params)
       : mesh_(mesh), matrix_(mesh, form_factors) {
-    state_ = initial_state(mesh, form_factors);
+    state_ = initial_state(mesh, form_factors, params);
   }
 
   bool finished() const override { return solved_; }
@@ -230,11 +231,11 @@ std::unique_ptr<Solver> make_solver(const RadiosityMesh& mesh, FormFactors& form
     case SolverMethod::southwell:
       return make_southwell_solver(mesh, form_factors, params);
     case SolverMethod::gauss_seidel:
-      return std::make_unique<GatheringSolver>(mesh, form_factors, true);
+      return std::make_unique<GatheringSolver>(mesh, form_factors, params, true);
     case SolverMethod::jacobi:
-      return std::make_unique<GatheringSolver>(mesh, form_factors, false);
+      return std::make_unique<GatheringSolver>(mesh, form_factors, params, false);
     case SolverMethod::direct:
-      return std::make_unique<DirectSolver>(mesh, form_factors);
+      return std::make_unique<DirectSolver>(mesh, form_factors, params);
     case SolverMethod::hierarchical:
       return make_hierarchical_solver(mesh, form_factors, params);
   }

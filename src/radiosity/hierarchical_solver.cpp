@@ -47,7 +47,7 @@ class HierarchicalSolver final : public Solver {
         params_(params),
         tree_(build_cluster_tree(mesh)),
         link_form_factor_(mesh, tree_, params.rays, params.scene_radius * 1e-5f) {
-    state_ = initial_state(mesh, form_factors);
+    state_ = initial_state(mesh, form_factors, params);
     const std::size_t n = tree_.nodes.size();
     node_radiosity_.assign(n, glm::vec3(0.0f));
     node_irradiance_.assign(n, glm::vec3(0.0f));

@@ -7,13 +7,13 @@ namespace {
 
 class PatchGaussSeidel final : public Solver {
  public:
-  PatchGaussSeidel(const RadiosityMesh& mesh, FormFactors& form_factors)
+  PatchGaussSeidel(const RadiosityMesh& mesh, FormFactors& form_factors, const SolverParams& params)
       : mesh_(mesh),
         form_factors_(form_factors),
         row_(mesh.patches.size()),
         patch_area_(mesh.patches.size(), 0.0),
         patch_b_(mesh.patches.size(), glm::dvec3(0.0)) {
-    state_ = initial_state(mesh, form_factors);
+    state_ = initial_state(mesh, form_factors, params);
     for (const Element& e : mesh.elements) {
       if (!e.covered) patch_area_[e.patch] += e.area;
     }
@@ -83,8 +83,9 @@ class PatchGaussSeidel final : public Solver {
 }  // namespace
 
 std::unique_ptr<Solver> make_patch_gauss_seidel(const RadiosityMesh& mesh,
-                                                FormFactors& form_factors) {
-  return std::make_unique<PatchGaussSeidel>(mesh, form_factors);
+                                                FormFactors& form_factors,
+                                                const SolverParams& params) {
+  return std::make_unique<PatchGaussSeidel>(mesh, form_factors, params);
 }
 
 }  // namespace radlab

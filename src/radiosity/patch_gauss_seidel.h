@@ -13,7 +13,9 @@ namespace radlab {
 // gathering from every patch through their own hemicubes (FormFactors::to_patches). Patches are
 // visited in order, so early pictures stay dark except for the rows solved so far: the
 // contrast with shooting, which lights the whole scene from the first step. No matrix is kept.
+// `params`: only the sky and sun (and their visibility) count.
 std::unique_ptr<Solver> make_patch_gauss_seidel(const RadiosityMesh& mesh,
-                                                FormFactors& form_factors);
+                                                FormFactors& form_factors,
+                                                const SolverParams& params = {});
 
 }  // namespace radlab

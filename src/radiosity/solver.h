@@ -10,6 +10,7 @@
 #include "radiosity/form_factors.h"
 #include "radiosity/radiosity_mesh.h"
 #include "scene/ray_queries.h"
+#include "scene/sky.h"
 
 namespace radlab {
 
@@ -33,6 +34,12 @@ struct SolverParams {
   // scene's size, for ray offsets.
   const RayQueries* rays = nullptr;
   float scene_radius = 1.0f;
+  // The sky and the sun (radiosity/sky_light.h): direct light shot before the first step, as
+  // the point lights are. Their visibility is cast against sky_visibility (null: nothing
+  // occludes), `sky_rays` rays an element for the sky.
+  Sky sky;
+  int sky_rays = 64;
+  const RayQueries* sky_visibility = nullptr;
 };
 
 // Everything a solver knows, per element, in exitance (W/m²), RGB, accumulated in double.
@@ -40,13 +47,18 @@ struct SolverState {
   std::vector<glm::dvec3> radiosity;   // B, without the ambient term
   std::vector<glm::dvec3> unshot;      // Southwell: ΔB not yet shot; gathering: the residual
   std::vector<glm::dvec3> irradiance;  // H: what arrived, so B = E + ρH
-  // What the point and spot lights deliver directly; shot before the first step.
+  // What the point and spot lights, the sky and the sun deliver directly; shot before the
+  // first step.
   std::vector<glm::dvec3> direct_irradiance;
-  int iterations = 0;             // shots (Southwell) or sweeps (Jacobi, Gauss–Seidel)
-  glm::dvec3 emitted_power{0.0};  // Σ E·A over uncovered elements, plus the lights' power
-  glm::dvec3 light_power{0.0};    // of the point and spot lights alone
-  glm::dvec3 shot_power{0.0};     // Southwell: Σ of everything shot, lights included
-  bool shooting = false;          // Southwell (else a gathering or direct solve)
+  int iterations = 0;  // shots (Southwell) or sweeps (Jacobi, Gauss–Seidel)
+  // Σ E·A over uncovered elements, plus the lights' power and what the sky and sun deliver.
+  glm::dvec3 emitted_power{0.0};
+  glm::dvec3 light_power{0.0};  // of the point and spot lights alone
+  // What the sky and the sun deliver onto uncovered elements (Σ H_sky·A): the power they
+  // bring into the scene (what misses it is no part of the balance).
+  glm::dvec3 sky_power{0.0};
+  glm::dvec3 shot_power{0.0};  // Southwell: Σ of everything shot, lights included
+  bool shooting = false;       // Southwell (else a gathering or direct solve)
   // Hierarchical: the links, the cluster nodes (holding more than one patch), all nodes, and
   // the bytes the hierarchy and its links take.
   std::size_t links = 0, clusters = 0, nodes = 0, hierarchy_bytes = 0;
@@ -94,10 +106,12 @@ std::unique_ptr<Solver> make_solver(const RadiosityMesh& mesh, FormFactors& form
                                     const SolverParams& params);
 
 // Internal: the state before the first step. The lights are shot (their direct irradiance
-// H_d through FormFactors::from_point), so B = ΔB = E + ρH_d on uncovered elements.
-SolverState initial_state(const RadiosityMesh& mesh, FormFactors& form_factors);
+// H_d through FormFactors::from_point), and the sky and sun of `params` (through rays), so
+// B = ΔB = E + ρH_d on uncovered elements.
+SolverState initial_state(const RadiosityMesh& mesh, FormFactors& form_factors,
+                          const SolverParams& params = {});
 
-// Σ E·A over uncovered elements plus the lights' power, for the mesh as it is now.
+// Σ E·A over uncovered elements plus the lights' power and the sky's, for the mesh as it is now.
 glm::dvec3 emitted_power(const RadiosityMesh& mesh, const SolverState& state);
 
 // Internal: what an element emits, counting the lights' direct light it reflects: E + ρH_d.

@@ -4,6 +4,7 @@
 #include <glm/common.hpp>
 
 #include "radiosity/punctual_lights.h"
+#include "radiosity/sky_light.h"
 #include "radiosity/solver.h"
 
 #include <glm/geometric.hpp>
@@ -37,7 +38,8 @@ bool parse_solver_method(const std::string& text, SolverMethod* method) {
   return false;
 }
 
-SolverState initial_state(const RadiosityMesh& mesh, FormFactors& form_factors) {
+SolverState initial_state(const RadiosityMesh& mesh, FormFactors& form_factors,
+                          const SolverParams& params) {
   SolverState s;
   const std::size_t n = mesh.elements.size();
   s.radiosity.assign(n, glm::dvec3(0.0));
@@ -59,6 +61,17 @@ SolverState initial_state(const RadiosityMesh& mesh, FormFactors& form_factors) 
       s.direct_irradiance[i] += intensity * falloff * static_cast<double>(solid_angle[i]);
     }
   }
+  // The sky and the sun: what each uncovered element receives directly, through rays.
+  if (params.sky.lights()) {
+    const std::vector<double> sky = sky_irradiance(
+        mesh, params.sky,
+        SkyLightParams{params.sky_rays, params.sky_visibility, params.scene_radius * 1e-5f});
+    for (std::size_t i = 0; i < n; ++i) {
+      if (sky[i] == 0.0) continue;
+      s.direct_irradiance[i] += glm::dvec3(sky[i]);
+      s.sky_power += glm::dvec3(sky[i] * static_cast<double>(mesh.elements[i].area));
+    }
+  }
   s.emitted_power = emitted_power(mesh, s);
 
   for (std::size_t i = 0; i < n; ++i) {
@@ -73,7 +86,7 @@ SolverState initial_state(const RadiosityMesh& mesh, FormFactors& form_factors) 
 }
 
 glm::dvec3 emitted_power(const RadiosityMesh& mesh, const SolverState& state) {
-  glm::dvec3 power = state.light_power;
+  glm::dvec3 power = state.light_power + state.sky_power;
   for (const Element& e : mesh.elements) {
     if (!e.covered) power += glm::dvec3(mesh.emission(e)) * static_cast<double>(e.area);
   }
@@ -129,7 +142,9 @@ PowerBalance power_balance(const RadiosityMesh& mesh, const SolverState& state) 
   }
   // Southwell: what was shot and did not arrive escaped (an open scene) or fell on covered
   // elements. Gathering: what leaves the surfaces and does not arrive on any.
-  balance.escaped = (state.shooting ? state.shot_power : leaving + state.light_power) - arrived;
+  // The sky's power is what arrived of it, so none of it escapes.
+  balance.escaped =
+      (state.shooting ? state.shot_power : leaving + state.light_power + state.sky_power) - arrived;
   return balance;
 }
 

@@ -20,9 +20,10 @@ class SouthwellSolver final : public Solver {
         column_(mesh.elements.size()),
         patch_unshot_(mesh.patches.size(), glm::dvec3(0.0)),
         shooting_area_(mesh.patches.size(), 0.0) {
-    state_ = initial_state(mesh, form_factors);
+    state_ = initial_state(mesh, form_factors, params);
     state_.shooting = true;
-    state_.shot_power = state_.light_power;  // the lights were shot in initial_state
+    // The lights, the sky and the sun were shot in initial_state.
+    state_.shot_power = state_.light_power + state_.sky_power;
     for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
       const Element& e = mesh.elements[i];
       patch_unshot_[e.patch] += state_.unshot[i] * static_cast<double>(e.area);

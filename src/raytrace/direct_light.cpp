@@ -4,6 +4,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -53,6 +54,47 @@ void add_punctual_lights(const TraceScene& scene, const ShadingPoint& p,
 // The stratified grid of whitted_direct_light's area-light samples: k × k cells.
 int area_light_grid(int light_samples) {
   return std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(light_samples)))));
+}
+
+// The sky (scene/sky.h) as one more area light, over the upper hemisphere: its exact
+// unoccluded irradiance (in closed form) times the visible share of the sky radiance sampled
+// in a k × k grid of jittered cosine-weighted directions, so that an open point is exact.
+bool sky_lights(const TraceScene& scene, const ShadingPoint& p, double* exact) {
+  if (!scene.sky().has_sky()) return false;
+  *exact = scene.sky().unoccluded_irradiance(p.normal);
+  return *exact > 0.0;
+}
+
+// One cell's direction, drawn from the sampler; false where it brings no sky (below the
+// horizon or under a bent normal), with `radiance` the sky's there.
+bool sky_direction(const TraceScene& scene, const ShadingPoint& p, int a, int b, int k,
+                   Sampler& sampler, glm::vec3* w, float* radiance) {
+  const float u1 = (a + sampler.uniform()) / k;  // named: argument order is unspecified
+  const float u2 = (b + sampler.uniform()) / k;
+  *w = cosine_direction(p.normal, u1, u2);
+  if (glm::dot(*w, p.offset_normal) <= 0.0f) return false;
+  *radiance = scene.sky().radiance(*w);
+  return *radiance > 0.0f;
+}
+
+void add_sky(const TraceScene& scene, const ShadingPoint& p, int light_samples, Sampler& sampler,
+             DirectLight* out) {
+  double exact = 0.0;
+  if (!sky_lights(scene, p, &exact)) return;
+  const int k = area_light_grid(light_samples);
+  const glm::vec3 origin = spawn_origin(p, scene);
+  double weight = 0.0, visible = 0.0;
+  for (int a = 0; a < k; ++a) {
+    for (int b = 0; b < k; ++b) {
+      glm::vec3 w;
+      float l = 0.0f;
+      if (!sky_direction(scene, p, a, b, k, sampler, &w, &l)) continue;
+      weight += l;
+      ++out->shadow_rays;
+      if (!scene.occluded(origin, w, std::numeric_limits<float>::infinity())) visible += l;
+    }
+  }
+  if (weight > 0.0) out->irradiance += glm::vec3(static_cast<float>(exact * visible / weight));
 }
 
 }  // namespace
@@ -128,6 +170,7 @@ DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& p,
     out.irradiance += exact * static_cast<float>(visible / weight);
     out.highlight += e.radiance * highlight * (e.area / static_cast<float>(k * k));
   }
+  add_sky(scene, p, light_samples, sampler, &out);
   return out;
 }
 
@@ -231,6 +274,42 @@ void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* po
       out[i].irradiance += exact[i] * static_cast<float>(visible[i] / weight[i]);
       out[i].highlight += e.radiance * highlight[i] * (e.area / static_cast<float>(k * k));
     }
+  }
+
+  // Step 3: the sky, one packet per cell of its grid, as add_sky() draws and sums it.
+  if (!scene.sky().has_sky()) return;
+  std::array<double, kN> sky_exact;
+  std::array<float, kN> radiance;
+  bool any_sky = false;
+  for (int i = 0; i < count; ++i) {
+    on[i] = active[i] && sky_lights(scene, points[i], &sky_exact[i]);
+    weight[i] = visible[i] = 0.0;
+    any_sky = any_sky || on[i];
+  }
+  if (!any_sky) return;
+  for (int a = 0; a < k; ++a) {
+    for (int b = 0; b < k; ++b) {
+      bool any = false;
+      for (int i = 0; i < count; ++i) {
+        traced[i] = on[i] && sky_direction(scene, points[i], a, b, k, samplers[i], &directions[i],
+                                           &radiance[i]);
+        if (!traced[i]) continue;
+        weight[i] += radiance[i];
+        ++out[i].shadow_rays;
+        t_max[i] = std::numeric_limits<float>::infinity();
+        any = true;
+      }
+      if (!any) continue;
+      scene.occluded_packet(origins.data(), directions.data(), t_max.data(), traced.data(), count,
+                            occluded.data());
+      for (int i = 0; i < count; ++i) {
+        if (traced[i] && !occluded[i]) visible[i] += radiance[i];
+      }
+    }
+  }
+  for (int i = 0; i < count; ++i) {
+    if (on[i] && weight[i] > 0.0)
+      out[i].irradiance += glm::vec3(static_cast<float>(sky_exact[i] * visible[i] / weight[i]));
   }
 }
 

@@ -53,7 +53,9 @@ glm::vec3 triangle_irradiance(const EmitterTriangle& emitter, const glm::vec3& p
 // emissive triangle as an area light: its exact unoccluded irradiance times its visible share,
 // estimated from `light_samples` stratified, jittered points weighted by the unoccluded
 // integrand (so a fully lit or fully shadowed point is exact; only penumbrae are noisy).
-// Lights behind the point cost no ray.
+// Lights behind the point cost no ray. The scene's sky counts as one more area light, its
+// `light_samples` directions cosine-weighted about the normal (its exact unoccluded irradiance
+// times the visible share); its sun is one of the punctual lights.
 DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& point,
                                  const SurfaceResponse& response, int light_samples,
                                  Sampler& sampler);
@@ -72,9 +74,10 @@ void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* po
 // strategy would have had density `b`.
 inline float power_heuristic(float a, float b) { return a * a / (a * a + b * b); }
 
-// The path tracer's next-event estimate of the irradiance: every punctual light, plus one
-// point on one emitter picked by power, that one weighted by the power heuristic against the
-// cosine-weighted bounce that could also have found it (the bounce adds the rest).
+// The path tracer's next-event estimate of the irradiance: every punctual light (the sun
+// too), plus one point on one emitter picked by power, that one weighted by the power
+// heuristic against the cosine-weighted bounce that could also have found it (the bounce adds
+// the rest). The sky is left to the bounces, which sample it by its cosine already.
 glm::vec3 sampled_irradiance(const TraceScene& scene, const ShadingPoint& point, Sampler& sampler,
                              int* shadow_rays);
 

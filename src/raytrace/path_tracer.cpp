@@ -27,8 +27,11 @@ glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& 
   for (int depth = 0; depth < params_.max_depth; ++depth) {
     TraceHit hit;
     if (!scene_.intersect(origin, direction, std::numeric_limits<float>::infinity(), &hit,
-                          depth == 0))
+                          depth == 0)) {
+      // Escaped: the sky, all of it (next-event estimation leaves the sky to the bounces).
+      l += throughput * scene_.sky_radiance(direction);
       break;
+    }
     const Material& material = scene_.material(hit.surface);
     bool front = false;
     const ShadingPoint point = shading_point(hit, direction, &front);

@@ -185,6 +185,15 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
   area_lights_ = group_area_lights(emitters_, emitter_surface);
   punctual_lights_.reserve(scene.lights.size());
   for (const Light& l : scene.lights) punctual_lights_.push_back(make_punctual_light(l));
+  if (scene.sky.sun.on) {
+    // The sun: a directional light whose intensity is its irradiance (W/m² per unit colour).
+    Light sun;
+    sun.name = "sun";
+    sun.type = Light::Type::directional;
+    sun.direction = -scene.sky.sun.direction();
+    sun.intensity = scene.sky.sun.irradiance;
+    punctual_lights_.push_back(make_punctual_light(sun));
+  }
   for (const Light& l : scene.lights) {
     if (l.type == Light::Type::directional) continue;
     const double solid_angle =

@@ -67,8 +67,13 @@ class TraceScene {
   // field has it) instead of the interpolation.
   glm::vec3 field_radiance(const TraceHit& hit, bool constant = false) const;
 
-  // The scene's point, spot and directional lights, their falloff constants worked out.
+  // The scene's point, spot and directional lights, their falloff constants worked out, and
+  // the sun of the scene's sky (scene/sky.h) as one more directional light.
   const std::vector<PunctualLight>& punctual_lights() const { return punctual_lights_; }
+  // The scene's sky: what a ray that escapes sees, and what the direct light samples.
+  const Sky& sky() const { return scene_.sky; }
+  // The sky's radiance arriving from direction w (unit), per colour channel.
+  glm::vec3 sky_radiance(const glm::vec3& w) const { return glm::vec3(scene_.sky.radiance(w)); }
   const std::vector<EmitterTriangle>& emitters() const { return emitters_; }
   // The emitters grouped into planar area lights, for the Whitted tracer's direct light.
   const std::vector<AreaLight>& area_lights() const { return area_lights_; }

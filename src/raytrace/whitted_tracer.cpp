@@ -32,7 +32,7 @@ glm::vec3 WhittedTracer::trace(const glm::vec3& origin, const glm::vec3& directi
   TraceHit hit;
   if (!scene_.intersect(origin, direction, std::numeric_limits<float>::infinity(), &hit,
                         depth == 0)) {
-    return glm::vec3(0.0f);  // nothing out there: radlab scenes have no environment light
+    return scene_.sky_radiance(direction);  // nothing out there but the sky, if any
   }
   return shade(hit, direction, weight, depth, sampler, counts);
 }
@@ -42,7 +42,7 @@ glm::vec3 WhittedTracer::radiance_from_hit(const glm::vec3& origin, const glm::v
                                            RayCounts* counts) const {
   (void)origin;
   ++counts->camera;
-  return hit ? shade(*hit, direction, 1.0f, 0, sampler, counts) : glm::vec3(0.0f);
+  return hit ? shade(*hit, direction, 1.0f, 0, sampler, counts) : scene_.sky_radiance(direction);
 }
 
 void WhittedTracer::radiance_from_hits(const glm::vec3& origin, const glm::vec3* directions,
@@ -75,7 +75,7 @@ void WhittedTracer::radiance_from_hits(const glm::vec3& origin, const glm::vec3*
     ++counts->camera;
     out[i] = found[i] ? shade_point(hits[i], points[i], front[i], directions[i], 1.0f, 0,
                                     samplers[i], counts, lit[i] ? &direct[i] : nullptr)
-                      : glm::vec3(0.0f);
+                      : scene_.sky_radiance(directions[i]);
   }
 }
 

@@ -11,6 +11,7 @@ add_library(radlab_scene
   light_falloff.cpp
   procedural_scenes.cpp
   scene.cpp
+  sky.cpp
   teapot_mesh.cpp
   teapot_patches.cpp
 )

@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include "scene/material.h"
+#include "scene/sky.h"
 
 namespace radlab {
 
@@ -62,6 +63,9 @@ struct Scene {
   std::vector<Surface> surfaces;
   std::vector<Camera> cameras;
   std::vector<Light> lights;
+  // Light from outside: a sky and a sun (scene/sky.h). glTF files carry none; the commands set
+  // it from --sky and --sun (by default a uniform sky when nothing in the scene emits).
+  Sky sky;
 };
 
 Bounds scene_bounds(const Scene& scene);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "radiosity/radiosity_test_scenes.h"
 #include "scene/gltf_loader.h"
 
 namespace radlab {
@@ -51,6 +52,26 @@ TEST_F(ProgressiveSessionTest, PauseStepAndReset) {
   session.reset();
   EXPECT_EQ(session.steps(), 0);
   EXPECT_EQ(session.display_mesh().colors.size(), after_one.size());
+}
+
+// The viewer's Sky and sun panel: the scene's sky changes, and the restarted solve is lit by it.
+TEST(ProgressiveSessionSky, AResetSolvesUnderTheSceneSkyAsItIsNow) {
+  Scene scene;
+  const int grey = testing::add_material(&scene, glm::vec3(0.5f));
+  testing::add_quad(&scene, "floor", grey, {0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0});
+  RadiosityOptions options;
+  options.form_factors = FormFactorMethod::raycast;
+  options.ambient = false;  // B as solved, however far the shots are
+  ProgressiveSession session(scene, options);
+  session.advance(1.0, 10);
+  EXPECT_EQ(session.surface_table()[0].radiosity.x, 0.0);
+  scene.sky.model = SkyModel::uniform;
+  scene.sky.sun = Sun{true, 0.0f, 30.0f, 2.0f};
+  EXPECT_EQ(session.lighting().sky, scene.sky);
+  session.reset();
+  session.advance(1.0, 10);
+  // ρ (π L + E_sun cos 60°) with the default L = 1/π: 0.5 × (1 + 1).
+  EXPECT_NEAR(session.surface_table()[0].radiosity.x, 1.0, 1e-5);
 }
 
 }  // namespace

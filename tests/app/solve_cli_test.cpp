@@ -176,10 +176,11 @@ TEST(SolveCli, StepsAndTimeLimitStopEarly) {
 }
 
 TEST(SolveCli, SceneWithoutEmitterIsBlackAndExitsZero) {
+  // Without the sky that an unlit scene gets by default (tests/app/sky_cli_test.cpp).
   const auto dir = testing::fresh_output_dir();
   const auto report = dir / "r.json";
-  const CommandRun run =
-      run_radlab("solve " RADLAB_TEST_DATA_DIR "/Box.gltf --report " + report.string());
+  const CommandRun run = run_radlab("solve " RADLAB_TEST_DATA_DIR "/Box.gltf --report " +
+                                    report.string() + " --sky none");
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("no emitter"), std::string::npos) << run.output;
   const nlohmann::json r = read_json(report);

@@ -4,7 +4,10 @@
 // irradiance can exceed the largest radiosity in the scene (which holds when Σ_p F(i → p) ≤ 1
 // for every element i), and the largest radiosity is an emitter's, so every element has
 //   B ≤ E + ρ · (H_d + max_emitter_B)
-// per channel (H_d: what the point and spot lights deliver directly, 0 without them). Form
+// per channel (H_d: what the point and spot lights, the sky and the sun deliver directly, 0
+// without them). Under a sky and a sun (scene/sky.h) the brightest source may be the sky
+// itself, or a surface that they light directly, whose B is at most the largest direct
+// irradiance π L_zenith + E_sun: max_emitter_B is then max(max_emitter_B, that). Form
 // factors that blow up near a shooter or on tiny elements break it by whole factors.
 // Also: the near-field stress scenes that the back ends are checked on.
 
@@ -32,8 +35,9 @@ struct PhysicalBound {
   // max over uncovered elements and channels with ρ > 0 of (B − E) / (ρ · (H_d + max B)):
   // the share of the largest physical irradiance that the worst element gets
   double worst_irradiance_ratio = 0.0;
-  std::size_t violations = 0;     // element channels over the bound by more than the slack
-  glm::dvec3 max_emitter_b{0.0};  // the largest B of an uncovered emitting element
+  std::size_t violations = 0;  // element channels over the bound by more than the slack
+  // The largest B of an uncovered emitting element, or the sky and sun's largest irradiance.
+  glm::dvec3 max_emitter_b{0.0};
   std::string describe(const RadiosityMesh& mesh, const SolverState& state) const {
     std::ostringstream out;
     const std::size_t i = worst_element;
@@ -47,15 +51,16 @@ struct PhysicalBound {
 };
 
 // B / bound over every uncovered element and channel, with B the solver's radiosity without
-// the ambient term (SolverState::radiosity).
+// the ambient term (SolverState::radiosity); `sky` the sky and sun the solver shot.
 inline PhysicalBound physical_bound(const RadiosityMesh& mesh, const SolverState& state,
-                                    double slack = 1e-3) {
+                                    double slack = 1e-3, const Sky& sky = {}) {
   PhysicalBound out;
   for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
     const Element& e = mesh.elements[i];
     if (e.covered || mesh.emission(e) == glm::vec3(0.0f)) continue;
     out.max_emitter_b = glm::max(out.max_emitter_b, state.radiosity[i]);
   }
+  out.max_emitter_b = glm::max(out.max_emitter_b, glm::dvec3(sky.max_irradiance()));
   const double scale = std::max({out.max_emitter_b.x, out.max_emitter_b.y, out.max_emitter_b.z});
   for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
     const Element& e = mesh.elements[i];
@@ -86,11 +91,13 @@ inline PhysicalBound physical_bound(const RadiosityMesh& mesh, const SolverState
   return out;
 }
 
-// Checks every uncovered element: B ≤ (E + ρ · (H_d + max_emitter_B)) · (1 + slack). One
+// Checks every uncovered element: B ≤ (E + ρ · (H_d + max_emitter_B)) · (1 + slack), the sky
+// and sun counted as above. One
 // failure for the whole mesh, naming the worst element.
 inline PhysicalBound expect_physical_bound(const RadiosityMesh& mesh, const SolverState& state,
-                                           const std::string& what = "", double slack = 1e-3) {
-  const PhysicalBound b = physical_bound(mesh, state, slack);
+                                           const std::string& what = "", double slack = 1e-3,
+                                           const Sky& sky = {}) {
+  const PhysicalBound b = physical_bound(mesh, state, slack, sky);
   EXPECT_EQ(b.violations, 0u) << what << ": " << b.describe(mesh, state);
   return b;
 }

@@ -51,7 +51,7 @@ PreparedRadiosity prepare_radiosity(const Scene& scene, const RadiosityOptions& 
   }
   bool emits = !out.mesh.lights.empty();
   for (const glm::vec3& e : out.mesh.surface_emission) emits = emits || e != glm::vec3(0.0f);
-  if (!emits) {
+  if (!emits && !scene.sky.lights()) {
     std::fprintf(stderr, "warning: %s: the scene has no emitter; the radiosity is black\n",
                  scene.source.c_str());
   }
@@ -80,11 +80,13 @@ std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const 
 
 std::unique_ptr<Solver> make_configured_solver(const RadiosityMesh& mesh, FormFactors& form_factors,
                                                const RayQueries& rays,
-                                               const RadiosityOptions& options,
-                                               float scene_radius) {
+                                               const RadiosityOptions& options, float scene_radius,
+                                               const Sky& sky) {
   SolverParams params = options.solver;
   params.rays = options.form_factors == FormFactorMethod::analytic ? nullptr : &rays;
   params.scene_radius = scene_radius;
+  params.sky = sky;
+  params.sky_visibility = &rays;
   return make_solver(mesh, form_factors, params);
 }
 
@@ -127,8 +129,8 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
   const std::unique_ptr<GlContext> context = context_for_form_factors(options);
   std::unique_ptr<FormFactors> form_factors =
       make_form_factors(out.mesh, *prepared.rays, options, prepared.scene_radius);
-  std::unique_ptr<Solver> solver = make_configured_solver(out.mesh, *form_factors, *prepared.rays,
-                                                          options, prepared.scene_radius);
+  std::unique_ptr<Solver> solver = make_configured_solver(
+      out.mesh, *form_factors, *prepared.rays, options, prepared.scene_radius, scene.sky);
   if (options.adaptive) {
     // The first solve only has to show where the radiosity varies.
     StopCriteria coarse = options.stop;
@@ -145,7 +147,7 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
     out.mesh = std::move(fine);
     form_factors = make_form_factors(out.mesh, *prepared.rays, options, prepared.scene_radius);
     solver = make_configured_solver(out.mesh, *form_factors, *prepared.rays, options,
-                                    prepared.scene_radius);
+                                    prepared.scene_radius, scene.sky);
   }
   out.run = run_solver(*solver, out.mesh, options.stop, started);
   out.solve_seconds = seconds_since(solve_start);

@@ -39,8 +39,8 @@ struct PreparedRadiosity {
 };
 
 // Meshes within the options' limits: throws Error(scene file) over options.max_elements or,
-// for the full-matrix solvers, over the memory budget; warns when nothing emits (the result is
-// black, which is correct).
+// for the full-matrix solvers, over the memory budget; warns when nothing emits and no sky or
+// sun lights the scene (the result is black, which is correct).
 PreparedRadiosity prepare_radiosity(const Scene& scene, const RadiosityOptions& options);
 
 // The hemicube's own headless context when it needs one and none is current, else null.
@@ -52,10 +52,12 @@ std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const 
                                                const RadiosityOptions& options, float scene_radius);
 
 // The solver the options ask for; hierarchical links cast their visibility rays against
-// `rays` (none with analytic form factors, which see no occlusion).
+// `rays` (none with analytic form factors, which see no occlusion). The scene's `sky` and sun
+// are shot first, their visibility always cast against `rays`.
 std::unique_ptr<Solver> make_configured_solver(const RadiosityMesh& mesh, FormFactors& form_factors,
                                                const RayQueries& rays,
-                                               const RadiosityOptions& options, float scene_radius);
+                                               const RadiosityOptions& options, float scene_radius,
+                                               const Sky& sky = {});
 
 // Adaptive meshing's second mesh: `mesh` with the elements split where `radiosity` varies
 // most, covered elements marked again. Throws Error(scene file) over options.max_elements.

@@ -20,6 +20,14 @@ Scene load_scene_for_command(const std::string& path, std::size_t max_triangles)
   return scene;
 }
 
+std::string apply_sky_options(Scene* scene, const SkyOptions& options, bool quiet) {
+  std::string note;
+  scene->sky = resolve_sky(*scene, options, &note);
+  if (!note.empty() && !quiet)
+    std::printf("note: %s: %s\n", printable(scene->source).c_str(), note.c_str());
+  return note;
+}
+
 Camera choose_camera(const Scene& scene, const CameraOptions& options) {
   Camera camera;
   if (!options.name.empty()) {

@@ -81,7 +81,8 @@ void ProgressiveSession::rebuild_form_factors(const RadiosityOptions& options) {
 
 void ProgressiveSession::reset() {
   ++version_;
-  solver_ = make_configured_solver(*mesh_, *form_factors_, *rays_, options_, scene_radius_);
+  solver_ =
+      make_configured_solver(*mesh_, *form_factors_, *rays_, options_, scene_radius_, scene_.sky);
   solve_seconds_ = 0.0;
   history_.clear();
   record_sample();
@@ -193,6 +194,15 @@ const std::vector<glm::vec3>& ProgressiveSession::gathered_vertex_radiance(int r
   gathered_.rays = rays;
   gathered_.seconds = seconds_since(start);
   return gathered_.colors;
+}
+
+SolverParams ProgressiveSession::lighting() const {
+  SolverParams params;
+  params.scene_radius = scene_radius_;
+  params.sky = scene_.sky;
+  params.sky_rays = options_.solver.sky_rays;
+  params.sky_visibility = rays_.get();
+  return params;
 }
 
 DisplayMesh ProgressiveSession::display_mesh() const {

@@ -47,6 +47,7 @@ class ProgressiveSession {
   int advance(double budget_seconds, int max_steps = 0);
   // One step whatever the pause state (the N key).
   void step_once();
+  // A new solve on the same mesh and form factors, lit by the scene's sky as it is now.
   void reset();
 
   // Applies changed options, redoing only what they invalidate (see solve_invalidation.h);
@@ -84,6 +85,9 @@ class ProgressiveSession {
   const std::vector<glm::vec3>& gathered_vertex_radiance(int rays);
   double gather_seconds() const { return gathered_.seconds; }
   const SolverState& state() const { return solver_->state(); }
+  // What else a solver on this session's mesh needs to be lit as its own is: the scene's sky
+  // and sun, and the rays their visibility is cast against.
+  SolverParams lighting() const;
 
   const Scene& scene() const { return scene_; }
   const RadiosityMesh& mesh() const { return *mesh_; }

@@ -17,7 +17,8 @@ Invalidation invalidation_between(const RadiosityOptions& before, const Radiosit
   if (before.solver.method != after.solver.method ||
       before.solver.overshooting != after.solver.overshooting ||
       before.solver.hierarchical_threshold != after.solver.hierarchical_threshold ||
-      before.solver.link_rays != after.solver.link_rays) {
+      before.solver.link_rays != after.solver.link_rays ||
+      before.solver.sky_rays != after.solver.sky_rays) {
     return Invalidation::restart;
   }
   if (before.ambient != after.ambient) return Invalidation::recolor;

@@ -10,7 +10,7 @@ namespace radlab {
 enum class Invalidation {
   none,          // e.g. the tolerance: the same solution, judged differently
   recolor,       // the ambient term: the same solution, shown differently
-  restart,       // solver method or overshooting: same mesh and form factors, a new solve
+  restart,       // solver method, overshooting, sky rays: same mesh and form factors, a new solve
   form_factors,  // back end, resolution, rays: same mesh, new form factors, a new solve
   remesh,        // patch size, elements per patch: everything anew
 };

@@ -10,13 +10,17 @@
 namespace radlab {
 
 StepComparison::StepComparison(const RadiosityMesh& mesh, FormFactors& form_factors, bool ambient,
-                               std::vector<int> checkpoints)
+                               std::vector<int> checkpoints, const SolverParams& lighting)
     : mesh_(mesh),
       form_factors_(form_factors),
       ambient_(ambient),
-      checkpoints_(std::move(checkpoints)) {
+      checkpoints_(std::move(checkpoints)),
+      lighting_(lighting) {
   assert(std::is_sorted(checkpoints_.begin(), checkpoints_.end()));
-  southwell_ = make_solver(mesh, form_factors, SolverParams{SolverMethod::southwell, false});
+  SolverParams southwell = lighting_;
+  southwell.method = SolverMethod::southwell;
+  southwell.overshooting = false;
+  southwell_ = make_solver(mesh, form_factors, southwell);
 }
 
 StepComparison::~StepComparison() = default;
@@ -37,7 +41,8 @@ bool StepComparison::advance(double budget_seconds) {
     // Southwell first (it is quick), then Gauss–Seidel; a solver that has nothing left to do
     // still gets its remaining snapshots, showing the finished solution.
     const bool first = snapshots_.size() < n;
-    if (!first && !gauss_seidel_) gauss_seidel_ = make_patch_gauss_seidel(mesh_, form_factors_);
+    if (!first && !gauss_seidel_)
+      gauss_seidel_ = make_patch_gauss_seidel(mesh_, form_factors_, lighting_);
     Solver& solver = first ? *southwell_ : *gauss_seidel_;
     const int target = checkpoints_[snapshots_.size() % n];
     if (solver.state().iterations < target && !solver.finished()) solver.step();

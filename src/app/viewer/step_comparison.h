@@ -26,9 +26,10 @@ struct StepSnapshot {
 class StepComparison {
  public:
   // The mesh and form factors must outlive it. `ambient` shows Southwell's pictures with the
-  // ambient term, as the viewer does (gathering has no unshot power to spread).
+  // ambient term, as the viewer does (gathering has no unshot power to spread). `lighting`:
+  // the sky and sun both solvers shoot first (SolverParams::sky and its visibility).
   StepComparison(const RadiosityMesh& mesh, FormFactors& form_factors, bool ambient,
-                 std::vector<int> checkpoints = {1, 2, 24, 100});
+                 std::vector<int> checkpoints = {1, 2, 24, 100}, const SolverParams& lighting = {});
   ~StepComparison();
 
   // Steps for at most `budget_seconds` (one step at least); true once every snapshot is taken.
@@ -47,6 +48,7 @@ class StepComparison {
   FormFactors& form_factors_;
   bool ambient_;
   std::vector<int> checkpoints_;
+  SolverParams lighting_;
   std::unique_ptr<Solver> southwell_;
   std::unique_ptr<Solver> gauss_seidel_;
   std::vector<StepSnapshot> snapshots_;

@@ -51,13 +51,16 @@ struct LoadedScene {
   Scene scene;
   Bounds bounds;
   std::unique_ptr<ProgressiveSession> session;
+  std::string note;  // the sky turned on for an unlit scene: what the panel says about it
 };
 
 std::unique_ptr<LoadedScene> load(const std::string& path, const RadiosityOptions& options,
-                                  std::size_t max_triangles) {
+                                  const SkyOptions& sky, std::size_t max_triangles) {
   auto loaded = std::make_unique<LoadedScene>();
   loaded->path = path;
   loaded->scene = load_scene_for_command(path, max_triangles);
+  const std::string note = apply_sky_options(&loaded->scene, sky);
+  if (!note.empty()) loaded->note = "note: " + note;
   loaded->bounds = scene_bounds(loaded->scene);
   loaded->session = std::make_unique<ProgressiveSession>(loaded->scene, options);
   return loaded;
@@ -128,7 +131,7 @@ int run_view(const ViewOptions& options) {
   Window window(options.width + strip, options.height, "radlab");
   auto gui = std::make_unique<GuiOverlay>(window);
   std::unique_ptr<LoadedScene> current =
-      load(options.scene, options.radiosity, options.max_triangles);
+      load(options.scene, options.radiosity, options.sky, options.max_triangles);
   auto renderer = std::make_unique<Renderer>();
   renderer->set_mesh(current->session->display_mesh());
   ViewerControls controls;
@@ -137,6 +140,8 @@ int run_view(const ViewOptions& options) {
   ui.radiosity = options.radiosity;
   ui.display = options.display;
   ui.open_path = current->path;
+  ui.sky = current->scene.sky;
+  ui.message = current->note;
   ui.comparison_requested = options.step_comparison;
   ui.edges = options.edges == "patches"    ? EdgeOverlay::patches
              : options.edges == "elements" ? EdgeOverlay::elements
@@ -174,14 +179,16 @@ int run_view(const ViewOptions& options) {
     // Step 1: a new scene, dropped or typed. A bad file is reported and the current one stays.
     for (const std::string& path : controls.open_paths) {
       try {
-        std::unique_ptr<LoadedScene> next = load(path, ui.radiosity, options.max_triangles);
+        std::unique_ptr<LoadedScene> next =
+            load(path, ui.radiosity, options.sky, options.max_triangles);
         drop_comparison();
         raytraced.reset();  // it refers to the old scene
         current = std::move(next);
         renderer->set_mesh(current->session->display_mesh());
         controls.orbit = make_orbit_camera(default_camera(current->scene));
         ui.open_path = path;
-        ui.message.clear();
+        ui.sky = current->scene.sky;
+        ui.message = current->note;
         colors_dirty = true;
       } catch (const Error& e) {
         ui.message = "error: " + e.subject() + ": " + e.what();
@@ -204,6 +211,15 @@ int run_view(const ViewOptions& options) {
         ui.message = "error: " + e.subject() + ": " + e.what();
         ui.radiosity = session.options();  // back to what is in effect
       }
+      colors_dirty = true;
+    }
+    // The sky and the sun shoot before the first step: a change of them is a new solve (and
+    // a new ray-traced view, which traces them).
+    if (!(ui.sky == current->scene.sky)) {
+      current->scene.sky = ui.sky;
+      session.reset();
+      drop_comparison();
+      raytraced.reset();
       colors_dirty = true;
     }
     for (const auto& [surface, edit] : ui.edits) {
@@ -238,8 +254,9 @@ int run_view(const ViewOptions& options) {
     }
     if (ui.comparison_requested) {
       drop_comparison();
-      comparison = std::make_unique<StepComparison>(session.mesh(), session.form_factors(),
-                                                    session.options().ambient);
+      comparison = std::make_unique<StepComparison>(
+          session.mesh(), session.form_factors(), session.options().ambient,
+          std::vector<int>{1, 2, 24, 100}, session.lighting());
       ui.comparison_requested = false;
     }
     const auto solve_start = std::chrono::steady_clock::now();

@@ -147,6 +147,33 @@ void solver_panel(ViewerUiState* ui, ViewerControls* controls, const Progressive
   if (ImGui::Button("Run N steps")) controls->steps_requested += ui->steps_to_run;
 }
 
+// The light from outside (scene/sky.h): a change restarts the solve, and the ray-traced view.
+void sky_panel(ViewerUiState* ui) {
+  Sky& sky = ui->sky;
+  int model = static_cast<int>(sky.model);
+  const char* models[] = {"none", "uniform", "overcast (CIE)"};
+  if (ImGui::Combo("sky", &model, models, 3)) sky.model = static_cast<SkyModel>(model);
+  help_marker("a sky at infinity over the upper hemisphere (+Y up), shot before the first step");
+  if (sky.has_sky()) {
+    float radiance = sky.zenith();
+    if (ImGui::DragFloat("zenith radiance", &radiance, 0.002f, 1e-3f, 1e3f, "%.4g",
+                         ImGuiSliderFlags_Logarithmic))
+      sky.zenith_radiance = std::max(radiance, 1e-6f);
+    ImGui::Text("an open floor receives %.3g W/m2",
+                sky.unoccluded_irradiance(glm::vec3(0.0f, 1.0f, 0.0f)));
+    ImGui::SliderInt("sky rays", &ui->radiosity.solver.sky_rays, 1, 256);
+    help_marker("rays an element for the sky's visibility, stratified");
+  }
+  ImGui::Checkbox("sun", &sky.sun.on);
+  if (sky.sun.on) {
+    ImGui::SliderFloat("azimuth", &sky.sun.azimuth_deg, -180.0f, 180.0f, "%.0f deg");
+    help_marker("from +Z (a glTF model's front) towards +X");
+    ImGui::SliderFloat("elevation", &sky.sun.elevation_deg, 0.0f, 90.0f, "%.0f deg");
+    ImGui::DragFloat("irradiance", &sky.sun.irradiance, 0.01f, 0.0f, 1e4f, "%.3g W/m2");
+    sky.sun.irradiance = std::max(sky.sun.irradiance, 0.0f);
+  }
+}
+
 void display_panel(ViewerUiState* ui, ViewerControls* controls, const ProgressiveSession& session) {
   ImGui::SliderFloat("exposure (EV)", &ui->display.exposure_ev, -10.0f, 10.0f, "%.1f");
   int tone = ui->display.tone_map == ToneMap::reinhard ? 1 : 0;
@@ -289,6 +316,9 @@ void draw_viewer_panels(ViewerUiState* ui, ViewerControls* controls,
 
     if (ImGui::CollapsingHeader("Solver", ImGuiTreeNodeFlags_DefaultOpen))
       solver_panel(ui, controls, session);
+    if (ImGui::CollapsingHeader("Sky and sun",
+                                ui->sky.lights() ? ImGuiTreeNodeFlags_DefaultOpen : 0))
+      sky_panel(ui);
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen))
       display_panel(ui, controls, session);
     if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen))

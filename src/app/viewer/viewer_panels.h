@@ -22,6 +22,7 @@ constexpr int kPanelStripWidth = 396;
 // invalidate), display settings directly (they never re-solve).
 struct ViewerUiState {
   RadiosityOptions radiosity;
+  Sky sky;  // the sky and sun panel's; the scene's once the frame loop has applied it
   DisplaySettings display;
   EdgeOverlay edges = EdgeOverlay::none;
   bool false_color = false;  // unshot power instead of radiosity
@@ -49,8 +50,8 @@ struct FrameStats {
   double other_ms = 0.0;  // drawing, panels, input: mean
 };
 
-// The panels for one frame: Solver, Display, Stats (with the live convergence plot), Surfaces
-// and Step comparison. Button presses become requests in `controls`, like keys do. Must be
+// The panels for one frame: Solver, Sky and sun, Display, Stats (with the live convergence plot),
+// Surfaces and Step comparison. Button presses become requests in `controls`, like keys do. Must be
 // called between GuiOverlay::begin_frame() and render().
 void draw_viewer_panels(ViewerUiState* ui, ViewerControls* controls,
                         const ProgressiveSession& session, const FrameStats& stats,
