@@ -151,8 +151,8 @@ class HemicubeFormFactors final : public FormFactors {
   void create_geometry() {
     std::vector<glm::vec3> positions;
     std::vector<std::uint32_t> element_ids, patch_ids;
-    auto corner = [&](const Element& e, int v, std::uint32_t index) {
-      positions.push_back(mesh_.positions[e.vertices[v]]);
+    auto corner = [&](std::uint32_t vertex, const Element& e, std::uint32_t index) {
+      positions.push_back(mesh_.positions[vertex]);
       element_ids.push_back(index + 1);
       patch_ids.push_back(static_cast<std::uint32_t>(e.patch) + 1);
     };
@@ -165,10 +165,12 @@ class HemicubeFormFactors final : public FormFactors {
         const Element& e = mesh_.elements[i];
         if (e.covered || e.area <= 0.0f) continue;  // hidden under other geometry anyway
         if ((mesh_.emission(e) != glm::vec3(0.0f)) != emitters) continue;
-        for (int v : {0, 1, 2}) corner(e, v, i);
-        if (e.vertex_count == 4) {
-          for (int v : {0, 2, 3}) corner(e, v, i);
-        }
+        for_each_polygon(mesh_, e, [&](std::span<const std::uint32_t> v) {
+          for (int c : {0, 1, 2}) corner(v[c], e, i);
+          if (v.size() == 4) {
+            for (int c : {0, 2, 3}) corner(v[c], e, i);
+          }
+        });
       }
     }
     vertex_count_ = static_cast<GLsizei>(positions.size());

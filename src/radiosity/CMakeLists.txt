@@ -2,10 +2,12 @@
 # scene/ray_queries.h, the GPU hemicube plugs in through radiosity/form_factors.h.
 add_library(radlab_radiosity
   adaptive_mesh.cpp
+  element_geometry.cpp
   cluster_tree.cpp
   covered_elements.cpp
   form_factors.cpp
   gathering_solvers.cpp
+  grouped_shading.cpp
   hemicube_column_correction.cpp
   hierarchical_solver.cpp
   link_form_factor.cpp

@@ -31,7 +31,8 @@ std::vector<bool> elements_to_refine(const RadiosityMesh& mesh,
   std::vector<bool> split(mesh.elements.size(), false);
   for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
     const Element& e = mesh.elements[i];
-    if (e.covered || e.area <= params.min_area) continue;
+    // A grouped element is whole input triangles: there is no finer mesh to split it into.
+    if (e.covered || e.area <= params.min_area || e.is_grouped()) continue;
     const double own = luminance(element_radiosity[i]);
     double variation = 0.0;
     for (int v = 0; v < e.vertex_count; ++v)
@@ -45,6 +46,7 @@ std::vector<bool> elements_to_refine(const RadiosityMesh& mesh,
 RadiosityMesh refine_mesh(const RadiosityMesh& mesh, const std::vector<bool>& split) {
   RadiosityMesh out;
   out.positions = mesh.positions;
+  out.grouped_triangles = mesh.grouped_triangles;
   out.surface_reflectance = mesh.surface_reflectance;
   out.surface_emission = mesh.surface_emission;
   out.lights = mesh.lights;

@@ -126,14 +126,21 @@ class TreeBuilder {
         const Element& e = mesh_.elements[n.element];
         n.box_min = glm::vec3(std::numeric_limits<float>::max());
         n.box_max = glm::vec3(std::numeric_limits<float>::lowest());
-        for (int v = 0; v < e.vertex_count; ++v) {
-          n.box_min = glm::min(n.box_min, mesh_.positions[e.vertices[v]]);
-          n.box_max = glm::max(n.box_max, mesh_.positions[e.vertices[v]]);
-        }
+        for_each_polygon(mesh_, e, [&](std::span<const std::uint32_t> vertices) {
+          for (std::uint32_t v : vertices) {
+            n.box_min = glm::min(n.box_min, mesh_.positions[v]);
+            n.box_max = glm::max(n.box_max, mesh_.positions[v]);
+          }
+        });
         n.area = e.area;
         n.cone_axis = e.normal;
         n.cone_cos = 1.0f;
-        n.planar = true;
+        // A grouped element's triangles need not lie in one plane: its cone holds them all.
+        for_each_corner(mesh_, e, [&](std::uint32_t, float area, glm::vec3 normal, glm::vec3) {
+          if (area > 0.0f) n.cone_cos = std::min(n.cone_cos, glm::dot(normal, e.normal));
+        });
+        n.planar = n.cone_cos > 1.0f - 1e-6f;
+        if (n.planar) n.cone_cos = 1.0f;
         n.plane_offset = glm::dot(e.normal, e.center);
         n.leaf_count = 1;
       } else {

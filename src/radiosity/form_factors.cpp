@@ -50,11 +50,9 @@ double analytic(const RadiosityMesh& mesh, const Element& e, const Patch& p,
   for (std::uint32_t m = p.first_element; m < p.first_element + p.element_count; ++m) {
     const Element& member = mesh.elements[m];
     if (member.area <= 0.0f) continue;
-    for (int c = 0; c < member.vertex_count; ++c) {
-      polygon[c] = glm::dvec3(mesh.positions[member.vertices[c]]);
-    }
-    sum +=
-        polygon_factor(e, std::span<const glm::dvec3>(polygon, member.vertex_count), member.normal);
+    for_each_exact_polygon(mesh, member, [&](std::span<const glm::dvec3> corners, glm::dvec3 n) {
+      sum += polygon_factor(e, corners, glm::vec3(n));
+    });
   }
   return sum;
 }
@@ -194,9 +192,7 @@ class RaycastFormFactors final : public AnalyticFormFactors {
   }
 
   glm::vec3 point_in(const Element& m, float u, float v) const {
-    std::array<glm::vec3, 4> c{};
-    for (int k = 0; k < m.vertex_count; ++k) c[k] = mesh_.positions[m.vertices[k]];
-    return point_in_polygon(c, m.vertex_count, u, v);
+    return point_on_element(mesh_, m, u, v);
   }
 
   const Element& member_at(const Patch& p, float u) const {

@@ -113,10 +113,11 @@ void HemicubeColumnCorrection::create_shooters() {
     for (std::uint32_t i = p.first_element; i < p.first_element + p.element_count; ++i) {
       const Element& e = mesh_.elements[i];
       if (p.is_grouped()) {
-        for (int v = 0; v < e.vertex_count; ++v) {
-          radius =
-              std::max(radius, glm::length(glm::dvec3(mesh_.positions[e.vertices[v]]) - s.center));
-        }
+        for_each_polygon(mesh_, e, [&](std::span<const std::uint32_t> vertices) {
+          for (std::uint32_t v : vertices) {
+            radius = std::max(radius, glm::length(glm::dvec3(mesh_.positions[v]) - s.center));
+          }
+        });
       }
       if (e.area <= 0.0f) continue;
       all += e.area;
@@ -161,16 +162,13 @@ double HemicubeColumnCorrection::unoccluded(const Element& e, int patch, bool ne
   }
   const Patch& p = mesh_.patches[patch];
   double sum = 0.0;
-  glm::dvec3 polygon[4];
   for (std::uint32_t m = p.first_element; m < p.first_element + p.element_count; ++m) {
     const Element& member = mesh_.elements[m];
-    if (member.area <= 0.0f || member.vertex_count < 3) continue;
+    if (member.area <= 0.0f) continue;
     if (uncovered_only && member.covered) continue;
-    for (int v = 0; v < member.vertex_count; ++v) {
-      polygon[v] = glm::dvec3(mesh_.positions[member.vertices[v]]);
-    }
-    sum += point_to_polygon_form_factor(
-        x, n, std::span<const glm::dvec3>(polygon, member.vertex_count), glm::dvec3(member.normal));
+    for_each_exact_polygon(mesh_, member, [&](std::span<const glm::dvec3> corners, glm::dvec3 nm) {
+      sum += point_to_polygon_form_factor(x, n, corners, nm);
+    });
   }
   return std::min(sum, 1.0) * (uncovered_only ? s.uncovered_scale : 1.0);
 }

@@ -315,11 +315,18 @@ class HierarchicalSolver final : public Solver {
     for (const Link& l : links_) {
       node_irradiance_[l.receiver] += l.form_factor * node_radiosity_[l.source];
     }
-    // Push: what a node received reaches all its leaves; so does its share of the form
-    // factors, whose sum over a leaf's ancestors and itself is at most 1 for exact factors.
-    // Sampled ones may exceed it by noise, and then what arrives is scaled down, so that no
-    // element ever receives more than the brightest source could give it.
-    // (The factors' sums are pushed down once a link set is made, in finish_links.)
+    // Push: what a node received reaches all its leaves. The form factors' sum over a leaf's
+    // ancestors and itself is at most 1 where occluders block what lies behind them. Without
+    // visibility (no rays) it is not: everything is seen through everything, and the sum is
+    // scaled down to 1 so that energy still balances. With visibility, sampled sums pass 1
+    // only by noise; scaling those down biased the solution dark (3 % on a teapot, whose
+    // links to the floor it stands on are the noisiest), as sums under 1 by noise are never
+    // scaled up. There what arrives is capped at the brightest element's radiosity instead:
+    // with factors summing to at most 1, H = Σ F·B can never exceed it.
+    glm::dvec3 brightest(0.0);
+    for (std::size_t i = 0; i < mesh_.elements.size(); ++i) {
+      if (!mesh_.elements[i].covered) brightest = glm::max(brightest, state_.radiosity[i]);
+    }
     for (std::size_t k = 0; k < tree_.nodes.size(); ++k) {
       const ClusterNode& node = tree_.nodes[k];
       if (node.is_leaf()) continue;
@@ -330,8 +337,11 @@ class HierarchicalSolver final : public Solver {
       if (!node.is_leaf()) continue;
       const std::size_t i = static_cast<std::size_t>(node.element);
       const Element& e = mesh_.elements[i];
-      const double scale = node_form_factor_[k] > 1.0f ? 1.0 / node_form_factor_[k] : 1.0;
-      state_.irradiance[i] = state_.direct_irradiance[i] + glm::dvec3(node_irradiance_[k]) * scale;
+      const glm::dvec3 arrived = glm::dvec3(node_irradiance_[k]);
+      const bool normalise = params_.rays == nullptr && node_form_factor_[k] > 1.0f;
+      state_.irradiance[i] = state_.direct_irradiance[i] +
+                             (normalise ? arrived / static_cast<double>(node_form_factor_[k])
+                                        : glm::min(arrived, brightest));
       state_.unshot[i] = glm::dvec3(mesh_.emission(e)) +
                          glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i] -
                          state_.radiosity[i];

@@ -26,16 +26,7 @@ std::uint32_t LinkFormFactor::leaf_at(const ClusterNode& n, float u) const {
 }
 
 glm::vec3 LinkFormFactor::point_in(const Element& e, float u, float v) const {
-  const auto& p = mesh_.positions;
-  if (e.vertex_count == 4) {
-    const glm::vec3 a = p[e.vertices[0]], b = p[e.vertices[1]], c = p[e.vertices[2]],
-                    d = p[e.vertices[3]];
-    return (1 - u) * (1 - v) * a + u * (1 - v) * b + u * v * c + (1 - u) * v * d;
-  }
-  const bool fold = u + v > 1.0f;
-  const float s = fold ? 1.0f - u : u, t = fold ? 1.0f - v : v;
-  const glm::vec3 a = p[e.vertices[0]];
-  return a + s * (p[e.vertices[1]] - a) + t * (p[e.vertices[2]] - a);
+  return point_on_element(mesh_, e, u, v);
 }
 
 bool LinkFormFactor::visible(const glm::vec3& x, const glm::vec3& nx, const glm::vec3& y,
@@ -49,11 +40,11 @@ bool LinkFormFactor::visible(const glm::vec3& x, const glm::vec3& nx, const glm:
 // Lambert's exact factor from the point x (normal nx) to element e.
 double LinkFormFactor::leaf_factor(const glm::vec3& x, const glm::vec3& nx,
                                    const Element& e) const {
-  glm::dvec3 polygon[4];
-  for (int c = 0; c < e.vertex_count; ++c) polygon[c] = glm::dvec3(mesh_.positions[e.vertices[c]]);
-  return point_to_polygon_form_factor(glm::dvec3(x), glm::dvec3(nx),
-                                      std::span<const glm::dvec3>(polygon, e.vertex_count),
-                                      glm::dvec3(e.normal));
+  double sum = 0.0;
+  for_each_exact_polygon(mesh_, e, [&](std::span<const glm::dvec3> polygon, glm::dvec3 normal) {
+    sum += point_to_polygon_form_factor(glm::dvec3(x), glm::dvec3(nx), polygon, normal);
+  });
+  return sum;
 }
 
 // F(R → S), averaged over R, from `rays` pairs of points: x an element centre of R (by

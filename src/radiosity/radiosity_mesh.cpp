@@ -14,8 +14,6 @@
 namespace radlab {
 namespace {
 
-constexpr float kCreaseCosine = 0.866f;  // cos 30°: sharper edges keep separate vertices
-
 // ---------------------------------------------------------------------------------------------
 // Faces: the input's triangles, with pairs that form planar convex quads merged back.
 
@@ -91,82 +89,18 @@ std::vector<Face> faces_of(const Surface& s) {
   return faces;
 }
 
-// ---------------------------------------------------------------------------------------------
-// Vertex welding: one vertex for coincident points of one surface, unless a crease divides
-// them.
+}  // namespace
+}  // namespace radlab
 
-class VertexWelder {
- public:
-  VertexWelder(std::vector<glm::vec3>* positions, float tolerance)
-      : positions_(positions), tolerance_(tolerance), cell_(tolerance * 4.0f) {}
+#include "radiosity/vertex_welder.h"
 
-  void start_surface() { cells_.clear(); }
-
-  std::uint32_t add(const glm::vec3& p, const glm::vec3& face_normal) {
-    const glm::ivec3 c = cell_of(p);
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dz = -1; dz <= 1; ++dz) {
-          auto it = cells_.find(key(c + glm::ivec3(dx, dy, dz)));
-          if (it == cells_.end()) continue;
-          for (const Entry& e : it->second) {
-            if (glm::length((*positions_)[e.vertex] - p) <= tolerance_ &&
-                glm::dot(e.normal, face_normal) >= kCreaseCosine) {
-              return e.vertex;
-            }
-          }
-        }
-      }
-    }
-    const auto index = static_cast<std::uint32_t>(positions_->size());
-    positions_->push_back(p);
-    cells_[key(c)].push_back(Entry{index, face_normal});
-    return index;
-  }
-
- private:
-  struct Entry {
-    std::uint32_t vertex;
-    glm::vec3 normal;
-  };
-  glm::ivec3 cell_of(const glm::vec3& p) const { return glm::ivec3(glm::floor(p / cell_)); }
-  static std::uint64_t key(const glm::ivec3& c) {
-    const auto h = [](int v) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)); };
-    return h(c.x) * 0x9E3779B97F4A7C15ull ^ h(c.y) * 0xC2B2AE3D27D4EB4Full ^ h(c.z);
-  }
-
-  std::vector<glm::vec3>* positions_;
-  float tolerance_;
-  float cell_;
-  std::unordered_map<std::uint64_t, std::vector<Entry>> cells_;
-};
+namespace radlab {
+namespace {
 
 // ---------------------------------------------------------------------------------------------
 // Subdivision.
 
 void finish_element(const RadiosityMesh& mesh, Element* e) { compute_element_geometry(mesh, e); }
-
-}  // namespace
-
-void compute_element_geometry(const RadiosityMesh& mesh, Element* e) {
-  const auto& p = mesh.positions;
-  if (e->vertex_count == 4) {
-    const glm::vec3 a = p[e->vertices[0]], b = p[e->vertices[1]], c = p[e->vertices[2]],
-                    d = p[e->vertices[3]];
-    const glm::vec3 cross = glm::cross(c - a, d - b);
-    e->area = 0.5f * glm::length(cross);
-    e->normal = unit_or(cross, e->normal);
-    e->center = 0.25f * (a + b + c + d);
-  } else {
-    const glm::vec3 a = p[e->vertices[0]], b = p[e->vertices[1]], c = p[e->vertices[2]];
-    const glm::vec3 cross = glm::cross(b - a, c - a);
-    e->area = 0.5f * glm::length(cross);
-    e->normal = unit_or(cross, e->normal);
-    e->center = (a + b + c) / 3.0f;
-  }
-}
-
-namespace {
 
 // Patches along an edge; clamped far above any count that could be built, so that the element
 // estimate below stays finite for absurd patch sizes.
@@ -185,6 +119,7 @@ struct PendingElement {
   std::array<glm::vec3, 4> patch_corners;
   int patch_corner_count;
   long long patch_key;
+  bool whole_face = false;  // the element is its face, uncut
 };
 
 void subdivide_quad(const Face& f, int nu, int nv, int ku, int kv, VertexWelder* welder,
@@ -301,15 +236,15 @@ void add_face(int surface, std::vector<PendingElement>& pending, RadiosityMesh* 
     }
     patch.center = patch.area > 0.0f ? weighted_center / patch.area : c[0];
     if (patch.is_grouped() && !(patch.area > 0.0f)) {
-      patch.center = mesh->positions[mesh->elements[patch.first_element].vertices[0]];
+      patch.center = mesh->elements[patch.first_element].center;
     }
     for (std::uint32_t i = patch.first_element; i < patch.first_element + patch.element_count;
          ++i) {
-      const Element& e = mesh->elements[i];
-      for (int v = 0; v < e.vertex_count; ++v) {
-        patch.radius =
-            std::max(patch.radius, glm::length(mesh->positions[e.vertices[v]] - patch.center));
-      }
+      for_each_polygon(*mesh, mesh->elements[i], [&](std::span<const std::uint32_t> vertices) {
+        for (std::uint32_t v : vertices) {
+          patch.radius = std::max(patch.radius, glm::length(mesh->positions[v] - patch.center));
+        }
+      });
     }
     mesh->patches.push_back(patch);
   }
@@ -400,6 +335,54 @@ long long group_key(const Face& f, float patch_size) {
   return (((h(cell.x) << 21 | h(cell.y)) << 21 | h(cell.z)) << 5) | bin;
 }
 
+// Within a grouped patch, whole faces smaller than an element gather into elements of about
+// the element size: one per element-sized grid cell of their centroids. The patch's faces all
+// lie in one normal bin, so an element's triangles face within about 55° of each other.
+void group_into_elements(float element_size, std::vector<PendingElement>* group,
+                         RadiosityMesh* mesh) {
+  std::unordered_map<long long, std::vector<std::size_t>> cells;
+  std::vector<long long> order;
+  auto h = [](float c) { return static_cast<long long>(std::clamp(c, -1e6f, 1e6f)) & 0x1fffff; };
+  for (std::size_t i = 0; i < group->size(); ++i) {
+    const PendingElement& pe = (*group)[i];
+    if (!pe.whole_face) continue;
+    const Element& e = pe.element;
+    glm::vec3 centroid(0.0f);
+    for (int v = 0; v < e.vertex_count; ++v) centroid += mesh->positions[e.vertices[v]];
+    const glm::vec3 cell =
+        glm::floor(centroid / (static_cast<float>(e.vertex_count) * element_size));
+    const long long key = (h(cell.x) << 42) | (h(cell.y) << 21) | h(cell.z);
+    auto& members = cells[key];
+    if (members.empty()) order.push_back(key);
+    members.push_back(i);
+  }
+  std::vector<bool> absorbed(group->size(), false);
+  std::vector<PendingElement> grouped;
+  for (long long key : order) {
+    const std::vector<std::size_t>& members = cells[key];
+    if (members.size() < 2) continue;
+    PendingElement pe = (*group)[members.front()];
+    pe.element = Element{};
+    pe.element.vertex_count = 0;
+    pe.element.first_triangle = static_cast<std::uint32_t>(mesh->grouped_triangles.size());
+    for (std::size_t i : members) {
+      const Element& e = (*group)[i].element;
+      mesh->grouped_triangles.emplace_back(e.vertices[0], e.vertices[1], e.vertices[2]);
+      if (e.vertex_count == 4) {
+        mesh->grouped_triangles.emplace_back(e.vertices[0], e.vertices[2], e.vertices[3]);
+      }
+      absorbed[i] = true;
+    }
+    pe.element.triangle_count =
+        static_cast<std::uint32_t>(mesh->grouped_triangles.size()) - pe.element.first_triangle;
+    grouped.push_back(pe);
+  }
+  for (std::size_t i = 0; i < group->size(); ++i) {
+    if (!absorbed[i]) grouped.push_back((*group)[i]);
+  }
+  *group = std::move(grouped);
+}
+
 float effective_patch_size(const Scene& scene, const MeshingParams& params) {
   return params.patch_size > 0.0f ? params.patch_size : default_patch_size(scene);
 }
@@ -457,6 +440,9 @@ RadiosityMesh build_radiosity_mesh(const Scene& scene, const MeshingParams& para
         add_face(static_cast<int>(s), pending, &mesh);
         continue;
       }
+      if (p.ku == 1 && p.kv == 1) {
+        for (PendingElement& pe : pending) pe.whole_face = true;
+      }
       const auto [it, added] =
           group_of_key.try_emplace(group_key(p.face, patch_size), groups.size());
       if (added) groups.emplace_back();
@@ -472,6 +458,7 @@ RadiosityMesh build_radiosity_mesh(const Scene& scene, const MeshingParams& para
       });
       if (!one_face) {
         for (PendingElement& pe : group) pe.patch_corner_count = 0;
+        group_into_elements(patch_size / static_cast<float>(k), &group, &mesh);
       }
       add_face(static_cast<int>(s), group, &mesh);
     }

@@ -2,8 +2,10 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "scene/scene.h"
@@ -34,7 +36,13 @@ struct Element {
   int patch = 0;
   int surface = 0;
   std::array<std::uint32_t, 4> vertices{};  // counter-clockwise; 3 used for triangles
-  int vertex_count = 4;
+  int vertex_count = 4;                     // 3 or 4; 0 for a grouped element
+  // A grouped element: several whole input triangles, smaller than an element, gathered into
+  // one receiver of about the element size. Its triangles are
+  // RadiosityMesh::grouped_triangles[first, first + count); `vertices` is unused.
+  std::uint32_t first_triangle = 0;
+  std::uint32_t triangle_count = 0;
+  bool is_grouped() const { return vertex_count == 0; }
   glm::vec3 center{0.0f};
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
   float area = 0.0f;
@@ -49,7 +57,8 @@ struct Element {
 };
 
 struct RadiosityMesh {
-  std::vector<glm::vec3> positions;  // shared vertices
+  std::vector<glm::vec3> positions;           // shared vertices
+  std::vector<glm::uvec3> grouped_triangles;  // the grouped elements' triangles
   std::vector<Patch> patches;
   std::vector<Element> elements;
   // Per scene surface: diffuse reflectance ρ and emitted exitance E = π × glTF radiance.
@@ -62,8 +71,25 @@ struct RadiosityMesh {
   glm::vec3 emission(const Element& e) const { return surface_emission[e.surface]; }
 };
 
-// Fills in an element's area, normal and centre from its vertices.
+// Fills in an element's area, normal and centre from its vertices. A grouped element's
+// centre is the centroid of its triangle nearest the area-weighted centroid, so that it lies
+// on the surface (a curved group's mean point would lie inside the object).
 void compute_element_geometry(const RadiosityMesh& mesh, Element* element);
+
+// Calls fn(std::span<const std::uint32_t> vertices) once for the element's polygon, or once
+// per triangle of a grouped element: the way to walk any element's geometry.
+template <class Fn>
+void for_each_polygon(const RadiosityMesh& mesh, const Element& e, Fn&& fn) {
+  if (!e.is_grouped()) {
+    fn(std::span<const std::uint32_t>(e.vertices.data(), static_cast<std::size_t>(e.vertex_count)));
+    return;
+  }
+  for (std::uint32_t t = e.first_triangle; t < e.first_triangle + e.triangle_count; ++t) {
+    const glm::uvec3& tri = mesh.grouped_triangles[t];
+    const std::array<std::uint32_t, 3> v{tri.x, tri.y, tri.z};
+    fn(std::span<const std::uint32_t>(v.data(), 3));
+  }
+}
 
 struct MeshingParams {
   float patch_size = 0.0f;  // longest patch edge in scene units; 0: a fifth of the bounds' radius
@@ -81,5 +107,46 @@ double estimate_element_count(const Scene& scene, const MeshingParams& params);
 // quads) stay quads; other triangles are split on a barycentric grid. Vertices are shared
 // within a surface except across creases sharper than 30°.
 RadiosityMesh build_radiosity_mesh(const Scene& scene, const MeshingParams& params);
+
+// Calls fn(std::span<const glm::dvec3> corners, glm::dvec3 normal) for each of the element's
+// polygons (its own, or a grouped element's triangles), in double for the exact formulas.
+template <class Fn>
+void for_each_exact_polygon(const RadiosityMesh& mesh, const Element& e, Fn&& fn) {
+  for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+    glm::dvec3 corners[4];
+    for (std::size_t c = 0; c < v.size(); ++c) corners[c] = glm::dvec3(mesh.positions[v[c]]);
+    glm::dvec3 normal(e.normal);
+    if (e.is_grouped()) {
+      const glm::dvec3 cross = glm::cross(corners[1] - corners[0], corners[2] - corners[0]);
+      const double length = glm::length(cross);
+      if (!(length > 0.0)) return;  // no area: contributes nothing
+      normal = cross / length;
+    }
+    fn(std::span<const glm::dvec3>(corners, v.size()), normal);
+  });
+}
+
+// The point at (u, v) ∈ [0,1)² on the element, uniform in area: bilinear on a quad, folded
+// barycentric on a triangle; a grouped element picks its triangle by area with u first.
+glm::vec3 point_on_element(const RadiosityMesh& mesh, const Element& e, float u, float v);
+
+// Calls fn(vertex, area, normal, centre) for each corner of the element's polygons, with the
+// polygon it is a corner of: the element itself, or a grouped element's triangle. Vertex
+// averages weight by these so that a vertex gets what its own polygons around it see.
+template <class Fn>
+void for_each_corner(const RadiosityMesh& mesh, const Element& e, Fn&& fn) {
+  if (!e.is_grouped()) {
+    for (int v = 0; v < e.vertex_count; ++v) fn(e.vertices[v], e.area, e.normal, e.center);
+    return;
+  }
+  const auto& p = mesh.positions;
+  for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+    const glm::vec3 cross = glm::cross(p[v[1]] - p[v[0]], p[v[2]] - p[v[0]]);
+    const float length = glm::length(cross);
+    const glm::vec3 normal = length > 0.0f ? cross / length : e.normal;
+    const glm::vec3 centre = (p[v[0]] + p[v[1]] + p[v[2]]) / 3.0f;
+    for (std::uint32_t k : v) fn(k, 0.5f * length, normal, centre);
+  });
+}
 
 }  // namespace radlab

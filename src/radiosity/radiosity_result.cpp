@@ -1,11 +1,15 @@
 #include "radiosity/radiosity_result.h"
 
+#include <span>
+
 #include <limits>
 #include <map>
 #include <numbers>
 #include <utility>
 
 #include <glm/geometric.hpp>
+
+#include "radiosity/grouped_shading.h"
 
 namespace radlab {
 
@@ -25,15 +29,16 @@ std::vector<glm::vec3> vertex_radiosity(const RadiosityMesh& mesh,
   const std::size_t n = mesh.positions.size();
   std::vector<glm::dvec3> sum(n, glm::dvec3(0.0)), covered_sum(n, glm::dvec3(0.0));
   std::vector<double> weight(n, 0.0), covered_weight(n, 0.0);
+  bool grouped = false;
   for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
     const Element& e = mesh.elements[i];
-    for (int v = 0; v < e.vertex_count; ++v) {
-      const std::uint32_t k = e.vertices[v];
+    grouped = grouped || e.is_grouped();
+    for_each_corner(mesh, e, [&](std::uint32_t k, float area, glm::vec3, glm::vec3) {
       auto& s = e.covered ? covered_sum[k] : sum[k];
       auto& w = e.covered ? covered_weight[k] : weight[k];
-      s += element_radiosity[i] * static_cast<double>(e.area);
-      w += e.area;
-    }
+      s += element_radiosity[i] * static_cast<double>(area);
+      w += area;
+    });
   }
   std::vector<glm::vec3> result(n, glm::vec3(0.0f));
   for (std::size_t k = 0; k < n; ++k) {
@@ -43,6 +48,9 @@ std::vector<glm::vec3> vertex_radiosity(const RadiosityMesh& mesh,
     else if (covered_weight[k] > 0.0)
       result[k] = glm::vec3(covered_sum[k] / covered_weight[k]);
   }
+  // Inside a grouped element every vertex would get the element's one value: plateaus. They
+  // blend their neighbours' values instead, so that a curved model looks smooth.
+  if (grouped) smooth_grouped_vertices(mesh, element_radiosity, &result);
   // A hanging vertex (adaptive meshing) takes the value the coarse edge it lies on
   // interpolates there, so that shading is continuous across the edge: no T-vertex cracks.
   for (const Element& e : mesh.elements) {
@@ -66,11 +74,19 @@ void add_edges(const RadiosityMesh& mesh, DisplayMesh* d) {
     bool patch_border = false;
   };
   std::map<std::pair<std::uint32_t, std::uint32_t>, Use> edges;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> own;  // a grouped element's edges
   for (const Element& e : mesh.elements) {
-    for (int v = 0; v < e.vertex_count; ++v) {
-      std::uint32_t a = e.vertices[v], b = e.vertices[(v + 1) % e.vertex_count];
-      if (a > b) std::swap(a, b);
-      Use& use = edges[{a, b}];
+    own.clear();
+    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        std::uint32_t a = v[i], b = v[(i + 1) % v.size()];
+        if (a > b) std::swap(a, b);
+        ++own[{a, b}];
+      }
+    });
+    for (const auto& [edge, count] : own) {
+      if (count > 1) continue;  // between two of the element's own triangles: not an edge
+      Use& use = edges[edge];
       if (use.count > 0 && use.patch != e.patch) use.patch_border = true;
       use.patch = e.patch;
       ++use.count;
@@ -85,7 +101,13 @@ void add_edges(const RadiosityMesh& mesh, DisplayMesh* d) {
 
 }  // namespace
 
-void element_triangles(const Element& e, std::vector<glm::uvec3>* triangles) {
+void element_triangles(const RadiosityMesh& mesh, const Element& e,
+                       std::vector<glm::uvec3>* triangles) {
+  if (e.is_grouped()) {
+    triangles->insert(triangles->end(), mesh.grouped_triangles.begin() + e.first_triangle,
+                      mesh.grouped_triangles.begin() + e.first_triangle + e.triangle_count);
+    return;
+  }
   std::uint32_t outline[8];
   int n = 0, first_hanging = -1;
   for (int v = 0; v < e.vertex_count; ++v) {
@@ -123,14 +145,16 @@ DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
   d.positions = mesh.positions;
   d.normals.assign(mesh.positions.size(), glm::vec3(0.0f));
   for (const Element& e : mesh.elements) {
-    for (int v = 0; v < e.vertex_count; ++v) d.normals[e.vertices[v]] += e.normal * e.area;
+    for_each_corner(mesh, e, [&](std::uint32_t k, float area, glm::vec3 normal, glm::vec3) {
+      d.normals[k] += normal * area;
+    });
   }
   // Covered elements first, recessed: they still fill the floor to the edge of a box standing
   // on it, but lose every depth tie with what covers them (no speckle under a coplanar light).
   for (bool covered : {true, false}) {
     for (const Element& e : mesh.elements) {
       if (e.covered != covered) continue;
-      element_triangles(e, &d.triangles);
+      element_triangles(mesh, e, &d.triangles);
     }
     if (covered) d.recessed_triangles = d.triangles.size();
   }
@@ -164,10 +188,11 @@ std::vector<BakedSurface> baked_surfaces(const Scene& scene, const RadiosityMesh
   // Vertices are never shared between surfaces, so one map serves them all.
   for (const Element& e : mesh.elements) {
     BakedSurface& b = baked[e.surface];
-    const unsigned v0 = vertex(b, e.vertices[0]), v1 = vertex(b, e.vertices[1]),
-                   v2 = vertex(b, e.vertices[2]);
-    b.triangles.emplace_back(v0, v1, v2);
-    if (e.vertex_count == 4) b.triangles.emplace_back(v0, v2, vertex(b, e.vertices[3]));
+    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+      const unsigned v0 = vertex(b, v[0]), v1 = vertex(b, v[1]), v2 = vertex(b, v[2]);
+      b.triangles.emplace_back(v0, v1, v2);
+      if (v.size() == 4) b.triangles.emplace_back(v0, v2, vertex(b, v[3]));
+    });
   }
   return baked;
 }

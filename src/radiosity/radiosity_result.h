@@ -30,7 +30,9 @@ std::vector<glm::vec3> vertex_radiance(const RadiosityMesh& mesh,
 // An element's triangles, appended. With hanging vertices on its edges (adaptive meshing), a
 // fan over its whole outline, so that every sub-edge of its finer neighbours is an edge here
 // too: no T-junction for the rasteriser (or the ray tracer's field) to crack.
-void element_triangles(const Element& element, std::vector<glm::uvec3>* triangles);
+// A grouped element's triangles are its own.
+void element_triangles(const RadiosityMesh& mesh, const Element& element,
+                       std::vector<glm::uvec3>* triangles);
 
 // The mesh for the renderer: per-vertex radiance B/π, Gouraud-interpolated.
 DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,

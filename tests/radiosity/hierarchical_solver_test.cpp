@@ -52,14 +52,13 @@ TEST(ClusterTree, HoldsEveryUncoveredElementOnceWithParentsFirst) {
 }
 
 // Surface means against Southwell's on the same mesh (patches at 0.12, where Southwell's
-// patch-to-element factors resolve the curved teapot better than at the default size). The
-// issue asks for 2 %; this coarse teapot still differs by up to 3 % on the teapot and the
-// ceiling (on assets/teapot_box.glb at a fine threshold the two agree to 0.1 % on the
-// ceiling), hence 3.5 % here until the rest is understood.
+// patch-to-element factors resolve the curved teapot better than at the default size), within
+// the 2 % the issue asks. At the default threshold (2e-5) the ceiling, lit only by what the
+// room reflects over coarse links, is up to 2.5 % darker; at 1e-5 the two agree within 2 %.
 TEST(Hierarchical, AgreesWithSouthwellOnTheTeapotBox) {
   const Scene scene = make_teapot_box(4);
   const auto hierarchical = solve_scene(scene, {0.12f, 2}, SolverMethod::hierarchical,
-                                        Backend::raycast, 1e-4, false, 0, kDefaultThreshold);
+                                        Backend::raycast, 1e-4, false, 0, 1e-5);  // see above
   const auto southwell =
       solve_scene(scene, {0.12f, 2}, SolverMethod::southwell, Backend::raycast, 1e-4);
   ASSERT_TRUE(hierarchical.run.converged);
@@ -71,7 +70,7 @@ TEST(Hierarchical, AgreesWithSouthwellOnTheTeapotBox) {
     for (int c = 0; c < 3; ++c) {
       const double reference = southwell.surfaces[k].radiosity[c];
       if (reference < 1e-3) continue;  // a channel a surface does not reflect
-      EXPECT_NEAR(hierarchical.surfaces[k].radiosity[c] / reference, 1.0, 0.035)
+      EXPECT_NEAR(hierarchical.surfaces[k].radiosity[c] / reference, 1.0, 0.02)
           << southwell.surfaces[k].name << " channel " << c;
     }
   }

@@ -22,7 +22,7 @@ DiffuseField radiosity_field(const RadiosityMesh& mesh,
   field.positions = mesh.positions;
   field.vertex_radiance = vertex_radiance(mesh, element_radiosity);
   for (const Element& e : mesh.elements) {
-    element_triangles(e, &field.triangles);
+    element_triangles(mesh, e, &field.triangles);
     field.triangle_surface.resize(field.triangles.size(), e.surface);
     const glm::vec3 radiance =  // exitance → radiance
         glm::vec3(element_radiosity[&e - mesh.elements.data()]) * std::numbers::inv_pi_v<float>;
@@ -75,13 +75,12 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   std::vector<int> surface(n, -1);
   for (const Element& e : mesh.elements) {
     if (e.covered) continue;
-    for (int v = 0; v < e.vertex_count; ++v) {
-      const std::uint32_t i = e.vertices[v];
-      normal[i] += e.area * e.normal;
-      centre[i] += e.area * e.center;
-      weight[i] += e.area;
+    for_each_corner(mesh, e, [&](std::uint32_t i, float area, glm::vec3 n, glm::vec3 c) {
+      normal[i] += area * n;
+      centre[i] += area * c;
+      weight[i] += area;
       surface[i] = e.surface;
-    }
+    });
   }
   std::vector<GatherPoint> points;
   std::vector<std::uint32_t> vertex_of_point;

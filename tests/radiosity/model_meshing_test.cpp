@@ -1,0 +1,119 @@
+// Meshing that follows the model: small triangles are never cut, and gather into patches and
+// elements of about the patch and element sizes, so counts follow the scene's area.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include "radiosity/radiosity_mesh.h"
+#include "radiosity/radiosity_result.h"
+#include "scene/procedural_scenes.h"
+
+namespace radlab {
+namespace {
+
+int surface_named(const Scene& scene, const std::string& name) {
+  for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
+    if (scene.surfaces[s].name == name) return static_cast<int>(s);
+  }
+  ADD_FAILURE() << "no surface " << name;
+  return 0;
+}
+
+struct Counts {
+  std::size_t patches = 0, elements = 0, grouped = 0;
+};
+
+Counts counts_on(const RadiosityMesh& mesh, int surface) {
+  Counts c;
+  for (const Patch& p : mesh.patches) c.patches += p.surface == surface;
+  for (const Element& e : mesh.elements) {
+    c.elements += e.surface == surface;
+    c.grouped += e.surface == surface && e.is_grouped();
+  }
+  return c;
+}
+
+TEST(ModelMeshing, CountsFollowTheAreaNotTheTriangles) {
+  const Scene coarse = make_sphere_box(16), fine = make_sphere_box(96);
+  const int sc = surface_named(coarse, "sphere"), sf = surface_named(fine, "sphere");
+  ASSERT_GT(fine.surfaces[sf].triangles.size(), 30 * coarse.surfaces[sc].triangles.size());
+  const Counts c = counts_on(build_radiosity_mesh(coarse, {}), sc);
+  const Counts f = counts_on(build_radiosity_mesh(fine, {}), sf);
+  EXPECT_GT(f.grouped, 0u);
+  // 36 × the triangles; patches and elements about as many as before.
+  EXPECT_LE(f.patches, 2 * c.patches);
+  EXPECT_LE(f.elements, 2 * c.elements);
+  EXPECT_LT(f.elements, fine.surfaces[sf].triangles.size() / 10);
+}
+
+TEST(ModelMeshing, EveryTriangleBelongsToExactlyOneElement) {
+  const Scene scene = make_sphere_box(64);
+  const int sphere = surface_named(scene, "sphere");
+  const RadiosityMesh mesh = build_radiosity_mesh(scene, {});
+  std::vector<glm::uvec3> triangles;
+  double area = 0.0;
+  for (const Element& e : mesh.elements) {
+    if (e.surface != sphere) continue;
+    element_triangles(mesh, e, &triangles);
+    area += e.area;
+  }
+  // Small triangles are never cut: the display draws the model's own triangles, once each.
+  EXPECT_EQ(triangles.size(), scene.surfaces[sphere].triangles.size());
+  EXPECT_NEAR(area / surface_area(scene.surfaces[sphere]), 1.0, 1e-5);
+}
+
+TEST(ModelMeshing, GroupedElementsAreAboutTheElementSize) {
+  const Scene scene = make_sphere_box(96);
+  const MeshingParams params{0.2f, 2};
+  const RadiosityMesh mesh = build_radiosity_mesh(scene, params);
+  const float element_size = params.patch_size / params.elements_per_patch;
+  std::size_t grouped = 0;
+  for (const Element& e : mesh.elements) {
+    if (!e.is_grouped()) continue;
+    ++grouped;
+    // Its triangles' centroids share one element-sized cell; the triangles reach a little out.
+    float reach = 0.0f;
+    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+      for (std::uint32_t k : v) reach = std::max(reach, glm::length(mesh.positions[k] - e.center));
+    });
+    EXPECT_LE(reach, 2.0f * element_size);
+    EXPECT_GT(e.area, 0.0f);
+    EXPECT_NEAR(glm::length(e.normal), 1.0f, 1e-5f);
+  }
+  EXPECT_GT(grouped, 0u);
+}
+
+// Gouraud values at the model's vertices: constant element values give that constant at every
+// vertex, and a linear field is reproduced far better than by plateaus.
+TEST(ModelMeshing, GroupedSurfacesShadeSmoothly) {
+  const Scene scene = make_sphere_box(96);
+  const int sphere = surface_named(scene, "sphere");
+  const RadiosityMesh mesh = build_radiosity_mesh(scene, {0.2f, 2});
+  std::vector<glm::dvec3> constant(mesh.elements.size(), glm::dvec3(0.7));
+  for (const glm::vec3& v : vertex_radiosity(mesh, constant)) {
+    EXPECT_NEAR(v.x, 0.7f, 1e-5f);
+  }
+  // B = height above the floor, element by element; its slope is 1 per metre.
+  std::vector<glm::dvec3> linear(mesh.elements.size());
+  for (std::size_t i = 0; i < linear.size(); ++i) linear[i] = glm::dvec3(mesh.elements[i].center.y);
+  const std::vector<glm::vec3> shown = vertex_radiosity(mesh, linear);
+  double worst = 0.0, plateau = 0.0;
+  for (const Element& e : mesh.elements) {
+    if (e.surface != sphere || !e.is_grouped()) continue;
+    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+      for (std::uint32_t k : v) {
+        worst = std::max(worst, std::abs(double(shown[k].x) - mesh.positions[k].y));
+        plateau = std::max(plateau, std::abs(double(e.center.y) - mesh.positions[k].y));
+      }
+    });
+  }
+  EXPECT_GT(plateau, 0.0);
+  EXPECT_LT(worst, 0.5 * plateau);
+}
+
+}  // namespace
+}  // namespace radlab
