@@ -42,6 +42,28 @@ find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
+# Draco and meshoptimizer decode compressed glTF geometry (KHR_draco_mesh_compression,
+# EXT_meshopt_compression).
+find_package(draco CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
+# Debian's static libdraco also holds its transcoder's glTF and mesh-file code, with a tinygltf
+# and an stb_image of its own compiled in. Linked as it is, the linker pulls those members in to
+# satisfy libtinygltf.so's references to stb, and then they stand in for the real tinygltf (of
+# another version: the loader crashes). radlab links a copy of the archive without them, so that
+# a member it did need would fail the link loudly instead.
+get_target_property(RADLAB_DRACO_ARCHIVE draco::draco_static LOCATION)
+set(RADLAB_DRACO_CODEC ${CMAKE_BINARY_DIR}/draco/libdraco_codec.a)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/draco)
+file(COPY_FILE ${RADLAB_DRACO_ARCHIVE} ${RADLAB_DRACO_CODEC})
+execute_process(COMMAND ${CMAKE_AR} d ${RADLAB_DRACO_CODEC} tiny_gltf_utils.cc.o gltf_decoder.cc.o
+                        gltf_encoder.cc.o gltf_utils.cc.o mesh_io.cc.o scene_io.cc.o
+                OUTPUT_QUIET ERROR_QUIET)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RADLAB_DRACO_ARCHIVE})
+get_target_property(RADLAB_DRACO_INCLUDES draco::draco_static INTERFACE_INCLUDE_DIRECTORIES)
+add_library(radlab_draco_codec STATIC IMPORTED)
+set_target_properties(radlab_draco_codec PROPERTIES IMPORTED_LOCATION ${RADLAB_DRACO_CODEC}
+                      INTERFACE_INCLUDE_DIRECTORIES "${RADLAB_DRACO_INCLUDES}")
 find_package(glfw3 3.3 REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)

@@ -4,7 +4,7 @@
 #                     (with no display: render it headless to a PNG and say where)
 #   ./setup.sh test   the same set-up, then the whole test suite through CTest: the Release
 #                     build, then again under AddressSanitizer + UndefinedBehaviorSanitizer,
-#                     then 60 s of fuzzing the scene loader (.ci/fuzz.sh)
+#                     then 60 s of fuzzing the scene loaders (.ci/fuzz.sh)
 # Extra arguments after `view` go to `radlab view`.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -14,6 +14,7 @@ packages=(
   cmake ninja-build g++ pkg-config python3-glad
   libglfw3-dev libosmesa6-dev libglm-dev libembree-dev libtinygltf-dev libimgui-dev
   libgtest-dev nlohmann-json3-dev libstb-dev libcli11-dev libopenexr-dev libeigen3-dev libtbb-dev
+  libtinyobjloader-dev libdraco-dev libmeshoptimizer-dev
   xvfb xauth libgl1-mesa-dri
   clang libclang-rt-14-dev
   gnuplot-nox
@@ -61,8 +62,8 @@ case "$command" in
     cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRADLAB_SANITIZE=ON
     cmake --build build-sanitize -j "$(nproc)"
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
-    # The scene loader under libFuzzer (clang; ASan + UBSan) for a bounded time, seeded with the
-    # bad-input corpus; any crash fails.
+    # The scene loaders under libFuzzer (clang; ASan + UBSan) for a bounded time, 60 s in all
+    # (glTF 40 s, OBJ 20 s), seeded with the bad-input corpus; any crash fails.
     .ci/fuzz.sh 60
     ;;
   *)

@@ -32,13 +32,30 @@ target_link_libraries(core_test PRIVATE radlab_core)
 
 radlab_test(scene_test scene
   scene/camera_test.cpp
+  scene/compressed_gltf.cpp
+  scene/corpus_load_test.cpp
   scene/gltf_builder.cpp
+  scene/gltf_compression_test.cpp
   scene/gltf_loader_test.cpp
   scene/gltf_rejection_test.cpp
+  scene/obj_loader_test.cpp
+  scene/obj_rejection_test.cpp
   scene/procedural_scenes_test.cpp
-target_link_libraries(scene_test PRIVATE radlab_scene nlohmann_json::nlohmann_json)
   scene/scene_assets_test.cpp
   scene/sky_test.cpp)
+# Draco's and meshoptimizer's encoders make the compressed test files.
+target_link_libraries(scene_test PRIVATE radlab_scene nlohmann_json::nlohmann_json
+                                         radlab_draco_codec meshoptimizer::meshoptimizer)
+target_compile_definitions(scene_test
+                           PRIVATE RADLAB_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+# The compressed-glTF corpus's generator (corpus/make_compressed_corpus.cpp), built on demand.
+add_executable(make_compressed_corpus EXCLUDE_FROM_ALL corpus/make_compressed_corpus.cpp
+               scene/compressed_gltf.cpp scene/gltf_builder.cpp)
+target_include_directories(make_compressed_corpus PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(make_compressed_corpus PRIVATE ${RADLAB_TEST_DEFINITIONS}
+                           RADLAB_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+target_link_libraries(make_compressed_corpus PRIVATE radlab_scene GTest::gtest
+                      nlohmann_json::nlohmann_json radlab_draco_codec meshoptimizer::meshoptimizer)
 
 radlab_test(gl_test gl
   gl/headless_render_test.cpp
@@ -80,6 +97,7 @@ radlab_test(radiosity_test radiosity
   radiosity/analytic_solutions_test.cpp
   radiosity/covered_elements_test.cpp
   radiosity/hierarchical_solver_test.cpp
+  radiosity/obj_scene_solve_test.cpp
   radiosity/patch_gauss_seidel_test.cpp
   radiosity/physical_bound_test.cpp
   radiosity/polygon_form_factor_test.cpp

@@ -1,20 +1,32 @@
 # scene: the GL-free scene model (world-space triangles, materials, cameras, lights) and the
-# glTF loader. tinygltf is confined to the gltf_*.cpp files of this folder.
+# scene loaders: glTF (tinygltf is confined to the gltf_*.cpp files of this folder, Draco and
+# meshoptimizer to gltf_draco.cpp and gltf_meshopt.cpp) and Wavefront OBJ (tinyobjloader is
+# confined to obj_loader.cpp).
 add_library(radlab_scene
   albedo_mesh.cpp
   camera.cpp
   gltf_accessors.cpp
+  gltf_draco.cpp
   gltf_loader.cpp
   gltf_materials.cpp
+  gltf_meshopt.cpp
   gltf_preflight.cpp
+  gltf_tinygltf_compat.cpp
   gltf_writer.cpp
   light_falloff.cpp
+  obj_geometry.cpp
+  obj_loader.cpp
+  obj_materials.cpp
+  obj_orientation.cpp
+  obj_text_checks.cpp
   procedural_scenes.cpp
   scene.cpp
+  scene_loader.cpp
   sky.cpp
   teapot_mesh.cpp
   teapot_patches.cpp
 )
 target_link_libraries(radlab_scene
   PUBLIC radlab_core
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+  PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
+          meshoptimizer::meshoptimizer radlab_draco_codec)  # see radlab_draco_codec in ../..

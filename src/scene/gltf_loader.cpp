@@ -12,6 +12,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "scene/gltf_compression.h"
 #include "scene/gltf_preflight.h"
 #include "scene/gltf_reader.h"
 
@@ -464,8 +465,11 @@ void make_names_unique(std::vector<Surface>* surfaces) {
 // Parses checked bytes and walks the node hierarchy into the scene.
 Scene build_scene(const std::string& path, const GltfFileBytes& file,
                   std::vector<std::string>* warnings, const GltfLoadLimits& limits) {
-  const tinygltf::Model model = parse_model(path, file, limits, warnings);
+  const std::optional<GltfFileBytes> patched = prepared_for_tinygltf(file);
+  tinygltf::Model model = parse_model(path, patched ? *patched : file, limits, warnings);
   const GltfReader reader{model, path, warnings, limits};
+  decode_meshopt_views(reader, &model);
+  decode_draco_primitives(reader, &model);
 
   SceneBuilder builder{reader, {}, -1, {}};
   builder.scene.source = path;

@@ -4,15 +4,13 @@
 #include <string>
 #include <vector>
 
+#include "scene/load_limits.h"
 #include "scene/scene.h"
 
 namespace radlab {
 
-// Limits that keep a hostile file from eating the machine.
-struct GltfLoadLimits {
-  std::size_t max_file_bytes = std::size_t{1} << 30;  // the .gltf/.glb and each external buffer
-  std::size_t max_triangles = 20'000'000;
-};
+// The .gltf/.glb file and each external buffer count against max_file_bytes.
+using GltfLoadLimits = LoadLimits;
 
 // Loads a .gltf (embedded or external buffers) or .glb file into world-space surfaces.
 // Throws Error naming the file on anything malformed; appends one line per oddity that

@@ -302,8 +302,8 @@ def build():
     case("external_ok.bin", bytes(d.blob))
 
     # Extensions.
-    broken(lambda j: j.update(extensionsRequired=["KHR_draco_mesh_compression"],
-                              extensionsUsed=["KHR_draco_mesh_compression"]),
+    broken(lambda j: j.update(extensionsRequired=["KHR_materials_pbrSpecularGlossiness"],
+                              extensionsUsed=["KHR_materials_pbrSpecularGlossiness"]),
            "required_extension_unsupported.gltf")
     broken(lambda j: j.update(extensionsRequired=[7]), "required_extension_not_a_string.gltf")
     broken(lambda j: j.update(extensionsUsed=["EXT_unknown_optional"]), "used_extension_unknown.gltf")

@@ -1,7 +1,14 @@
-# The libFuzzer target for the scene loader (RADLAB_FUZZ=ON; see .ci/fuzz.sh).
+# The libFuzzer targets for the scene loaders (RADLAB_FUZZ=ON; see .ci/fuzz.sh): glTF first.
 add_executable(gltf_loader_fuzzer gltf_loader_fuzzer.cpp tinygltf_instrumented.cpp)
 target_link_libraries(gltf_loader_fuzzer PRIVATE radlab_scene TinyGLTF::TinyGLTF
                                                  nlohmann_json::nlohmann_json)
 target_compile_definitions(gltf_loader_fuzzer
                            PRIVATE RADLAB_FUZZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/tests/corpus")
 target_link_options(gltf_loader_fuzzer PRIVATE -fsanitize=fuzzer)
+
+# The libFuzzer target for the OBJ + MTL loader.
+add_executable(obj_loader_fuzzer obj_loader_fuzzer.cpp tinyobjloader_instrumented.cpp)
+target_link_libraries(obj_loader_fuzzer PRIVATE radlab_scene tinyobjloader::tinyobjloader)
+target_compile_definitions(obj_loader_fuzzer
+                           PRIVATE RADLAB_FUZZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/tests/corpus")
+target_link_options(obj_loader_fuzzer PRIVATE -fsanitize=fuzzer)

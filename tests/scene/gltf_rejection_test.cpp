@@ -221,10 +221,10 @@ const Breakage kBreakages[] = {
      "not finite"},
     {"UnsupportedRequiredExtension",
      [](GltfBuilder* b) {
-       b->doc["extensionsUsed"] = {"KHR_draco_mesh_compression"};
-       b->doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+       b->doc["extensionsUsed"] = {"KHR_materials_pbrSpecularGlossiness"};
+       b->doc["extensionsRequired"] = {"KHR_materials_pbrSpecularGlossiness"};
      },
-     "unsupported required extension KHR_draco_mesh_compression"},
+     "unsupported required extension KHR_materials_pbrSpecularGlossiness"},
     {"NodeCycle",
      [](GltfBuilder* b) {
        b->doc["nodes"][0]["children"] = json::array({1});

@@ -6,15 +6,15 @@
 
 #include "core/error.h"
 #include "scene/camera.h"
-#include "scene/gltf_loader.h"
+#include "scene/scene_loader.h"
 
 namespace radlab {
 
 Scene load_scene_for_command(const std::string& path, std::size_t max_triangles) {
   std::vector<std::string> warnings;
-  GltfLoadLimits limits;
+  LoadLimits limits;
   limits.max_triangles = max_triangles;
-  Scene scene = load_gltf(path, &warnings, limits);
+  Scene scene = load_scene(path, &warnings, limits);
   for (const std::string& w : warnings)
     std::fprintf(stderr, "warning: %s: %s\n", printable(path).c_str(), printable(w).c_str());
   return scene;
