@@ -378,12 +378,12 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
   // `radlab SCENE` is `radlab view SCENE`.
   ViewOptions view;
   CommonStrings view_strings;
-  app.add_option("scene", view.scene, "Scene (.gltf or .glb) for the viewer");
+  app.add_option("scene", view.scene, "Scene (.gltf, .glb or .obj) for the viewer");
 
   CLI::App* view_cmd = app.add_subcommand("view", "Interactive viewer (the default command)");
   ViewOptions view_sub;
   CommonStrings view_sub_strings;
-  view_cmd->add_option("scene", view_sub.scene, "Scene (.gltf or .glb)");
+  view_cmd->add_option("scene", view_sub.scene, "Scene (.gltf, .glb or .obj)");
   add_common(view_cmd, &view_sub_strings, &view_sub.camera, true);
   view_cmd->add_option("--frames", view_sub.frames, "Quit after this many frames (for tests)")
       ->check(CLI::NonNegativeNumber);
@@ -412,7 +412,7 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
   RenderOptions render;
   CommonStrings render_strings;
   std::string mode;
-  render_cmd->add_option("scene", render.scene, "Scene (.gltf or .glb)");
+  render_cmd->add_option("scene", render.scene, "Scene (.gltf, .glb or .obj)");
   render_cmd->add_option("-o,--output", render.output, "Output image: .png, .exr or .pfm")
       ->required();
   add_common(render_cmd, &render_strings, &render.camera, true);
@@ -437,7 +437,7 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
   CLI::App* solve_cmd = app.add_subcommand("solve", "Headless radiosity solve with a JSON report");
   SolveOptions solve;
   RadiosityStrings solve_radiosity;
-  solve_cmd->add_option("scene", solve.scene, "Scene (.gltf or .glb)");
+  solve_cmd->add_option("scene", solve.scene, "Scene (.gltf, .glb or .obj)");
   solve_cmd->add_option("--report", solve.report, "Write the JSON report here")->required();
   solve_cmd->add_option("--export", solve.export_path,
                         "Write the meshed scene with baked per-vertex radiance (COLOR_0) as .glb "
