@@ -96,6 +96,7 @@ radlab_test(radiosity_test radiosity
   radiosity/adaptive_mesh_test.cpp
   radiosity/analytic_solutions_test.cpp
   radiosity/covered_elements_test.cpp
+  radiosity/gather_filter_test.cpp
   radiosity/hierarchical_solver_test.cpp
   radiosity/obj_scene_solve_test.cpp
   radiosity/patch_gauss_seidel_test.cpp
@@ -103,6 +104,7 @@ radlab_test(radiosity_test radiosity
   radiosity/polygon_form_factor_test.cpp
   radiosity/punctual_lights_test.cpp
   radiosity/radiosity_mesh_test.cpp
+  radiosity/model_meshing_test.cpp
   radiosity/raycast_form_factors_test.cpp
   radiosity/sky_light_test.cpp)
 target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)

@@ -29,6 +29,7 @@ add_library(radlab_app_lib
   bench/bench_runs.cpp
   bench/bench_scale.cpp
   bench/bench_skips.cpp
+  bench/bench_time_limit.cpp
   bench/bench_trace_speed.cpp
 )
 target_link_libraries(radlab_app_lib

@@ -106,6 +106,7 @@ struct RadiosityStrings {
   bool adaptive = false;
   std::optional<float> adaptive_threshold;
   std::optional<int> vertex_gather;
+  std::string gather_filter;
   std::optional<long long> max_elements;
   std::optional<double> max_matrix_gib;
   std::optional<double> hierarchical_threshold;
@@ -149,6 +150,9 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
                   "Vertex values by final gathering, N rays a vertex, with exact direct light, "
                   "instead of averaging the elements (render, solve --export, view once converged; "
                   "default 0: off)");
+  app->add_option("--gather-filter", s->gather_filter,
+                  "on (default) or off: filter the vertex gather's indirect noise across "
+                  "neighbouring vertices of a surface (against blotches on flat walls)");
   app->add_option("--max-elements", s->max_elements,
                   "Refuse to mesh into more than N elements (default 4000000)");
   app->add_option(
@@ -266,6 +270,9 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     if (*s.vertex_gather < 0 || *s.vertex_gather > 65536)
       return "--vertex-gather must be between 0 and 65536";
     o->vertex_gather_rays = *s.vertex_gather;
+  }
+  if (!s.gather_filter.empty() && !parse_on_off(s.gather_filter, &o->vertex_gather_filter)) {
+    return "--gather-filter must be on or off";
   }
   // Jacobi and Gauss–Seidel never finish by themselves: a zero tolerance needs another stop.
   const bool gathering =
@@ -450,7 +457,8 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks: hemicube shots per second");
   BenchOptions bench;
   bench_cmd->add_option("scenes", bench.scenes,
-                        "Scenes (default: the Cornell box and the parallel plates)");
+                        "Scenes (default: the Cornell box, the parallel plates, the teapot, sphere "
+                        "and occluded boxes and the furnished room)");
   bench_cmd
       ->add_option("--out", bench.out,
                    "Folder for results (results.csv, hemicube.csv, report.md, "
@@ -481,14 +489,17 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
   std::optional<int> generate_detail;
   std::optional<std::size_t> generate_triangles;
   generate_cmd
-      ->add_option("kind", generate.kind, "sphere-box, teapot-box, furnished-room or object-grid")
+      ->add_option("kind", generate.kind,
+                   "sphere-box, teapot-box, furnished-room, occluded-box or object-grid")
       ->required()
-      ->check(CLI::IsMember({"sphere-box", "teapot-box", "furnished-room", "object-grid"}));
+      ->check(CLI::IsMember(
+          {"sphere-box", "teapot-box", "furnished-room", "occluded-box", "object-grid"}));
   generate_cmd->add_option("-o,--output", generate.output, "Output scene: .glb or .gltf")
       ->required();
   generate_cmd->add_option("--detail", generate_detail,
                            "sphere-box: segments (3-2048, default 64); teapot-box: quads along a "
-                           "patch's side (2-256, default 10); furnished-room: 1-64 (default 5)");
+                           "patch's side (2-256, default 10); furnished-room: 1-64 (default 5); "
+                           "occluded-box: 1-64 (default 4)");
   generate_cmd->add_option("--triangles", generate_triangles,
                            "object-grid: about N triangles (1-20000000, default 1000000)");
 
@@ -576,12 +587,16 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
   } else if (bench_cmd->parsed()) {
     if (bench.scenes.empty()) {
       // The Cornell box against its reference image, a scene with a closed-form answer, and
-      // a model of many small triangles (against a path-traced reference).
+      // the model-like scenes of many small triangles, one of strong occlusion and a small
+      // light among them (against path-traced references cached beside them).
       const std::filesystem::path assets =
           std::filesystem::path(RADLAB_DEFAULT_SCENE).parent_path();
       bench.scenes.push_back(RADLAB_DEFAULT_SCENE);
       bench.scenes.push_back((assets / "parallel_plates.gltf").string());
-      bench.scenes.push_back((assets / "teapot_box.glb").string());
+      for (const char* model :
+           {"teapot_box.glb", "sphere_box.glb", "furnished_room.glb", "occluded_box.glb"}) {
+        bench.scenes.push_back((assets / model).string());
+      }
     }
     result.command = bench;
   } else if (solve_cmd->parsed()) {

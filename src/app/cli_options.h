@@ -54,6 +54,7 @@ struct RadiosityOptions {
   int vertex_gather_rays = 0;
   // ... and the stratified shadow samples an area light of its direct light at each vertex.
   int vertex_gather_light_samples = 64;
+  bool vertex_gather_filter = true;  // --gather-filter (radiosity/gather_filter.h)
 };
 
 const char* form_factor_method_name(FormFactorMethod method);

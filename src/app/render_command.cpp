@@ -170,8 +170,8 @@ int run_render(const RenderOptions& options) {
     // The Gouraud view antialiased as the references are (16 × 16 box-filtered samples, as
     // large as GL allows), which costs a little of the budget and is worth most of the error.
     if (options.mode == RenderMode::radiosity && options.supersample == 1)
-      chosen.supersample =
-          std::max(1, std::min(16, 8192 / std::max(options.width, options.height)));
+      chosen.supersample = supersample_for_time_limit(scene, options.radiosity.stop.time_limit_s,
+                                                      options.width, options.height);
     std::printf("time limit %.3g s: %s", options.radiosity.stop.time_limit_s, choice.c_str());
     if (chosen.supersample > 1)
       std::printf(", %dx%d samples a pixel", chosen.supersample, chosen.supersample);

@@ -6,6 +6,7 @@ add_library(radlab_radiosity
   cluster_tree.cpp
   covered_elements.cpp
   form_factors.cpp
+  gather_filter.cpp
   gathering_solvers.cpp
   grouped_shading.cpp
   hemicube_column_correction.cpp

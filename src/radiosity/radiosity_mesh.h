@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -66,6 +67,11 @@ struct RadiosityMesh {
   std::vector<glm::vec3> surface_emission;
   // The scene's point and spot lights (directional lights do not take part in radiosity).
   std::vector<Light> lights;
+
+  // Caches built on first use from the geometry above (see grouped_shading.cpp): the blend
+  // weights of vertices inside grouped elements, shared by copies until they change.
+  struct ShadingStencil;
+  mutable std::shared_ptr<const ShadingStencil> shading_stencil;
 
   glm::vec3 reflectance(const Element& e) const { return surface_reflectance[e.surface]; }
   glm::vec3 emission(const Element& e) const { return surface_emission[e.surface]; }

@@ -20,6 +20,9 @@ struct VertexGatherParams {
   int gather_rays = 256;   // cosine-weighted rays per point, stratified
   int light_samples = 64;  // stratified shadow samples per area light at the point
   std::uint32_t seed = 0;
+  // Filter the indirect estimates' noise across neighbouring vertices (radiosity/gather_filter.h;
+  // applied by the caller that holds the mesh).
+  bool filter = true;
 };
 
 // What a point reflects, in radiance (W·m⁻²·sr⁻¹), split as the two-pass view needs it.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -78,8 +79,11 @@ const glm::vec3 kGreen(0.14f, 0.45f, 0.091f);
 const glm::vec3 kLightBase(0.78f, 0.78f, 0.78f);
 
 // A box closed but for the front (z = 0): x in [-w/2, w/2], y in [0, h], z in [-d, 0], its
-// faces facing in, and a square light of side `light` centred under the ceiling.
-void add_open_box(Scene* scene, float w, float h, float d, float light) {
+// faces facing in, and a square light of side `light` under the ceiling, centred at
+// (light_x, light_z) (by default the ceiling's centre).
+void add_open_box(Scene* scene, float w, float h, float d, float light, float light_x = 0.0f,
+                  float light_z = std::numeric_limits<float>::quiet_NaN()) {
+  if (std::isnan(light_z)) light_z = -0.5f * d;
   const int white = add_material(scene, "white", kWhite);
   const int red = add_material(scene, "red", kRed);
   const int green = add_material(scene, "green", kGreen);
@@ -88,7 +92,8 @@ void add_open_box(Scene* scene, float w, float h, float d, float light) {
   auto& s = scene->surfaces;
   // Lowered by a thousandth of the height, as the Cornell light is lowered 0.1 mm.
   const float ly = h - 0.001f * h;
-  s.push_back(make_quad("light", emitter, glm::vec3(-0.5f * light, ly, -0.5f * (d + light)),
+  s.push_back(make_quad("light", emitter,
+                        glm::vec3(light_x - 0.5f * light, ly, light_z - 0.5f * light),
                         glm::vec3(light, 0, 0), glm::vec3(0, 0, light)));
   s.push_back(
       make_quad("floor", white, glm::vec3(x0, 0, -d), glm::vec3(0, 0, d), glm::vec3(w, 0, 0)));
@@ -288,6 +293,34 @@ Scene make_sphere_box(int segments) {
   const int material = add_material(&scene, "sphere", glm::vec3(0.7f, 0.7f, 0.72f));
   scene.surfaces.push_back(
       make_uv_sphere("sphere", material, glm::vec3(0.0f, 0.25f, -0.55f), 0.25f, segments));
+  add_box_camera(&scene);
+  return scene;
+}
+
+Scene make_occluded_box(int detail) {
+  Scene scene;
+  scene.source = "generated:occluded-box";
+  // The light, 8 cm square, over the back room's centre: the partition hides it from the front.
+  add_open_box(&scene, 1.0f, 1.0f, 1.0f, 0.08f, 0.0f, -0.75f);
+  // 12 times the box light's radiance: the front room, lit only by what the doorway lets
+  // through, is then about as bright as the other boxes.
+  for (Material& m : scene.materials) m.emission *= 12.0f;
+  const int white = add_material(&scene, "partition", kWhite);
+  // The partition at z = -0.5, 2 cm thick, with a doorway 0.3 m wide and 0.6 m tall.
+  const float z0 = -0.51f, z1 = -0.49f, door_x0 = 0.05f, door_x1 = 0.35f, door_y = 0.6f;
+  auto& s = scene.surfaces;
+  s.push_back(make_box("partition_left", white, glm::vec3(-0.5f, 0, z0),
+                       glm::vec3(door_x0, 1.0f, z1), false));
+  s.push_back(make_box("partition_right", white, glm::vec3(door_x1, 0, z0),
+                       glm::vec3(0.5f, 1.0f, z1), false));
+  s.push_back(make_box("lintel", white, glm::vec3(door_x0, door_y, z0), glm::vec3(door_x1, 1.0f, z1),
+                       true));
+  // In the front room, lit only through the doorway: a block and a ball for contact shadows.
+  const int grey = add_material(&scene, "objects", glm::vec3(0.7f, 0.7f, 0.72f));
+  s.push_back(make_box("block", grey, glm::vec3(-0.35f, 0, -0.4f), glm::vec3(-0.1f, 0.3f, -0.15f),
+                       false));
+  s.push_back(make_uv_sphere("ball", grey, glm::vec3(0.2f, 0.12f, -0.25f), 0.12f,
+                             std::max(6, 8 * detail)));
   add_box_camera(&scene);
   return scene;
 }

@@ -70,6 +70,14 @@ inline constexpr std::size_t kObjectGridDefaultTriangles = 1'000'000;
 // 12 + 2 * segments * (segments - 1) triangles (8076 at 64).
 Scene make_sphere_box(int segments = kSphereBoxDefaultSegments);
 
+// Strong occlusion and a small light: the box split at z = -0.5 by a partition (2 cm thick, a
+// doorway 0.3 m wide and 0.6 m tall at x in [0.05, 0.35]), an 8 cm light 12 times as bright as
+// the other boxes' over the back room,
+// and in the front room, which the camera sees and which the light reaches only through the
+// doorway, a block and a ball of 8 * detail segments ("ball").
+inline constexpr int kOccludedBoxDefaultDetail = 4;
+Scene make_occluded_box(int detail = kOccludedBoxDefaultDetail);
+
 // The box with the teapot, 0.32 m tall, standing on the floor ("teapot"):
 // 12 + 64 N^2 - 8 N triangles (6332 at N = 10).
 Scene make_teapot_box(int tessellation = kTeapotBoxDefaultTessellation);

@@ -370,10 +370,24 @@ TEST(RenderTimeLimit, StaysModestOnASceneOfManySmallTriangles) {
     RadiosityOptions radiosity;
     TraceParams trace;
     choose_for_time_limit(scene, RenderMode::radiosity, seconds, &radiosity, &trace);
-    EXPECT_LE(estimate_element_count(scene, radiosity.meshing), 150000.0) << seconds;
-    EXPECT_GE(radiosity.vertex_gather_rays, 16) << seconds;
+    const double elements = estimate_element_count(scene, radiosity.meshing);
+    EXPECT_LE(elements, 150000.0) << seconds;
+    // The gather fits its share of S (a third, at 4.5 M rays a second), or is left out.
+    const int rays = radiosity.vertex_gather_rays;
+    EXPECT_TRUE(rays == 0 || rays >= 4) << seconds;
+    if (rays > 0) {
+      EXPECT_LE((rays + radiosity.vertex_gather_light_samples) * elements, 0.3 * seconds * 4.5e6)
+          << seconds;
+    }
     EXPECT_LT(radiosity.stop.time_limit_s, seconds) << seconds;
   }
+  // The Gouraud view's antialiasing shrinks with the triangles and grows with S.
+  const int ss_small = supersample_for_time_limit(scene, 0.25, 128, 128);
+  const int ss_large = supersample_for_time_limit(scene, 16.0, 128, 128);
+  EXPECT_GE(ss_small, 1);
+  EXPECT_LT(ss_small, ss_large);
+  EXPECT_EQ(ss_large, 16);
+  EXPECT_LE(supersample_for_time_limit(scene, 16.0, 2048, 2048), 4);  // GL's 8192² at most
 }
 
 // --supersample N renders N × N samples a pixel and box-filters them (on the GPU): the large
@@ -417,6 +431,18 @@ TEST(BenchCli, HemicubeSuiteWritesItsTables) {
   EXPECT_EQ(rows, 6);  // about 5k and 20k elements, resolutions 128, 256, 512
   EXPECT_TRUE(std::filesystem::exists(dir / "bench" / "report.md"));
   EXPECT_EQ(run_radlab("bench").exit_code, 2);  // --out is required
+
+  // `render --time-limit 0.25` as a user runs it, against the front: one row (--quick), which
+  // ran, with an error measured against the 16² reference.
+  std::ifstream limits(dir / "bench" / "time_limit.csv");
+  std::getline(limits, header);
+  EXPECT_EQ(header, "scene,limit_s,wall_s,display_error,front_error,ok");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(limits, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_NE(lines[0].find("cornell_box.gltf,0.25,"), std::string::npos) << lines[0];
+  EXPECT_EQ(lines[0].back(), '1') << lines[0];
+  EXPECT_EQ(lines[0].find("nan"), std::string::npos) << lines[0];
 }
 
 // The error-against-time suite, on its quick grid: the analytic scene against its closed form,

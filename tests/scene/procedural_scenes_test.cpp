@@ -84,7 +84,7 @@ void expect_well_formed(const Scene& scene) {
 }
 
 // The walls of the open box face its inside; the light faces down, just under the ceiling.
-void expect_open_box(const Scene& scene, float width, float height) {
+void expect_open_box(const Scene& scene, float width, float height, float light_red = 16.0f) {
   const glm::vec3 centre(0.0f, 0.5f * height, -0.5f * width);
   for (const char* name : {"floor", "ceiling", "back_wall", "left_wall", "right_wall"}) {
     const Surface& s = surface(scene, name);
@@ -102,8 +102,8 @@ void expect_open_box(const Scene& scene, float width, float height) {
   }
   EXPECT_EQ(emitter_names(scene), std::vector<std::string>{"light"});
   const Material& m = scene.materials[light.material];
-  EXPECT_NEAR(m.emission.x, 16.0f, 1e-5f);
-  EXPECT_GT(m.emission.y, 10.0f);
+  EXPECT_NEAR(m.emission.x, light_red, 1e-5f * light_red);
+  EXPECT_GT(m.emission.y, 0.6f * light_red);
 }
 
 // Surfaces' positions in one list, for comparing two scenes bit for bit.
@@ -376,11 +376,40 @@ TEST(ProceduralScenes, ShippedScenesAreWhatGenerateWrites) {
   const std::string dir = RADLAB_ASSETS_DIR;
   const std::pair<std::string, Scene> shipped[] = {{"sphere_box.glb", make_sphere_box()},
                                                    {"teapot_box.glb", make_teapot_box()},
-                                                   {"furnished_room.glb", make_furnished_room()}};
+                                                   {"furnished_room.glb", make_furnished_room()},
+                                                   {"occluded_box.glb", make_occluded_box()}};
   for (const auto& [name, scene] : shipped) {
     expect_file_holds(dir + "/" + name, scene, 1e-6f);
     EXPECT_LT(std::filesystem::file_size(dir + "/" + name), 1u << 20) << name;
   }
+}
+
+// Strong occlusion: the light hangs over the back room; a point on the front floor sees it only
+// through the doorway. Checked with the partition's geometry, ray against its boxes' planes.
+TEST(ProceduralScenes, OccludedBoxHidesItsLightBehindThePartition) {
+  const Scene scene = make_occluded_box();
+  expect_well_formed(scene);
+  expect_open_box(scene, 1.0f, 1.0f, 12.0f * 16.0f);  // 12 times the other boxes' light
+  EXPECT_EQ(emitter_names(scene), std::vector<std::string>{"light"});
+  const Bounds light = scene_bounds(Scene{"", {}, {surface(scene, "light")}, {}, {}});
+  EXPECT_LT(light.max.z, -0.51f);  // wholly behind the partition
+  EXPECT_NEAR(light.max.x - light.min.x, 0.08f, 1e-5f);
+  const Bounds left = scene_bounds(Scene{"", {}, {surface(scene, "partition_left")}, {}, {}});
+  const Bounds right = scene_bounds(Scene{"", {}, {surface(scene, "partition_right")}, {}, {}});
+  const Bounds lintel = scene_bounds(Scene{"", {}, {surface(scene, "lintel")}, {}, {}});
+  // Floor to ceiling but for the doorway.
+  EXPECT_NEAR(left.min.x, -0.5f, 1e-6f);
+  EXPECT_NEAR(right.max.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(left.max.x, lintel.min.x, 1e-6f);
+  EXPECT_NEAR(right.min.x, lintel.max.x, 1e-6f);
+  EXPECT_NEAR(lintel.max.y, 1.0f, 1e-6f);
+  // From a point on the front floor left of the door, the light's centre passes the partition's
+  // plane at a height under the lintel only inside the doorway: here it hits the wall.
+  const glm::vec3 p(-0.3f, 0.0f, -0.1f), l = light.center();
+  const float t = (-0.5f - p.z) / (l.z - p.z);
+  const glm::vec3 crossing = p + t * (l - p);
+  EXPECT_LT(crossing.x, left.max.x);
+  EXPECT_TRUE(surface(scene, "ball").triangles.size() > 100u);
 }
 
 TEST(ProceduralScenes, WritingWhereNoFileCanBeThrows) {

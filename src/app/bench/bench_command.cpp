@@ -11,6 +11,7 @@
 #include "app/bench/bench_runs.h"
 #include "app/bench/bench_scale.h"
 #include "app/bench/bench_skips.h"
+#include "app/bench/bench_time_limit.h"
 #include "app/bench/bench_trace_speed.h"
 #include "app/pipeline/scene_setup.h"
 #include "core/error.h"
@@ -124,6 +125,9 @@ int run_bench(const BenchOptions& options) {
     std::fprintf(stderr, "warning: %s: no error_vs_time.png: %s\n", options.out.c_str(),
                  why.c_str());
 
+  const std::vector<TimeLimitRow> limit_rows = run_time_limit_suite(options, points);
+  write_text(out / "time_limit.csv", time_limit_csv(limit_rows));
+
   std::vector<TraceSpeed> trace_rows;
   for (const std::string& path : options.scenes) {
     if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\rbench: ray tracer speed   ");
@@ -142,7 +146,8 @@ int run_bench(const BenchOptions& options) {
       "# radlab bench\n\n# Error against time\n\n" +
       std::string(plotted ? "![error against time](error_vs_time.png)\n\n"
                           : "(no plot: " + why + ")\n\n") +
-      error_md + skips_md + trace_speed_report(trace_rows) + scale_report(scale_rows) +
+      error_md + time_limit_report(limit_rows) + skips_md + trace_speed_report(trace_rows) +
+      scale_report(scale_rows) +
       "# Hemicube shots per second\n\nThe real path (five faces, GPU "
       "reduction, one value per element read back) against the bare loop that draws the five "
       "faces and reads the whole id buffer back. Goal: ratio >= 0.9.\n\n"
@@ -163,8 +168,8 @@ int run_bench(const BenchOptions& options) {
   }
   write_text(out / "hemicube.csv", csv);
   write_text(out / "report.md", md);
-  std::printf("wrote %s/results.csv, hemicube.csv, scale.csv, report.md%s\n", options.out.c_str(),
-              plotted ? " and error_vs_time.png" : "");
+  std::printf("wrote %s/results.csv, time_limit.csv, hemicube.csv, scale.csv, report.md%s\n",
+              options.out.c_str(), plotted ? " and error_vs_time.png" : "");
   return 0;
 }
 

@@ -181,6 +181,7 @@ std::vector<BenchPoint> run_bench_config(const std::string& path, const BenchCon
     if (config.radiosity.vertex_gather_rays > 0) {
       VertexGatherParams params;
       params.gather_rays = config.radiosity.vertex_gather_rays;
+      params.filter = config.radiosity.vertex_gather_filter;
       gathered =
           gather_vertices(scene, mesh, shown,
                           indirect_radiosity(mesh, solver->state(), shown, *form_factors), params);

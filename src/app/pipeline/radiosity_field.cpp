@@ -10,6 +10,7 @@
 #include <glm/vector_relational.hpp>
 
 #include "gl/gl_context.h"
+#include "radiosity/gather_filter.h"
 #include "radiosity/indirect_radiosity.h"
 #include "radiosity/radiosity_result.h"
 #include "raytrace/embree_ray_queries.h"
@@ -100,13 +101,22 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   const std::optional<Scene> edited = scene_with_mesh_materials(scene, mesh);
   const TraceScene trace_scene(edited ? *edited : scene, radiosity_field(mesh, indirect));
   const std::vector<GatheredRadiance> gathered = gather_at_points(trace_scene, points, params);
+  // Step 3: the indirect part's noise filtered out of its correction to the element solution
+  // (no blotches on flat walls); the direct part stays exact.
+  const std::vector<glm::vec3> guide = out.indirect;
+  std::vector<std::uint32_t> taken;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (gathered[k].enclosed) continue;
+    out.indirect[vertex_of_point[k]] = gathered[k].indirect;
+    taken.push_back(vertex_of_point[k]);
+  }
+  if (params.filter) filter_gathered_indirect(mesh, taken, guide, &out.indirect);
   for (std::size_t k = 0; k < points.size(); ++k) {
     if (gathered[k].enclosed) continue;
     const std::uint32_t i = vertex_of_point[k];
     const glm::vec3 emission =
         glm::vec3(mesh.surface_emission[points[k].surface]) * std::numbers::inv_pi_v<float>;
-    out.total[i] = emission + gathered[k].direct + gathered[k].indirect;
-    out.indirect[i] = gathered[k].indirect;
+    out.total[i] = emission + gathered[k].direct + out.indirect[i];
     ++out.gathered;
   }
   return out;
@@ -127,6 +137,7 @@ GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& o
   VertexGatherParams params;
   params.gather_rays = options.vertex_gather_rays;
   params.light_samples = options.vertex_gather_light_samples;
+  params.filter = options.vertex_gather_filter;
   GatheredVertices g = gather_vertices(scene, solved.mesh, solved.shown,
                                        element_indirect(scene, options, solved), params);
   std::printf("vertex gather: %zu of %zu vertices, %d rays each\n", g.gathered,

@@ -7,6 +7,8 @@
 namespace radlab {
 namespace {
 
+constexpr double kGatherRaysPerSecond = 4.5e6;
+
 std::size_t emitting_surfaces(const Scene& scene) {
   std::size_t n = 0;
   for (const Surface& s : scene.surfaces)
@@ -65,21 +67,27 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   radiosity->meshing.elements_per_patch = k;
   radiosity->shadow_rays = row->shadow_rays;
   radiosity->stop.tolerance = row->tolerance;
-  // The gather's rays a vertex (7 M a second counts a gather ray with what it costs where it
-  // lands), less its own direct light: light_samples shadow rays an area light. On a model
+  // The gather's rays a vertex (4.5 M a second counts a gather ray with what it costs where it
+  // lands, on the furnished room; the Cornell box does 7 M), less its own direct light: light_samples shadow rays an area light. On a model
   // with several lights and tens of thousands of vertices that alone took twice the budget
-  // (the furnished room: S = 0.5 took 1.16 s): then fewer samples a light, down to 8.
+  // (the furnished room: S = 0.5 took 1.16 s): then fewer samples a light, down to one, and
+  // where not even 4 gather rays a vertex fit, no gather at all (the elements' Gouraud view).
   const double lights = std::max<double>(1.0, static_cast<double>(emitting_surfaces(scene)) +
                                                   static_cast<double>(scene.lights.size()));
-  const double per_vertex = 0.3 * solve * 7e6 / std::max(1.0, elements(row, k));
-  const int light_samples = static_cast<int>(std::clamp(per_vertex / (2.0 * lights), 8.0, 64.0));
+  const double per_vertex = 0.3 * solve * kGatherRaysPerSecond / std::max(1.0, elements(row, k));
+  const int light_samples = static_cast<int>(std::clamp(per_vertex / (2.0 * lights), 1.0, 64.0));
   radiosity->vertex_gather_light_samples = light_samples;
   const double affordable = per_vertex - lights * light_samples;
   radiosity->vertex_gather_rays =
-      static_cast<int>(std::clamp(affordable, 16.0, static_cast<double>(row->gather_rays)));
+      affordable < 4.0
+          ? 0
+          : static_cast<int>(std::min(affordable, static_cast<double>(row->gather_rays)));
   std::string choice = row->what;
-  if (k != row->elements_per_patch || radiosity->vertex_gather_rays != row->gather_rays ||
-      light_samples < 64) {
+  if (radiosity->vertex_gather_rays == 0) {
+    choice += " (for this scene: " + std::to_string(k) + "x" + std::to_string(k) +
+              " elements, no vertex gather: it does not fit)";
+  } else if (k != row->elements_per_patch || radiosity->vertex_gather_rays != row->gather_rays ||
+             light_samples < 64) {
     choice += " (for this scene: " + std::to_string(k) + "x" + std::to_string(k) + " elements, " +
               std::to_string(radiosity->vertex_gather_rays) + " gather rays, " +
               std::to_string(light_samples) + " light samples)";
@@ -91,9 +99,23 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   } else {
     // Room for the gather and the render after the solve (a headless context, one frame, the
     // file). The Cornell box converges well before this stop.
-    radiosity->stop.time_limit_s = std::max(0.3 * seconds, 0.6 * seconds - 0.05);
+    // Loading, the ray queries' BVH, meshing and drawing grow with the triangles (about 8 µs
+    // each here, measured on the furnished room).
+    const double overhead = 0.05 + 8e-6 * static_cast<double>(triangle_count(scene));
+    radiosity->stop.time_limit_s = std::max(0.3 * seconds, 0.6 * seconds - overhead);
   }
   return choice;
+}
+
+int supersample_for_time_limit(const Scene& scene, double seconds, int width, int height) {
+  // Drawing W·ss × H·ss samples on llvmpipe: about 18 ns a sample on the Cornell box, more
+  // with depth complexity (the furnished room's 35 700 triangles: twice that). A tenth of S.
+  const double per_sample = 1.8e-8 * (1.0 + static_cast<double>(triangle_count(scene)) / 35000.0);
+  const double pixels = static_cast<double>(width) * static_cast<double>(height);
+  const int largest = std::max(1, std::min(16, 8192 / std::max(width, height)));
+  int ss = largest;
+  while (ss > 1 && per_sample * pixels * ss * ss > 0.1 * seconds) --ss;
+  return ss;
 }
 
 }  // namespace radlab

@@ -20,4 +20,8 @@ namespace radlab {
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
                                   RadiosityOptions* radiosity, TraceParams* trace);
 
+// The Gouraud view's samples a pixel along each axis under `render --time-limit`: as the
+// references are antialiased (16 × 16, as large as GL allows) where a tenth of S pays for it.
+int supersample_for_time_limit(const Scene& scene, double seconds, int width, int height);
+
 }  // namespace radlab

@@ -80,7 +80,13 @@ struct DrawnView {
   int width = 0, height = 0;
   DisplaySettings display;
   EdgeOverlay edges = EdgeOverlay::none;
+  bool reduced = false;  // drawn at half the resolution (a large model while solving)
 };
+
+// Above this many triangles the picture is drawn at half the resolution while the solve runs
+// (a quarter of llvmpipe's fill; present() scales it up), and at full resolution once it
+// stops: 100 000 triangles at 1024 × 768 took llvmpipe 35 ms a draw, the window 16 fps.
+constexpr std::size_t kReducedDrawTriangles = 20000;
 
 // Frame times, as running means: for the Stats panel, the exit line, and the solver's budget
 // (what the frame leaves after drawing, input and the panels).
@@ -308,9 +314,12 @@ int run_view(const ViewOptions& options) {
       // panels keep the full frame rate; a 10k-element mesh costs llvmpipe most of a frame).
       if (ui.false_color && ui.selected_snapshot < 0) display = DisplaySettings{};  // as drawn
       const auto now = std::chrono::steady_clock::now();
+      const bool reduced = session.running() && !session.converged() &&
+                           triangle_count(current->scene) > kReducedDrawTriangles;
       const bool view_changed =
-          picture_stale || !same_view(camera, drawn.camera) || width != drawn.width ||
-          height != drawn.height || display.exposure_ev != drawn.display.exposure_ev ||
+          picture_stale || (drawn.reduced && !reduced) || !same_view(camera, drawn.camera) ||
+          width != drawn.width || height != drawn.height ||
+          display.exposure_ev != drawn.display.exposure_ev ||
           display.tone_map != drawn.display.tone_map || ui.edges != drawn.edges;
       const bool colors_due =
           colors_dirty &&
@@ -330,9 +339,11 @@ int run_view(const ViewOptions& options) {
         colors_uploaded = now;
       }
       if (colors_due || view_changed) {
-        renderer->render(camera, current->bounds, width, height, ShadingSettings{false, ui.edges},
-                         display);
-        drawn = {camera, width, height, display, ui.edges};
+        const int draw_width = reduced ? std::max(1, width / 2) : width;
+        const int draw_height = reduced ? std::max(1, height / 2) : height;
+        renderer->render(camera, current->bounds, draw_width, draw_height,
+                         ShadingSettings{false, ui.edges}, display);
+        drawn = {camera, width, height, display, ui.edges, reduced};
         picture_stale = false;
       }
       ui.raytrace_status.clear();

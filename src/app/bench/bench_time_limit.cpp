@@ -1,0 +1,147 @@
+#include "app/bench/bench_time_limit.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+
+#include "app/bench/bench_reference.h"
+#include "app/bench/bench_report.h"
+#include "app/pipeline/scene_setup.h"
+#include "core/image_error.h"
+#include "core/image_io.h"
+
+namespace radlab {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Runs this very program as `radlab render`, as a user's shell would, and returns its wall
+// time, or a negative number when it failed.
+double run_render(const std::string& scene, const std::string& output, int size, double limit) {
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string size_arg = std::to_string(size) + "x" + std::to_string(size);
+  char limit_arg[32];
+  std::snprintf(limit_arg, sizeof limit_arg, "%g", limit);
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid < 0) return -1.0;
+  if (pid == 0) {
+    // The child's chatter would break the bench's progress line.
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    execl(self.c_str(), self.c_str(), "render", scene.c_str(), "-o", output.c_str(), "--size",
+          size_arg.c_str(), "--time-limit", limit_arg, static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1.0;
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? seconds : -1.0;
+}
+
+double front_at(const std::vector<BenchPoint>& points, const std::string& scene, double limit) {
+  double best = kNaN;
+  for (const BenchPoint& p : points) {
+    if (p.scene != scene || p.seconds > limit || std::isnan(p.display_error)) continue;
+    if (std::isnan(best) || p.display_error < best) best = p.display_error;
+  }
+  return best;
+}
+
+std::string fmt(const char* format, double v) {
+  if (std::isnan(v)) return "-";
+  char s[64];
+  std::snprintf(s, sizeof s, format, v);
+  return s;
+}
+
+}  // namespace
+
+std::vector<TimeLimitRow> run_time_limit_suite(const BenchOptions& options,
+                                               const std::vector<BenchPoint>& points) {
+  const std::vector<double> limits = options.quick ? std::vector<double>{0.25}
+                                                   : std::vector<double>{0.25, 0.5, 1, 2, 4, 8, 16};
+  std::vector<TimeLimitRow> rows;
+  const bool progress = isatty(STDERR_FILENO);
+  for (const std::string& path : options.scenes) {
+    const Scene scene = load_scene_for_command(path, options.max_triangles);
+    const BenchTruth truth = find_bench_truth(path, scene, options);
+    if (truth.reference.pixels.empty()) continue;  // analytic scenes have no image to match
+    for (double limit : limits) {
+      if (progress)
+        std::fprintf(stderr, "\rbench: render --time-limit %g %-40.40s", limit, path.c_str());
+      TimeLimitRow row;
+      row.scene = path;
+      row.limit = limit;
+      const std::string image =
+          (std::filesystem::path(options.out) / "time_limit_render.exr").string();
+      row.wall_seconds = run_render(path, image, options.size, limit);
+      row.ok = row.wall_seconds >= 0.0;
+      row.error = kNaN;
+      if (row.ok) {
+        const Image rendered = read_linear_image(image);
+        if (rendered.width == truth.reference.width && rendered.height == truth.reference.height)
+          row.error = image_error(rendered, truth.reference).display_relative_rmse;
+      }
+      row.front_error = front_at(points, path, limit);
+      rows.push_back(row);
+    }
+  }
+  if (progress) std::fprintf(stderr, "\r%80s\r", "");
+  return rows;
+}
+
+std::string time_limit_report(const std::vector<TimeLimitRow>& rows) {
+  std::string md =
+      "# render --time-limit against each scene's front\n\n"
+      "`radlab render SCENE --time-limit S` run as its own process (wall time from start to "
+      "the written image), its error against the best the scene's front reaches within S. "
+      "Goals: error ratio <= 1.25 and wall time <= 1.1 S on every scene.\n\n"
+      "| scene | S | wall | wall / S | error | front at S | ratio "
+      "|\n|---|---|---|---|---|---|---|\n";
+  double worst_ratio = 0.0, worst_time = 0.0;
+  std::string worst_ratio_at, worst_time_at;
+  for (const TimeLimitRow& r : rows) {
+    const std::string name = std::filesystem::path(r.scene).filename().string();
+    const double over = r.ok ? r.wall_seconds / r.limit : kNaN;
+    const double ratio = r.error / r.front_error;
+    md += "| " + name + " | " + fmt("%g", r.limit) + " | " +
+          fmt("%.2f", r.ok ? r.wall_seconds : kNaN) + " | " + fmt("%.2f", over) + " | " +
+          fmt("%.2f %%", 100.0 * r.error) + " | " + fmt("%.2f %%", 100.0 * r.front_error) + " | " +
+          fmt("%.2f", ratio) + " |\n";
+    if (!std::isnan(ratio) && ratio > worst_ratio) {
+      worst_ratio = ratio;
+      worst_ratio_at = name + " at " + fmt("%g", r.limit) + " s";
+    }
+    if (!std::isnan(over) && over > worst_time) {
+      worst_time = over;
+      worst_time_at = name + " at " + fmt("%g", r.limit) + " s";
+    }
+  }
+  if (!rows.empty()) {
+    md += "\nWorst across scenes: error ratio " + fmt("%.2f", worst_ratio) + " (" + worst_ratio_at +
+          "), wall time " + fmt("%.2f", worst_time) + " x S (" + worst_time_at + ").\n\n";
+  }
+  return md;
+}
+
+std::string time_limit_csv(const std::vector<TimeLimitRow>& rows) {
+  std::string csv = "scene,limit_s,wall_s,display_error,front_error,ok\n";
+  for (const TimeLimitRow& r : rows) {
+    char line[1024];
+    std::snprintf(line, sizeof line, "%s,%g,%.4f,%.6f,%.6f,%d\n", r.scene.c_str(), r.limit,
+                  r.wall_seconds, r.error, r.front_error, r.ok ? 1 : 0);
+    csv += line;
+  }
+  return csv;
+}
+
+}  // namespace radlab

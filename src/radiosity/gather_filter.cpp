@@ -1,0 +1,101 @@
+#include "radiosity/gather_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace radlab {
+namespace {
+
+std::uint64_t cell_key(int surface, const glm::ivec3& c) {
+  const auto h = [](int v) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)); };
+  return h(c.x) * 0x9E3779B97F4A7C15ull ^ h(c.y) * 0xC2B2AE3D27D4EB4Full ^ h(c.z) ^
+         h(surface) * 0x165667B19E3779F9ull;
+}
+
+}  // namespace
+
+void filter_gathered_indirect(const RadiosityMesh& mesh, const std::vector<std::uint32_t>& vertices,
+                              const std::vector<glm::vec3>& guide, std::vector<glm::vec3>* gathered,
+                              const GatherFilterParams& params) {
+  // Step 1: each vertex's normal, surface and radius from its uncovered elements.
+  const std::size_t n = mesh.positions.size();
+  std::vector<glm::vec3> normal(n, glm::vec3(0.0f));
+  std::vector<float> area(n, 0.0f), count(n, 0.0f);
+  std::vector<int> surface(n, -1);
+  for (const Element& e : mesh.elements) {
+    if (e.covered) continue;
+    for_each_corner(mesh, e, [&](std::uint32_t k, float a, glm::vec3 nk, glm::vec3) {
+      normal[k] += a * nk;
+      surface[k] = e.surface;
+    });
+    // The element's own area, once per vertex it touches, for the radius.
+    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+      for (std::uint32_t k : v) {
+        area[k] += e.area;
+        count[k] += 1.0f;
+      }
+    });
+  }
+  std::vector<float> radius(n, 0.0f), radii;
+  for (std::uint32_t k : vertices) {
+    const float len = glm::length(normal[k]);
+    normal[k] = len > 0.0f ? normal[k] / len : glm::vec3(0.0f);
+    radius[k] = count[k] > 0.0f ? params.radius_in_elements * std::sqrt(area[k] / count[k]) : 0.0f;
+    if (!std::isfinite(radius[k])) radius[k] = 0.0f;
+    if (radius[k] > 0.0f) radii.push_back(radius[k]);
+  }
+  if (radii.empty()) return;
+  // Cells as wide as the median radius: a model's dense vertices must not share a few cells
+  // sized for the walls' large elements. A vertex with a larger radius searches more cells.
+  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+  const float reach = radii[radii.size() / 2];
+
+  // Step 2: the residuals in a grid of cells.
+  std::vector<glm::vec3> residual(n, glm::vec3(0.0f));
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
+  auto cell_of = [&](const glm::vec3& p) {
+    return glm::ivec3(glm::clamp(glm::floor(p / reach), glm::vec3(-1e9f), glm::vec3(1e9f)));
+  };
+  for (std::uint32_t k : vertices) {
+    if (surface[k] < 0) continue;
+    residual[k] = (*gathered)[k] - guide[k];
+    cells[cell_key(surface[k], cell_of(mesh.positions[k]))].push_back(k);
+  }
+
+  // Step 3: each vertex takes the weighted mean residual of its neighbourhood.
+  std::vector<glm::vec3> out(vertices.size());
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    const std::uint32_t k = vertices[v];
+    out[v] = (*gathered)[k];
+    if (surface[k] < 0 || !(radius[k] > 0.0f)) continue;
+    const glm::vec3 x = mesh.positions[k];
+    const glm::ivec3 c = cell_of(x);
+    const int m = std::min(8, static_cast<int>(std::ceil(radius[k] / reach)));
+    glm::vec3 sum(0.0f);
+    float weight = 0.0f;
+    for (int dx = -m; dx <= m; ++dx) {
+      for (int dy = -m; dy <= m; ++dy) {
+        for (int dz = -m; dz <= m; ++dz) {
+          const auto it = cells.find(cell_key(surface[k], c + glm::ivec3(dx, dy, dz)));
+          if (it == cells.end()) continue;
+          for (std::uint32_t j : it->second) {
+            if (glm::dot(normal[j], normal[k]) < params.min_facing) continue;
+            const float t = 1.0f - glm::length(mesh.positions[j] - x) / radius[k];
+            if (t <= 0.0f) continue;
+            sum += t * t * residual[j];
+            weight += t * t;
+          }
+        }
+      }
+    }
+    // Never below zero: the guide and the residuals are radiances of light that arrived.
+    if (weight > 0.0f) out[v] = glm::max(guide[k] + sum / weight, glm::vec3(0.0f));
+  }
+  for (std::size_t v = 0; v < vertices.size(); ++v) (*gathered)[vertices[v]] = out[v];
+}
+
+}  // namespace radlab

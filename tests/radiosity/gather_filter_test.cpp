@@ -1,0 +1,95 @@
+// The vertex gather's noise filter: it removes noise from the gather's correction to the
+// element solution, keeps a consistent correction exactly, and never mixes surfaces.
+#include "radiosity/gather_filter.h"
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "radiosity/radiosity_mesh.h"
+#include "radiosity_test_scenes.h"
+
+namespace radlab {
+namespace {
+
+using testing::add_material;
+using testing::add_quad;
+
+// A 1 m floor meshed into 20 × 20 elements and a wall standing on its edge.
+RadiosityMesh floor_and_wall() {
+  Scene scene;
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  add_quad(&scene, "floor", grey, {0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0});
+  add_quad(&scene, "wall", grey, {0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1});
+  return build_radiosity_mesh(scene, {0.1f, 2});
+}
+
+std::vector<std::uint32_t> all_vertices(const RadiosityMesh& mesh) {
+  std::vector<std::uint32_t> v(mesh.positions.size());
+  for (std::uint32_t i = 0; i < v.size(); ++i) v[i] = i;
+  return v;
+}
+
+double spread(const std::vector<glm::vec3>& values, const std::vector<glm::vec3>& around) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double d = values[i].x - around[i].x;
+    sum += d * d;
+  }
+  return std::sqrt(sum / values.size());
+}
+
+TEST(GatherFilter, NoiseAroundTheGuideShrinks) {
+  const RadiosityMesh mesh = floor_and_wall();
+  const std::vector<glm::vec3> guide(mesh.positions.size(), glm::vec3(1.0f));
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.0f, 0.2f);
+  std::vector<glm::vec3> gathered(guide.size());
+  for (glm::vec3& g : gathered) g = glm::vec3(1.0f + noise(rng));
+  const double before = spread(gathered, guide);
+  filter_gathered_indirect(mesh, all_vertices(mesh), guide, &gathered);
+  // Each vertex averages about a dozen neighbours: the noise falls by more than half.
+  EXPECT_LT(spread(gathered, guide), 0.5 * before);
+}
+
+TEST(GatherFilter, AConsistentCorrectionAndTheGuidesShapeSurviveExactly) {
+  const RadiosityMesh mesh = floor_and_wall();
+  // The guide varies (a gradient across the floor); the gather says 10 % more everywhere.
+  std::vector<glm::vec3> guide(mesh.positions.size()), gathered(mesh.positions.size());
+  for (std::size_t i = 0; i < guide.size(); ++i) {
+    guide[i] = glm::vec3(0.2f + mesh.positions[i].z);
+    gathered[i] = guide[i] + glm::vec3(0.1f);
+  }
+  const std::vector<glm::vec3> expected = gathered;
+  filter_gathered_indirect(mesh, all_vertices(mesh), guide, &gathered);
+  for (std::size_t i = 0; i < guide.size(); ++i) EXPECT_NEAR(gathered[i].x, expected[i].x, 1e-5f);
+}
+
+TEST(GatherFilter, SurfacesDoNotMix) {
+  const RadiosityMesh mesh = floor_and_wall();
+  const std::vector<glm::vec3> guide(mesh.positions.size(), glm::vec3(0.0f));
+  std::vector<glm::vec3> gathered(mesh.positions.size());
+  // The wall's gather found 1 more, the floor's nothing: near their shared edge neither takes
+  // any of the other's (vertices are never shared between surfaces).
+  int wall_vertices = 0;
+  for (const Element& e : mesh.elements) {
+    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+      for (std::uint32_t k : v) gathered[k] = glm::vec3(e.surface == 1 ? 1.0f : 0.0f);
+    });
+  }
+  filter_gathered_indirect(mesh, all_vertices(mesh), guide, &gathered);
+  for (const Element& e : mesh.elements) {
+    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+      for (std::uint32_t k : v) {
+        EXPECT_FLOAT_EQ(gathered[k].x, e.surface == 1 ? 1.0f : 0.0f);
+        wall_vertices += e.surface == 1;
+      }
+    });
+  }
+  EXPECT_GT(wall_vertices, 0);
+}
+
+}  // namespace
+}  // namespace radlab
