@@ -13,7 +13,8 @@ Scene generate_scene(const GenerateOptions& options) {
     return options.detail > 0 ? options.detail : fallback;
   };
   if (options.kind == "sphere-box") return make_sphere_box(detail_or(kSphereBoxDefaultSegments));
-  if (options.kind == "occluded-box") return make_occluded_box(detail_or(kOccludedBoxDefaultDetail));
+  if (options.kind == "occluded-box")
+    return make_occluded_box(detail_or(kOccludedBoxDefaultDetail));
   if (options.kind == "teapot-box") {
     return make_teapot_box(detail_or(kTeapotBoxDefaultTessellation));
   }

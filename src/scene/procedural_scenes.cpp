@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <unordered_map>
@@ -313,14 +313,14 @@ Scene make_occluded_box(int detail) {
                        glm::vec3(door_x0, 1.0f, z1), false));
   s.push_back(make_box("partition_right", white, glm::vec3(door_x1, 0, z0),
                        glm::vec3(0.5f, 1.0f, z1), false));
-  s.push_back(make_box("lintel", white, glm::vec3(door_x0, door_y, z0), glm::vec3(door_x1, 1.0f, z1),
-                       true));
+  s.push_back(make_box("lintel", white, glm::vec3(door_x0, door_y, z0),
+                       glm::vec3(door_x1, 1.0f, z1), true));
   // In the front room, lit only through the doorway: a block and a ball for contact shadows.
   const int grey = add_material(&scene, "objects", glm::vec3(0.7f, 0.7f, 0.72f));
-  s.push_back(make_box("block", grey, glm::vec3(-0.35f, 0, -0.4f), glm::vec3(-0.1f, 0.3f, -0.15f),
-                       false));
-  s.push_back(make_uv_sphere("ball", grey, glm::vec3(0.2f, 0.12f, -0.25f), 0.12f,
-                             std::max(6, 8 * detail)));
+  s.push_back(
+      make_box("block", grey, glm::vec3(-0.35f, 0, -0.4f), glm::vec3(-0.1f, 0.3f, -0.15f), false));
+  s.push_back(
+      make_uv_sphere("ball", grey, glm::vec3(0.2f, 0.12f, -0.25f), 0.12f, std::max(6, 8 * detail)));
   add_box_camera(&scene);
   return scene;
 }

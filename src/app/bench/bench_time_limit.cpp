@@ -67,8 +67,8 @@ std::string fmt(const char* format, double v) {
 
 std::vector<TimeLimitRow> run_time_limit_suite(const BenchOptions& options,
                                                const std::vector<BenchPoint>& points) {
-  const std::vector<double> limits = options.quick ? std::vector<double>{0.25}
-                                                   : std::vector<double>{0.25, 0.5, 1, 2, 4, 8, 16};
+  const std::vector<double> limits =
+      options.quick ? std::vector<double>{0.25} : std::vector<double>{0.25, 0.5, 1, 2, 4, 8, 16};
   std::vector<TimeLimitRow> rows;
   const bool progress = isatty(STDERR_FILENO);
   for (const std::string& path : options.scenes) {

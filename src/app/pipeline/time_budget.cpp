@@ -68,10 +68,11 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   radiosity->shadow_rays = row->shadow_rays;
   radiosity->stop.tolerance = row->tolerance;
   // The gather's rays a vertex (4.5 M a second counts a gather ray with what it costs where it
-  // lands, on the furnished room; the Cornell box does 7 M), less its own direct light: light_samples shadow rays an area light. On a model
-  // with several lights and tens of thousands of vertices that alone took twice the budget
-  // (the furnished room: S = 0.5 took 1.16 s): then fewer samples a light, down to one, and
-  // where not even 4 gather rays a vertex fit, no gather at all (the elements' Gouraud view).
+  // lands, on the furnished room; the Cornell box does 7 M), less its own direct light:
+  // light_samples shadow rays an area light. On a model with several lights and tens of thousands
+  // of vertices that alone took twice the budget (the furnished room: S = 0.5 took 1.16 s): then
+  // fewer samples a light, down to one, and where not even 4 gather rays a vertex fit, no gather at
+  // all (the elements' Gouraud view).
   const double lights = std::max<double>(1.0, static_cast<double>(emitting_surfaces(scene)) +
                                                   static_cast<double>(scene.lights.size()));
   const double per_vertex = 0.3 * solve * kGatherRaysPerSecond / std::max(1.0, elements(row, k));
