@@ -89,8 +89,11 @@ add_test(NAME window_under_xvfb
 # GLX unloads its Mesa driver before LeakSanitizer looks, so the driver's leftovers show up
 # as "<unknown module>", which no suppression can name: leak checking is off for this one
 # test (address and undefined-behaviour checks stay on).
+# The longest test (37 s, 60 s under the sanitizers): COST makes ctest start it first, so the
+# other core works beside it instead of idling at the end (a clean clone has no timings yet).
 set_tests_properties(window_under_xvfb PROPERTIES LABELS "app;window" SKIP_RETURN_CODE 77
-                     TIMEOUT 120 ENVIRONMENT "${RADLAB_TEST_ENVIRONMENT};ASAN_OPTIONS=detect_leaks=0")
+                     TIMEOUT 120 COST 1000
+                     ENVIRONMENT "${RADLAB_TEST_ENVIRONMENT};ASAN_OPTIONS=detect_leaks=0")
 
 radlab_test(radiosity_test radiosity
   radiosity/adaptive_mesh_test.cpp

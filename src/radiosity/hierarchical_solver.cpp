@@ -145,7 +145,9 @@ class HierarchicalSolver final : public Solver {
   }
 
  private:
-  static constexpr std::size_t kBatch = 8192;  // link estimates a step
+  // Link estimates a step: small enough that a step fits the viewer's few milliseconds a
+  // frame (8192 took 16 ms on a 100 000-triangle scene, and the window fell to 19 fps).
+  static constexpr std::size_t kBatch = 2048;
 
   void estimate_pending_batch() {
     const std::size_t end = std::min(pending_.size(), pending_done_ + kBatch);

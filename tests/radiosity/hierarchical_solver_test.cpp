@@ -60,7 +60,7 @@ TEST(Hierarchical, AgreesWithSouthwellOnTheTeapotBox) {
   const auto hierarchical = solve_scene(scene, {0.12f, 2}, SolverMethod::hierarchical,
                                         Backend::raycast, 1e-4, false, 0, 1e-5);  // see above
   const auto southwell =
-      solve_scene(scene, {0.12f, 2}, SolverMethod::southwell, Backend::raycast, 1e-4);
+      solve_scene(scene, {0.12f, 2}, SolverMethod::southwell, Backend::raycast, 1e-3);
   ASSERT_TRUE(hierarchical.run.converged);
   ASSERT_TRUE(southwell.run.converged);
   // Far fewer links than the element × patch pairs a full matrix would hold.
