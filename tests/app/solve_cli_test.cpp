@@ -376,7 +376,8 @@ TEST(RenderTimeLimit, StaysModestOnASceneOfManySmallTriangles) {
     const int rays = radiosity.vertex_gather_rays;
     EXPECT_TRUE(rays == 0 || rays >= 4) << seconds;
     if (rays > 0) {
-      EXPECT_LE((rays + radiosity.vertex_gather_light_samples) * elements, 0.3 * seconds * 4.5e6)
+      EXPECT_LE((2 * rays + radiosity.vertex_gather_light_samples) * elements,
+                0.3 * seconds * 4.5e6)
           << seconds;
     }
     EXPECT_LT(radiosity.stop.time_limit_s, seconds) << seconds;

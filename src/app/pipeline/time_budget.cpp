@@ -78,7 +78,8 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   const double per_vertex = 0.3 * solve * kGatherRaysPerSecond / std::max(1.0, elements(row, k));
   const int light_samples = static_cast<int>(std::clamp(per_vertex / (2.0 * lights), 1.0, 64.0));
   radiosity->vertex_gather_light_samples = light_samples;
-  const double affordable = per_vertex - lights * light_samples;
+  // Each gather ray casts a shadow ray where it lands: two rays a gather ray.
+  const double affordable = 0.5 * (per_vertex - lights * light_samples);
   radiosity->vertex_gather_rays =
       affordable < 4.0
           ? 0
