@@ -2,15 +2,23 @@
 // Gouraud shading: the colour is computed per vertex and interpolated across each triangle.
 // radiance = emission + color × shade, where shade is 1 (radiosity: colour already holds the
 // reflected radiance) or |n·v| (albedo view: a headlight at the eye).
+// On a textured surface (u_textured) the vertex carries the irradiance instead,
+// max(color − emission_mean, 0) / albedo_mean × shade, which scene.frag multiplies by the
+// texture's albedo at the pixel.
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec3 a_color;
 layout(location = 3) in vec3 a_emission;
+layout(location = 4) in vec2 a_uv0;
+layout(location = 5) in vec2 a_uv1;
+layout(location = 6) in vec3 a_albedo_mean;
+layout(location = 7) in vec3 a_emission_mean;
 
 uniform mat4 u_view_projection;
 uniform vec3 u_eye;
 uniform bool u_headlight;
+uniform bool u_textured;
 // Wireframe overlays: one flat colour, pulled towards the eye by a fraction of the depth
 // range so that edges lying on their own triangles win the depth test.
 uniform bool u_flat;
@@ -18,9 +26,13 @@ uniform vec3 u_flat_color;
 uniform float u_depth_pull;
 
 out vec3 v_radiance;
+out vec2 v_uv0;
+out vec2 v_uv1;
 
 void main() {
   gl_Position = u_view_projection * vec4(a_position, 1.0);
+  v_uv0 = a_uv0;
+  v_uv1 = a_uv1;
   if (u_flat) {
     gl_Position.z -= u_depth_pull * gl_Position.w;
     v_radiance = u_flat_color;
@@ -30,5 +42,9 @@ void main() {
   if (u_headlight) {
     shade = abs(dot(normalize(a_normal), normalize(u_eye - a_position)));
   }
-  v_radiance = a_emission + a_color * shade;
+  if (u_textured) {
+    v_radiance = max(a_color - a_emission_mean, vec3(0.0)) / max(a_albedo_mean, vec3(1e-6)) * shade;
+  } else {
+    v_radiance = a_emission + a_color * shade;
+  }
 }

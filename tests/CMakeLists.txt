@@ -42,7 +42,8 @@ radlab_test(scene_test scene
   scene/obj_rejection_test.cpp
   scene/procedural_scenes_test.cpp
   scene/scene_assets_test.cpp
-  scene/sky_test.cpp)
+  scene/sky_test.cpp
+  scene/texture_test.cpp)
 # Draco's and meshoptimizer's encoders make the compressed test files.
 target_link_libraries(scene_test PRIVATE radlab_scene nlohmann_json::nlohmann_json
                                          radlab_draco_codec meshoptimizer::meshoptimizer)
@@ -61,7 +62,8 @@ radlab_test(gl_test gl
   gl/headless_render_test.cpp
   gl/hemicube_physical_bound_test.cpp
   gl/hemicube_test.cpp
-  gl/screenshot_test.cpp)
+  gl/screenshot_test.cpp
+  gl/texture_render_test.cpp)
 target_link_libraries(gl_test PRIVATE radlab_gl radlab_raytrace)
 
 radlab_test(app_test app
@@ -99,6 +101,7 @@ radlab_test(radiosity_test radiosity
   radiosity/adaptive_mesh_test.cpp
   radiosity/analytic_solutions_test.cpp
   radiosity/covered_elements_test.cpp
+  radiosity/element_textures_test.cpp
   radiosity/gather_filter_test.cpp
   radiosity/hierarchical_solver_test.cpp
   radiosity/obj_scene_solve_test.cpp
@@ -117,6 +120,7 @@ radlab_test(raytrace_test raytrace
   raytrace/optics_test.cpp
   raytrace/path_tracer_test.cpp
   raytrace/sky_trace_test.cpp
+  raytrace/texture_trace_test.cpp
   raytrace/trace_scene_test.cpp
   raytrace/vertex_gather_test.cpp
   raytrace/whitted_tracer_test.cpp)

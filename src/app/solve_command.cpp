@@ -128,8 +128,10 @@ int run_solve(const SolveOptions& options) {
     std::vector<glm::vec3> gathered;
     if (options.radiosity.vertex_gather_rays > 0)
       gathered = gathered_vertices(scene, options.radiosity, out).total;
-    write_baked_gltf(options.export_path, baked_surfaces(scene, out.mesh, out.shown,
-                                                         gathered.empty() ? nullptr : &gathered));
+    write_baked_gltf(
+        options.export_path,
+        baked_surfaces(scene, out.mesh, out.shown, gathered.empty() ? nullptr : &gathered),
+        scene.textures);
     std::printf("wrote %s\n", options.export_path.c_str());
   }
   std::printf("wrote %s (%s, %zu elements, %d iterations, unshot %.2g%s)\n", options.report.c_str(),

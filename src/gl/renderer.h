@@ -64,6 +64,9 @@ class Renderer {
   void scene_pass(const glm::mat4& view_projection, const Camera& camera,
                   const ShadingSettings& shading);
   void box_filter_pass(int grid, int pass, int passes);
+  void draw_triangles(std::size_t first, std::size_t count);
+  void upload_textures(const DisplayMesh& mesh);
+  void release_textures();
 
   std::unique_ptr<RenderTargets> targets_;
   std::unique_ptr<ShaderProgram> scene_program_;
@@ -80,6 +83,12 @@ class Renderer {
   std::size_t vertex_count_ = 0;
   std::size_t index_count_ = 0;
   std::size_t recessed_index_count_ = 0;
+  // Textured surfaces: texture coordinates (two sets), ρ̄ and E per vertex; the GL textures
+  // (one per scene texture, linear half floats with mipmaps) and the ranges drawn with them.
+  unsigned texture_buffers_[4] = {0, 0, 0, 0};
+  std::vector<unsigned> textures_;
+  std::vector<DisplayMesh::Material> materials_;
+  std::vector<DisplayMesh::TexturedRange> textured_ranges_;
 };
 
 // The window's default framebuffer as it is now (panels included), before the buffers swap.

@@ -3,8 +3,10 @@
 add_library(radlab_radiosity
   adaptive_mesh.cpp
   element_geometry.cpp
+  element_textures.cpp
   cluster_tree.cpp
   covered_elements.cpp
+  display_textures.cpp
   form_factors.cpp
   gather_filter.cpp
   gathering_solvers.cpp

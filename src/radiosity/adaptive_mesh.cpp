@@ -47,6 +47,7 @@ RadiosityMesh refine_mesh(const RadiosityMesh& mesh, const std::vector<bool>& sp
   RadiosityMesh out;
   out.positions = mesh.positions;
   out.grouped_triangles = mesh.grouped_triangles;
+  out.grouped_sources = mesh.grouped_sources;
   out.surface_reflectance = mesh.surface_reflectance;
   out.surface_emission = mesh.surface_emission;
   out.lights = mesh.lights;
@@ -70,6 +71,7 @@ RadiosityMesh refine_mesh(const RadiosityMesh& mesh, const std::vector<bool>& sp
   // Step 2: patch by patch, each element or its four children, so patches keep contiguous
   // element ranges.
   out.patches = mesh.patches;
+  std::vector<std::uint32_t> parent_of;  // each new element's element in `mesh`
   for (std::size_t p = 0; p < mesh.patches.size(); ++p) {
     Patch& patch = out.patches[p];
     const Patch& old = mesh.patches[p];
@@ -85,6 +87,7 @@ RadiosityMesh refine_mesh(const RadiosityMesh& mesh, const std::vector<bool>& sp
         std::copy(vertices.begin(), vertices.end(), c.vertices.begin());
         compute_element_geometry(out, &c);
         out.elements.push_back(c);
+        parent_of.push_back(i);
       };
       const auto& v = e.vertices;
       if (!split[i]) {
@@ -94,6 +97,7 @@ RadiosityMesh refine_mesh(const RadiosityMesh& mesh, const std::vector<bool>& sp
           if (it != midpoints.end()) base.hanging[k] = it->second;
         }
         out.elements.push_back(base);
+        parent_of.push_back(i);
       } else if (e.vertex_count == 4) {
         const std::uint32_t m01 = midpoint(v[0], v[1]), m12 = midpoint(v[1], v[2]),
                             m23 = midpoint(v[2], v[3]), m30 = midpoint(v[3], v[0]);
@@ -114,6 +118,13 @@ RadiosityMesh refine_mesh(const RadiosityMesh& mesh, const std::vector<bool>& sp
       }
     }
     patch.element_count = static_cast<std::uint32_t>(out.elements.size()) - patch.first_element;
+  }
+  // A child keeps its parent's texture means: close enough for a quarter of the element.
+  for (auto [from, to] : {std::pair{&mesh.element_albedo_scale, &out.element_albedo_scale},
+                          std::pair{&mesh.element_emission_scale, &out.element_emission_scale}}) {
+    if (from->empty()) continue;
+    to->reserve(parent_of.size());
+    for (std::uint32_t p : parent_of) to->push_back((*from)[p]);
   }
   return out;
 }

@@ -16,7 +16,20 @@ std::vector<glm::dvec3> indirect_radiosity(const RadiosityMesh& mesh, const Solv
   std::vector<glm::dvec3> first_shot(n, glm::dvec3(0.0));
   std::vector<float> column(n);
   for (std::size_t p = 0; p < mesh.patches.size(); ++p) {
-    const glm::dvec3 e(mesh.surface_emission[mesh.patches[p].surface]);
+    glm::dvec3 e(mesh.surface_emission[mesh.patches[p].surface]);
+    if (!mesh.element_emission_scale.empty() && e != glm::dvec3(0.0)) {
+      // A textured emitter shoots its elements' mean.
+      const Patch& patch = mesh.patches[p];
+      glm::dvec3 sum(0.0);
+      double area = 0.0;
+      for (std::uint32_t i = patch.first_element; i < patch.first_element + patch.element_count;
+           ++i) {
+        sum += glm::dvec3(mesh.emission(mesh.elements[i])) *
+               static_cast<double>(mesh.elements[i].area);
+        area += mesh.elements[i].area;
+      }
+      if (area > 0.0) e = sum / area;
+    }
     if (e.x <= 0.0 && e.y <= 0.0 && e.z <= 0.0) continue;
     form_factors.from_patch(static_cast<int>(p), column);
     for (std::size_t i = 0; i < n; ++i) first_shot[i] += static_cast<double>(column[i]) * e;

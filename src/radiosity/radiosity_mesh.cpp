@@ -1,5 +1,7 @@
 #include "radiosity/radiosity_mesh.h"
 
+#include "radiosity/element_textures.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -20,6 +22,7 @@ namespace {
 struct Face {
   std::array<glm::vec3, 4> corners;
   int count = 3;
+  SourceFace source;  // the surface's triangles it was made of
 };
 
 // Zero-area faces (three collinear or equal corners, as exporters do write) have no normal:
@@ -79,10 +82,12 @@ std::vector<Face> faces_of(const Surface& s) {
     Face face;
     if (t + 1 < s.triangles.size() && merge_into_quad(t0, corners(t + 1), &face.corners)) {
       face.count = 4;
+      face.source = {static_cast<std::uint32_t>(t), 2};
       ++t;
     } else {
       face.corners = {t0[0], t0[1], t0[2], t0[2]};
       face.count = 3;
+      face.source = {static_cast<std::uint32_t>(t), 1};
     }
     faces.push_back(face);
   }
@@ -137,6 +142,7 @@ void subdivide_quad(const Face& f, int nu, int nv, int ku, int kv, VertexWelder*
     for (int i = 0; i < NU; ++i) {
       PendingElement pe;
       pe.element.vertex_count = 4;
+      pe.element.source = f.source;
       pe.element.vertices = {grid[j * (NU + 1) + i], grid[j * (NU + 1) + i + 1],
                              grid[(j + 1) * (NU + 1) + i + 1], grid[(j + 1) * (NU + 1) + i]};
       const int a = i / ku, b = j / kv;
@@ -168,6 +174,7 @@ void subdivide_triangle(const Face& f, int n, int k, VertexWelder* welder,
   auto emit = [&](std::array<glm::ivec2, 3> cell, glm::vec2 centroid) {
     PendingElement pe;
     pe.element.vertex_count = 3;
+    pe.element.source = f.source;
     for (int c = 0; c < 3; ++c) pe.element.vertices[c] = vertex(cell[c].x, cell[c].y);
     // The coarse (patch) triangle holding the centroid: upward or downward.
     const glm::vec2 coarse = centroid / float(k);
@@ -368,8 +375,10 @@ void group_into_elements(float element_size, std::vector<PendingElement>* group,
     for (std::size_t i : members) {
       const Element& e = (*group)[i].element;
       mesh->grouped_triangles.emplace_back(e.vertices[0], e.vertices[1], e.vertices[2]);
+      mesh->grouped_sources.push_back(e.source);
       if (e.vertex_count == 4) {
         mesh->grouped_triangles.emplace_back(e.vertices[0], e.vertices[2], e.vertices[3]);
+        mesh->grouped_sources.push_back(e.source);
       }
       absorbed[i] = true;
     }
@@ -463,6 +472,7 @@ RadiosityMesh build_radiosity_mesh(const Scene& scene, const MeshingParams& para
       add_face(static_cast<int>(s), group, &mesh);
     }
   }
+  apply_element_textures(scene, &mesh);
   return mesh;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -33,6 +34,14 @@ struct Patch {
   std::uint32_t element_count = 0;
 };
 
+// Which of the scene surface's triangles a piece of the mesh was cut from: `count` (1, or 2
+// for a quad merged from two) consecutive triangles from `first`. What maps a point of an
+// element back to the model's texture coordinates.
+struct SourceFace {
+  std::uint32_t first = 0;
+  std::uint32_t count = 0;  // 0: unknown (a mesh built by hand)
+};
+
 struct Element {
   int patch = 0;
   int surface = 0;
@@ -44,6 +53,7 @@ struct Element {
   std::uint32_t first_triangle = 0;
   std::uint32_t triangle_count = 0;
   bool is_grouped() const { return vertex_count == 0; }
+  SourceFace source;  // the face it was cut from (grouped: see RadiosityMesh::grouped_sources)
   glm::vec3 center{0.0f};
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
   float area = 0.0f;
@@ -60,6 +70,7 @@ struct Element {
 struct RadiosityMesh {
   std::vector<glm::vec3> positions;           // shared vertices
   std::vector<glm::uvec3> grouped_triangles;  // the grouped elements' triangles
+  std::vector<SourceFace> grouped_sources;    // the face each grouped triangle belongs to
   std::vector<Patch> patches;
   std::vector<Element> elements;
   // Per scene surface: diffuse reflectance ρ and emitted exitance E = π × glTF radiance.
@@ -73,8 +84,28 @@ struct RadiosityMesh {
   struct ShadingStencil;
   mutable std::shared_ptr<const ShadingStencil> shading_stencil;
 
-  glm::vec3 reflectance(const Element& e) const { return surface_reflectance[e.surface]; }
-  glm::vec3 emission(const Element& e) const { return surface_emission[e.surface]; }
+  // Per element (empty: all 1): what its surface's textures multiply ρ and E by there, their
+  // area-weighted mean over the element in linear RGB (radiosity/element_textures.h). Kept
+  // apart from the surface values so that editing a surface's ρ or E keeps its texture.
+  std::vector<glm::vec3> element_albedo_scale;
+  std::vector<glm::vec3> element_emission_scale;
+
+  // `e` is one of `elements` (its index is &e − elements.data()).
+  glm::vec3 reflectance(const Element& e) const {
+    const glm::vec3 rho = surface_reflectance[e.surface];
+    if (element_albedo_scale.empty()) return rho;
+    return glm::min(rho * element_albedo_scale[index_of(e)], glm::vec3(kMaxReflectance));
+  }
+  glm::vec3 emission(const Element& e) const {
+    const glm::vec3 emitted = surface_emission[e.surface];
+    if (element_emission_scale.empty()) return emitted;
+    return emitted * element_emission_scale[index_of(e)];
+  }
+  std::size_t index_of(const Element& e) const {
+    const auto i = static_cast<std::size_t>(&e - elements.data());
+    assert(i < elements.size());
+    return i;
+  }
 };
 
 // Fills in an element's area, normal and centre from its vertices. A grouped element's

@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "radiosity/display_textures.h"
 #include "radiosity/grouped_shading.h"
 
 namespace radlab {
@@ -173,15 +174,35 @@ std::vector<BakedSurface> baked_surfaces(const Scene& scene, const RadiosityMesh
                                          const std::vector<glm::vec3>* vertex_radiance) {
   DisplayMesh display = radiosity_display_mesh(mesh, element_radiosity);
   if (vertex_radiance) display.colors = *vertex_radiance;
+  add_display_textures(scene, mesh, &display);
   std::vector<BakedSurface> baked(scene.surfaces.size());
   std::vector<std::int64_t> local(mesh.positions.size(), -1);  // vertex → index in its surface
-  for (std::size_t s = 0; s < baked.size(); ++s) baked[s].name = scene.surfaces[s].name;
+  for (std::size_t s = 0; s < baked.size(); ++s) {
+    baked[s].name = scene.surfaces[s].name;
+    // A base colour texture goes with the file, unless the surface emits (glTF's unlit
+    // model has no emission to add): COLOR_0 is then the irradiance to multiply it by.
+    const Material& m = scene.materials[scene.surfaces[s].material];
+    if (display.textured() && m.base_color_texture.used() && !m.emits() &&
+        s < mesh.surface_reflectance.size()) {
+      baked[s].texture = m.base_color_texture;
+      baked[s].texture.texcoord = 0;  // written as TEXCOORD_0
+      baked[s].albedo_factor = mesh.surface_reflectance[s];
+    }
+  }
   auto vertex = [&](BakedSurface& b, std::uint32_t v) {
     if (local[v] < 0) {
       local[v] = static_cast<std::int64_t>(b.positions.size());
       b.positions.push_back(display.positions[v]);
       b.normals.push_back(display.normals[v]);
-      b.colors.push_back(display.colors[v]);
+      if (b.texture.used()) {
+        const Material& m = scene.materials[scene.surfaces[&b - baked.data()].material];
+        b.texcoords.push_back(display.texcoords[m.base_color_texture.texcoord == 1 ? 1 : 0][v]);
+        b.radiance.push_back(display.colors[v]);
+        b.colors.push_back(glm::max(display.colors[v] - display.emission_mean[v], glm::vec3(0.0f)) /
+                           glm::max(display.albedo_mean[v], glm::vec3(1e-6f)));
+      } else {
+        b.colors.push_back(display.colors[v]);
+      }
     }
     return static_cast<unsigned>(local[v]);
   };
@@ -224,6 +245,22 @@ std::vector<SurfaceRadiosity> surface_radiosity(const Scene& scene, const Radios
       result[s].radiosity /= visible_area[s];
     } else {
       result[s].min = result[s].max = glm::dvec3(0.0);
+    }
+  }
+  // A textured surface reports its mean ρ and E over its elements (area-weighted).
+  if (!mesh.element_albedo_scale.empty()) {
+    const std::size_t n = result.size();
+    std::vector<glm::dvec3> rho(n, glm::dvec3(0.0)), emitted(n, glm::dvec3(0.0));
+    std::vector<double> area(n, 0.0);
+    for (const Element& e : mesh.elements) {
+      rho[e.surface] += glm::dvec3(mesh.reflectance(e)) * static_cast<double>(e.area);
+      emitted[e.surface] += glm::dvec3(mesh.emission(e)) * static_cast<double>(e.area);
+      area[e.surface] += e.area;
+    }
+    for (std::size_t s = 0; s < n; ++s) {
+      if (!scene.materials[scene.surfaces[s].material].textured() || !(area[s] > 0.0)) continue;
+      result[s].reflectance = rho[s] / area[s];
+      result[s].emission = emitted[s] / area[s];
     }
   }
   return result;

@@ -44,12 +44,13 @@ glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& 
         const float pdf_light = scene_.emitter_area_pdf(hit) * hit.t * hit.t / cos_e;
         weight = power_heuristic(bounce_pdf, pdf_light);
       }
-      l += throughput * material.emission * weight;
+      l += throughput * scene_.emission_at(hit) * weight;
     }
 
     // Step 2: pick one lobe in proportion to its weight. A glossy lobe (Phong in the Whitted
     // view) is traced as diffuse here: glTF's roughness is not a reference BRDF.
-    const SurfaceResponse r = surface_response(material);
+    SurfaceResponse r = surface_response(material);
+    r.diffuse = scene_.diffuse_at(hit, r.diffuse);
     const float w_diffuse = max_component(r.diffuse), w_metal = max_component(r.metal),
                 w_glass = max_component(r.glass);
     const float w_total = w_diffuse + w_metal + w_glass;

@@ -18,6 +18,28 @@
 namespace radlab {
 namespace {
 
+// An emitting triangle's emissive texture averaged over it (16 points): the radiance next-event
+// estimation gives it, where a hit sees the texture itself.
+glm::vec3 mean_emission_factor(const Scene& scene, const Surface& s, std::size_t triangle) {
+  if (!scene.materials[s.material].emissive_texture.used()) return glm::vec3(1.0f);
+  constexpr int n = 4;
+  glm::vec3 sum(0.0f);
+  int count = 0;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i + j < n; ++i) {
+      sum += emission_texture_factor(scene, s, triangle,
+                                     glm::vec2(i + 1.0f / 3, j + 1.0f / 3) / float(n));
+      ++count;
+      if (i + j + 1 < n) {
+        sum += emission_texture_factor(scene, s, triangle,
+                                       glm::vec2(i + 2.0f / 3, j + 2.0f / 3) / float(n));
+        ++count;
+      }
+    }
+  }
+  return sum / static_cast<float>(count);
+}
+
 RTCGeometry triangle_geometry(RTCDevice device, const std::vector<glm::vec3>& positions,
                               const std::vector<glm::uvec3>& triangles) {
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -172,13 +194,13 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
       em.area = 0.5f * glm::length(n);
       if (!(em.area > 0.0f)) continue;
       em.normal = glm::normalize(n);
-      em.radiance = m.emission;
+      em.radiance = m.emission * mean_emission_factor(scene, s, i);
       emitter_of_triangle_[k][i] = static_cast<int>(emitters_.size());
       emitters_.push_back(em);
       emitter_surface.push_back(static_cast<int>(k));
-      power += static_cast<double>(em.area) * (m.emission.x + m.emission.y + m.emission.z);
+      power += static_cast<double>(em.area) * (em.radiance.x + em.radiance.y + em.radiance.z);
       emitter_cdf_.push_back(static_cast<float>(power));
-      emitted += std::numbers::pi * static_cast<double>(em.area) * glm::dvec3(m.emission);
+      emitted += std::numbers::pi * static_cast<double>(em.area) * glm::dvec3(em.radiance);
     }
   }
   for (float& c : emitter_cdf_) c = static_cast<float>(c / power);
@@ -234,6 +256,24 @@ bool TraceScene::intersect(const glm::vec3& origin, const glm::vec3& direction, 
   return true;
 }
 
+glm::vec3 TraceScene::albedo_factor(const TraceHit& hit) const {
+  if (hit.triangle < 0 || !textured(hit.surface)) return glm::vec3(1.0f);
+  return albedo_texture_factor(scene_, scene_.surfaces[hit.surface],
+                               static_cast<std::size_t>(hit.triangle), hit.bary);
+}
+
+glm::vec3 TraceScene::diffuse_at(const TraceHit& hit, const glm::vec3& diffuse) const {
+  if (hit.triangle < 0 || !material(hit.surface).base_color_texture.used()) return diffuse;
+  return glm::min(diffuse * albedo_factor(hit), glm::vec3(kMaxReflectance));
+}
+
+glm::vec3 TraceScene::emission_at(const TraceHit& hit) const {
+  const Material& m = material(hit.surface);
+  if (hit.triangle < 0 || !m.emissive_texture.used()) return m.emission;
+  return m.emission * emission_texture_factor(scene_, scene_.surfaces[hit.surface],
+                                              static_cast<std::size_t>(hit.triangle), hit.bary);
+}
+
 void TraceScene::complete_hit(const glm::vec3& origin, const glm::vec3& direction, float t,
                               unsigned geometry, unsigned primitive, float u, float v,
                               TraceHit* hit) const {
@@ -251,6 +291,7 @@ void TraceScene::complete_hit(const glm::vec3& origin, const glm::vec3& directio
   // winding whatever convention Embree's Ng follows.
   const Surface& s = scene_.surfaces[hit->surface];
   hit->triangle = static_cast<int>(primitive);
+  hit->bary = glm::vec2(u, v);
   const glm::uvec3 tri = s.triangles[hit->triangle];
   hit->geometric_normal = embree_->triangle_normals[hit->surface][hit->triangle];
   hit->shading_normal = hit->geometric_normal;

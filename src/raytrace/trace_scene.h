@@ -3,6 +3,7 @@
 #include <memory>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "raytrace/area_lights.h"
@@ -23,6 +24,8 @@ struct TraceHit {
   glm::vec3 geometric_normal{0.0f, 0.0f, 1.0f};
   // Unit, interpolated from the vertex normals, on the geometric normal's side.
   glm::vec3 shading_normal{0.0f, 0.0f, 1.0f};
+  // Barycentric coordinates (b1, b2) on the triangle: where its texture coordinates are read.
+  glm::vec2 bary{0.0f};
 };
 
 // Everything the tracers ask of a scene, built once: the Embree BVH (triangles, and exact
@@ -40,6 +43,15 @@ class TraceScene {
   const Material& material(int surface) const {
     return scene_.materials[scene_.surfaces[surface].material];
   }
+
+  // Whether the surface's material has a texture (else the factors below are 1).
+  bool textured(int surface) const { return material(surface).textured(); }
+  // What the surface's base colour texture multiplies ρ by at the hit (1 without one).
+  glm::vec3 albedo_factor(const TraceHit& hit) const;
+  // `diffuse` (a SurfaceResponse's ρ) with the texture at the hit applied, clamped below 1.
+  glm::vec3 diffuse_at(const TraceHit& hit, const glm::vec3& diffuse) const;
+  // The emitted radiance at the hit: the material's, times its emissive texture there.
+  glm::vec3 emission_at(const TraceHit& hit) const;
 
   // The nearest hit along origin + t·direction (direction unit), t in (0, t_max); callers
   // start rays epsilon() off the surface they leave.

@@ -104,7 +104,8 @@ glm::vec3 WhittedTracer::gathered_radiance(const ShadingPoint& point, Sampler& s
       ++counts->secondary;
       TraceHit hit;
       if (!scene_.intersect(origin, w, std::numeric_limits<float>::infinity(), &hit)) continue;
-      const SurfaceResponse& response = responses_[hit.surface];
+      SurfaceResponse response = responses_[hit.surface];
+      response.diffuse = scene_.diffuse_at(hit, response.diffuse);
       if (!(max_component(response.diffuse) > 0.0f)) continue;
       bool front = false;
       const ShadingPoint y = shading_point(hit, w, &front);
@@ -132,11 +133,19 @@ glm::vec3 WhittedTracer::shade_point(const TraceHit& hit, const ShadingPoint& po
                                      const glm::vec3& direction, float weight, int depth,
                                      Sampler& sampler, RayCounts* counts,
                                      const DirectLight* precomputed) const {
-  const SurfaceResponse& response = responses_[hit.surface];
+  // A textured surface's ρ is its texture's at the hit.
+  SurfaceResponse textured_response;
+  const SurfaceResponse* base = &responses_[hit.surface];
+  if (scene_.textured(hit.surface)) {
+    textured_response = *base;
+    textured_response.diffuse = scene_.diffuse_at(hit, base->diffuse);
+    base = &textured_response;
+  }
+  const SurfaceResponse& response = *base;
   glm::vec3 l(0.0f);
 
   // Step 1: emission, seen from the emitting side (the Gouraud field already holds it).
-  if (front && params_.diffuse != DiffuseMode::gouraud) l += scene_.material(hit.surface).emission;
+  if (front && params_.diffuse != DiffuseMode::gouraud) l += scene_.emission_at(hit);
 
   // Step 2: the diffuse term and the highlights.
   if (params_.diffuse == DiffuseMode::gouraud) {

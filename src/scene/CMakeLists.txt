@@ -11,6 +11,7 @@ add_library(radlab_scene
   gltf_materials.cpp
   gltf_meshopt.cpp
   gltf_preflight.cpp
+  gltf_textures.cpp
   gltf_tinygltf_compat.cpp
   gltf_writer.cpp
   light_falloff.cpp
@@ -25,8 +26,9 @@ add_library(radlab_scene
   sky.cpp
   teapot_mesh.cpp
   teapot_patches.cpp
+  texture.cpp
 )
 target_link_libraries(radlab_scene
   PUBLIC radlab_core
   PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
-          meshoptimizer::meshoptimizer radlab_draco_codec)  # see radlab_draco_codec in ../..
+          meshoptimizer::meshoptimizer radlab_draco_codec PkgConfig::stb)  # see radlab_draco_codec in ../..

@@ -1,10 +1,13 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+
+#include "scene/texture.h"
 
 namespace radlab {
 
@@ -25,6 +28,30 @@ struct DisplayMesh {
   // and the subset that bounds patches.
   std::vector<glm::uvec2> element_edges;
   std::vector<glm::uvec2> patch_edges;
+
+  // Textures (all empty on an untextured mesh). A triangle in a textured range is shaded
+  //   radiance = max(color − emission_mean, 0) / albedo_mean × ρ(uv) × shade + E(uv),
+  // ρ(uv) = min(albedo_factor × base colour texture, 0.999), E(uv) = emission_factor ×
+  // emissive texture: the irradiance the vertex colours carry (B/ρ̄) times the albedo at the
+  // pixel, so that the texture stays sharp however coarse the mesh.
+  struct Material {
+    TextureRef albedo, emission;  // index into *textures
+    glm::vec3 albedo_factor{1.0f};
+    glm::vec3 emission_factor{0.0f};
+  };
+  struct TexturedRange {
+    std::size_t first_triangle = 0;
+    std::size_t triangle_count = 0;
+    int material = 0;  // index into materials
+  };
+  std::array<std::vector<glm::vec2>, 2> texcoords;  // per vertex, before the transforms
+  std::vector<glm::vec3> albedo_mean;               // per vertex: ρ̄, what colours divide by
+  std::vector<glm::vec3> emission_mean;             // per vertex: the E/π inside the colours
+  std::vector<Material> materials;
+  std::vector<TexturedRange> textured_ranges;  // in triangle order, disjoint
+  // The scene's textures, read only by Renderer::set_mesh (the scene outlives that call).
+  const std::vector<Texture>* textures = nullptr;
+  bool textured() const { return !textured_ranges.empty() && textures; }
 };
 
 }  // namespace radlab

@@ -77,9 +77,15 @@ bool jail_write(std::string*, const std::string&, const std::vector<unsigned cha
   return false;
 }
 
-// Textures are not used yet; skipping their decoding keeps image codecs off the attack surface.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                const unsigned char*, int, void*) {
+// Images are decoded later, by gltf_textures.cpp, and only those a material uses. A URI's bytes
+// (a data: URI or a file read through the jail) are kept as they are; an image in a buffer view
+// is read from its view then, with the view's range checked (tinygltf 2.7 hands the callback a
+// pointer it never checked against the buffer, which is not followed here).
+bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
+  if (image->bufferView >= 0) return true;
+  if (bytes && size > 0) image->image.assign(bytes, bytes + size);
+  image->as_is = true;
   return true;
 }
 
@@ -104,7 +110,7 @@ tinygltf::Model parse_model(const std::string& path, const GltfFileBytes& file,
   tinygltf::TinyGLTF parser;
   parser.SetFsCallbacks(
       tinygltf::FsCallbacks{jail_file_exists, jail_expand, jail_read, jail_write, &jail});
-  parser.SetImageLoader(skip_image, nullptr);
+  parser.SetImageLoader(keep_image_bytes, nullptr);
 
   tinygltf::Model model;
   std::string err, warn;
@@ -225,10 +231,16 @@ void finish_geometry(const GltfReader& reader, bool has_normals, Surface* s) {
     flat.positions.insert(flat.positions.end(), {a, b, c});
     flat.normals.insert(flat.normals.end(), {n, n, n});
     flat.triangles.emplace_back(base, base + 1, base + 2);
+    for (int set = 0; set < 2; ++set) {
+      const auto& uv = s->texcoords[set];
+      if (!uv.empty())
+        flat.texcoords[set].insert(flat.texcoords[set].end(), {uv[t.x], uv[t.y], uv[t.z]});
+    }
   }
   s->positions = std::move(flat.positions);
   s->normals = std::move(flat.normals);
   s->triangles = std::move(flat.triangles);
+  s->texcoords = std::move(flat.texcoords);
 }
 
 // radlab's own node extras: {"radlab": {"sphere": true}} asks the ray tracer for an exact
@@ -307,6 +319,25 @@ struct SceneBuilder {
       s.normals = as_vec3(read_float_accessor(reader, normal_it->second, 3, what + " NORMAL"));
       if (s.normals.size() != vertex_count) {
         reader.fail(what + ": NORMAL count differs from POSITION count");
+      }
+    }
+
+    for (int set = 0; set < 2; ++set) {
+      const std::string attribute = "TEXCOORD_" + std::to_string(set);
+      auto it = p.attributes.find(attribute);
+      if (it == p.attributes.end()) continue;
+      const std::vector<float> f =
+          read_float_accessor(reader, it->second, 2, what + " " + attribute);
+      if (f.size() != 2 * vertex_count) {
+        reader.fail(what + ": " + attribute + " count differs from POSITION count");
+      }
+      auto& uv = s.texcoords[set];
+      uv.resize(vertex_count);
+      for (std::size_t i = 0; i < vertex_count; ++i) {
+        uv[i] = glm::vec2(f[2 * i], f[2 * i + 1]);
+        if (!std::isfinite(uv[i].x) || !std::isfinite(uv[i].y)) {
+          reader.fail(what + ": " + attribute + " " + std::to_string(i) + " is not finite");
+        }
       }
     }
 
@@ -474,6 +505,7 @@ Scene build_scene(const std::string& path, const GltfFileBytes& file,
   SceneBuilder builder{reader, {}, -1, {}};
   builder.scene.source = path;
   builder.scene.materials = read_materials(reader);
+  builder.scene.textures = read_textures(reader, &builder.scene.materials);
   builder.add_nodes(root_nodes(reader));
   make_names_unique(&builder.scene.surfaces);
   if (builder.scene.surfaces.empty()) reader.warn("the scene has no surfaces");

@@ -45,10 +45,12 @@ float unit_factor(const GltfReader& reader, const std::string& material, const c
   return static_cast<float>(std::clamp(value, 0.0, 1.0));
 }
 
-// Fills in the diffuse split and clamps it, as material.h describes.
-void finish_material(const GltfReader& reader, Material* m) {
+// Fills in the diffuse split and clamps it, as material.h describes. A base colour texture
+// multiplies the factor, so that the factor may be 1 (glTF's default) and ρ is clamped where the
+// texture is applied instead (read_textures clamps it if the texture is left out).
+void finish_material(const GltfReader& reader, Material* m, bool textured) {
   const glm::vec3 rho = unclamped_diffuse_reflectance(*m);
-  m->reflectance = glm::clamp(rho, glm::vec3(0.0f), glm::vec3(kMaxReflectance));
+  m->reflectance = glm::clamp(rho, glm::vec3(0.0f), glm::vec3(textured ? 1.0f : kMaxReflectance));
   if (m->reflectance != rho) {
     reader.warn("material '" + m->name + "': diffuse reflectance " + format_rgb(rho) +
                 " clamped to [0, 0.999]");
@@ -102,7 +104,7 @@ std::vector<Material> read_materials(const GltfReader& reader) {
         extension_number(g.extensions, "KHR_materials_emissive_strength", "emissiveStrength", 1.0);
     m.emission = rgb_of(g.emissiveFactor, glm::vec3(0.0f)) * static_cast<float>(strength);
     if (!finite(m.emission)) reader.fail("material '" + m.name + "': emission is not finite");
-    finish_material(reader, &m);
+    finish_material(reader, &m, pbr.baseColorTexture.index >= 0);
     materials.push_back(m);
   }
   return materials;

@@ -42,6 +42,11 @@ std::vector<std::uint32_t> read_index_accessor(const GltfReader& reader, int acc
 // glTF material i.
 std::vector<Material> read_materials(const GltfReader& reader);
 
+// The textures the materials use (baseColorTexture, emissiveTexture), decoded, with the
+// materials' TextureRefs pointed at them; an image that cannot be had (a missing file, a
+// texture with no PNG or JPEG source) is left out after a warning, a broken one fails.
+std::vector<Texture> read_textures(const GltfReader& reader, std::vector<Material>* materials);
+
 // glTF's default material, for primitives that name none.
 Material default_material();
 

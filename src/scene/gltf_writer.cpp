@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include <stb_image_write.h>
 #include <tiny_gltf.h>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -183,7 +184,65 @@ tinygltf::Node mesh_node(tinygltf::Model* model, const std::string& name,
 
 }  // namespace
 
-void write_baked_gltf(const std::string& path, const std::vector<BakedSurface>& surfaces) {
+namespace {
+
+int add_vec2_accessor(tinygltf::Model* model, const std::vector<glm::vec2>& values) {
+  tinygltf::Accessor a;
+  a.bufferView = add_view(model, values.data(), values.size() * sizeof(glm::vec2),
+                          TINYGLTF_TARGET_ARRAY_BUFFER);
+  a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  a.type = TINYGLTF_TYPE_VEC2;
+  a.count = values.size();
+  model->accessors.push_back(a);
+  return static_cast<int>(model->accessors.size()) - 1;
+}
+
+int gltf_wrap(TextureWrap wrap) {
+  switch (wrap) {
+    case TextureWrap::clamp_to_edge:
+      return TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+    case TextureWrap::mirrored_repeat:
+      return TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT;
+    default:
+      return TINYGLTF_TEXTURE_WRAP_REPEAT;
+  }
+}
+
+// A scene texture as a glTF texture: its sRGB8 texels as an embedded PNG, its sampler.
+int add_texture(tinygltf::Model* model, const Texture& t) {
+  std::vector<unsigned char> png;
+  auto append = [](void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<unsigned char>*>(context);
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    out->insert(out->end(), bytes, bytes + size);
+  };
+  stbi_write_png_to_func(append, &png, t.width, t.height, 3, t.srgb.data(), t.width * 3);
+  tinygltf::Image image;
+  image.name = t.name;
+  image.mimeType = "image/png";
+  image.bufferView = add_view(model, png.data(), png.size(), 0);
+  model->images.push_back(image);
+  tinygltf::Sampler sampler;
+  sampler.wrapS = gltf_wrap(t.wrap_s);
+  sampler.wrapT = gltf_wrap(t.wrap_t);
+  sampler.magFilter = t.nearest ? TINYGLTF_TEXTURE_FILTER_NEAREST : TINYGLTF_TEXTURE_FILTER_LINEAR;
+  model->samplers.push_back(sampler);
+  tinygltf::Texture texture;
+  texture.source = static_cast<int>(model->images.size()) - 1;
+  texture.sampler = static_cast<int>(model->samplers.size()) - 1;
+  model->textures.push_back(texture);
+  return static_cast<int>(model->textures.size()) - 1;
+}
+
+tinygltf::Value pair_value(glm::vec2 v) {
+  return tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(static_cast<double>(v.x)),
+                                                tinygltf::Value(static_cast<double>(v.y))});
+}
+
+}  // namespace
+
+void write_baked_gltf(const std::string& path, const std::vector<BakedSurface>& surfaces,
+                      const std::vector<Texture>& textures) {
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = "radlab solve --export";
@@ -198,12 +257,36 @@ void write_baked_gltf(const std::string& path, const std::vector<BakedSurface>& 
   unlit.extensions["KHR_materials_unlit"] = tinygltf::Value(tinygltf::Value::Object());
   model.materials.push_back(unlit);
 
+  std::vector<int> written(textures.size(), -1);  // scene texture → glTF texture
+  bool transformed = false;
   tinygltf::Scene scene;
   for (const BakedSurface& s : surfaces) {
     if (s.triangles.empty()) continue;
     tinygltf::Primitive primitive;
     primitive.mode = TINYGLTF_MODE_TRIANGLES;
     primitive.material = 0;
+    const bool textured =
+        s.textured() && static_cast<std::size_t>(s.texture.texture) < textures.size();
+    if (textured) {
+      int& index = written[s.texture.texture];
+      if (index < 0) index = add_texture(&model, textures[s.texture.texture]);
+      tinygltf::Material m = unlit;
+      m.name = s.name;
+      const glm::vec3 f = s.albedo_factor;
+      m.pbrMetallicRoughness.baseColorFactor = {f.x, f.y, f.z, 1.0};
+      m.pbrMetallicRoughness.baseColorTexture.index = index;
+      const TextureTransform& t = s.texture.transform;
+      if (!t.identity()) {
+        m.pbrMetallicRoughness.baseColorTexture.extensions["KHR_texture_transform"] =
+            object_value({{"offset", pair_value(t.offset)},
+                          {"scale", pair_value(t.scale)},
+                          {"rotation", tinygltf::Value(static_cast<double>(t.rotation))}});
+        transformed = true;
+      }
+      model.materials.push_back(m);
+      primitive.material = static_cast<int>(model.materials.size()) - 1;
+      primitive.attributes["TEXCOORD_0"] = add_vec2_accessor(&model, s.texcoords);
+    }
     primitive.attributes["POSITION"] = add_vec3_accessor(&model, s.positions, true);
     primitive.attributes["NORMAL"] = add_vec3_accessor(&model, s.normals, false);
     // COLOR_0 must lie in [0, 1] (glTF 2.0 §3.7.2.1), which is what a display shows at
@@ -214,11 +297,13 @@ void write_baked_gltf(const std::string& path, const std::vector<BakedSurface>& 
       clamped[i] = glm::clamp(s.colors[i], glm::vec3(0.0f), glm::vec3(1.0f));
     }
     primitive.attributes["COLOR_0"] = add_vec3_accessor(&model, clamped, false);
-    primitive.attributes["_RADIANCE"] = add_vec3_accessor(&model, s.colors, false);
+    primitive.attributes["_RADIANCE"] = add_vec3_accessor(
+        &model, textured && s.radiance.size() == s.colors.size() ? s.radiance : s.colors, false);
     primitive.indices = add_index_accessor(&model, s.triangles);
     model.nodes.push_back(mesh_node(&model, s.name, std::move(primitive)));
     scene.nodes.push_back(static_cast<int>(model.nodes.size()) - 1);
   }
+  if (transformed) model.extensionsUsed.push_back("KHR_texture_transform");
   model.buffers[0].name = "baked";
   model.scenes.push_back(scene);
   model.defaultScene = 0;

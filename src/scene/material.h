@@ -2,7 +2,10 @@
 
 #include <string>
 
+#include <glm/common.hpp>
 #include <glm/vec3.hpp>
+
+#include "scene/texture.h"
 
 namespace radlab {
 
@@ -19,9 +22,16 @@ struct Material {
   // speak of exitance, which is π times this on a Lambertian emitter.
   glm::vec3 emission{0.0f};
   // Diffuse reflectance ρ = base_color × (1 − metallic) × (1 − transmission), clamped to
-  // [0, 0.999] so that no closed scene can gain energy.
+  // [0, 0.999] so that no closed scene can gain energy. With a base colour texture it is the
+  // factor the texture multiplies, clamped to [0, 1]: ρ is clamped where the texture is applied
+  // (textured_reflectance).
   glm::vec3 reflectance{0.0f};
+  // baseColorTexture and emissiveTexture: they multiply base_color (so ρ) and emission where
+  // used. The Surface's texcoords hold the sets they name.
+  TextureRef base_color_texture;
+  TextureRef emissive_texture;
 
+  bool textured() const { return base_color_texture.used() || emissive_texture.used(); }
   bool emits() const { return emission.x > 0.0f || emission.y > 0.0f || emission.z > 0.0f; }
 };
 
@@ -30,6 +40,11 @@ constexpr float kMaxReflectance = 0.999f;
 // ρ before clamping, as glTF's own model splits the base colour.
 inline glm::vec3 unclamped_diffuse_reflectance(const Material& m) {
   return m.base_color * (1.0f - m.metallic) * (1.0f - m.transmission);
+}
+
+// ρ at a point of a textured surface: the factor times the texture, clamped as ρ must be.
+inline glm::vec3 textured_reflectance(const Material& m, glm::vec3 texture_factor) {
+  return glm::min(m.reflectance * texture_factor, glm::vec3(kMaxReflectance));
 }
 
 // What the albedo view shows: the base colour, whatever share of it is diffuse, specular or

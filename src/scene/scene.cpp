@@ -39,4 +39,39 @@ double surface_area(const Surface& surface) {
   return area;
 }
 
+glm::vec2 surface_uv(const Surface& surface, const TextureRef& ref, std::size_t triangle,
+                     glm::vec2 bary) {
+  const auto& uv = surface.texcoords[ref.texcoord == 1 ? 1 : 0];
+  if (uv.size() != surface.positions.size() || triangle >= surface.triangles.size()) {
+    return ref.transform.apply(glm::vec2(0.0f));
+  }
+  const glm::uvec3 t = surface.triangles[triangle];
+  return ref.transform.apply((1.0f - bary.x - bary.y) * uv[t.x] + bary.x * uv[t.y] +
+                             bary.y * uv[t.z]);
+}
+
+namespace {
+
+glm::vec3 texture_factor(const Scene& scene, const Surface& surface, const TextureRef& ref,
+                         std::size_t triangle, glm::vec2 bary) {
+  if (!ref.used() || static_cast<std::size_t>(ref.texture) >= scene.textures.size()) {
+    return glm::vec3(1.0f);
+  }
+  return sample_texture(scene.textures[ref.texture], surface_uv(surface, ref, triangle, bary));
+}
+
+}  // namespace
+
+glm::vec3 albedo_texture_factor(const Scene& scene, const Surface& surface, std::size_t triangle,
+                                glm::vec2 bary) {
+  return texture_factor(scene, surface, scene.materials[surface.material].base_color_texture,
+                        triangle, bary);
+}
+
+glm::vec3 emission_texture_factor(const Scene& scene, const Surface& surface, std::size_t triangle,
+                                  glm::vec2 bary) {
+  return texture_factor(scene, surface, scene.materials[surface.material].emissive_texture,
+                        triangle, bary);
+}
+
 }  // namespace radlab

@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include <array>
+
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "scene/material.h"
@@ -21,6 +24,8 @@ struct Surface {
   std::vector<glm::vec3> normals;  // unit length, one per position
   // Counter-clockwise seen from the side the normals point to (glTF's front face).
   std::vector<glm::uvec3> triangles;
+  // TEXCOORD_0 and TEXCOORD_1, one per position each, or empty (the file has none).
+  std::array<std::vector<glm::vec2>, 2> texcoords;
   // The node's extras say {"radlab": {"sphere": true}}: the ray tracer traces an exact sphere
   // fitted to the mesh, while radiosity keeps using the triangles.
   bool sphere = false;
@@ -66,11 +71,23 @@ struct Scene {
   // Light from outside: a sky and a sun (scene/sky.h). glTF files carry none; the commands set
   // it from --sky and --sun (by default a uniform sky when nothing in the scene emits).
   Sky sky;
+  std::vector<Texture> textures;  // what materials' TextureRefs index
 };
 
 Bounds scene_bounds(const Scene& scene);
 size_t triangle_count(const Scene& scene);
 // Area-weighted sum over a surface's triangles.
 double surface_area(const Surface& surface);
+
+// The texture coordinate `ref` reads at barycentric (b1, b2) of the surface's triangle (the
+// point (1 − b1 − b2) a + b1 b + b2 c), after its transform; (0, 0) where the set is missing.
+glm::vec2 surface_uv(const Surface& surface, const TextureRef& ref, std::size_t triangle,
+                     glm::vec2 bary);
+// What the surface's textures multiply ρ and the emission by at that point: 1 where its
+// material has none.
+glm::vec3 albedo_texture_factor(const Scene& scene, const Surface& surface, std::size_t triangle,
+                                glm::vec2 bary);
+glm::vec3 emission_texture_factor(const Scene& scene, const Surface& surface, std::size_t triangle,
+                                  glm::vec2 bary);
 
 }  // namespace radlab

@@ -13,6 +13,7 @@ import json
 import os
 import random
 import struct
+import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -123,6 +124,45 @@ def lit_square(**material):
     d.triangles([(0, 0, 1), (0, 1, 1), (1, 1, 1), (1, 0, 1)], SQUARE_INDICES, {"name": "light"},
                 light)
     return d
+
+
+def png_bytes(w, h, rows, colour_type=2, bit_depth=8):
+    """A PNG of these rows (bytes each, without the filter byte), or of a bare header."""
+    def chunk(kind, data):
+        return (struct.pack(">I", len(data)) + kind + data +
+                struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
+    head = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, bit_depth,
+                                                                 colour_type, 0, 0, 0))
+    if rows is None:
+        return head
+    raw = b"".join(b"\0" + r for r in rows)
+    return head + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b"")
+
+
+# A 4 x 4 checkerboard, orange and white.
+CHECKER_PNG = png_bytes(4, 4, [b"".join(bytes((240, 120, 40)) if (x + y) % 2 else b"\xff\xff\xff"
+                                        for x in range(4)) for y in range(4)])
+# JPEG's start of image, a JFIF header cut short: a truncated JPEG.
+TRUNCATED_JPEG = bytes([0xFF, 0xD8, 0xFF, 0xE0, 0x00, 0x10]) + b"JFIF\0\1\1\0\0\1\0\1\0\0" + \
+    bytes([0xFF, 0xDB, 0x00, 0x43, 0x00]) + bytes(range(1, 20))
+
+
+def textured_square(image, texture=None, sampler=None, info=None):
+    """lit_square with its floor's base colour from texture 0 of `image` (a JSON object)."""
+    d = lit_square(pbrMetallicRoughness={"baseColorFactor": [1, 1, 1, 1],
+                                         "baseColorTexture": dict({"index": 0}, **(info or {}))})
+    uv = d.accessor(d.view(struct.pack("<8f", 0, 1, 1, 1, 1, 0, 0, 0)), FLOAT, 4, "VEC2")
+    d.j["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = uv
+    d.j["images"] = [image]
+    d.j["textures"] = [dict({"source": 0}, **(texture or {}))]
+    if sampler is not None:
+        d.j["samplers"] = [sampler]
+        d.j["textures"][0]["sampler"] = 0
+    return d
+
+
+def png_uri(data, mime="image/png"):
+    return "data:%s;base64,%s" % (mime, base64.b64encode(data).decode())
 
 
 CASES = {}
@@ -283,6 +323,46 @@ def build():
     with_uri("absent.bin", "uri_missing_file.gltf")
     with_uri("../secret.png", "image_uri_dotdot.gltf", "images")
     with_uri("https://example.com/t.png", "image_uri_remote.gltf", "images")
+    # Textures: good ones (embedded, beside the scene, in a buffer view, grey with alpha), and
+    # images that lie about their size, stop short, have no valid channel layout, or are not
+    # PNG or JPEG; indices that point nowhere.
+    case("texture_ok.gltf", textured_square({"uri": png_uri(CHECKER_PNG)},
+                                            sampler={"wrapS": 33071, "magFilter": 9728},
+                                            info={"extensions": {"KHR_texture_transform": {
+                                                "offset": [0.5, 0], "rotation": 0.3}}}).gltf())
+    case("texture_external.gltf", textured_square({"uri": "texture_external.png"}).gltf())
+    case("texture_external.png", CHECKER_PNG)
+    d = textured_square({})
+    d.j["images"][0] = {"bufferView": d.view(CHECKER_PNG), "mimeType": "image/png"}
+    case("texture_buffer_view.glb", d.glb())
+    d.j["bufferViews"][-1]["byteLength"] = 1 << 20
+    case("texture_buffer_view_overrun.glb", d.glb())
+    grey_alpha = png_bytes(2, 2, [b"\x80\xff\x40\xff", b"\x20\xff\xc0\xff"], colour_type=4)
+    case("texture_grey_alpha.gltf", textured_square({"uri": png_uri(grey_alpha)}).gltf())
+    case("texture_huge_dimensions.gltf",
+         textured_square({"uri": png_uri(png_bytes(20000, 10000, None))}).gltf())
+    case("texture_too_many_pixels.gltf",
+         textured_square({"uri": png_uri(png_bytes(9000, 9000, None))}).gltf())
+    case("texture_truncated_png.gltf",
+         textured_square({"uri": png_uri(CHECKER_PNG[:len(CHECKER_PNG) * 2 // 3])}).gltf())
+    case("texture_truncated_jpeg.gltf",
+         textured_square({"uri": png_uri(TRUNCATED_JPEG, "image/jpeg")}).gltf())
+    case("texture_bad_channels.gltf",
+         textured_square({"uri": png_uri(png_bytes(2, 2, [b"\0" * 4] * 2, colour_type=5))}).gltf())
+    case("texture_not_png_or_jpeg.gltf",
+         textured_square({"uri": png_uri(b"GIF89a\x01\x00\x01\x00", "image/gif")}).gltf())
+    case("texture_missing_file.gltf", textured_square({"uri": "absent.png"}).gltf())
+    case("texture_source_out_of_range.gltf",
+         textured_square({"uri": png_uri(CHECKER_PNG)}, texture={"source": 9}).gltf())
+    d = textured_square({"uri": png_uri(CHECKER_PNG)})
+    d.j["textures"][0]["sampler"] = 4
+    case("texture_sampler_out_of_range.gltf", d.gltf())
+    case("texture_index_out_of_range.gltf",
+         textured_square({"uri": png_uri(CHECKER_PNG)}, info={"index": 5}).gltf())
+    case("texture_transform_huge.gltf",
+         textured_square({"uri": png_uri(CHECKER_PNG)}, info={"extensions": {
+             "KHR_texture_transform": {"scale": [1e300, 1]}}}).gltf())
+
     with_uri("data:application/octet-stream;base64,!!!!not-base64$$$", "data_uri_bad_base64.gltf")
     with_uri("data:application/octet-stream;base64,AAAA", "data_uri_too_short.gltf")
     with_uri("data:text/plain,hello", "data_uri_not_base64.gltf")

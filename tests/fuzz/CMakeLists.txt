@@ -1,7 +1,8 @@
 # The libFuzzer targets for the scene loaders (RADLAB_FUZZ=ON; see .ci/fuzz.sh): glTF first.
-add_executable(gltf_loader_fuzzer gltf_loader_fuzzer.cpp tinygltf_instrumented.cpp)
+add_executable(gltf_loader_fuzzer gltf_loader_fuzzer.cpp tinygltf_instrumented.cpp
+               stb_image_instrumented.cpp)
 target_link_libraries(gltf_loader_fuzzer PRIVATE radlab_scene TinyGLTF::TinyGLTF
-                                                 nlohmann_json::nlohmann_json)
+                                                 nlohmann_json::nlohmann_json PkgConfig::stb)
 target_compile_definitions(gltf_loader_fuzzer
                            PRIVATE RADLAB_FUZZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/tests/corpus")
 target_link_options(gltf_loader_fuzzer PRIVATE -fsanitize=fuzzer)

@@ -19,6 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Small enough that a legitimate but large input cannot trip libFuzzer's 2 GiB malloc limit.
   limits.max_file_bytes = std::size_t{64} << 20;
   limits.max_triangles = 1'000'000;
+  limits.texture.max_pixels = std::size_t{1} << 20;  // images decode quickly, and within limits
   std::vector<std::string> warnings;
   try {
     const radlab::Scene scene = radlab::load_gltf_from_memory(

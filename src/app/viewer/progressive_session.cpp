@@ -8,6 +8,7 @@
 
 #include "app/pipeline/radiosity_field.h"
 #include "app/pipeline/radiosity_pipeline.h"
+#include "radiosity/display_textures.h"
 #include "radiosity/indirect_radiosity.h"
 
 namespace radlab {
@@ -206,7 +207,9 @@ SolverParams ProgressiveSession::lighting() const {
 }
 
 DisplayMesh ProgressiveSession::display_mesh() const {
-  return radiosity_display_mesh(*mesh_, shown_radiosity());
+  DisplayMesh mesh = radiosity_display_mesh(*mesh_, shown_radiosity());
+  add_display_textures(scene_, *mesh_, &mesh);
+  return mesh;
 }
 
 std::vector<glm::vec3> ProgressiveSession::vertex_radiance() const {

@@ -249,6 +249,13 @@ void surfaces_panel(ViewerUiState* ui, const ProgressiveSession& session) {
       ImGui::TableNextColumn();
       ImGui::SetNextItemWidth(-1.0f);
       changed |= ImGui::ColorEdit3("##rho", &edit.reflectance.x, ImGuiColorEditFlags_Float);
+      // A textured surface's rho above is the factor its texture multiplies; its mean here.
+      const Scene& scene = session.scene();
+      if (static_cast<std::size_t>(s) < scene.surfaces.size() &&
+          scene.materials[scene.surfaces[s].material].textured()) {
+        const glm::dvec3& rho = table[s].reflectance;
+        ImGui::TextDisabled("textured, mean %.3g %.3g %.3g", rho.x, rho.y, rho.z);
+      }
       ImGui::TableNextColumn();
       ImGui::SetNextItemWidth(-1.0f);
       changed |= ImGui::DragFloat3("##E", &edit.emission.x, 0.1f, 0.0f, 1e6f, "%.2f");
