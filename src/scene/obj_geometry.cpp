@@ -48,7 +48,8 @@ std::string face_name(const ObjModel& m, const ObjPolygon& p, std::size_t index)
 void check_corners(ObjModel* m, const ObjReport& report) {
   const auto vertex_count = static_cast<long long>(m->positions.size());
   const auto normal_count = static_cast<long long>(m->normals.size());
-  std::size_t bad_normals = 0;
+  const auto texcoord_count = static_cast<long long>(m->texcoords.size());
+  std::size_t bad_normals = 0, bad_texcoords = 0;
   for (std::size_t i = 0; i < m->polygons.size(); ++i) {
     const ObjPolygon& p = m->polygons[i];
     for (std::size_t k = 0; k < p.count; ++k) {
@@ -68,11 +69,25 @@ void check_corners(ObjModel* m, const ObjReport& report) {
         c.normal = -1;
         ++bad_normals;
       }
+      if (c.texcoord >= texcoord_count || c.texcoord < -1) {
+        c.texcoord = -1;
+        ++bad_texcoords;
+      } else if (c.texcoord >= 0) {
+        const glm::vec2 uv = m->texcoords[c.texcoord];
+        if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) {
+          c.texcoord = -1;
+          ++bad_texcoords;
+        }
+      }
     }
   }
   if (bad_normals > 0) {
     report.warn(std::to_string(bad_normals) +
                 " normal indices out of range ignored; flat normals stand in");
+  }
+  if (bad_texcoords > 0) {
+    report.warn(std::to_string(bad_texcoords) +
+                " texture coordinates out of range or not finite ignored");
   }
 }
 
@@ -95,8 +110,22 @@ bool file_normals(const ObjModel& m, const ObjPolygon& p) {
   return true;
 }
 
+// A corner's texture coordinates in glTF's convention (v down), (0, 0) where it has none.
+glm::vec2 corner_uv(const ObjModel& m, const ObjCorner& c) {
+  if (c.texcoord < 0) return glm::vec2(0.0f);
+  const glm::vec2 uv = m.texcoords[c.texcoord];
+  return glm::vec2(uv.x, 1.0f - uv.y);
+}
+
 void add_polygon(const ObjModel& m, const ObjPolygon& p, SurfaceBuild* b) {
   Surface& s = b->surface;
+  const bool uv = !m.texcoords.empty();
+  auto add_vertex = [&](const ObjCorner& c, glm::vec3 normal) {
+    s.positions.push_back(m.positions[c.position]);
+    s.normals.push_back(normal);
+    if (uv) s.texcoords[0].push_back(corner_uv(m, c));
+    return static_cast<std::uint32_t>(s.positions.size() - 1);
+  };
   const bool smooth = file_normals(m, p);
   if (!smooth && m.corners[p.first].normal >= 0) ++b->broken_normals;
   const glm::vec3 flat = polygon_normal(m, p);
@@ -107,15 +136,13 @@ void add_polygon(const ObjModel& m, const ObjPolygon& p, SurfaceBuild* b) {
       const std::uint64_t key =
           std::uint64_t(std::uint32_t(c.position)) << 32 | std::uint32_t(c.normal);
       auto [it, added] = b->shared.try_emplace(key, static_cast<std::uint32_t>(s.positions.size()));
-      if (added) {
-        s.positions.push_back(m.positions[c.position]);
-        s.normals.push_back(glm::normalize(m.normals[c.normal]));
-      }
+      if (added) add_vertex(c, glm::normalize(m.normals[c.normal]));
       vertex[k] = it->second;
+      // Shared only where the texture coordinates agree too (not across a seam).
+      if (uv && s.texcoords[0][vertex[k]] != corner_uv(m, c))
+        vertex[k] = add_vertex(c, glm::normalize(m.normals[c.normal]));
     } else {
-      vertex[k] = static_cast<std::uint32_t>(s.positions.size());
-      s.positions.push_back(m.positions[c.position]);
-      s.normals.push_back(flat);
+      vertex[k] = add_vertex(c, flat);
     }
   }
   // Fanned from the first corner, which keeps the polygon's winding.
@@ -132,6 +159,8 @@ void add_polygon(const ObjModel& m, const ObjPolygon& p, SurfaceBuild* b) {
 void drop_unused_vertices(Surface* s) {
   std::vector<std::uint32_t> remap(s->positions.size(), UINT32_MAX);
   std::vector<glm::vec3> positions, normals;
+  std::vector<glm::vec2> texcoords;
+  const bool uv = s->texcoords[0].size() == s->positions.size();
   for (glm::uvec3& t : s->triangles) {
     for (int c = 0; c < 3; ++c) {
       std::uint32_t& to = remap[t[c]];
@@ -139,12 +168,14 @@ void drop_unused_vertices(Surface* s) {
         to = static_cast<std::uint32_t>(positions.size());
         positions.push_back(s->positions[t[c]]);
         normals.push_back(s->normals[t[c]]);
+        if (uv) texcoords.push_back(s->texcoords[0][t[c]]);
       }
       t[c] = to;
     }
   }
   s->positions = std::move(positions);
   s->normals = std::move(normals);
+  if (uv) s->texcoords[0] = std::move(texcoords);
 }
 
 // Appends "#2", "#3", ... to repeated surface names, as the glTF loader does.
@@ -172,8 +203,13 @@ Scene build_obj_scene(ObjModel model, const std::string& path, std::vector<std::
 
   Scene scene;
   scene.source = path;
-  for (const ObjMaterialValues& values : model.materials)
+  for (const ObjMaterialValues& values : model.materials) {
     scene.materials.push_back(obj_material(values, report));
+    // map_Kd multiplies Kd, as glTF's base colour texture multiplies its factor.
+    if (values.map_kd_texture >= 0)
+      scene.materials.back().base_color_texture.texture = values.map_kd_texture;
+  }
+  scene.textures = std::move(model.textures);
   int default_material = -1;
 
   // Surfaces in the order their first face appears; each group splits by material.

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -64,6 +66,27 @@ class JailedMaterialReader : public tinyobj::MaterialReader {
     folder_ = fs::weakly_canonical(fs::absolute(obj_path, ec).parent_path(), ec);
   }
 
+  // A texture a material names (map_Kd), read from the same folder (or map); nothing when it
+  // is not there. A name that would leave the folder fails, as for libraries.
+  std::optional<std::string> read_beside(const std::string& name, const std::string& quoted) {
+    const std::string problem = name_problem(name);
+    if (!problem.empty())
+      report_.fail(quoted + " " + problem + "; only files beside the scene are read");
+    if (in_memory_) {
+      auto it = in_memory_->find(name);
+      if (it == in_memory_->end()) return std::nullopt;
+      return it->second;
+    }
+    std::error_code ec;
+    const fs::path resolved = fs::weakly_canonical(folder_ / name, ec);
+    const fs::path relative = resolved.lexically_relative(folder_);
+    if (ec || relative.empty() || *relative.begin() == "..") {
+      report_.fail(quoted + " resolves outside the scene's folder");
+    }
+    if (!fs::is_regular_file(resolved, ec)) return std::nullopt;
+    return read_text(resolved.string(), limits_.max_file_bytes, report_, quoted + ": ");
+  }
+
   bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
                   std::map<std::string, int>* names, std::string* warn, std::string* err) override {
     const std::string quoted = "mtllib '" + name + "'";
@@ -119,7 +142,7 @@ void pass_on_warnings(const std::string& text, const ObjReport& report) {
   for (std::string line; std::getline(lines, line);) {
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
     // The material reader warns of missing libraries itself, the loader of indices out of
-    // range (texture coordinates are not used).
+    // range (texture coordinates out of range are counted in obj_geometry.cpp).
     if (line.empty() || line == "." || line.rfind("Failed to load material file", 0) == 0 ||
         line.find("indices out of bounds") != std::string::npos) {
       continue;
@@ -159,8 +182,10 @@ ObjModel to_model(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::sh
     m.positions[i] = rgb(&attrib.vertices[3 * i]);
   m.normals.resize(attrib.normals.size() / 3);
   for (std::size_t i = 0; i < m.normals.size(); ++i) m.normals[i] = rgb(&attrib.normals[3 * i]);
+  m.texcoords.resize(attrib.texcoords.size() / 2);
+  for (std::size_t i = 0; i < m.texcoords.size(); ++i)
+    m.texcoords[i] = glm::vec2(attrib.texcoords[2 * i], attrib.texcoords[2 * i + 1]);
 
-  std::size_t textured = 0;
   for (const tinyobj::material_t& t : materials) {
     ObjMaterialValues v;
     v.name = t.name;
@@ -172,12 +197,7 @@ ObjModel to_model(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::sh
     v.d = t.dissolve;
     v.illum = t.illum;
     v.map_kd = t.diffuse_texname;
-    if (!v.map_kd.empty()) ++textured;
     m.materials.push_back(std::move(v));
-  }
-  if (textured > 0) {
-    report.warn(std::to_string(textured) +
-                " materials' textures (map_Kd) are not used yet; their Kd stands in");
   }
 
   std::map<std::string, int> group_of;
@@ -197,7 +217,8 @@ ObjModel to_model(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::sh
       if (next + p.count > mesh.indices.size())
         report.fail("face " + std::to_string(f + 1) + " of '" + shape.name + "' is cut short");
       for (std::size_t k = 0; k < p.count; ++k, ++next) {
-        m.corners.push_back({mesh.indices[next].vertex_index, mesh.indices[next].normal_index});
+        m.corners.push_back({mesh.indices[next].vertex_index, mesh.indices[next].normal_index,
+                             mesh.indices[next].texcoord_index});
       }
       if (p.count >= 3) m.polygons.push_back(p);
     }
@@ -207,6 +228,32 @@ ObjModel to_model(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::sh
     report.warn(std::to_string(lines_and_points) + " lines and points have no area; skipped");
   }
   return m;
+}
+
+// The materials' map_Kd images, each file decoded once, from beside the scene. A missing one
+// is a warning (Kd stands in); one that does not decode fails.
+void read_textures(ObjModel* model, JailedMaterialReader* reader, const std::string& path,
+                   const LoadLimits& limits, const ObjReport& report) {
+  std::map<std::string, int> decoded;
+  for (ObjMaterialValues& v : model->materials) {
+    if (v.map_kd.empty()) continue;
+    auto found = decoded.find(v.map_kd);
+    if (found == decoded.end()) {
+      const std::string quoted = "map_Kd '" + v.map_kd + "'";
+      int index = -1;
+      if (const std::optional<std::string> bytes = reader->read_beside(v.map_kd, quoted)) {
+        Texture t = decode_texture(reinterpret_cast<const unsigned char*>(bytes->data()),
+                                   bytes->size(), path, quoted, limits.texture);
+        t.name = v.map_kd;
+        index = static_cast<int>(model->textures.size());
+        model->textures.push_back(std::move(t));
+      } else {
+        report.warn(quoted + " not found beside the scene; its Kd stands in");
+      }
+      found = decoded.emplace(v.map_kd, index).first;
+    }
+    v.map_kd_texture = found->second;
+  }
 }
 
 Scene parse_and_build(const std::string& text, const std::string& path,
@@ -226,6 +273,7 @@ Scene parse_and_build(const std::string& text, const std::string& path,
   if (!ok) report.fail(parse_error(err));
   pass_on_warnings(warn + err, report);
   ObjModel model = to_model(attrib, shapes, materials, report);
+  read_textures(&model, &reader, path, limits, report);
   return build_obj_scene(std::move(model), path, warnings, limits);
 }
 

@@ -95,7 +95,9 @@ Material obj_material(const ObjMaterialValues& v, const ObjReport& report) {
   }
 
   const glm::vec3 rho = unclamped_diffuse_reflectance(m);
-  m.reflectance = glm::clamp(rho, glm::vec3(0.0f), glm::vec3(kMaxReflectance));
+  // With map_Kd, Kd is the factor the texture multiplies: ρ is clamped per point instead.
+  const float ceiling = v.map_kd_texture >= 0 ? 1.0f : kMaxReflectance;
+  m.reflectance = glm::clamp(rho, glm::vec3(0.0f), glm::vec3(ceiling));
   if (m.reflectance != rho) {
     report.warn("material '" + m.name + "': diffuse reflectance " + format_rgb(rho) +
                 " clamped to [0, 0.999]");

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/error.h"
@@ -29,14 +30,15 @@ struct ObjReport {
 // What an MTL file says of one material (tinyobjloader's defaults where it is silent).
 struct ObjMaterialValues {
   std::string name;
-  glm::vec3 kd{0.0f};  // diffuse colour
-  glm::vec3 ks{0.0f};  // specular colour: a mirror's, under illum 3 and 5
-  glm::vec3 ke{0.0f};  // emitted radiance
-  glm::vec3 tf{0.0f};  // transmission filter: glass's tint
-  float ni = 1.0f;     // index of refraction
-  float d = 1.0f;      // dissolve: 1 opaque
-  int illum = 0;       // illumination model
-  std::string map_kd;  // diffuse texture file, as written
+  glm::vec3 kd{0.0f};       // diffuse colour
+  glm::vec3 ks{0.0f};       // specular colour: a mirror's, under illum 3 and 5
+  glm::vec3 ke{0.0f};       // emitted radiance
+  glm::vec3 tf{0.0f};       // transmission filter: glass's tint
+  float ni = 1.0f;          // index of refraction
+  float d = 1.0f;           // dissolve: 1 opaque
+  int illum = 0;            // illumination model
+  std::string map_kd;       // diffuse texture file, as written
+  int map_kd_texture = -1;  // its decoded image in ObjModel::textures; -1: none or unread
 };
 
 // One corner of a polygon: indices into ObjModel's positions and normals, zero-based as the
@@ -44,6 +46,7 @@ struct ObjMaterialValues {
 struct ObjCorner {
   int position = -1;
   int normal = -1;
+  int texcoord = -1;  // into ObjModel::texcoords; -1 for none
 };
 
 struct ObjPolygon {
@@ -56,10 +59,12 @@ struct ObjPolygon {
 struct ObjModel {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;
+  std::vector<glm::vec2> texcoords;  // as the file gives them: v up (glTF's v is 1 − v)
   std::vector<ObjCorner> corners;
   std::vector<ObjPolygon> polygons;
   std::vector<std::string> groups;  // `g` or `o` names; "" for faces before any
   std::vector<ObjMaterialValues> materials;
+  std::vector<Texture> textures;  // the map_Kd images read
 };
 
 // Checks on the text before tinyobjloader parses it: counts against the limits (so that a

@@ -67,6 +67,22 @@ def build():
     case("obj_mtl_exponent_overflow.obj", lit("", "obj_exponent.mtl"))
     case("obj_unknown_usemtl.obj", lit("g other\nusemtl nope\nv 0 0 0.5\nv 1 0 0.5\n"
                                        "v 1 1 0.5\nf -3 -2 -1\n"))
+    # map_Kd textures: one beside the scene (the glTF corpus's PNG), a truncated one, one
+    # outside the folder, a missing one; texture coordinates out of range.
+    uv = "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+    textured = ("mtllib %s\n" + SQUARE + LIGHT + uv + "g floor\nusemtl floor\n"
+                "f 1/1 2/2 3/3 4/4\ng light\nusemtl light\nf 5 6 7 8\n")
+    case("obj_textured.mtl", MTL.replace("Kd 0.5 0.5 0.5", "Kd 1 1 1\nmap_Kd texture_external.png"))
+    case("obj_textured.obj", textured % "obj_textured.mtl")
+    case("obj_texture_truncated.png", open(os.path.join(HERE, "texture_external.png"), "rb").read()[:40])
+    case("obj_texture_truncated.mtl", MTL + "map_Kd obj_texture_truncated.png\n")
+    case("obj_texture_truncated.obj", textured % "obj_texture_truncated.mtl")
+    case("obj_texture_dotdot.mtl", MTL + "map_Kd ../secret.png\n")
+    case("obj_texture_dotdot.obj", textured % "obj_texture_dotdot.mtl")
+    case("obj_texture_missing.mtl", MTL + "map_Kd absent.png\n")
+    case("obj_texture_missing.obj", textured % "obj_texture_missing.mtl")
+    case("obj_texcoord_out_of_range.obj", (textured % "obj_textured.mtl") + "f 1/9 2/2 3/3\n")
+
     case("obj_optics.mtl", MTL + "newmtl glass\nKs 1 1 1\nNi 1.5\nillum 7\n"
          "newmtl mirror\nKs 0.9 0.9 0.9\nillum 3\n")
     case("obj_glass_and_mirror.obj", lit("v 0.2 0.2 0.3\nv 0.8 0.2 0.3\nv 0.8 0.8 0.3\n"

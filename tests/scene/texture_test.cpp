@@ -14,6 +14,7 @@
 #include "scene/gltf_builder.h"
 #include "scene/gltf_loader.h"
 #include "scene/scene.h"
+#include "scene/scene_loader.h"
 #include "scene/texture.h"
 
 namespace radlab {
@@ -261,6 +262,57 @@ TEST_F(TextureLoaderTest, BrokenImagesAndIndicesAreOneLineErrors) {
   b.doc["images"][0] = {{"bufferView", b.add_buffer_view(png)}, {"mimeType", "image/png"}};
   b.doc["bufferViews"].back()["byteLength"] = 100000;
   expect_rejected(b, dir_ + "/view.gltf", "overrun");
+}
+
+// --- OBJ + MTL: map_Kd -----------------------------------------------------------------------
+
+TEST_F(TextureLoaderTest, ObjMapKdIsTheBaseColourTextureWithVFlipped) {
+  checker_png(dir_);
+  gltf_test::write_file(dir_ + "/scene.mtl",
+                        "newmtl tex\nKd 1 1 1\nmap_Kd checker.png\n"
+                        "newmtl gone\nKd 0.5 0.5 0.5\nmap_Kd absent.png\n");
+  gltf_test::write_file(dir_ + "/scene.obj",
+                        "mtllib scene.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                        "g a\nusemtl tex\nf 1/1 2/2 3/3 4/4\ng b\nusemtl gone\nf 1/1 2/2 3/3\n");
+  const Scene scene = load_scene(dir_ + "/scene.obj", &warnings_);
+  EXPECT_TRUE(gltf_test::any_contains(warnings_, "map_Kd 'absent.png' not found"))
+      << gltf_test::joined(warnings_);
+  ASSERT_EQ(scene.textures.size(), 1u);
+  const Surface* a = gltf_test::find_surface(scene, "a");
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(scene.materials[a->material].base_color_texture.texture, 0);
+  ASSERT_EQ(a->texcoords[0].size(), a->positions.size());
+  // OBJ's v points up, glTF's down: the image's top row (red, green) lies along y = 1.
+  const float lit = srgb_to_linear(200);
+  const Scene only_a = [&] {
+    Scene s = scene;
+    s.surfaces = {*a};
+    return s;
+  }();
+  EXPECT_TRUE(vec3_near(albedo_at(only_a, 0.25f, 0.75f), {lit, 0, 0}, 1e-5f));
+  EXPECT_TRUE(vec3_near(albedo_at(only_a, 0.75f, 0.25f), {lit, lit, lit}, 1e-5f));
+  EXPECT_FALSE(
+      scene.materials[gltf_test::find_surface(scene, "b")->material].base_color_texture.used());
+}
+
+TEST_F(TextureLoaderTest, ObjMapKdOutsideTheFolderOrBrokenIsAnError) {
+  gltf_test::write_file(dir_ + "/bad.png", Bytes{0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A, 1});
+  for (const auto& [map, fragment] :
+       {std::pair<std::string, std::string>{"../x.png",
+                                            "map_Kd '../x.png' leaves the scene's folder"},
+        {"bad.png", "map_Kd 'bad.png': cannot decode"}}) {
+    gltf_test::write_file(dir_ + "/s.mtl", "newmtl m\nKd 1 1 1\nmap_Kd " + map + "\n");
+    gltf_test::write_file(
+        dir_ + "/s.obj",
+        "mtllib s.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nusemtl m\nf 1/1 2/1 3/1\n");
+    try {
+      load_scene(dir_ + "/s.obj", &warnings_);
+      ADD_FAILURE() << "loaded " << map;
+    } catch (const Error& e) {
+      EXPECT_CONTAINS(std::string(e.what()), fragment);
+    }
+  }
 }
 
 }  // namespace
