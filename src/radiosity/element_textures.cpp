@@ -6,6 +6,7 @@
 #include <limits>
 #include <span>
 
+#include <tbb/parallel_for.h>
 #include <glm/geometric.hpp>
 
 namespace radlab {
@@ -131,12 +132,13 @@ void apply_element_textures(const Scene& scene, RadiosityMesh* mesh) {
   const std::size_t n = mesh->elements.size();
   mesh->element_albedo_scale.assign(n, glm::vec3(1.0f));
   mesh->element_emission_scale.assign(n, glm::vec3(1.0f));
-  for (std::size_t i = 0; i < n; ++i) {
+  // Elements are independent: spread over TBB's threads.
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
     const Element& e = mesh->elements[i];
-    if (e.surface < 0 || static_cast<std::size_t>(e.surface) >= scene.surfaces.size()) continue;
+    if (e.surface < 0 || static_cast<std::size_t>(e.surface) >= scene.surfaces.size()) return;
     const Surface& s = scene.surfaces[e.surface];
     const Material& m = scene.materials[s.material];
-    if (!m.textured()) continue;
+    if (!m.textured()) return;
     Factors sum;
     double area = 0.0;
     auto polygon = [&](std::span<const std::uint32_t> v, SourceFace source) {
@@ -165,7 +167,7 @@ void apply_element_textures(const Scene& scene, RadiosityMesh* mesh) {
       mesh->element_albedo_scale[i] = glm::vec3(sum.albedo / area);
       mesh->element_emission_scale[i] = glm::vec3(sum.emission / area);
     }
-  }
+  });
 }
 
 }  // namespace radlab
