@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include "scene/material.h"
+#include "scene/sky.h"
 
 namespace radlab {
 
@@ -17,17 +18,7 @@ namespace radlab {
 // A cosine-weighted direction about the unit normal n from (u1, u2) in the unit square
 // (Malley's method: a uniform disk point lifted up); its density is cos θ / π.
 inline glm::vec3 cosine_direction(const glm::vec3& n, float u1, float u2) {
-  const float r = std::sqrt(u1);
-  const float phi = 6.28318530717958647692f * u2;
-  const float x = r * std::cos(phi), y = r * std::sin(phi);
-  const float z = std::sqrt(std::max(0.0f, 1.0f - x * x - y * y));
-  // Duff et al. 2017: an orthonormal basis without a branch on the pole.
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float b = n.x * n.y * a;
-  const glm::vec3 t(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
-  const glm::vec3 bt(b, sign + n.y * n.y * a, -n.y);
-  return glm::normalize(x * t + y * bt + z * n);
+  return cosine_weighted_direction(n, u1, u2);  // the sky's sampling (scene/sky.h)
 }
 
 inline glm::vec3 reflect_direction(const glm::vec3& incident, const glm::vec3& normal) {

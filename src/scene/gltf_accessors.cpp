@@ -22,21 +22,6 @@ int component_bytes(int component_type) {
   }
 }
 
-int type_components(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return 1;
-    case TINYGLTF_TYPE_VEC2:
-      return 2;
-    case TINYGLTF_TYPE_VEC3:
-      return 3;
-    case TINYGLTF_TYPE_VEC4:
-      return 4;
-    default:
-      return 0;
-  }
-}
-
 // One component as a float; normalised integers map to [0, 1] or [-1, 1] as glTF 2.0 §3.11.
 float decode_component(const unsigned char* p, int component_type, bool normalized) {
   switch (component_type) {
@@ -181,6 +166,21 @@ void apply_sparse(const GltfReader& reader, const tinygltf::Accessor& accessor, 
 }
 
 }  // namespace
+
+int type_components(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    default:
+      return 0;
+  }
+}
 
 std::vector<float> read_float_accessor(const GltfReader& reader, int index, int components,
                                        const std::string& what) {

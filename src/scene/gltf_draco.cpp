@@ -9,26 +9,12 @@
 #include <new>
 
 #include "scene/gltf_compression.h"
+#include "scene/gltf_reader.h"
 
 namespace radlab {
 namespace {
 
 constexpr const char* kDraco = "KHR_draco_mesh_compression";
-
-int type_components(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return 1;
-    case TINYGLTF_TYPE_VEC2:
-      return 2;
-    case TINYGLTF_TYPE_VEC3:
-      return 3;
-    case TINYGLTF_TYPE_VEC4:
-      return 4;
-    default:
-      return 0;
-  }
-}
 
 std::vector<unsigned char> bytes_of(const void* data, std::size_t size) {
   std::vector<unsigned char> out(size);

@@ -47,6 +47,9 @@ std::vector<Material> read_materials(const GltfReader& reader);
 // texture with no PNG or JPEG source) is left out after a warning, a broken one fails.
 std::vector<Texture> read_textures(const GltfReader& reader, std::vector<Material>* materials);
 
+// Components of an accessor type (SCALAR 1 … VEC4 4); 0 for the others.
+int type_components(int type);
+
 // glTF's default material, for primitives that name none.
 Material default_material();
 

@@ -85,18 +85,4 @@ bool Sky::operator==(const Sky& o) const {
          sun.irradiance == o.sun.irradiance;
 }
 
-glm::vec3 cosine_weighted_direction(const glm::vec3& n, float u1, float u2) {
-  const float r = std::sqrt(u1);
-  const float phi = 2.0f * std::numbers::pi_v<float> * u2;
-  const float x = r * std::cos(phi), y = r * std::sin(phi);
-  const float z = std::sqrt(std::max(0.0f, 1.0f - x * x - y * y));
-  // Duff et al. 2017: an orthonormal basis without a branch on the pole.
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float b = n.x * n.y * a;
-  const glm::vec3 t(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
-  const glm::vec3 bt(b, sign + n.y * n.y * a, -n.y);
-  return glm::normalize(x * t + y * bt + z * n);
-}
-
 }  // namespace radlab

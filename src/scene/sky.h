@@ -1,7 +1,11 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <string>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 namespace radlab {
@@ -65,6 +69,18 @@ float default_zenith_radiance(SkyModel model);
 
 // A cosine-weighted direction about the unit normal n from (u1, u2) in the unit square (the
 // sampling both radiosity and the ray tracer estimate the sky's visible part with).
-glm::vec3 cosine_weighted_direction(const glm::vec3& n, float u1, float u2);
+inline glm::vec3 cosine_weighted_direction(const glm::vec3& n, float u1, float u2) {
+  const float r = std::sqrt(u1);
+  const float phi = 2.0f * std::numbers::pi_v<float> * u2;
+  const float x = r * std::cos(phi), y = r * std::sin(phi);
+  const float z = std::sqrt(std::max(0.0f, 1.0f - x * x - y * y));
+  // Duff et al. 2017: an orthonormal basis without a branch on the pole.
+  const float sign = std::copysign(1.0f, n.z);
+  const float a = -1.0f / (sign + n.z);
+  const float b = n.x * n.y * a;
+  const glm::vec3 t(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
+  const glm::vec3 bt(b, sign + n.y * n.y * a, -n.y);
+  return glm::normalize(x * t + y * bt + z * n);
+}
 
 }  // namespace radlab
