@@ -14,7 +14,7 @@ obj_seconds=$((seconds - gltf_seconds))
 build=${RADLAB_FUZZ_BUILD:-build-fuzz}
 
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DRADLAB_FUZZ=ON -DRADLAB_BUILD_TESTS=OFF
+  -DRADLAB_FUZZ=ON -DRADLAB_BUILD_TESTS=OFF -DCMAKE_UNITY_BUILD=ON
 cmake --build "$build" --target gltf_loader_fuzzer obj_loader_fuzzer
 
 # Seeds: only the scenes (not the scripts or images beside them). New inputs the fuzzers find go

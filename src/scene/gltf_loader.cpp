@@ -12,6 +12,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "scene/finite.h"
 #include "scene/gltf_compression.h"
 #include "scene/gltf_preflight.h"
 #include "scene/gltf_reader.h"
@@ -130,8 +131,6 @@ tinygltf::Model parse_model(const std::string& path, const GltfFileBytes& file,
 
 // ---------------------------------------------------------------------------------------------
 // Step 2: walk the node hierarchy, turning each mesh primitive into a world-space surface.
-
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 glm::mat4 local_matrix(const GltfReader& reader, const tinygltf::Node& node,
                        const std::string& name) {
@@ -307,7 +306,7 @@ struct SceneBuilder {
     s.material = material_for(p.material, what);
     s.positions = as_vec3(read_float_accessor(reader, position_it->second, 3, what + " POSITION"));
     for (std::size_t i = 0; i < s.positions.size(); ++i) {
-      if (!finite(s.positions[i])) {
+      if (!all_finite(s.positions[i])) {
         reader.fail(what + ": POSITION " + std::to_string(i) + " is not finite (NaN or Inf)");
       }
     }
@@ -363,7 +362,7 @@ struct SceneBuilder {
     const glm::mat3 normal_matrix = det != 0.0f ? glm::transpose(glm::inverse(linear)) : linear;
     for (glm::vec3& v : s.positions) {
       v = glm::vec3(world * glm::vec4(v, 1.0f));
-      if (!finite(v)) reader.fail(what + ": a world-space position overflows");
+      if (!all_finite(v)) reader.fail(what + ": a world-space position overflows");
     }
     for (glm::vec3& n : s.normals) n = normal_matrix * n;
     if (det < 0.0f) {

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "scene/finite.h"
 #include "scene/gltf_reader.h"
 
 namespace radlab {
@@ -31,8 +32,6 @@ glm::vec3 rgb_of(const std::vector<double>& v, glm::vec3 fallback) {
   if (v.size() < 3) return fallback;
   return glm::vec3(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
 }
-
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // Clamps a factor glTF defines on [0, 1], warning when the file strays.
 float unit_factor(const GltfReader& reader, const std::string& material, const char* name,
@@ -80,7 +79,7 @@ std::vector<Material> read_materials(const GltfReader& reader) {
     m.name = g.name.empty() ? "material" + std::to_string(i) : g.name;
     const auto& pbr = g.pbrMetallicRoughness;
     m.base_color = rgb_of(pbr.baseColorFactor, glm::vec3(1.0f));
-    if (!finite(m.base_color))
+    if (!all_finite(m.base_color))
       reader.fail("material '" + m.name + "': baseColorFactor is not finite");
     if (glm::any(glm::lessThan(m.base_color, glm::vec3(0.0f)))) {
       reader.warn("material '" + m.name + "': negative baseColorFactor clamped to 0");
@@ -103,7 +102,7 @@ std::vector<Material> read_materials(const GltfReader& reader) {
     const double strength =
         extension_number(g.extensions, "KHR_materials_emissive_strength", "emissiveStrength", 1.0);
     m.emission = rgb_of(g.emissiveFactor, glm::vec3(0.0f)) * static_cast<float>(strength);
-    if (!finite(m.emission)) reader.fail("material '" + m.name + "': emission is not finite");
+    if (!all_finite(m.emission)) reader.fail("material '" + m.name + "': emission is not finite");
     finish_material(reader, &m, pbr.baseColorTexture.index >= 0);
     materials.push_back(m);
   }
@@ -134,8 +133,8 @@ bool read_camera(const GltfReader& reader, int camera_index, const std::string& 
   camera->eye = glm::vec3(world[3]);
   const glm::vec3 forward = basis * glm::vec3(0.0f, 0.0f, -1.0f);
   const glm::vec3 up = basis * glm::vec3(0.0f, 1.0f, 0.0f);
-  if (!finite(camera->eye) || glm::length(forward) < 1e-12f || glm::length(up) < 1e-12f ||
-      !finite(forward) || !finite(up)) {
+  if (!all_finite(camera->eye) || glm::length(forward) < 1e-12f || glm::length(up) < 1e-12f ||
+      !all_finite(forward) || !all_finite(up)) {
     reader.warn("camera '" + camera->name + "': degenerate node transform; skipped");
     return false;
   }
@@ -179,7 +178,7 @@ bool read_node_light(const GltfReader& reader, const tinygltf::Node& node,
   light->range = static_cast<float>(g.range);
   light->inner_cone = static_cast<float>(g.spot.innerConeAngle);
   light->outer_cone = static_cast<float>(g.spot.outerConeAngle);
-  if (!finite(light->color) || !std::isfinite(light->intensity)) {
+  if (!all_finite(light->color) || !std::isfinite(light->intensity)) {
     reader.fail("light '" + light->name + "': colour and intensity must be finite");
   }
   // Like negative emission: clamped with a warning, so an exporter's sign slip costs a light,
@@ -191,7 +190,7 @@ bool read_node_light(const GltfReader& reader, const tinygltf::Node& node,
   }
   light->position = glm::vec3(world[3]);
   const glm::vec3 direction = glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f);
-  if (!finite(light->position) || !finite(direction) || glm::length(direction) < 1e-12f) {
+  if (!all_finite(light->position) || !all_finite(direction) || glm::length(direction) < 1e-12f) {
     reader.warn("light '" + light->name + "': degenerate node transform; skipped");
     return false;
   }

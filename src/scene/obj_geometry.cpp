@@ -10,12 +10,11 @@
 
 #include <glm/geometric.hpp>
 
+#include "scene/finite.h"
 #include "scene/obj_model.h"
 
 namespace radlab {
 namespace {
-
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // As the glTF loader's test: a sliver is kept, a triangle with (numerically) collinear corners
 // or non-finite area is not.
@@ -62,7 +61,7 @@ void check_corners(ObjModel* m, const ObjReport& report) {
         report.fail(face_name(*m, p, i) + ": vertex index " + std::to_string(c.position + 1) +
                     " is past the " + std::to_string(vertex_count) + " vertices");
       }
-      if (!finite(m->positions[c.position])) {
+      if (!all_finite(m->positions[c.position])) {
         report.fail("vertex " + std::to_string(c.position + 1) + " is not finite (NaN or Inf)");
       }
       if (c.normal >= normal_count || c.normal < -1) {

@@ -8,6 +8,7 @@
 #include <glm/common.hpp>
 #include <glm/vector_relational.hpp>
 
+#include "scene/finite.h"
 #include "scene/obj_model.h"
 
 namespace radlab {
@@ -19,14 +20,12 @@ std::string format_rgb(glm::vec3 v) {
   return s.str();
 }
 
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
 float luminance(glm::vec3 v) { return 0.2126f * v.x + 0.7152f * v.y + 0.0722f * v.z; }
 
 // A colour the file gives: non-finite refused, negative clamped to 0 with a warning.
 glm::vec3 colour(glm::vec3 v, const std::string& material, const char* key,
                  const ObjReport& report) {
-  if (!finite(v)) report.fail("material '" + material + "': " + key + " is not finite");
+  if (!all_finite(v)) report.fail("material '" + material + "': " + key + " is not finite");
   if (glm::any(glm::lessThan(v, glm::vec3(0.0f)))) {
     report.warn("material '" + material + "': negative " + key + " " + format_rgb(v) +
                 " clamped to 0");

@@ -10,32 +10,21 @@
 
 #include <gtest/gtest.h>
 
+#include "app/radlab_process.h"
 #include "core/image_io.h"
 #include "test_output.h"
 
 namespace radlab {
 namespace {
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using testing::CommandRun;
+using testing::run_radlab;
 
-CommandRun run_radlab(const std::string& arguments) {
-  // No display: render must never need one.
-  const std::string command =
-      "env -u DISPLAY -u WAYLAND_DISPLAY " RADLAB_BINARY " " + arguments + " 2>&1";
-  CommandRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using testing::kCornell;
 
-const std::string kCornell = RADLAB_ASSETS_DIR "/cornell_box.gltf";
+// What these tests check is the command line, not the solution: a short solve (50 shots) draws
+// a deterministic picture in a fraction of the converged solve's time.
+const std::string kQuick = " --steps 50";
 
 TEST(Cli, HelpAndVersionExitZero) {
   const CommandRun help = run_radlab("--help");
@@ -66,7 +55,8 @@ TEST(Cli, RenderWritesPngExrAndPfmHeadless) {
   const auto dir = testing::fresh_output_dir();
   for (const char* name : {"a.png", "a.exr", "a.pfm"}) {
     const std::string out = (dir / name).string();
-    const CommandRun run = run_radlab("render " + kCornell + " -o " + out + " --size 64x48");
+    const CommandRun run =
+        run_radlab("render " + kCornell + " -o " + out + " --size 64x48" + kQuick);
     ASSERT_EQ(run.exit_code, 0) << run.output;
     ASSERT_TRUE(std::filesystem::exists(out)) << name;
   }
@@ -86,8 +76,8 @@ TEST(Cli, DefaultSceneIsTheCornellBox) {
   const auto dir = testing::fresh_output_dir();
   const std::string a = (dir / "default.png").string();
   const std::string b = (dir / "explicit.png").string();
-  ASSERT_EQ(run_radlab("render -o " + a + " --size 32x32").exit_code, 0);
-  ASSERT_EQ(run_radlab("render " + kCornell + " -o " + b + " --size 32x32").exit_code, 0);
+  ASSERT_EQ(run_radlab("render -o " + a + " --size 32x32" + kQuick).exit_code, 0);
+  ASSERT_EQ(run_radlab("render " + kCornell + " -o " + b + " --size 32x32" + kQuick).exit_code, 0);
   EXPECT_EQ(read_png(a).rgb, read_png(b).rgb);
 }
 
@@ -118,39 +108,42 @@ TEST(Cli, UnknownCameraIsARuntimeError) {
 TEST(Cli, CompareExitsZeroOnMatchAndThreeWithADiffImageOtherwise) {
   const auto dir = testing::fresh_output_dir();
   const std::string ref = (dir / "ref.png").string();
-  ASSERT_EQ(run_radlab("render " + kCornell + " -o " + ref + " --size 64x64").exit_code, 0);
+  ASSERT_EQ(run_radlab("render " + kCornell + " -o " + ref + " --size 64x64" + kQuick).exit_code,
+            0);
 
   const std::string same = (dir / "same.png").string();
-  const CommandRun match =
-      run_radlab("render " + kCornell + " -o " + same + " --size 64x64 --compare " + ref);
+  const CommandRun match = run_radlab("render " + kCornell + " -o " + same + " --size 64x64" +
+                                      kQuick + " --compare " + ref);
   EXPECT_EQ(match.exit_code, 0) << match.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "same-diff.png"));
 
   // Two stops brighter is a real difference.
   const std::string bright = (dir / "bright.png").string();
-  const CommandRun differ = run_radlab("render " + kCornell + " -o " + bright +
-                                       " --size 64x64 --exposure 2 --compare " + ref);
+  const CommandRun differ = run_radlab("render " + kCornell + " -o " + bright + " --size 64x64" +
+                                       kQuick + " --exposure 2 --compare " + ref);
   EXPECT_EQ(differ.exit_code, 3) << differ.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "bright-diff.png"));
   // ... unless the threshold lets every pixel differ.
   const CommandRun lenient =
-      run_radlab("render " + kCornell + " -o " + bright + " --size 64x64 --exposure 2 --compare " +
-                 ref + " --compare-threshold 1");
+      run_radlab("render " + kCornell + " -o " + bright + " --size 64x64" + kQuick +
+                 " --exposure 2 --compare " + ref + " --compare-threshold 1");
   EXPECT_EQ(lenient.exit_code, 0) << lenient.output;
 
   // A linear reference is compared after the same display transform.
   const std::string exr = (dir / "ref.exr").string();
-  ASSERT_EQ(run_radlab("render " + kCornell + " -o " + exr + " --size 64x64").exit_code, 0);
-  EXPECT_EQ(
-      run_radlab("render " + kCornell + " -o " + same + " --size 64x64 --compare " + exr).exit_code,
-      0);
+  ASSERT_EQ(run_radlab("render " + kCornell + " -o " + exr + " --size 64x64" + kQuick).exit_code,
+            0);
+  EXPECT_EQ(run_radlab("render " + kCornell + " -o " + same + " --size 64x64" + kQuick +
+                       " --compare " + exr)
+                .exit_code,
+            0);
 
-  const CommandRun wrong_size =
-      run_radlab("render " + kCornell + " -o " + same + " --size 32x64 --compare " + ref);
+  const CommandRun wrong_size = run_radlab("render " + kCornell + " -o " + same + " --size 32x64" +
+                                           kQuick + " --compare " + ref);
   EXPECT_EQ(wrong_size.exit_code, 3);
 
-  const CommandRun missing = run_radlab("render " + kCornell + " -o " + same + " --compare " +
-                                        (dir / "none.png").string());
+  const CommandRun missing = run_radlab("render " + kCornell + " -o " + same + kQuick +
+                                        " --compare " + (dir / "none.png").string());
   EXPECT_EQ(missing.exit_code, 1);
 }
 
@@ -158,10 +151,11 @@ TEST(Cli, EyeTargetAndFovOverrideTheCamera) {
   const auto dir = testing::fresh_output_dir();
   const std::string a = (dir / "a.png").string();
   const std::string b = (dir / "b.png").string();
-  ASSERT_EQ(run_radlab("render " + kCornell + " -o " + a + " --size 32x32").exit_code, 0);
+  ASSERT_EQ(run_radlab("render " + kCornell + " -o " + a + " --size 32x32" + kQuick).exit_code, 0);
   // The glTF camera, spelled out, gives the same picture.
   ASSERT_EQ(run_radlab("render " + kCornell + " -o " + b +
-                       " --size 32x32 --eye 0.278,0.273,-0.8 --target 0.278,0.273,0 --fov 39.3077")
+                       " --size 32x32 --eye 0.278,0.273,-0.8 --target 0.278,0.273,0 --fov 39.3077" +
+                       kQuick)
                 .exit_code,
             0);
   const Image8 ia = read_png(a), ib = read_png(b);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_options.h"
+#include "app/radlab_process.h"
 #include "app/sky_options.h"
 #include "radiosity/radiosity_test_scenes.h"
 #include "test_output.h"
@@ -92,21 +93,8 @@ TEST(SkyCli, AnUnlitSceneGetsAUniformSkyAndALitOneNone) {
   EXPECT_TRUE(note.empty());
 }
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-CommandRun run_radlab(const std::string& arguments) {
-  const std::string command = "env -u DISPLAY " RADLAB_BINARY " " + arguments + " 2>&1";
-  CommandRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (pipe && std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int status = pipe ? pclose(pipe) : -1;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using testing::CommandRun;
+using testing::run_radlab;
 
 // Box.gltf has no emitter and no light: solve (with the default hemicubes) lights it with the
 // uniform sky, says so on stdout, and reports the sky and the power it brought (all of the

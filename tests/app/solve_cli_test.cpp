@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/pipeline/time_budget.h"
+#include "app/radlab_process.h"
 #include "core/image_error.h"
 #include "core/image_io.h"
 #include "radiosity/howell_view_factors.h"
@@ -25,28 +26,15 @@
 namespace radlab {
 namespace {
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-CommandRun run_radlab(const std::string& arguments) {
-  const std::string command = "env -u DISPLAY " RADLAB_BINARY " " + arguments + " 2>&1";
-  CommandRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (pipe && std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int status = pipe ? pclose(pipe) : -1;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using testing::CommandRun;
+using testing::run_radlab;
 
 nlohmann::json read_json(const std::filesystem::path& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in);
 }
 
-const std::string kCornell = RADLAB_ASSETS_DIR "/cornell_box.gltf";
+using testing::kCornell;
 const std::string kFurnace = RADLAB_ASSETS_DIR "/furnace.gltf";
 
 TEST(SolveCli, ReportHasEveryContractField) {
@@ -92,7 +80,7 @@ TEST(SolveCli, FurnaceReportsEmissionOverOneMinusReflectance) {
     // The hierarchical links fine enough to reach the elements (its default threshold leaves
     // the furnace 1 % dark: each curved or coarse receiver gets its links' mean).
     const CommandRun run = run_radlab("solve " + kFurnace + " --report " + report.string() +
-                                      " --method " + method + " --ambient off --tolerance 1e-7" +
+                                      " --method " + method + " --ambient off --tolerance 1e-6" +
                                       (hierarchical ? " --hierarchical-threshold 1e-7" : ""));
     ASSERT_EQ(run.exit_code, 0) << run.output;
     const nlohmann::json r = read_json(report);
@@ -239,8 +227,9 @@ TEST(SolveCli, ExportWritesGltfThatRadlabReadsBack) {
   const auto dir = testing::fresh_output_dir();
   for (const char* name : {"baked.glb", "baked.gltf"}) {
     const auto out = dir / name;
-    const CommandRun run = run_radlab("solve " + kCornell + " --report " +
-                                      (dir / "r.json").string() + " --export " + out.string());
+    const CommandRun run =
+        run_radlab("solve " + kCornell + " --report " + (dir / "r.json").string() + " --export " +
+                   out.string() + " --steps 50");  // the file's form, not the solution
     ASSERT_EQ(run.exit_code, 0) << run.output;
     // It loads again, with the same surfaces.
     const CommandRun again = run_radlab("render " + out.string() + " --mode albedo -o " +

@@ -13,3 +13,8 @@ target_link_libraries(obj_loader_fuzzer PRIVATE radlab_scene tinyobjloader::tiny
 target_compile_definitions(obj_loader_fuzzer
                            PRIVATE RADLAB_FUZZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/tests/corpus")
 target_link_options(obj_loader_fuzzer PRIVATE -fsanitize=fuzzer)
+
+# The instrumented copies of the libraries are implementation files (TINYGLTF_IMPLEMENTATION,
+# STB_IMAGE_IMPLEMENTATION): each compiles alone, never batched with another in a unity build.
+set_source_files_properties(tinygltf_instrumented.cpp stb_image_instrumented.cpp
+                            tinyobjloader_instrumented.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -32,8 +32,6 @@ using testing::add_disk;
 using testing::add_material;
 using testing::add_quad;
 
-constexpr double kPi = std::numbers::pi;
-
 class HemicubeTest : public testing::GlContextTest {
  protected:
   struct Solved {
@@ -97,7 +95,8 @@ class HemicubeTest : public testing::GlContextTest {
 
 TEST(HemicubeWeights, SumToOneWithTheTopFaceHoldingItsExactShare) {
   // The top face is a 2 × 2 square at distance 1: F = 4 · F_corner(1, 1, 1) (Howell B-3).
-  const double corner = 2.0 * (1 / std::sqrt(2.0)) * std::atan(1 / std::sqrt(2.0)) / (2 * kPi);
+  const double corner =
+      2.0 * (1 / std::sqrt(2.0)) * std::atan(1 / std::sqrt(2.0)) / (2 * std::numbers::pi);
   for (int n : {64, 512}) {
     const std::vector<double> w = hemicube_delta_form_factors(n);
     ASSERT_EQ(w.size(), static_cast<std::size_t>(3 * n * n));
@@ -116,7 +115,7 @@ TEST_F(HemicubeTest, FurnaceWithinHalfAPercent) {
   const float rho = 0.6f;
   const int m = add_material(&scene, glm::vec3(rho), glm::vec3(1.0f));
   add_closed_box(&scene, m, 1.0f);
-  const double expected = kPi / (1.0 - rho);
+  const double expected = std::numbers::pi / (1.0 - rho);
   // Gathering: a hemicube at each element's centre sees the whole closed box, so every
   // element's row sums to 1 and every element is right.
   const Solved gathered = solve(scene, {0.5f, 2}, SolverMethod::gauss_seidel, 512);
@@ -296,7 +295,7 @@ TEST_F(HemicubeTest, EveryCellIsSummedAtAnyEvenResolution) {
   add_closed_box(&scene, m, 1.0f);
   const Solved s = solve(scene, {0.5f, 1}, SolverMethod::gauss_seidel, 130);
   for (std::size_t i = 0; i < s.mesh.elements.size(); ++i) {
-    EXPECT_NEAR(s.state.radiosity[i].x / (kPi / 0.4), 1.0, 0.005) << "element " << i;
+    EXPECT_NEAR(s.state.radiosity[i].x / (std::numbers::pi / 0.4), 1.0, 0.005) << "element " << i;
   }
 }
 

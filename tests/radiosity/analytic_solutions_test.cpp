@@ -23,7 +23,6 @@ using testing::kExactCaseThreshold;
 using testing::solve_scene;
 using testing::surface;
 
-constexpr double kPi = std::numbers::pi;
 const SolverMethod kIterative[] = {SolverMethod::southwell, SolverMethod::gauss_seidel,
                                    SolverMethod::jacobi, SolverMethod::hierarchical};
 // The solvers of one discrete system (element × patch form factors), which agree to rounding;
@@ -44,7 +43,7 @@ TEST_P(Furnace, RadiosityIsEmissionOverOneMinusReflectance) {
   for (Backend backend : {Backend::analytic, Backend::raycast}) {
     const auto solved = solve_scene(scene, {0.5f, 2}, method, backend, 1e-7);
     ASSERT_TRUE(solved.run.converged);
-    const double e = kPi * radiance;
+    const double e = std::numbers::pi * radiance;
     const double expected = e / (1.0 - rho);
     for (std::size_t i = 0; i < solved.mesh.elements.size(); ++i) {
       for (int c = 0; c < 3; ++c) {
@@ -151,7 +150,8 @@ TEST(IntegratingCube, TotalRadiosityIsEmittedPowerOverOneMinusReflectance) {
     double total = 0.0;
     for (const auto& s : solved.surfaces) total += s.radiosity.x * s.area;
     const double emitted = solved.power.emitted.x;
-    EXPECT_NEAR(emitted, kPi * 10.0 * 4.0, 1e-3);  // exitance π·L over the 2 × 2 ceiling
+    EXPECT_NEAR(emitted, std::numbers::pi * 10.0 * 4.0,
+                1e-3);  // exitance π·L over the 2 × 2 ceiling
     EXPECT_NEAR(total / (emitted / (1.0 - rho)), 1.0, 0.005)
         << "ρ=" << rho << " " << solver_method_name(method);
   }

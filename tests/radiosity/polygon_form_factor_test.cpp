@@ -10,15 +10,13 @@
 namespace radlab {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // Howell B-3: differential area to a parallel rectangle a × b whose corner is above it at
 // height c.
 double corner_rectangle(double a, double b, double c) {
   const double A = a / c, B = b / c;
   return (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
           B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) /
-         (2 * kPi);
+         (2 * std::numbers::pi);
 }
 
 // Differential area to a perpendicular rectangle: the area at the origin facing +z, the
@@ -27,7 +25,7 @@ double corner_rectangle(double a, double b, double c) {
 double perpendicular_corner(double a, double b, double c) {
   const double X = a / c, Y = b / c;
   const double s = std::sqrt(1 + Y * Y);
-  return (std::atan(X) - std::atan(X / s) / s) / (2 * kPi);
+  return (std::atan(X) - std::atan(X / s) / s) / (2 * std::numbers::pi);
 }
 
 double ff(glm::dvec3 point, glm::dvec3 normal, std::vector<glm::dvec3> polygon, glm::dvec3 n) {
@@ -60,7 +58,7 @@ TEST(PointToPolygon, PerpendicularClosedFormAgreesWithQuadrature) {
     for (int j = 0; j < n; ++j) {
       const double x = (i + 0.5) / n * a, z = (j + 0.5) / n * b;
       const double r2 = x * x + c * c + z * z;
-      sum += (z / std::sqrt(r2)) * (c / std::sqrt(r2)) / (kPi * r2);
+      sum += (z / std::sqrt(r2)) * (c / std::sqrt(r2)) / (std::numbers::pi * r2);
     }
   }
   EXPECT_NEAR(sum * a * b / (n * n), perpendicular_corner(a, b, c), 1e-5);

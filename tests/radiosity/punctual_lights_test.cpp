@@ -21,8 +21,6 @@ using testing::add_quad;
 using testing::Backend;
 using testing::solve_scene;
 
-constexpr double kPi = std::numbers::pi;
-
 Light point_light(glm::vec3 position, float intensity) {
   Light light;
   light.name = "bulb";
@@ -42,13 +40,14 @@ Scene floor_under(const Light& light) {
 }
 
 TEST(PunctualLights, EmittingSolidAngles) {
-  EXPECT_NEAR(emitting_solid_angle(point_light({0, 0, 0}, 1)), 4 * kPi, 1e-12);
+  EXPECT_NEAR(emitting_solid_angle(point_light({0, 0, 0}, 1)), 4 * std::numbers::pi, 1e-12);
   Light spot = point_light({0, 0, 0}, 1);
   spot.type = Light::Type::spot;
   // Equal cones: the falloff ramps t² over Δcos = 0.001 (glTF's guard against dividing by 0),
   // so the cap is 2π(1 − cos θ − 0.001 · 2/3).
   spot.inner_cone = spot.outer_cone = 0.5f;
-  EXPECT_NEAR(emitting_solid_angle(spot) / (2 * kPi * (1 - std::cos(0.5) - 0.002 / 3)), 1.0, 1e-5);
+  EXPECT_NEAR(emitting_solid_angle(spot) / (2 * std::numbers::pi * (1 - std::cos(0.5) - 0.002 / 3)),
+              1.0, 1e-5);
   // The falloff: 1 inside the inner cone, 0 outside the outer one.
   spot.inner_cone = 0.3f;
   spot.outer_cone = 0.6f;
@@ -62,7 +61,7 @@ TEST(PunctualLights, EmittingSolidAngles) {
     const double c = -1.0 + (i + 0.5) * 2.0 / steps;
     sum += spot_attenuation(spot, glm::vec3(0.0, std::sqrt(1 - c * c), -c));
   }
-  EXPECT_NEAR(emitting_solid_angle(spot), 2 * kPi * sum * 2.0 / steps, 1e-6);
+  EXPECT_NEAR(emitting_solid_angle(spot), 2 * std::numbers::pi * sum * 2.0 / steps, 1e-6);
   const double mid = spot_attenuation(spot, glm::vec3(0, std::tan(0.45f), -1));
   EXPECT_GT(mid, 0.0);
   EXPECT_LT(mid, 1.0);
@@ -84,7 +83,7 @@ TEST(PunctualLights, PointLightGivesRhoICosOverRSquaredEverywhere) {
       // Energy: what does not fall on the floor escapes.
       const glm::dvec3 sum = s.power.absorbed + s.power.escaped + s.power.unshot;
       EXPECT_NEAR(sum.x / s.power.emitted.x, 1.0, 1e-9) << solver_method_name(method);
-      EXPECT_NEAR(s.power.emitted.x, 4 * kPi * intensity, 1e-9);
+      EXPECT_NEAR(s.power.emitted.x, 4 * std::numbers::pi * intensity, 1e-9);
     }
   }
 }
@@ -128,7 +127,7 @@ TEST(PunctualLights, ClosedRoomReflectsRhoOverOneMinusRhoOfThePower) {
   add_closed_box(&scene, m, 1.0f);
   scene.lights.push_back(point_light({0.3f, 0.6f, 0.45f}, 1.5f));
   const auto s = solve_scene(scene, {0.25f, 2}, SolverMethod::southwell, Backend::raycast, 1e-8);
-  const double power = 4 * kPi * 1.5;
+  const double power = 4 * std::numbers::pi * 1.5;
   double total = 0.0;
   for (const auto& surface : s.surfaces) total += surface.radiosity.x * surface.area;
   EXPECT_NEAR(total / (power * rho / (1 - rho)), 1.0, 0.01);

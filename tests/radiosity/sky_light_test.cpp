@@ -25,8 +25,6 @@ using testing::mean_direct;
 using testing::open_box;
 using testing::solve_under_sky;
 
-constexpr double kPi = std::numbers::pi;
-
 Sky uniform_sky(float radiance) {
   Sky sky;
   sky.model = SkyModel::uniform;
@@ -42,7 +40,8 @@ TEST(SkyLight, AnOpenFloorReceivesPiLAndTheOvercastSevenNinths) {
     add_sky_floor(&scene, add_material(&scene, glm::vec3(0.5f)));
     scene.sky.model = model;
     scene.sky.zenith_radiance = 2.0f;
-    const double expected = model == SkyModel::uniform ? kPi * 2.0 : 7.0 / 9.0 * kPi * 2.0;
+    const double expected =
+        model == SkyModel::uniform ? std::numbers::pi * 2.0 : 7.0 / 9.0 * std::numbers::pi * 2.0;
     const auto s = solve_under_sky(scene, {0.25f, 2}, SolverMethod::southwell, false, 16);
     for (std::size_t i = 0; i < s.mesh.elements.size(); ++i)
       ASSERT_NEAR(s.state.direct_irradiance[i].x / expected, 1.0, 1e-6) << i;
@@ -62,11 +61,12 @@ TEST(SkyLight, AnOpenBoxSeesTheSkyThroughItsOpening) {
   const double floor_f = testing::parallel_rectangles(1.0, 1.0, h);
   const double wall_f = testing::perpendicular_rectangles(1.0, h, 1.0);
   const double floor_e = mean_direct(s, 0), wall_e = mean_direct(s, 1);
-  std::printf("floor E %.5f (exact %.5f), wall E %.5f (exact %.5f)\n", floor_e, kPi * floor_f,
-              wall_e, kPi * wall_f);
-  EXPECT_NEAR(floor_e / (kPi * floor_f), 1.0, 0.01);
-  EXPECT_NEAR(wall_e / (kPi * wall_f), 1.0, 0.01);
-  EXPECT_NEAR(s.surfaces[0].radiosity.x / (0.5 * kPi * floor_f), 1.0, 0.01);  // black walls
+  std::printf("floor E %.5f (exact %.5f), wall E %.5f (exact %.5f)\n", floor_e,
+              std::numbers::pi * floor_f, wall_e, std::numbers::pi * wall_f);
+  EXPECT_NEAR(floor_e / (std::numbers::pi * floor_f), 1.0, 0.01);
+  EXPECT_NEAR(wall_e / (std::numbers::pi * wall_f), 1.0, 0.01);
+  EXPECT_NEAR(s.surfaces[0].radiosity.x / (0.5 * std::numbers::pi * floor_f), 1.0,
+              0.01);  // black walls
   EXPECT_EQ(s.surfaces[1].radiosity.x, 0.0);
   // What the sky delivers, and nothing more, is what the scene has to account for.
   EXPECT_NEAR(s.power.emitted.x, s.state.sky_power.x, 1e-12);
@@ -139,7 +139,8 @@ TEST(SkyLight, CoveredElementsAndNoRays) {
   const std::vector<double> open = sky_irradiance(mesh, uniform_sky(1.0f), SkyLightParams{});
   EXPECT_EQ(open[0], 0.0);
   for (std::size_t i = 1; i < mesh.elements.size(); ++i) {
-    const double expected = mesh.elements[i].normal.y > 0.5f ? kPi : kPi / 2;  // floor, walls
+    const double expected =
+        mesh.elements[i].normal.y > 0.5f ? std::numbers::pi : std::numbers::pi / 2;  // floor, walls
     EXPECT_NEAR(open[i], expected, 1e-6) << i;
   }
 }

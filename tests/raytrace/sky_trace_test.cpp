@@ -22,8 +22,6 @@ using testing::add_quad;
 using testing::add_solid_box;
 using testing::looking;
 
-constexpr float kPi = std::numbers::pi_v<float>;
-
 TraceParams whitted_direct() {
   TraceParams p;
   p.diffuse = DiffuseMode::direct;
@@ -83,8 +81,8 @@ TEST(SkyTrace, AnOpenFloorReflectsRhoTimesTheSky) {
     sky.zenith_radiance = 2.0f;
     const Scene scene = floor_under(sky);
     const TraceScene trace(scene);
-    const float expected =
-        0.5f / kPi * static_cast<float>(sky.unoccluded_irradiance(glm::vec3(0, 1, 0)));
+    const float expected = 0.5f / std::numbers::pi_v<float> *
+                           static_cast<float>(sky.unoccluded_irradiance(glm::vec3(0, 1, 0)));
     const Image whitted = render_image(WhittedTracer(trace, whitted_direct()), kDown, 8, 8, 2, 0);
     for (const glm::vec3& p : whitted.pixels) ASSERT_NEAR(p.x, expected, 1e-5f * expected);
     const Image traced = render_image(PathTracer(trace, path()), kDown, 8, 8, 256, 0);
@@ -98,7 +96,7 @@ TEST(SkyTrace, TheSunIsADirectionalLight) {
   sky.sun = Sun{true, 45.0f, 30.0f, 3.0f};
   const Scene scene = floor_under(sky);
   const TraceScene trace(scene);
-  const float expected = 0.5f / kPi * 3.0f * 0.5f;  // ρ/π × E × cos 60°
+  const float expected = 0.5f / std::numbers::pi_v<float> * 3.0f * 0.5f;  // ρ/π × E × cos 60°
   const Image whitted = render_image(WhittedTracer(trace, whitted_direct()), kDown, 8, 8, 1, 0);
   const Image traced = render_image(PathTracer(trace, path()), kDown, 8, 8, 4, 0);
   for (std::size_t i = 0; i < whitted.pixels.size(); ++i) {

@@ -24,8 +24,6 @@ using testing::add_quad;
 using testing::add_solid_box;
 using testing::looking;
 
-constexpr float kPi = std::numbers::pi_v<float>;
-
 TraceParams direct_params() {
   TraceParams p;
   p.diffuse = DiffuseMode::direct;
@@ -64,7 +62,7 @@ TEST(Whitted, PointLightOverADiffusePlaneIsRhoICosOverPiD2) {
       const glm::vec3 to_light = light.position - floor_point(cam, x, y);
       const float d2 = glm::dot(to_light, to_light);
       const float cos_theta = to_light.z / std::sqrt(d2);
-      const float expected = 0.5f * light.intensity * cos_theta / (kPi * d2);
+      const float expected = 0.5f * light.intensity * cos_theta / (std::numbers::pi_v<float> * d2);
       EXPECT_NEAR(image.at(x, y).x, expected, 1e-4f * expected) << x << "," << y;
     }
   }

@@ -138,8 +138,6 @@ class GltfCameraTest : public ::testing::Test {
   std::vector<std::string> warnings_;
 };
 
-const float kHalfSqrt2 = static_cast<float>(std::sqrt(0.5));
-
 TEST_F(GltfCameraTest, PerspectiveCameraIsPlacedByItsNode) {
   const int cam = b_.add_camera({{"name", "cam"},
                                  {"type", "perspective"},
@@ -148,7 +146,7 @@ TEST_F(GltfCameraTest, PerspectiveCameraIsPlacedByItsNode) {
   b_.add_node({{"name", "cam_node"},
                {"camera", cam},
                {"translation", {1, 2, 3}},
-               {"rotation", {0, kHalfSqrt2, 0, kHalfSqrt2}}});
+               {"rotation", {0, gltf_test::kHalfSqrt2, 0, gltf_test::kHalfSqrt2}}});
   const Scene scene = load();
   EXPECT_TRUE(warnings_.empty()) << gltf_test::joined(warnings_);
   ASSERT_EQ(scene.cameras.size(), 1u);
@@ -216,7 +214,7 @@ TEST_F(GltfCameraTest, PunctualLightsArePlacedByTheirNodesToo) {
       {{"translation", {1, 2, 3}}, {"extensions", {{"KHR_lights_punctual", {{"light", bulb}}}}}});
   // 90° about +x turns the light's -z to +y; the parent moves it.
   const int child = b.add_node({{"translation", {-1, 4, 0}},
-                                {"rotation", {kHalfSqrt2, 0, 0, kHalfSqrt2}},
+                                {"rotation", {gltf_test::kHalfSqrt2, 0, 0, gltf_test::kHalfSqrt2}},
                                 {"extensions", {{"KHR_lights_punctual", {{"light", spot}}}}}},
                                false);
   b.add_node({{"translation", {10, 0, 0}}, {"children", json::array({child})}});

@@ -27,8 +27,6 @@ using gltf_test::kSquareTriangles;
 using gltf_test::vec3_near;
 using json = nlohmann::json;
 
-const float kHalfSqrt2 = static_cast<float>(std::sqrt(0.5));
-
 class GltfLoaderTest : public ::testing::Test {
  protected:
   Scene load(const GltfBuilder& b) {
@@ -158,7 +156,7 @@ TEST_F(GltfLoaderTest, NodeTrsScalesThenRotatesThenTranslates) {
   // 90° about +z: (x, y, z) -> (-y, x, z).
   b.add_triangles({{1, 1, 1}, {2, 1, 1}, {1, 2, 1}}, {0, 1, 2},
                   {{"translation", {10, 20, 30}},
-                   {"rotation", {0, 0, kHalfSqrt2, kHalfSqrt2}},
+                   {"rotation", {0, 0, gltf_test::kHalfSqrt2, gltf_test::kHalfSqrt2}},
                    {"scale", {2, 3, 4}}});
   const Surface& s = only_surface(load(b));
   // Flat normals, so three vertices in order: scale (2,3,4), rotate, translate.

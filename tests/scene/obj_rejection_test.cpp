@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kSquare = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+constexpr const char* kObjSquare = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
 
 class ObjRejectionTest : public ::testing::Test {
  protected:
@@ -48,16 +48,17 @@ class ObjRejectionTest : public ::testing::Test {
 };
 
 TEST_F(ObjRejectionTest, IndicesOutOfRange) {
-  expect_rejected_text(std::string(kSquare) + "f 1 2 9\n", "vertex index 9 is past the 4 vertices");
-  expect_rejected_text(std::string(kSquare) + "g wall\nf -9 1 2\n",
+  expect_rejected_text(std::string(kObjSquare) + "f 1 2 9\n",
+                       "vertex index 9 is past the 4 vertices");
+  expect_rejected_text(std::string(kObjSquare) + "g wall\nf -9 1 2\n",
                        "face 1 (in 'wall'): a relative vertex index reaches before the first");
-  expect_rejected_text(std::string(kSquare) + "f 0 1 2\n",
+  expect_rejected_text(std::string(kObjSquare) + "f 0 1 2\n",
                        "line 5: a face index is 0 or not a number");
   expect_rejected_text("f 1 2 3\n", "vertex index 1 is past the 0 vertices");
   // A normal index out of range costs only the normals.
   std::vector<std::string> warnings;
   const Scene scene =
-      load_obj(write("normals.obj", std::string(kSquare) + "f 1//5 2//5 3//5\n"), &warnings);
+      load_obj(write("normals.obj", std::string(kObjSquare) + "f 1//5 2//5 3//5\n"), &warnings);
   EXPECT_EQ(triangle_count(scene), 1u);
   EXPECT_TRUE(gltf_test::any_contains(warnings, "normal indices out of range"))
       << gltf_test::joined(warnings);
@@ -72,7 +73,7 @@ TEST_F(ObjRejectionTest, CoordinatesThatAreNotFinite) {
   // Unused, the same vertex is harmless.
   std::vector<std::string> warnings;
   const Scene scene =
-      load_obj(write("unused.obj", std::string(kSquare) + "v 1e39 0 0\nf 1 2 3\n"), &warnings);
+      load_obj(write("unused.obj", std::string(kObjSquare) + "v 1e39 0 0\nf 1 2 3\n"), &warnings);
   EXPECT_EQ(triangle_count(scene), 1u);
 }
 
@@ -82,7 +83,8 @@ TEST_F(ObjRejectionTest, FilesThatAreNotObj) {
   expect_rejected_text(std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16), "not an OBJ file");
   std::string face = "f";
   for (int i = 0; i < 300; ++i) face += " 1";
-  expect_rejected_text(std::string(kSquare) + face + "\n", "a face of 300 corners (at most 255)");
+  expect_rejected_text(std::string(kObjSquare) + face + "\n",
+                       "a face of 300 corners (at most 255)");
 }
 
 TEST_F(ObjRejectionTest, MaterialLibrariesOutsideTheScenesFolderAreNotRead) {
@@ -98,13 +100,13 @@ TEST_F(ObjRejectionTest, MaterialLibrariesOutsideTheScenesFolderAreNotRead) {
   for (const auto& [name, fragment] : cases) {
     SCOPED_TRACE(name);
     gltf_test::write_file(dir_ + "/inner/scene.obj",
-                          "mtllib " + name + "\n" + kSquare + "usemtl red\nf 1 2 3\n");
+                          "mtllib " + name + "\n" + kObjSquare + "usemtl red\nf 1 2 3\n");
     expect_rejected(dir_ + "/inner/scene.obj", fragment);
   }
   // A harmless name whose file is a link out of the folder.
   fs::create_symlink("../secret.mtl", dir_ + "/inner/link.mtl");
   gltf_test::write_file(dir_ + "/inner/link.obj",
-                        std::string("mtllib link.mtl\n") + kSquare + "f 1 2 3\n");
+                        std::string("mtllib link.mtl\n") + kObjSquare + "f 1 2 3\n");
   expect_rejected(dir_ + "/inner/link.obj",
                   "mtllib 'link.mtl' resolves outside the scene's folder");
 }
@@ -112,12 +114,12 @@ TEST_F(ObjRejectionTest, MaterialLibrariesOutsideTheScenesFolderAreNotRead) {
 TEST_F(ObjRejectionTest, BadMaterialValues) {
   write("bad.mtl", "newmtl hot\nKe 1e39 0 0\n");
   expect_rejected(
-      write("hot.obj", std::string("mtllib bad.mtl\n") + kSquare + "usemtl hot\nf 1 2 3\n"),
+      write("hot.obj", std::string("mtllib bad.mtl\n") + kObjSquare + "usemtl hot\nf 1 2 3\n"),
       "material 'hot': Ke is not finite");
   write("neg.mtl", "newmtl neg\nKd -1 0.5 0.5\nKe -2 1 1\nNi 0.2\nillum 7\n");
   std::vector<std::string> warnings;
   const Scene scene = load_obj(
-      write("neg.obj", std::string("mtllib neg.mtl\n") + kSquare + "usemtl neg\nf 1 2 3\n"),
+      write("neg.obj", std::string("mtllib neg.mtl\n") + kObjSquare + "usemtl neg\nf 1 2 3\n"),
       &warnings);
   ASSERT_EQ(scene.materials.size(), 1u);
   EXPECT_EQ(scene.materials[0].emission, glm::vec3(0, 1, 1));
@@ -125,19 +127,19 @@ TEST_F(ObjRejectionTest, BadMaterialValues) {
   EXPECT_TRUE(gltf_test::any_contains(warnings, "negative Ke")) << gltf_test::joined(warnings);
   EXPECT_TRUE(gltf_test::any_contains(warnings, "Ni 0.2")) << gltf_test::joined(warnings);
   write("long.mtl", "newmtl x\nKd 1e-2147483649 0 0\n");
-  expect_rejected(write("long.obj", std::string("mtllib long.mtl\n") + kSquare + "f 1 2 3\n"),
+  expect_rejected(write("long.obj", std::string("mtllib long.mtl\n") + kObjSquare + "f 1 2 3\n"),
                   "mtllib 'long.mtl' line 2: a number's exponent");
 }
 
 TEST_F(ObjRejectionTest, LimitsAreEnforced) {
-  const std::string file = write("square.obj", std::string(kSquare) + "f 1 2 3 4\n");
+  const std::string file = write("square.obj", std::string(kObjSquare) + "f 1 2 3 4\n");
   LoadLimits small_file;
   small_file.max_file_bytes = 10;
   expect_rejected(file, "over the limit of 10 bytes", small_file);
   LoadLimits one_triangle;
   one_triangle.max_triangles = 1;
   expect_rejected(file, "more than 1 triangles, over the limit", one_triangle);
-  expect_rejected(write("points.obj", std::string(kSquare) + kSquare + "f 1 2 3\n"),
+  expect_rejected(write("points.obj", std::string(kObjSquare) + kObjSquare + "f 1 2 3\n"),
                   "vertices, normals or texture coordinates, over the limit", one_triangle);
   // Materials are counted over all the libraries a file names.
   std::string half;

@@ -37,14 +37,14 @@ Scene load_clean(const std::string& path) {
   return scene;
 }
 
-const Surface& surface(const Scene& scene, const std::string& name) {
+const Surface& asset_surface(const Scene& scene, const std::string& name) {
   const Surface* s = gltf_test::find_surface(scene, name);
   if (s == nullptr) throw std::runtime_error("no surface " + name);
   return *s;
 }
 
 const Material& material_of(const Scene& scene, const std::string& name) {
-  return scene.materials.at(surface(scene, name).material);
+  return scene.materials.at(asset_surface(scene, name).material);
 }
 
 ::testing::AssertionResult relative_near(glm::vec3 actual, glm::vec3 expected, float rel) {
@@ -100,24 +100,24 @@ TEST(CornellBoxAsset, MaterialsMatchTheReference) {
 
 TEST(CornellBoxAsset, GeometryMatchesTheReference) {
   const Scene scene = load_clean(asset("cornell_box.gltf"));
-  for (const glm::vec3& n : surface(scene, "light").normals) {
+  for (const glm::vec3& n : asset_surface(scene, "light").normals) {
     EXPECT_TRUE(vec3_near(n, glm::vec3(0, -1, 0), 1e-6f));
   }
   // The floor quad (552.8,0,0) (0,0,0) (0,0,559.2) (549.6,0,559.2) mm is a trapezoid with
   // parallel sides 552.8 and 549.6 mm, 559.2 mm apart.
   const double floor_area = 0.5 * (0.5528 + 0.5496) * 0.5592;
-  EXPECT_NEAR(surface_area(surface(scene, "floor")), floor_area, 1e-6 * floor_area);
+  EXPECT_NEAR(surface_area(asset_surface(scene, "floor")), floor_area, 1e-6 * floor_area);
   // The light: 130 × 105 mm; five block faces each.
-  EXPECT_NEAR(surface_area(surface(scene, "light")), 0.130 * 0.105, 1e-8);
-  EXPECT_EQ(surface(scene, "short_block").triangles.size(), 10u);
-  EXPECT_EQ(surface(scene, "tall_block").triangles.size(), 10u);
+  EXPECT_NEAR(surface_area(asset_surface(scene, "light")), 0.130 * 0.105, 1e-8);
+  EXPECT_EQ(asset_surface(scene, "short_block").triangles.size(), 10u);
+  EXPECT_EQ(asset_surface(scene, "tall_block").triangles.size(), 10u);
   const Bounds b = scene_bounds(scene);
   EXPECT_TRUE(vec3_near(b.min, glm::vec3(0, 0, 0), 1e-7f));
   EXPECT_TRUE(vec3_near(b.max, glm::vec3(0.556f, 0.5488f, 0.5592f), 1e-6f));
   // Every room surface faces the middle of the room.
   const glm::vec3 centre = b.center();
   for (const char* name : {"floor", "ceiling", "back_wall", "green_wall", "red_wall"}) {
-    const Surface& s = surface(scene, name);
+    const Surface& s = asset_surface(scene, name);
     for (std::size_t t = 0; t < s.triangles.size(); ++t) {
       const glm::vec3 towards = centre - s.positions[s.triangles[t].x];
       EXPECT_GT(glm::dot(gltf_test::geometric_normal(s, t), towards), 0.0f) << name << " " << t;
@@ -186,7 +186,7 @@ TEST(CornellMirrorGlassAsset, MirrorAndGlassHaveNoDiffuseReflectance) {
   EXPECT_FLOAT_EQ(glass.ior, 1.5f);
   EXPECT_EQ(glass.reflectance, glm::vec3(0.0f));
   // The sphere rests on the short block's top (y = 0.165 m) and is 0.18 m across.
-  const Surface& sphere = surface(scene, "glass_sphere");
+  const Surface& sphere = asset_surface(scene, "glass_sphere");
   float lo = 1e9f, hi = -1e9f;
   for (const glm::vec3& p : sphere.positions) {
     lo = std::min(lo, p.y);

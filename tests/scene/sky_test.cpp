@@ -12,16 +12,14 @@
 namespace radlab {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // ∫ L(w) max(0, n·w) dω by the midpoint rule over the upper hemisphere.
 double quadrature(const Sky& sky, const glm::vec3& n) {
   constexpr int kTheta = 200, kPhi = 400;
   double sum = 0.0;
   for (int i = 0; i < kTheta; ++i) {
-    const double theta = (i + 0.5) / kTheta * kPi / 2;
+    const double theta = (i + 0.5) / kTheta * std::numbers::pi / 2;
     for (int j = 0; j < kPhi; ++j) {
-      const double phi = (j + 0.5) / kPhi * 2 * kPi;
+      const double phi = (j + 0.5) / kPhi * 2 * std::numbers::pi;
       const glm::vec3 w(static_cast<float>(std::sin(theta) * std::cos(phi)),
                         static_cast<float>(std::cos(theta)),
                         static_cast<float>(std::sin(theta) * std::sin(phi)));
@@ -29,7 +27,7 @@ double quadrature(const Sky& sky, const glm::vec3& n) {
       if (c > 0.0) sum += sky.radiance(w) * c * std::sin(theta);
     }
   }
-  return sum * (kPi / 2 / kTheta) * (2 * kPi / kPhi);
+  return sum * (std::numbers::pi / 2 / kTheta) * (2 * std::numbers::pi / kPhi);
 }
 
 TEST(Sky, AnOpenHorizontalFloorReceivesOneWattBeneathEitherDefaultSky) {
@@ -40,9 +38,10 @@ TEST(Sky, AnOpenHorizontalFloorReceivesOneWattBeneathEitherDefaultSky) {
   }
   // With the zenith radiance given: π L and (7/9) π L_z.
   Sky uniform{SkyModel::uniform, 2.0f};
-  EXPECT_NEAR(uniform.unoccluded_irradiance(glm::vec3(0, 1, 0)), 2 * kPi, 1e-5);
+  EXPECT_NEAR(uniform.unoccluded_irradiance(glm::vec3(0, 1, 0)), 2 * std::numbers::pi, 1e-5);
   Sky overcast{SkyModel::overcast, 2.0f};
-  EXPECT_NEAR(overcast.unoccluded_irradiance(glm::vec3(0, 1, 0)), 7.0 / 9.0 * kPi * 2, 1e-5);
+  EXPECT_NEAR(overcast.unoccluded_irradiance(glm::vec3(0, 1, 0)), 7.0 / 9.0 * std::numbers::pi * 2,
+              1e-5);
   // The overcast sky is three times as bright at the zenith as at the horizon.
   EXPECT_NEAR(overcast.radiance(glm::vec3(0, 1, 0)), 2.0f, 1e-6f);
   EXPECT_NEAR(overcast.radiance(glm::normalize(glm::vec3(1, 1e-6f, 0))), 2.0f / 3, 1e-5f);

@@ -11,6 +11,7 @@
 #include "app/pipeline/radiosity_pipeline.h"
 #include "app/pipeline/scene_setup.h"
 #include "core/image_error.h"
+#include "core/stopwatch.h"
 #include "radiosity/indirect_radiosity.h"
 #include "radiosity/radiosity_result.h"
 #include "raytrace/path_tracer.h"
@@ -20,12 +21,6 @@
 
 namespace radlab {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // The Gouraud view is rendered with BenchConfig::supersample samples a pixel (16 × 16 unless a
 // configuration says otherwise), box-filtered, as the reference's pixels are. Fewer samples

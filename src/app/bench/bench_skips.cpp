@@ -9,6 +9,7 @@
 
 #include "app/pipeline/radiosity_pipeline.h"
 #include "app/pipeline/scene_setup.h"
+#include "core/stopwatch.h"
 #include "gl/headless_renderer.h"
 #include "radiosity/radiosity_result.h"
 #include "raytrace/tile_renderer.h"
@@ -17,12 +18,6 @@
 
 namespace radlab {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
   char s[256];

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "gl/gl_context.h"
 #include "gl/hemicube_form_factors.h"
 #include "radiosity/covered_elements.h"
@@ -13,10 +14,6 @@
 
 namespace radlab {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 std::string gib(std::size_t bytes) {
   char text[32];

@@ -8,6 +8,7 @@
 
 #include "app/pipeline/radiosity_field.h"
 #include "app/pipeline/radiosity_pipeline.h"
+#include "core/stopwatch.h"
 #include "radiosity/display_textures.h"
 #include "radiosity/indirect_radiosity.h"
 
@@ -17,10 +18,6 @@ namespace {
 // The plot keeps at most this many samples: when full, every other one goes (the early,
 // steep part keeps its detail relative to the whole run).
 constexpr std::size_t kMaxHistory = 2048;
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 void apply_edit(RadiosityMesh* mesh, int surface, const SurfaceEdit& edit) {
   mesh->surface_reflectance[surface] = glm::clamp(edit.reflectance, 0.0f, kMaxReflectance);
