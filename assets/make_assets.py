@@ -7,6 +7,8 @@ Writes, next to this script:
   cornell_mirror_glass.gltf Cornell box with a mirror tall block and a glass sphere
   cornell_mirror_sphere.gltf the same, the glass sphere traced as an exact sphere
   water_drop.gltf           Descartes' water drop: a refracting sphere lit from behind the eye
+  cornell_csg.gltf          the Cornell box with CSG: a die (a rounded cube minus sphere pips) on
+                            the short block and a glass lens (two spheres' intersection)
 
 Run: python3 assets/make_assets.py
 """
@@ -275,6 +277,57 @@ def main():
 
     parallel_plates(here)
     water_drop(here)
+    cornell_csg(here)
+
+def csg_node(name, material, tree, translation, rotation=(0.0, 0.0, 0.0, 1.0), scale=1.0,
+             resolution=None):
+    """A node with no mesh whose extras declare a CSG solid (radlab's schema, gltf_csg.h)."""
+    extras = {"material": material, "csg": tree}
+    if resolution is not None:
+        extras["resolution"] = resolution
+    return {"name": name, "translation": list(translation), "rotation": list(rotation),
+            "scale": [scale] * 3, "extras": {"radlab": extras}}
+
+def die_tree(body, pips):
+    """A unit die about the origin: a cube rounded by a sphere, minus 21 spherical pips (opposite
+    faces add up to seven: +y 1, -y 6, +x 2, -x 5, +z 3, -z 4)."""
+    q = 0.25
+    layouts = {1: [(0, 0)], 2: [(-q, -q), (q, q)], 3: [(-q, -q), (0, 0), (q, q)],
+               4: [(-q, -q), (-q, q), (q, -q), (q, q)],
+               5: [(-q, -q), (-q, q), (0, 0), (q, -q), (q, q)],
+               6: [(-q, -q), (-q, 0), (-q, q), (q, -q), (q, 0), (q, q)]}
+    faces = {1: (1, 1), 6: (1, -1), 2: (0, 1), 5: (0, -1), 3: (2, 1), 4: (2, -1)}
+    holes = []
+    for count, (axis, side) in faces.items():
+        a, b = [k for k in range(3) if k != axis]
+        for u, v in layouts[count]:
+            c = [0.0, 0.0, 0.0]
+            c[axis] = side * 0.54  # the pip's centre just outside the face: a dimple 0.05 deep
+            c[a], c[b] = u, v
+            holes.append({"sphere": {"center": c, "radius": 0.09, "material": pips}})
+    rounded = {"intersection": [{"box": {"min": [-0.5] * 3, "max": [0.5] * 3}},
+                                {"sphere": {"center": [0.0, 0.0, 0.0], "radius": 0.75}}]}
+    return {"difference": [rounded] + holes}
+
+def cornell_csg(here):
+    # The die, 8 cm, turned 25 degrees on the short block's top (y = 0.165); the lens, two
+    # spheres of radius 25 cm intersected (2.4 cm thick, 15 cm across, f = R / (2 (n - 1)) =
+    # 25 cm), standing on the floor in front of the tall block, facing the camera.
+    g = Gltf()
+    cornell(g, WHITE)
+    body = g.material(diffuse("die", (0.8, 0.8, 0.78)))
+    pips = g.material(diffuse("pips", (0.02, 0.02, 0.02)))
+    glass = g.material(GLASS)
+    turn = math.radians(25.0)
+    g._node(csg_node("die", body, die_tree(body, pips), (0.186, 0.165 + 0.04, 0.169),
+                     (0.0, math.sin(turn / 2), 0.0, math.cos(turn / 2)), 0.08, resolution=32))
+    radius, half_thickness = 0.25, 0.012
+    aperture = math.sqrt(radius ** 2 - (radius - half_thickness) ** 2)
+    lens = {"intersection": [{"sphere": {"center": [0.0, 0.0, radius - half_thickness], "radius": radius}},
+                             {"sphere": {"center": [0.0, 0.0, half_thickness - radius], "radius": radius}}]}
+    g._node(csg_node("lens", glass, lens, (0.40, aperture + 0.002, 0.16), resolution=24))
+    g.camera((0.278, 0.273, -0.800), 2 * math.atan(0.0125 / 0.035))
+    g.write(os.path.join(here, "cornell_csg.gltf"))
 
 def water_drop(here):
     # Descartes (1637): sunlight from behind the eye enters a drop, reflects once inside and

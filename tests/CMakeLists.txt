@@ -33,6 +33,7 @@ target_link_libraries(core_test PRIVATE radlab_core)
 radlab_test(scene_test scene
   scene/camera_test.cpp
   scene/compressed_gltf.cpp
+  scene/csg_test.cpp
   scene/corpus_load_test.cpp
   scene/gltf_builder.cpp
   scene/gltf_compression_test.cpp
@@ -68,6 +69,7 @@ target_link_libraries(gl_test PRIVATE radlab_gl radlab_raytrace)
 
 radlab_test(app_test app
   app/cli_test.cpp
+  app/csg_agreement_test.cpp
   app/limits_cli_test.cpp
   app/progressive_session_test.cpp
   app/sky_agreement_test.cpp
@@ -117,6 +119,7 @@ target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)
 
 radlab_test(raytrace_test raytrace
   raytrace/area_lights_test.cpp
+  raytrace/csg_trace_test.cpp
   raytrace/optics_test.cpp
   raytrace/path_tracer_test.cpp
   raytrace/sky_trace_test.cpp

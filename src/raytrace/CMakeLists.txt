@@ -3,6 +3,7 @@
 # ray-cast form factors use, and the Whitted and path tracers. No GL.
 add_library(radlab_raytrace
   area_lights.cpp
+  csg_intersect.cpp
   direct_light.cpp
   embree_ray_queries.cpp
   path_tracer.cpp

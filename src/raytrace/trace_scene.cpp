@@ -5,6 +5,7 @@
 #include <embree3/rtcore.h>
 #include <cassert>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -14,6 +15,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "raytrace/csg_intersect.h"
 
 namespace radlab {
 namespace {
@@ -74,6 +76,79 @@ FittedSphere fit_sphere(const Surface& s) {
   return f;
 }
 
+// CSG solids as Embree user geometry: one primitive, the whole solid, intersected exactly by
+// interval lists (csg_intersect.h). The hit's primID names the CSG primitive that bounds it,
+// Ng its outward normal.
+void csg_bounds_callback(const RTCBoundsFunctionArguments* args) {
+  const auto* solid = static_cast<const CsgSolid*>(args->geometryUserPtr);
+  const Bounds local = csg_bounds(*solid);
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec3 corner((c & 1) ? local.max.x : local.min.x, (c & 2) ? local.max.y : local.min.y,
+                           (c & 4) ? local.max.z : local.min.z);
+    const glm::vec3 w = glm::vec3(solid->to_world * glm::vec4(corner, 1.0f));
+    lo = glm::min(lo, w);
+    hi = glm::max(hi, w);
+  }
+  // A little slack for the rounding of the solid's frame.
+  const glm::vec3 pad = 1e-5f * (hi - lo) + 1e-7f;
+  RTCBounds* b = args->bounds_o;
+  b->lower_x = lo.x - pad.x, b->lower_y = lo.y - pad.y, b->lower_z = lo.z - pad.z;
+  b->upper_x = hi.x + pad.x, b->upper_y = hi.y + pad.y, b->upper_z = hi.z + pad.z;
+}
+
+void csg_intersect_callback(const RTCIntersectFunctionNArguments* args) {
+  const auto* solid = static_cast<const CsgSolid*>(args->geometryUserPtr);
+  RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    const glm::vec3 o(RTCRayN_org_x(rays, args->N, i), RTCRayN_org_y(rays, args->N, i),
+                      RTCRayN_org_z(rays, args->N, i));
+    const glm::vec3 d(RTCRayN_dir_x(rays, args->N, i), RTCRayN_dir_y(rays, args->N, i),
+                      RTCRayN_dir_z(rays, args->N, i));
+    CsgHit hit;
+    if (!intersect_csg(*solid, o, d, RTCRayN_tnear(rays, args->N, i),
+                       RTCRayN_tfar(rays, args->N, i), &hit))
+      continue;
+    RTCRayN_tfar(rays, args->N, i) = hit.t;
+    RTCHitN_Ng_x(hits, args->N, i) = hit.normal.x;
+    RTCHitN_Ng_y(hits, args->N, i) = hit.normal.y;
+    RTCHitN_Ng_z(hits, args->N, i) = hit.normal.z;
+    RTCHitN_u(hits, args->N, i) = 0.0f;
+    RTCHitN_v(hits, args->N, i) = 0.0f;
+    RTCHitN_primID(hits, args->N, i) = static_cast<unsigned>(hit.primitive);
+    RTCHitN_geomID(hits, args->N, i) = args->geomID;
+    RTCHitN_instID(hits, args->N, i, 0) = args->context->instID[0];
+  }
+}
+
+void csg_occluded_callback(const RTCOccludedFunctionNArguments* args) {
+  const auto* solid = static_cast<const CsgSolid*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    const glm::vec3 o(RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
+                      RTCRayN_org_z(args->ray, args->N, i));
+    const glm::vec3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                      RTCRayN_dir_z(args->ray, args->N, i));
+    CsgHit hit;
+    if (intersect_csg(*solid, o, d, RTCRayN_tnear(args->ray, args->N, i),
+                      RTCRayN_tfar(args->ray, args->N, i), &hit))
+      RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
+  }
+}
+
+RTCGeometry csg_geometry(RTCDevice device, const CsgSolid& solid) {
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(geometry, 1);
+  rtcSetGeometryUserData(geometry, const_cast<CsgSolid*>(&solid));
+  rtcSetGeometryBoundsFunction(geometry, csg_bounds_callback, nullptr);
+  rtcSetGeometryIntersectFunction(geometry, csg_intersect_callback);
+  rtcSetGeometryOccludedFunction(geometry, csg_occluded_callback);
+  rtcCommitGeometry(geometry);
+  return geometry;
+}
+
 }  // namespace
 
 struct TraceScene::Embree {
@@ -122,7 +197,15 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
   for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
     const Surface& surface = scene.surfaces[s];
     RTCGeometry geometry;
-    if (surface.sphere && !surface.positions.empty()) {
+    if (surface.csg_solid >= 0) {
+      // The solid once, under the ID of its first surface; its other surfaces' IDs stay free.
+      const CsgSolid& solid = scene.csg_solids[surface.csg_solid];
+      if (solid.primitive_surface.empty() ||
+          static_cast<std::size_t>(*std::min_element(solid.primitive_surface.begin(),
+                                                     solid.primitive_surface.end())) != s)
+        continue;
+      geometry = csg_geometry(e.device, solid);
+    } else if (surface.sphere && !surface.positions.empty()) {
       e.spheres[s] = fit_sphere(surface);
       geometry = rtcNewGeometry(e.device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
       auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
@@ -184,8 +267,9 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
     has_mirrors_ = has_mirrors_ || m.metallic > 0.0f;
     has_transmission_ = has_transmission_ || m.transmission > 0.0f;
     total_area += surface_area(s);
-    // An exact sphere's light comes by bounces only: its mesh is not what is traced.
-    if (!m.emits() || e.spheres[k].radius > 0.0f) continue;
+    // An exact sphere's or CSG solid's light comes by bounces only: its mesh is not what is
+    // traced.
+    if (!m.emits() || e.spheres[k].radius > 0.0f || s.csg_solid >= 0) continue;
     emitter_of_triangle_[k].assign(s.triangles.size(), -1);
     for (std::size_t i = 0; i < s.triangles.size(); ++i) {
       const glm::uvec3 t = s.triangles[i];
@@ -252,7 +336,7 @@ bool TraceScene::intersect(const glm::vec3& origin, const glm::vec3& direction, 
   if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
 
   complete_hit(origin, direction, query.ray.tfar, query.hit.geomID, query.hit.primID, query.hit.u,
-               query.hit.v, hit);
+               query.hit.v, glm::vec3(query.hit.Ng_x, query.hit.Ng_y, query.hit.Ng_z), hit);
   return true;
 }
 
@@ -276,10 +360,20 @@ glm::vec3 TraceScene::emission_at(const TraceHit& hit) const {
 
 void TraceScene::complete_hit(const glm::vec3& origin, const glm::vec3& direction, float t,
                               unsigned geometry, unsigned primitive, float u, float v,
-                              TraceHit* hit) const {
+                              const glm::vec3& ng, TraceHit* hit) const {
   hit->t = t;
   hit->surface = static_cast<int>(geometry);
   hit->position = origin + hit->t * direction;
+  const int csg = scene_.surfaces[hit->surface].csg_solid;
+  if (csg >= 0) {
+    // The CSG primitive that bounds the solid here decides the surface (its material); the
+    // callback left the solid's outward normal in Ng.
+    hit->surface = scene_.csg_solids[csg].primitive_surface[primitive];
+    hit->triangle = -1;
+    hit->geometric_normal = glm::normalize(ng);
+    hit->shading_normal = hit->geometric_normal;
+    return;
+  }
   const FittedSphere& sphere = embree_->spheres[hit->surface];
   if (sphere.radius > 0.0f) {
     hit->triangle = -1;
@@ -334,7 +428,8 @@ void TraceScene::intersect_packet(const glm::vec3* origins, const glm::vec3* dir
     found[i] = query.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
     if (found[i]) {
       complete_hit(origins[i], directions[i], query.ray.tfar[i], query.hit.geomID[i],
-                   query.hit.primID[i], query.hit.u[i], query.hit.v[i], &hits[i]);
+                   query.hit.primID[i], query.hit.u[i], query.hit.v[i],
+                   glm::vec3(query.hit.Ng_x[i], query.hit.Ng_y[i], query.hit.Ng_z[i]), &hits[i]);
     }
   }
 }
@@ -396,7 +491,11 @@ glm::vec3 TraceScene::field_radiance(const TraceHit& hit, bool constant) const {
   // on the tessellation it was fitted to: a short ray through the hit along the normal finds
   // the field triangle under it (from the centre, radially, on a sphere).
   const FittedSphere& sphere = e.spheres[hit.surface];
-  const float delta = 200.0f * epsilon_;
+  // A CSG solid's tessellation lies up to about a cell off the exact surface.
+  const int csg = scene_.surfaces[hit.surface].csg_solid;
+  const float delta = csg >= 0
+                          ? std::max(200.0f * epsilon_, 1.5f * scene_.csg_solids[csg].cell_size)
+                          : 200.0f * epsilon_;
   struct Probe {
     glm::vec3 origin, direction;
     float t_max;

@@ -18,7 +18,7 @@ namespace radlab {
 struct TraceHit {
   float t = 0.0f;
   int surface = -1;   // index into Scene::surfaces
-  int triangle = -1;  // -1 on an exact sphere
+  int triangle = -1;  // -1 on an exact sphere or a CSG solid
   glm::vec3 position{0.0f};
   // Unit; on the side glTF's counter-clockwise winding calls front (outward on a sphere).
   glm::vec3 geometric_normal{0.0f, 0.0f, 1.0f};
@@ -107,7 +107,7 @@ class TraceScene {
 
  private:
   void complete_hit(const glm::vec3& origin, const glm::vec3& direction, float t, unsigned geometry,
-                    unsigned primitive, float u, float v, TraceHit* hit) const;
+                    unsigned primitive, float u, float v, const glm::vec3& ng, TraceHit* hit) const;
 
   struct Embree;
   const Scene& scene_;

@@ -5,7 +5,10 @@
 add_library(radlab_scene
   albedo_mesh.cpp
   camera.cpp
+  csg/csg.cpp
+  csg/csg_tessellation.cpp
   gltf_accessors.cpp
+  gltf_csg.cpp
   gltf_draco.cpp
   gltf_loader.cpp
   gltf_materials.cpp

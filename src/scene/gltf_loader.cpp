@@ -12,8 +12,10 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "scene/csg/csg_tessellation.h"
 #include "scene/finite.h"
 #include "scene/gltf_compression.h"
+#include "scene/gltf_csg.h"
 #include "scene/gltf_preflight.h"
 #include "scene/gltf_reader.h"
 
@@ -275,6 +277,7 @@ struct SceneBuilder {
   Scene scene;
   int default_material_index = -1;
   std::vector<glm::vec3> camera_forward;  // per scene camera, until the bounds are known
+  std::vector<char> csg_meshes;           // per file node: a csg tree's mesh leaf, not drawn
 
   int material_for(int index, const std::string& what) {
     if (index >= 0) {
@@ -381,10 +384,54 @@ struct SceneBuilder {
     scene.surfaces.push_back(std::move(s));
   }
 
+  // A csg tree's mesh leaf: node i's primitives in its own frame, then taken back out of
+  // the scene (the tree consumes them).
+  CsgMeshGeometry csg_mesh(int i) {
+    const tinygltf::Node& node = reader.model.nodes[i];
+    const std::string name = node.name.empty() ? "node" + std::to_string(i) : node.name;
+    if (static_cast<std::size_t>(node.mesh) >= reader.model.meshes.size())
+      reader.fail("node '" + name + "': mesh " + std::to_string(node.mesh) + " out of range");
+    const std::size_t before = scene.surfaces.size();
+    const tinygltf::Mesh& mesh = reader.model.meshes[node.mesh];
+    for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
+      add_primitive(mesh.primitives[k], name, local_matrix(reader, node, name),
+                    "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(k));
+    }
+    CsgMeshGeometry g;
+    for (std::size_t s = before; s < scene.surfaces.size(); ++s) {
+      const Surface& surface = scene.surfaces[s];
+      const auto offset = static_cast<std::uint32_t>(g.positions.size());
+      g.positions.insert(g.positions.end(), surface.positions.begin(), surface.positions.end());
+      for (const glm::uvec3& t : surface.triangles) g.triangles.push_back(t + offset);
+    }
+    scene.surfaces.resize(before);
+    return g;
+  }
+
+  void add_csg(const tinygltf::Node& node, const std::string& name, const glm::mat4& world) {
+    std::optional<CsgSolid> solid = read_csg_solid(
+        reader, node, name, world,
+        [&](int material) { return material_for(material, "node '" + name + "': csg"); },
+        [&](int i) { return csg_mesh(i); });
+    if (!solid) return;
+    if (!add_csg_solid(&scene, std::move(*solid))) {
+      reader.warn("node '" + name +
+                  "': csg: the solid is empty (or under a tessellation cell); skipped");
+      return;
+    }
+    if (triangle_count(scene) > reader.limits.max_triangles) {
+      reader.fail("more than " + std::to_string(reader.limits.max_triangles) +
+                  " triangles, over the limit");
+    }
+  }
+
   void add_node(int index, const glm::mat4& world) {
     const tinygltf::Node& node = reader.model.nodes[index];
     const std::string name = node.name.empty() ? "node" + std::to_string(index) : node.name;
-    if (node.mesh >= 0) {
+    add_csg(node, name, world);
+    if (node.mesh >= 0 && csg_meshes[index]) {
+      // A csg tree's mesh: drawn as part of the solid only.
+    } else if (node.mesh >= 0) {
       if (static_cast<std::size_t>(node.mesh) >= reader.model.meshes.size()) {
         reader.fail("node '" + name + "': mesh " + std::to_string(node.mesh) + " out of range");
       }
@@ -503,6 +550,7 @@ Scene build_scene(const std::string& path, const GltfFileBytes& file,
 
   SceneBuilder builder{reader, {}, -1, {}};
   builder.scene.source = path;
+  builder.csg_meshes = csg_mesh_nodes(reader);
   builder.scene.materials = read_materials(reader);
   builder.scene.textures = read_textures(reader, &builder.scene.materials);
   builder.add_nodes(root_nodes(reader));

@@ -1,4 +1,5 @@
 #include "scene/gltf_preflight.h"
+#include "scene/little_endian.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -16,12 +17,6 @@ constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
 constexpr std::uint32_t kChunkJson = 0x4E4F534A;
 constexpr std::size_t kGlbHeaderBytes = 12;
 constexpr std::size_t kChunkHeaderBytes = 8;
-
-std::uint32_t read_u32(const unsigned char* p) {
-  std::uint32_t v;
-  std::memcpy(&v, p, 4);  // glb is little-endian, as is every machine radlab targets
-  return v;
-}
 
 std::vector<unsigned char> read_file(const std::string& path, std::size_t max_bytes) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);

@@ -8,17 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/gltf_compression.h"
+#include "scene/little_endian.h"
 
 namespace radlab {
 namespace {
 
 using json = nlohmann::json;
-
-std::uint32_t read_u32(const unsigned char* p) {
-  std::uint32_t v;
-  std::memcpy(&v, p, 4);
-  return v;
-}
 
 void put_u32(std::vector<unsigned char>* out, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) out->push_back(static_cast<unsigned char>(v >> (8 * i)));

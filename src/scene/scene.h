@@ -9,6 +9,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "scene/bounds.h"
+#include "scene/csg/csg.h"
 #include "scene/material.h"
 #include "scene/sky.h"
 
@@ -32,6 +34,9 @@ struct Surface {
   // The node's extras say {"radlab": {"analytic_radiance": [r, g, b]}}: the surface's exact
   // mean radiance, known in closed form, which `radlab bench` measures error against.
   std::optional<glm::vec3> analytic_radiance;
+  // A tessellation of the CSG solid Scene::csg_solids[csg_solid] (its part of one material):
+  // the tracers intersect the solid exactly instead, radiosity and the raster view use this.
+  int csg_solid = -1;
 };
 
 struct Camera {
@@ -55,13 +60,6 @@ struct Light {
   float outer_cone = 0.785398f;  // π/4, glTF's default
 };
 
-struct Bounds {
-  glm::vec3 min{0.0f};
-  glm::vec3 max{0.0f};
-  glm::vec3 center() const { return 0.5f * (min + max); }
-  float radius() const;  // half the diagonal
-};
-
 struct Scene {
   std::string source;  // the file it came from, for messages
   std::vector<Material> materials;
@@ -72,6 +70,9 @@ struct Scene {
   // it from --sky and --sun (by default a uniform sky when nothing in the scene emits).
   Sky sky;
   std::vector<Texture> textures;  // what materials' TextureRefs index
+  // Solids declared by constructive solid geometry (scene/csg.h); their surfaces are among
+  // `surfaces`, marked with csg_solid.
+  std::vector<CsgSolid> csg_solids;
 };
 
 Bounds scene_bounds(const Scene& scene);

@@ -527,6 +527,22 @@ def build():
     with_light({"type": "spot", "intensity": 1, "spot": {"innerConeAngle": 2,
                                                          "outerConeAngle": 0.1}},
                "light_spot_cones_swapped.gltf")
+    # CSG solids (extras.radlab.csg on a node without a mesh) with malformed trees.
+    def with_csg(tree, name):
+        def edit(j):
+            j["nodes"].append({"name": "solid", "extras": {"radlab": {"material": 0, "csg": tree}}})
+            j["scenes"][0]["nodes"].append(len(j["nodes"]) - 1)
+        broken(edit, name)
+
+    ball = {"sphere": {"center": [0.5, 0.5, 0.5], "radius": 0.2}}
+    with_csg({"torus": {"radius": 1}}, "csg_unknown_primitive.gltf")
+    with_csg({"difference": [ball, {"mesh": {"node": 0}}]}, "csg_mesh_not_closed.gltf")
+    with_csg({"cylinder": {"base": [0, 0, 0], "axis": [0, 0, 0], "height": 1, "radius": 1}},
+             "csg_cylinder_zero_axis.gltf")
+    deep = ball
+    for _ in range(100):  # past the CSG limit of 64, within the JSON limit of 256 levels
+        deep = {"union": [deep]}
+    with_csg(deep, "csg_nested_too_deep.gltf")
     broken(lambda j: [j["meshes"][0]["primitives"].append(j["meshes"][0]["primitives"][0])
                       for _ in range(200)], "many_primitives.gltf")
     broken(lambda j: j["nodes"][0].update(name="x" * 5000), "long_node_name.gltf")

@@ -105,9 +105,9 @@ int GltfBuilder::add_indices(const std::vector<T>& indices) {
   return add_accessor(view, type, static_cast<int>(indices.size()), "SCALAR");
 }
 
-// The unit square in z = 0, counter-clockwise seen from +z, as two triangles.
 // √½: a quaternion component of a 90° turn.
 inline const float kHalfSqrt2 = 0.70710678f;
+// The unit square in z = 0, counter-clockwise seen from +z, as two triangles.
 inline const std::vector<glm::vec3> kSquare = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
 inline const std::vector<std::uint16_t> kSquareIndices = {0, 1, 2, 0, 2, 3};
 inline const std::vector<glm::vec3> kSquareNormals(4, glm::vec3(0, 0, 1));

@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "scene/csg/csg.h"
 #include "scene/gltf_builder.h"
 #include "scene/gltf_loader.h"
 #include "scene/material.h"
@@ -194,6 +195,36 @@ TEST(CornellMirrorGlassAsset, MirrorAndGlassHaveNoDiffuseReflectance) {
   }
   EXPECT_NEAR(lo, 0.165f, 1e-6f);
   EXPECT_NEAR(hi, 0.345f, 1e-6f);
+}
+
+// The die and the lens are CSG solids (extras.radlab.csg): the die's faces carry its pips (1 to 6,
+// opposite faces adding up to seven), the lens is glass and as thick as two 25 cm spheres
+// 2.4 cm apart leave it.
+TEST(CornellCsgAsset, HasADieWithTwentyOnePipsAndAGlassLens) {
+  const Scene scene = load_clean(asset("cornell_csg.gltf"));
+  ASSERT_EQ(scene.csg_solids.size(), 2u);
+  const CsgSolid& die = scene.csg_solids[0];
+  const CsgSolid& lens = scene.csg_solids[1];
+  EXPECT_EQ(die.name, "die");
+  EXPECT_EQ(lens.name, "lens");
+  const auto pips = std::count_if(die.primitives.begin(), die.primitives.end(), [&](const auto& p) {
+    return scene.materials.at(p.material).name == "pips";
+  });
+  EXPECT_EQ(pips, 21);
+  // The die's centre is solid, the centre of its top face (the one pip) is dimpled.
+  const glm::vec3 centre = glm::vec3(die.to_local * glm::vec4(0.186f, 0.205f, 0.169f, 1.0f));
+  EXPECT_TRUE(csg_contains(die, centre));
+  EXPECT_FALSE(csg_contains(die, centre + glm::vec3(0.0f, 0.48f, 0.0f)));
+  EXPECT_TRUE(csg_contains(die, centre + glm::vec3(0.25f, 0.48f, 0.0f)));
+  // The lens: solid on its axis to ±1.2 cm, hollow past; glass.
+  const glm::vec3 axis = glm::vec3(lens.to_local * glm::vec4(0.40f, 0.0785f, 0.16f, 1.0f));
+  EXPECT_TRUE(csg_contains(lens, axis + glm::vec3(0.0f, 0.0f, 0.0115f)));
+  EXPECT_FALSE(csg_contains(lens, axis + glm::vec3(0.0f, 0.0f, 0.0125f)));
+  for (const Surface& s : scene.surfaces) {
+    if (s.csg_solid != 1) continue;
+    EXPECT_EQ(scene.materials.at(s.material).transmission, 1.0f);
+    EXPECT_FALSE(s.triangles.empty());  // the tessellation radiosity meshes
+  }
 }
 
 TEST(KhronosSamples, BoxAppliesItsRootNodeMatrix) {
