@@ -15,6 +15,7 @@ add_library(radlab_app_lib
   # The interactive viewer: its frame loop, session, controls and panels (ImGui only in
   # viewer_panels.cpp).
   viewer/orbit_camera.cpp
+  viewer/plot_axis.cpp
   viewer/progressive_session.cpp
   viewer/raytraced_view.cpp
   viewer/solve_invalidation.cpp

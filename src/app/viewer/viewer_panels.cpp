@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "app/viewer/plot_axis.h"
 #include "radiosity/radiosity_mesh.h"
 
 namespace radlab {
@@ -37,32 +38,38 @@ void convergence_plot(const char* id, const std::vector<ConvergenceSample>& hist
   draw->AddRect(origin, corner, IM_COL32(90, 90, 110, 255));
   if (history.empty()) return;
 
-  double x_max = 0.0, y_min = 0.0;
+  double x_max = 0.0, y_min = 0.0, y_top = std::log10(kPlotFloor);
   for (const ConvergenceSample& s : history) {
     x_max = std::max(x_max, against_time ? s.seconds : static_cast<double>(s.steps));
-    y_min = std::min(y_min, std::log10(std::max(s.value, kPlotFloor)));
+    const double y = std::log10(std::max(s.value, kPlotFloor));
+    y_min = std::min(y_min, y);
+    y_top = std::max(y_top, y);
   }
   y_min = std::floor(y_min);
-  const double y_max = std::max(1.0, std::ceil(std::log10(std::max(history.front().value, 1.0))));
+  // The decade above the largest value, no emptier one (an unshot fraction starts at 1e0).
+  const double y_max = std::max(y_min + 1.0, std::ceil(y_top));
   if (x_max <= 0.0) x_max = 1.0;
-  const float pad = 4.0f;
+  // The labels sit in a gutter on the left, so the curve, which starts at the top left, never
+  // runs through them.
+  const float pad = 4.0f, gutter = ImGui::CalcTextSize("1e-10").x + 2 * pad;
   auto to_screen = [&](double x, double y) {
     return ImVec2(
-        origin.x + pad + static_cast<float>(x / x_max) * (size.x - 2 * pad),
+        origin.x + gutter + static_cast<float>(x / x_max) * (size.x - gutter - pad),
         origin.y + pad + static_cast<float>((y_max - y) / (y_max - y_min)) * (size.y - 2 * pad));
   };
-  // A grid line per decade; labels only as often as they fit above one another (a line of
-  // text is about 14 px, and ten decades in 80 px drew 1e1 over 1e0).
-  const float decade_pixels = (size.y - 2 * pad) / static_cast<float>(y_max - y_min);
-  const int label_every = std::max(1, static_cast<int>(std::ceil(15.0f / decade_pixels)));
+  // A grid line per decade, and a label on each that has room (plot_axis.h).
   for (double decade = y_min; decade <= y_max; decade += 1.0) {
     const ImVec2 a = to_screen(0.0, decade), b = to_screen(x_max, decade);
     draw->AddLine(a, b, IM_COL32(50, 50, 65, 255));
-    if (static_cast<int>(y_max - decade) % label_every != 0) continue;
+  }
+  const float text_height = ImGui::GetTextLineHeight();
+  for (const DecadeLabel& l :
+       decade_labels(static_cast<int>(y_min), static_cast<int>(y_max), size.y, pad, text_height)) {
     char label[16];
-    std::snprintf(label, sizeof label, "1e%d", static_cast<int>(decade));
-    const float text_y = a.y - 14.0f > origin.y ? a.y - 14.0f : a.y + 1.0f;
-    draw->AddText(ImVec2(a.x + 2, text_y), IM_COL32(130, 130, 150, 255), label);
+    std::snprintf(label, sizeof label, "1e%d", l.decade);
+    const float width = ImGui::CalcTextSize(label).x;
+    draw->AddText(ImVec2(origin.x + gutter - pad - width, origin.y + l.text_y),
+                  IM_COL32(130, 130, 150, 255), label);
   }
   std::vector<ImVec2> points;
   points.reserve(history.size());
