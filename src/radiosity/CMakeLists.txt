@@ -6,6 +6,7 @@ add_library(radlab_radiosity
   element_textures.cpp
   cluster_tree.cpp
   covered_elements.cpp
+  display_normals.cpp
   display_textures.cpp
   form_factors.cpp
   gather_filter.cpp

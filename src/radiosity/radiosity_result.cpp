@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "radiosity/display_normals.h"
 #include "radiosity/display_textures.h"
 #include "radiosity/grouped_shading.h"
 
@@ -174,6 +175,7 @@ std::vector<BakedSurface> baked_surfaces(const Scene& scene, const RadiosityMesh
                                          const std::vector<glm::vec3>* vertex_radiance) {
   DisplayMesh display = radiosity_display_mesh(mesh, element_radiosity);
   if (vertex_radiance) display.colors = *vertex_radiance;
+  add_model_normals(scene, mesh, &display);
   add_display_textures(scene, mesh, &display);
   std::vector<BakedSurface> baked(scene.surfaces.size());
   std::vector<std::int64_t> local(mesh.positions.size(), -1);  // vertex → index in its surface

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "radiosity/display_normals.h"
 #include "radiosity/radiosity_mesh.h"
 #include "radiosity/radiosity_result.h"
 #include "scene/procedural_scenes.h"
@@ -113,6 +114,57 @@ TEST(ModelMeshing, GroupedSurfacesShadeSmoothly) {
   }
   EXPECT_GT(plateau, 0.0);
   EXPECT_LT(worst, 0.5 * plateau);
+}
+
+// The model's normals reach the display mesh: on a UV sphere with radial normals, the normal
+// interpolated at any point p of a model triangle is Σ bᵢ vᵢ / R = p − c, normalised: radial.
+// A coarse sphere (12 segments) whose triangles are cut into elements has mesh vertices inside
+// them, where the facet normals are off by up to about 15°.
+TEST(ModelMeshing, DisplayNormalsAreTheModelsInterpolatedNormals) {
+  Scene scene = make_sphere_box(12);
+  const int sphere = surface_named(scene, "sphere");
+  const glm::vec3 centre(0.0f, 0.25f, -0.55f);
+  const RadiosityMesh mesh = build_radiosity_mesh(scene, {0.02f, 2});
+  DisplayMesh display =
+      radiosity_display_mesh(mesh, std::vector<glm::dvec3>(mesh.elements.size(), glm::dvec3(0.0)));
+  const std::vector<glm::vec3> facet = display.normals;
+  add_model_normals(scene, mesh, &display);
+  double worst_facet = 0.0, worst_model = 0.0;
+  std::vector<char> on_sphere(mesh.positions.size(), 0);
+  for (const Element& e : mesh.elements) {
+    if (e.surface != sphere) continue;
+    for_each_corner(mesh, e,
+                    [&](std::uint32_t k, float, glm::vec3, glm::vec3) { on_sphere[k] = 1; });
+  }
+  int checked = 0;
+  for (std::size_t k = 0; k < mesh.positions.size(); ++k) {
+    if (!on_sphere[k]) continue;
+    const glm::vec3 radial = glm::normalize(mesh.positions[k] - centre);
+    worst_facet = std::max(worst_facet, double(glm::length(facet[k] - radial)));
+    worst_model = std::max(worst_model, double(glm::length(display.normals[k] - radial)));
+    ++checked;
+  }
+  EXPECT_GT(checked, 500);
+  EXPECT_GT(worst_facet, 0.1);  // what the mesh alone gives: the test can tell them apart
+  EXPECT_LT(worst_model, 1e-4);
+  // The box's flat walls keep their facet normals (the model's agree with them).
+  for (std::size_t k = 0; k < mesh.positions.size(); ++k) {
+    if (!on_sphere[k]) EXPECT_LT(glm::length(display.normals[k] - facet[k]), 1e-4) << k;
+  }
+}
+
+// A file's normals that face away from the triangles they belong to are not trusted.
+TEST(ModelMeshing, NormalsFacingAwayKeepTheFacetNormal) {
+  Scene scene = make_sphere_box(12);
+  const int sphere = surface_named(scene, "sphere");
+  for (glm::vec3& n : scene.surfaces[sphere].normals) n = -n;
+  const RadiosityMesh mesh = build_radiosity_mesh(scene, {0.05f, 2});
+  DisplayMesh display =
+      radiosity_display_mesh(mesh, std::vector<glm::dvec3>(mesh.elements.size(), glm::dvec3(0.0)));
+  const std::vector<glm::vec3> facet = display.normals;
+  add_model_normals(scene, mesh, &display);
+  for (std::size_t k = 0; k < facet.size(); ++k)
+    ASSERT_LT(glm::length(display.normals[k] - facet[k]), 1e-4) << k;
 }
 
 }  // namespace
