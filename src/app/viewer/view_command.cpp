@@ -34,8 +34,12 @@ constexpr double kComparisonBudgetSeconds = 0.015;
 constexpr int kThumbnailWidth = 240;
 // The ray-traced view's share of a frame: a pass at least, so it refines on slow machines too.
 constexpr double kTraceBudgetSeconds = 0.015;
-// While the solve runs, new colours reach the picture at most this often (20 Hz).
+// While the solve runs, new colours reach the picture at most this often (20 Hz), and no more
+// often than keeps redrawing it to a third of the frame time: on a large model (100 000
+// triangles cost llvmpipe about 40 ms a picture) the window keeps its rate and the picture
+// follows the solve a few times a second.
 constexpr double kPictureRefreshSeconds = 0.05;
+constexpr double kPictureShareOfTime = 1.0 / 3.0;
 
 std::string timestamped_screenshot_name() {
   const std::time_t now = std::time(nullptr);
@@ -97,11 +101,16 @@ class FrameClock {
     if (frames_ > 0) total_solve_ms_ += solve_ms_;
   }
   double overall_solve_ms() const { return frames_ > 1 ? total_solve_ms_ / (frames_ - 1) : 0.0; }
-  void tick() {
+  // drew_picture: this frame drew the scene again (new colours or a new view), which llvmpipe
+  // finishes by the swap; the difference from the other frames is what a picture costs.
+  void tick(bool drew_picture) {
     const auto now = std::chrono::steady_clock::now();
     if (frames_ > 0) {
       const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
       mean_ms_ = frames_ == 1 ? ms : 0.9 * mean_ms_ + 0.1 * ms;
+      double& kind = drew_picture ? picture_frame_ms_ : plain_frame_ms_;
+      kind = kind == 0.0 ? ms : 0.8 * kind + 0.2 * ms;
+      pictures_ += drew_picture;
       const double other = std::max(0.0, ms - solve_ms_);
       other_ms_ = frames_ == 1 ? other : 0.9 * other_ms_ + 0.1 * other;
       total_ms_ += ms;
@@ -109,6 +118,13 @@ class FrameClock {
     last_ = now;
     ++frames_;
   }
+  // How often new colours may reach the picture while the solve runs (seconds).
+  double picture_interval() const {
+    const double cost_ms =
+        plain_frame_ms_ > 0.0 ? std::max(0.0, picture_frame_ms_ - plain_frame_ms_) : 0.0;
+    return std::max(kPictureRefreshSeconds, cost_ms / 1000.0 / kPictureShareOfTime);
+  }
+  int pictures() const { return pictures_; }
   double solve_budget() const {
     return std::clamp(kTargetFrameSeconds - other_ms_ / 1000.0, kMinSolveBudgetSeconds,
                       kMaxSolveBudgetSeconds);
@@ -121,7 +137,8 @@ class FrameClock {
 
  private:
   std::chrono::steady_clock::time_point last_;
-  int frames_ = 0;
+  int frames_ = 0, pictures_ = 0;
+  double picture_frame_ms_ = 0.0, plain_frame_ms_ = 0.0;
   double mean_ms_ = 0.0, total_ms_ = 0.0, solve_ms_ = 0.0, other_ms_ = 0.0, total_solve_ms_ = 0.0;
 };
 
@@ -173,6 +190,7 @@ int run_view(const ViewOptions& options) {
   auto colors_uploaded = std::chrono::steady_clock::now();
   bool show_panels = !options.hide_panels;
   while (!window.should_close() && !controls.quit) {
+    bool drew_picture = false;  // the scene was drawn again this frame (FrameClock::tick)
     const int window_width = std::max(window.framebuffer_width(), 1);
     const int height = std::max(window.framebuffer_height(), 1);
     const int picture_x = show_panels ? std::min(strip, window_width - 1) : 0;
@@ -322,9 +340,9 @@ int run_view(const ViewOptions& options) {
           display.exposure_ev != drawn.display.exposure_ev ||
           display.tone_map != drawn.display.tone_map || ui.edges != drawn.edges;
       const bool colors_due =
-          colors_dirty &&
-          (view_changed || !session.running() || session.converged() ||
-           std::chrono::duration<double>(now - colors_uploaded).count() >= kPictureRefreshSeconds);
+          colors_dirty && (view_changed || !session.running() || session.converged() ||
+                           std::chrono::duration<double>(now - colors_uploaded).count() >=
+                               clock.picture_interval());
       if (colors_due) {
         if (comparison && ui.selected_snapshot >= 0 &&
             ui.selected_snapshot < static_cast<int>(comparison->snapshots().size()))
@@ -338,7 +356,8 @@ int run_view(const ViewOptions& options) {
         colors_dirty = false;
         colors_uploaded = now;
       }
-      if (colors_due || view_changed) {
+      drew_picture = colors_due || view_changed;
+      if (drew_picture) {
         const int draw_width = reduced ? std::max(1, width / 2) : width;
         const int draw_height = reduced ? std::max(1, height / 2) : height;
         renderer->render(camera, current->bounds, draw_width, draw_height,
@@ -379,7 +398,7 @@ int run_view(const ViewOptions& options) {
       std::printf("window screenshot: %s\n", options.window_screenshot.c_str());
     }
     window.swap_buffers();
-    clock.tick();
+    clock.tick(drew_picture);
     // Scripted opens (--open) arrive after the first frame, as a drop would.
     if (clock.frames() == 1) {
       controls.open_paths.insert(controls.open_paths.end(), options.open.begin(),
@@ -398,11 +417,11 @@ int run_view(const ViewOptions& options) {
   }
   std::printf(
       "viewer: %d frames, mean frame time %.1f ms (%.0f fps; solve %.1f ms, the rest %.1f ms), "
-      "%zu elements\n",
+      "%zu elements, %d pictures drawn\n",
       clock.frames(), clock.overall_mean_ms(),
       clock.overall_mean_ms() > 0.0 ? 1000.0 / clock.overall_mean_ms() : 0.0,
       clock.overall_solve_ms(), clock.overall_mean_ms() - clock.overall_solve_ms(),
-      current->session->element_count());
+      current->session->element_count(), clock.pictures());
 
   // Cleanup, in reverse: the ray-traced view, the strip, the renderer's and the solve's GL objects,
   // the GUI, and last the window's context.
