@@ -18,7 +18,6 @@
 #include "core/image_io.h"
 #include "gl/gl_context.h"
 #include "gl/headless_renderer.h"
-#include "radiosity/display_normals.h"
 #include "radiosity/display_textures.h"
 #include "radiosity/indirect_radiosity.h"
 #include "radiosity/radiosity_result.h"
@@ -213,7 +212,6 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
   } else {
     const RadiosityOutcome solved = solve_radiosity(scene, options.radiosity, started);
     mesh = radiosity_display_mesh(solved.mesh, solved.shown);
-    add_model_normals(scene, solved.mesh, &mesh);
     add_display_textures(scene, solved.mesh, &mesh);
     if (options.radiosity.vertex_gather_rays > 0)
       mesh.colors = gathered_vertices(scene, options.radiosity, solved).total;

@@ -12,7 +12,7 @@ namespace radlab {
 // smooth model a vertex inside a large triangle so gets the normal the model's author meant;
 // where the model has hard edges the mesh's one vertex gets the mean of both sides. A vertex
 // whose model normal faces away from its polygons (a file's bad normals) keeps the facet normal.
-// What the exported glTF (solve --export) and the headlit views carry.
+// What the exported glTF carries (solve --export); the Gouraud views shade without normals.
 void add_model_normals(const Scene& scene, const RadiosityMesh& mesh, DisplayMesh* display);
 
 }  // namespace radlab

@@ -9,7 +9,6 @@
 #include "app/pipeline/radiosity_field.h"
 #include "app/pipeline/radiosity_pipeline.h"
 #include "core/stopwatch.h"
-#include "radiosity/display_normals.h"
 #include "radiosity/display_textures.h"
 #include "radiosity/indirect_radiosity.h"
 
@@ -206,7 +205,6 @@ SolverParams ProgressiveSession::lighting() const {
 
 DisplayMesh ProgressiveSession::display_mesh() const {
   DisplayMesh mesh = radiosity_display_mesh(*mesh_, shown_radiosity());
-  add_model_normals(scene_, *mesh_, &mesh);
   add_display_textures(scene_, *mesh_, &mesh);
   return mesh;
 }
