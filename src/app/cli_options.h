@@ -101,6 +101,9 @@ struct RenderOptions {
   bool quality_from_time_limit = false;
   double time_limit_s = 0.0;  // --time-limit: the whole render, load to image (0: none)
   int supersample = 1;        // radiosity, albedo: n × n samples a pixel, box-filtered
+  // Not an option: render's time-limit chooser picked `supersample` (no --supersample given), so
+  // it may pick again from what the gather leaves.
+  bool supersample_from_time_limit = false;
 };
 
 struct SolveOptions {

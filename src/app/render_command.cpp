@@ -16,6 +16,7 @@
 #include "core/image_compare.h"
 #include "core/image_error.h"
 #include "core/image_io.h"
+#include "core/stopwatch.h"
 #include "gl/gl_context.h"
 #include "gl/headless_renderer.h"
 #include "radiosity/display_textures.h"
@@ -170,9 +171,11 @@ int run_render(const RenderOptions& options) {
         scene, options.mode, options.radiosity.stop.time_limit_s, &chosen.radiosity, &chosen.trace);
     // The Gouraud view antialiased as the references are (16 × 16 box-filtered samples, as
     // large as GL allows), which costs a little of the budget and is worth most of the error.
-    if (options.mode == RenderMode::radiosity && options.supersample == 1)
+    if (options.mode == RenderMode::radiosity && options.supersample == 1) {
       chosen.supersample = supersample_for_time_limit(scene, options.radiosity.stop.time_limit_s,
                                                       options.width, options.height);
+      chosen.supersample_from_time_limit = true;
+    }
     std::printf("time limit %.3g s: %s", options.radiosity.stop.time_limit_s, choice.c_str());
     if (chosen.supersample > 1)
       std::printf(", %dx%d samples a pixel", chosen.supersample, chosen.supersample);
@@ -206,6 +209,7 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
 
   DisplayMesh mesh;
   ShadingSettings shading;
+  int supersample = options.supersample;
   if (options.mode == RenderMode::albedo) {
     mesh = albedo_mesh(scene);
     shading.headlight = true;
@@ -213,15 +217,34 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
     const RadiosityOutcome solved = solve_radiosity(scene, options.radiosity, started);
     mesh = radiosity_display_mesh(solved.mesh, solved.shown);
     add_display_textures(scene, solved.mesh, &mesh);
-    if (options.radiosity.vertex_gather_rays > 0)
-      mesh.colors = gathered_vertices(scene, options.radiosity, solved).total;
+    // Under --time-limit the gather takes what the solve left, less the render's share; what
+    // the gather leaves in turn goes to the antialiasing (time_budget.h), so that neither
+    // overruns S whatever the scene.
+    const double limit = options.quality_from_time_limit ? options.time_limit_s : 0.0;
+    if (options.radiosity.vertex_gather_rays > 0) {
+      const double budget =
+          limit > 0.0 ? gather_budget_for_time_limit(scene, limit, seconds_since(started),
+                                                     supersample, options.width, options.height)
+                      : 0.0;
+      if (limit > 0.0 && budget <= gather_overhead_seconds(scene, solved.mesh.positions.size()))
+        std::printf("vertex gather: none (the time limit leaves no time for it)\n");
+      else
+        mesh.colors = gathered_vertices(scene, options.radiosity, solved, budget).total;
+    }
+    if (limit > 0.0 && options.supersample_from_time_limit) {
+      const double left = limit - seconds_since(started) - exit_margin_seconds(limit);
+      supersample = supersample_within(scene, left, options.width, options.height, 16);
+      if (supersample != options.supersample)
+        std::printf("render: %dx%d samples a pixel (what the time limit left)\n", supersample,
+                    supersample);
+    }
   }
 
   HeadlessRenderer renderer;
   // n × n samples a pixel, box-filtered on the GPU: the pixel filter of path-traced references.
   const RenderedFrame frame =
       renderer.render(mesh, camera, scene_bounds(scene), options.width, options.height, shading,
-                      options.display, options.supersample);
+                      options.display, supersample);
   if (format == ImageFormat::png)
     write_png(options.output, frame.display);
   else

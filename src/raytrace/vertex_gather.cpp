@@ -1,5 +1,6 @@
 #include "raytrace/vertex_gather.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -8,6 +9,7 @@
 #include <tbb/parallel_for.h>
 #include <glm/geometric.hpp>
 
+#include "core/stopwatch.h"
 #include "raytrace/direct_light.h"
 #include "raytrace/optics.h"
 #include "raytrace/sampler.h"
@@ -71,7 +73,37 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
   return out;
 }
 
+// gather_at_points rounds the rays up to a k × k grid.
+int grid_rays(int rays) {
+  const int k = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(rays)))));
+  return k * k;
+}
+
 }  // namespace
+
+VertexGatherParams fit_gather_to_budget(const TraceScene& scene,
+                                        const std::vector<GatherPoint>& points,
+                                        VertexGatherParams params) {
+  constexpr std::size_t kPilotStride = 32;
+  const double budget = params.budget_seconds;
+  params.budget_seconds = 0.0;
+  if (budget <= 0.0 || points.size() < 4 * kPilotStride) return params;
+  std::vector<GatherPoint> pilot;
+  for (std::size_t i = 0; i < points.size(); i += kPilotStride) pilot.push_back(points[i]);
+  const Clock::time_point start = Clock::now();
+  gather_at_points(scene, pilot, params);
+  const double spent = seconds_since(start);
+  const double whole =
+      spent * static_cast<double>(points.size()) / static_cast<double>(pilot.size());
+  const double left = budget - spent;
+  if (whole <= left) return params;
+  const double f = std::max(left, 0.0) / whole;
+  const int k =
+      std::max(1, static_cast<int>(std::floor(std::sqrt(grid_rays(params.gather_rays) * f))));
+  params.gather_rays = k * k;
+  params.light_samples = std::max(1, static_cast<int>(std::floor(params.light_samples * f)));
+  return params;
+}
 
 std::vector<GatheredRadiance> gather_at_points(const TraceScene& scene,
                                                const std::vector<GatherPoint>& points,

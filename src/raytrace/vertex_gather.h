@@ -23,6 +23,9 @@ struct VertexGatherParams {
   // Filter the indirect estimates' noise across neighbouring vertices (radiosity/gather_filter.h;
   // applied by the caller that holds the mesh).
   bool filter = true;
+  // > 0: the seconds the gather may take. Where the rays asked for would not fit, fewer rays and
+  // light samples a point (fit_gather_to_budget), the same at every point.
+  double budget_seconds = 0.0;
 };
 
 // What a point reflects, in radiance (W·m⁻²·sr⁻¹), split as the two-pass view needs it.
@@ -43,5 +46,15 @@ struct GatheredRadiance {
 std::vector<GatheredRadiance> gather_at_points(const TraceScene& scene,
                                                const std::vector<GatherPoint>& points,
                                                const VertexGatherParams& params);
+
+// The params a gather over these points takes to stay within params.budget_seconds (what is
+// left of it after this call): a pilot gathers at one point in 32 and times it, and where the
+// whole would take longer, the gather rays (a square count, as gather_at_points rounds up to
+// one) and the light samples scale down together, to at least one each. The costs are
+// measured, not modelled, so they hold on any scene and any load. budget_seconds ≤ 0 or few
+// points: params as they are.
+VertexGatherParams fit_gather_to_budget(const TraceScene& scene,
+                                        const std::vector<GatherPoint>& points,
+                                        VertexGatherParams params);
 
 }  // namespace radlab

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -110,6 +111,50 @@ TEST(VertexGather, APointInsideASolidIsEnclosed) {
   const TraceScene trace(scene, wall_field(scene, 0.1f));
   const std::vector<GatheredRadiance> g = gather_at_points(trace, {floor_centre()}, {64, 4, 0});
   EXPECT_TRUE(g[0].enclosed);
+}
+
+// A time budget cuts rays and light samples together, to what the pilot says fits, and only
+// where the whole would not fit; without a budget, or with few points, nothing changes.
+TEST(VertexGather, ABudgetCutsTheRaysToWhatFits) {
+  const Scene scene = unit_room(1.0f);
+  const TraceScene trace(scene, wall_field(scene, 0.2f));
+  std::vector<GatherPoint> floor;
+  for (int i = 0; i < 32; ++i) {
+    for (int j = 0; j < 32; ++j) {
+      GatherPoint g = floor_centre();
+      g.position = glm::vec3((i + 0.5f) / 32, (j + 0.5f) / 32, 0.0f);
+      floor.push_back(g);
+    }
+  }
+  VertexGatherParams asked{400, 16, 0};
+  // No budget: as asked (and the budget is spent: fitted params carry none).
+  EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 400);
+  // A budget no pilot can meet: one ray and one light sample a point.
+  asked.budget_seconds = 1e-9;
+  VertexGatherParams fitted = fit_gather_to_budget(trace, floor, asked);
+  EXPECT_EQ(fitted.gather_rays, 1);
+  EXPECT_EQ(fitted.light_samples, 1);
+  EXPECT_EQ(fitted.budget_seconds, 0.0);
+  // An hour: as asked.
+  asked.budget_seconds = 3600.0;
+  fitted = fit_gather_to_budget(trace, floor, asked);
+  EXPECT_EQ(fitted.gather_rays, 400);
+  EXPECT_EQ(fitted.light_samples, 16);
+  // A budget between: the cut keeps a square count (the stratified grid's) and fits.
+  asked.budget_seconds = 1e-9;
+  const std::vector<GatherPoint> few(floor.begin(), floor.begin() + 8);
+  EXPECT_EQ(fit_gather_to_budget(trace, few, asked).gather_rays, 400);  // too few to time
+  gather_at_points(trace, floor, {400, 16, 0});  // the thread pool warmed up first
+  const auto start = std::chrono::steady_clock::now();
+  gather_at_points(trace, floor, {400, 16, 0});
+  const double whole =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  asked.budget_seconds = whole / 8;  // far from both ends: timing noise cannot reach them
+  fitted = fit_gather_to_budget(trace, floor, asked);
+  const int k = static_cast<int>(std::lround(std::sqrt(fitted.gather_rays)));
+  EXPECT_EQ(k * k, fitted.gather_rays);
+  EXPECT_LT(fitted.gather_rays, 400);
+  EXPECT_LT(fitted.light_samples, 16);
 }
 
 TEST(WhittedGather, APixelOnTheFloorSeesTheCosineWeightedWalls) {

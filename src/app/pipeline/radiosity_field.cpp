@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vector_relational.hpp>
 
+#include "core/stopwatch.h"
 #include "gl/gl_context.h"
 #include "radiosity/gather_filter.h"
 #include "radiosity/indirect_radiosity.h"
@@ -64,6 +65,7 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
                                  const std::vector<glm::dvec3>& shown,
                                  const std::vector<glm::dvec3>& indirect,
                                  const VertexGatherParams& params) {
+  const Clock::time_point start = Clock::now();
   GatheredVertices out;
   out.total = vertex_radiance(mesh, shown);
   out.indirect = vertex_radiance(mesh, indirect);
@@ -100,7 +102,17 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   // materials (edits included).
   const std::optional<Scene> edited = scene_with_mesh_materials(scene, mesh);
   const TraceScene trace_scene(edited ? *edited : scene, radiosity_field(mesh, indirect));
-  const std::vector<GatheredRadiance> gathered = gather_at_points(trace_scene, points, params);
+  // A time budget is the whole call's: the rays get what the set-up left, less the filter's
+  // share after them (about 3 µs a point on 2 cores, measured on the furnished room).
+  VertexGatherParams for_rays = params;
+  if (params.budget_seconds > 0.0) {
+    const double filter = params.filter ? 3e-6 * static_cast<double>(points.size()) : 0.0;
+    for_rays.budget_seconds = std::max(1e-3, params.budget_seconds - seconds_since(start) - filter);
+  }
+  const VertexGatherParams fitted = fit_gather_to_budget(trace_scene, points, for_rays);
+  out.gather_rays = fitted.gather_rays;
+  out.light_samples = fitted.light_samples;
+  const std::vector<GatheredRadiance> gathered = gather_at_points(trace_scene, points, fitted);
   // Step 3: the indirect part's noise filtered out of its correction to the element solution
   // (no blotches on flat walls); the direct part stays exact.
   const std::vector<glm::vec3> guide = out.indirect;
@@ -133,15 +145,24 @@ std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOpti
 }
 
 GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& options,
-                                   const RadiosityOutcome& solved) {
+                                   const RadiosityOutcome& solved, double budget_seconds) {
+  const Clock::time_point start = Clock::now();
+  const std::vector<glm::dvec3> indirect = element_indirect(scene, options, solved);
   VertexGatherParams params;
   params.gather_rays = options.vertex_gather_rays;
   params.light_samples = options.vertex_gather_light_samples;
   params.filter = options.vertex_gather_filter;
-  GatheredVertices g = gather_vertices(scene, solved.mesh, solved.shown,
-                                       element_indirect(scene, options, solved), params);
-  std::printf("vertex gather: %zu of %zu vertices, %d rays each\n", g.gathered,
-              solved.mesh.positions.size(), params.gather_rays);
+  if (budget_seconds > 0.0) {
+    // What the indirect part left; a millisecond at least, so that the budget stays on.
+    params.budget_seconds = std::max(1e-3, budget_seconds - seconds_since(start));
+  }
+  GatheredVertices g = gather_vertices(scene, solved.mesh, solved.shown, indirect, params);
+  std::printf("vertex gather: %zu of %zu vertices, %d rays each", g.gathered,
+              solved.mesh.positions.size(), g.gather_rays);
+  if (g.gather_rays < params.gather_rays || g.light_samples < params.light_samples)
+    std::printf(" (%d asked for; %d light samples: what the time limit left)", params.gather_rays,
+                g.light_samples);
+  std::printf("\n");
   return g;
 }
 

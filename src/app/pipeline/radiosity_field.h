@@ -24,9 +24,10 @@ DiffuseField radiosity_field(const RadiosityMesh& mesh,
 // interpolates far more faithfully. Vertices under or inside geometry, or with no uncovered
 // element, keep the element average.
 struct GatheredVertices {
-  std::vector<glm::vec3> total;     // per mesh position: E/π + direct + indirect (Gouraud)
-  std::vector<glm::vec3> indirect;  // per mesh position: the indirect part (two-pass field)
-  std::size_t gathered = 0;         // positions that took the gathered value
+  std::vector<glm::vec3> total;            // per mesh position: E/π + direct + indirect (Gouraud)
+  std::vector<glm::vec3> indirect;         // per mesh position: the indirect part (two-pass field)
+  std::size_t gathered = 0;                // positions that took the gathered value
+  int gather_rays = 0, light_samples = 0;  // what each point took (fit_gather_to_budget)
 };
 
 // `shown` and `indirect` are per element, as shown_radiosity and indirect_radiosity give them.
@@ -41,7 +42,9 @@ std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOpti
 
 // --vertex-gather for `render` and `solve --export`: gather_vertices with options'
 // vertex_gather_rays, over the solution's own indirect part; says how many vertices took it.
+// budget_seconds > 0 (render --time-limit): all of it, the indirect part included, within that
+// (VertexGatherParams::budget_seconds).
 GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& options,
-                                   const RadiosityOutcome& solved);
+                                   const RadiosityOutcome& solved, double budget_seconds = 0.0);
 
 }  // namespace radlab

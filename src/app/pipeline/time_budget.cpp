@@ -109,15 +109,48 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   return choice;
 }
 
-int supersample_for_time_limit(const Scene& scene, double seconds, int width, int height) {
-  // Drawing W·ss × H·ss samples on llvmpipe: about 18 ns a sample on the Cornell box, more
-  // with depth complexity (the furnished room's 35 700 triangles: twice that). A tenth of S.
-  const double per_sample = 1.8e-8 * (1.0 + static_cast<double>(triangle_count(scene)) / 35000.0);
-  const double pixels = static_cast<double>(width) * static_cast<double>(height);
-  const int largest = std::max(1, std::min(16, 8192 / std::max(width, height)));
+double predicted_render_seconds(const Scene& scene, int ss, int width, int height) {
+  // Measured at 128² with the other core busy (the bench's and CI's conditions): 17 ms for the
+  // context and one sample a pixel on the Cornell box, 27 ms with the furnished room's 35 700
+  // triangles; then about 45 ns a sample on the Cornell box and 90 ns on the furnished room
+  // (depth complexity), 16 × 16 samples included.
+  const double triangles = static_cast<double>(triangle_count(scene));
+  const double base = 0.017 + 3e-7 * triangles;
+  const double per_sample = 4.5e-8 * (1.0 + triangles / 35000.0);
+  const double samples = static_cast<double>(width) * height * ss * ss;
+  return base + per_sample * samples;
+}
+
+int supersample_within(const Scene& scene, double seconds, int width, int height, int at_most) {
+  const int largest = std::max(1, std::min({16, 8192 / std::max(width, height), at_most}));
+  // The samples' cost varies with depth complexity the model does not see (the occluded box
+  // draws its 8 × 8 samples twice as slowly as the Cornell box): half again as much in hand.
+  constexpr double kSafety = 1.5;
   int ss = largest;
-  while (ss > 1 && per_sample * pixels * ss * ss > 0.1 * seconds) --ss;
+  while (ss > 1 && kSafety * predicted_render_seconds(scene, ss, width, height) > seconds) --ss;
   return ss;
+}
+
+int supersample_for_time_limit(const Scene& scene, double seconds, int width, int height) {
+  // A tenth of S for the samples, beyond what one sample a pixel takes anyway; what the gather
+  // leaves over goes to more (render_command re-picks with supersample_within).
+  return supersample_within(
+      scene, predicted_render_seconds(scene, 1, width, height) + 0.1 * seconds, width, height, 16);
+}
+
+double gather_overhead_seconds(const Scene& scene, std::size_t vertices) {
+  // The furnished room, 35 700 triangles and 24 000 vertices, with the other core busy: 50 ms
+  // for the ray scene and 60 ms for the filter, 20 ms more for the rest.
+  return 1.5e-6 * static_cast<double>(triangle_count(scene)) + 3.3e-6 * vertices;
+}
+
+// The process's start before the clock (about 25 ms here), the file, the exit's teardown.
+double exit_margin_seconds(double seconds) { return 0.03 + 0.03 * seconds; }
+
+double gather_budget_for_time_limit(const Scene& scene, double seconds, double elapsed, int ss,
+                                    int width, int height) {
+  return seconds - elapsed - exit_margin_seconds(seconds) -
+         predicted_render_seconds(scene, ss, width, height);
 }
 
 }  // namespace radlab

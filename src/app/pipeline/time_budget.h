@@ -24,4 +24,24 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
 // references are antialiased (16 × 16, as large as GL allows) where a tenth of S pays for it.
 int supersample_for_time_limit(const Scene& scene, double seconds, int width, int height);
 
+// About what drawing the Gouraud view at ss × ss samples a pixel takes (a headless context, the
+// mesh, the samples, the box filter, the file), on llvmpipe on these 2 cores, a little loaded.
+double predicted_render_seconds(const Scene& scene, int ss, int width, int height);
+
+// The most samples a pixel (up to `at_most` along each axis) whose render fits in `seconds`.
+int supersample_within(const Scene& scene, double seconds, int width, int height, int at_most);
+
+// What a vertex gather costs before and after its rays (the ray scene's BVH, the points, the
+// noise filter), which no cut in rays saves: below this budget render skips the gather.
+double gather_overhead_seconds(const Scene& scene, std::size_t vertices);
+
+// What `render --time-limit S` keeps back for writing the file and the process's exit.
+double exit_margin_seconds(double seconds);
+
+// `render --time-limit S`, the Gouraud view, once the solve has stopped `elapsed` seconds in:
+// what the vertex gather may take, leaving the render at ss × ss its time and a margin for the
+// file and the exit (≤ 0: no time for a gather).
+double gather_budget_for_time_limit(const Scene& scene, double seconds, double elapsed, int ss,
+                                    int width, int height);
+
 }  // namespace radlab
