@@ -97,8 +97,13 @@ int render_passes(const Integrator& integrator, const Camera& camera, const Rend
   const PinholeCamera pinhole(camera, options.width, options.height);
   Image sum(options.width, options.height);
   int passes = 0;
+  const Clock::time_point first = Clock::now();
   for (; passes < std::max(1, spp); ++passes) {
-    if (passes > 0 && deadline && std::chrono::steady_clock::now() >= *deadline) break;
+    // No pass starts that would end past the deadline, at the passes' mean time so far.
+    if (passes > 0 && deadline) {
+      const Clock::time_point now = Clock::now();
+      if (now + (now - first) / passes >= *deadline) break;
+    }
     render_pass(integrator, pinhole, seed, passes, &sum, counts);
   }
   const float scale = 1.0f / static_cast<float>(passes);
@@ -128,11 +133,13 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
   else
     integrator = std::make_unique<PathTracer>(trace_scene, params);
   RayCounts counts;
-  // --time-limit bounds the whole render: the passes get what the load and any solve left.
+  // --time-limit bounds the whole render: the passes get what the load and any solve left,
+  // less the file's and the exit's share.
   std::optional<std::chrono::steady_clock::time_point> deadline;
   if (options.time_limit_s > 0.0) {
+    const double s = options.time_limit_s - exit_margin_seconds(options.time_limit_s);
     deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                             std::chrono::duration<double>(options.time_limit_s));
+                             std::chrono::duration<double>(std::max(s, 0.0)));
   }
   Image image;
   const int spp = render_passes(*integrator, camera, options, params.spp, params.seed, deadline,
