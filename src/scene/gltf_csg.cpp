@@ -43,14 +43,17 @@ struct TreeReader {
     const tinygltf::Value& v = object.Get(key);
     if (!v.IsNumber()) fail(where, "\"" + key + "\" is not a number");
     const double x = v.GetNumberAsDouble();
-    if (!std::isfinite(x) || std::abs(x) > 1e30) fail(where, "\"" + key + "\" is not finite");
+    if (!std::isfinite(x) || std::abs(x) > kMaxCsgMagnitude)
+      fail(where, "\"" + key + "\" is not finite or too large");
     return x;
   }
 
   double positive(const tinygltf::Value& object, const std::string& key,
                   const std::string& where) const {
     const double x = number(object, key, where);
-    if (!(x > 0.0)) fail(where, "\"" + key + "\" must be positive");
+    // Positive as a float too: 1e-50 would read as 0.
+    if (!(x > 0.0) || !(static_cast<float>(x) > 0.0f))
+      fail(where, "\"" + key + "\" must be positive");
     return x;
   }
 
@@ -63,9 +66,12 @@ struct TreeReader {
     for (int i = 0; i < 3; ++i) {
       const tinygltf::Value& c = v.Get(i);
       if (!c.IsNumber()) fail(where, "\"" + key + "\" is not [x, y, z]");
-      out[i] = static_cast<float>(c.GetNumberAsDouble());
+      const double x = c.GetNumberAsDouble();
+      // Checked before the cast: a double beyond float's range has no float value.
+      if (!std::isfinite(x) || std::abs(x) > kMaxCsgMagnitude)
+        fail(where, "\"" + key + "\" is not finite or too large");
+      out[i] = static_cast<float>(x);
     }
-    if (!all_finite(out) || glm::length(out) > 1e30f) fail(where, "\"" + key + "\" is not finite");
     return out;
   }
 
@@ -79,12 +85,16 @@ struct TreeReader {
   // Cylinders and cones: base, a unit axis, height, radius; the bounds of both end disks.
   void read_axial(const tinygltf::Value& p, const std::string& where, CsgPrimitive* out) const {
     out->base = vec3(p, "base", where);
-    const glm::vec3 axis = vec3(p, "axis", where);
-    const float len = glm::length(axis);
-    if (!(len > 0.0f)) fail(where, "\"axis\" is zero");
-    out->axis = axis / len;
+    const glm::dvec3 axis(vec3(p, "axis", where));
+    const double len = glm::length(axis);
+    if (!(len > 1e-30)) fail(where, "\"axis\" is zero");
+    out->axis = glm::vec3(axis / len);
     out->height = static_cast<float>(positive(p, "height", where));
     out->radius = static_cast<float>(positive(p, "radius", where));
+    // A cone's slope r / h enters its quadratic squared: keep it where floats can.
+    const double aspect = static_cast<double>(out->radius) / out->height;
+    if (aspect > kMaxCsgAspect || aspect < 1.0 / kMaxCsgAspect)
+      fail(where, "\"radius\" / \"height\" is beyond 1e6 either way");
     const glm::vec3 top = out->base + out->height * out->axis;
     // A disk of radius r about axis a reaches r·√(1 − a_k²) along axis k.
     const glm::vec3 reach =
@@ -134,6 +144,8 @@ struct TreeReader {
 
   int primitive(const std::string& kind, const tinygltf::Value& p, const std::string& where) {
     if (!p.IsObject()) fail(where, "not an object");
+    if (solid.primitives.size() >= static_cast<std::size_t>(kMaxCsgPrimitives))
+      fail(where, "more than " + std::to_string(kMaxCsgPrimitives) + " primitives");
     CsgPrimitive out;
     out.material = material_of(p, where);
     if (kind == "sphere") {
@@ -145,7 +157,9 @@ struct TreeReader {
       out.kind = CsgPrimitive::Kind::box;
       out.lo = vec3(p, "min", where);
       out.hi = vec3(p, "max", where);
-      if (glm::any(glm::greaterThanEqual(out.lo, out.hi)))
+      const glm::vec3 size = out.hi - out.lo;
+      if (glm::any(glm::greaterThanEqual(out.lo, out.hi)) ||
+          !(std::min({size.x, size.y, size.z}) > 0.0f))
         fail(where, "\"min\" is not below \"max\"");
       out.bounds = {out.lo, out.hi};
     } else if (kind == "cylinder" || kind == "cone") {
@@ -155,8 +169,6 @@ struct TreeReader {
       out.kind = CsgPrimitive::Kind::mesh;
       read_mesh_leaf(p, where, &out);
     }
-    if (solid.primitives.size() >= static_cast<std::size_t>(kMaxCsgPrimitives))
-      fail(where, "more than " + std::to_string(kMaxCsgPrimitives) + " primitives");
     solid.primitives.push_back(std::move(out));
     CsgNode leaf;
     leaf.primitive = static_cast<int>(solid.primitives.size()) - 1;
@@ -249,6 +261,8 @@ std::optional<CsgSolid> read_csg_solid(const GltfReader& reader, const tinygltf:
     reader.fail("node '" + name + "': csg: the node's transform is singular");
   solid.to_local = glm::inverse(world);
   solid.normal_to_world = glm::transpose(glm::inverse(linear));
+  if (!all_finite(solid.to_local) || !all_finite(solid.normal_to_world))
+    reader.fail("node '" + name + "': csg: the node's transform is nearly singular");
   assign_csg_signs(&solid);
   return solid;
 }

@@ -278,6 +278,8 @@ struct SceneBuilder {
   int default_material_index = -1;
   std::vector<glm::vec3> camera_forward;  // per scene camera, until the bounds are known
   std::vector<char> csg_meshes;           // per file node: a csg tree's mesh leaf, not drawn
+  std::size_t csg_leaf_triangles = 0;  // all mesh leaves' triangles so far (kMaxCsgMeshTriangles)
+  double csg_inside_tests = 0.0;       // all tessellations' work so far (kMaxCsgInsideTests)
 
   int material_for(int index, const std::string& what) {
     if (index >= 0) {
@@ -405,6 +407,11 @@ struct SceneBuilder {
       for (const glm::uvec3& t : surface.triangles) g.triangles.push_back(t + offset);
     }
     scene.surfaces.resize(before);
+    csg_leaf_triangles += g.triangles.size();
+    if (csg_leaf_triangles > kMaxCsgMeshTriangles) {
+      reader.fail("node '" + name + "': csg mesh leaves: more than " +
+                  std::to_string(kMaxCsgMeshTriangles) + " triangles in all, over the limit");
+    }
     return g;
   }
 
@@ -414,10 +421,29 @@ struct SceneBuilder {
         [&](int material) { return material_for(material, "node '" + name + "': csg"); },
         [&](int i) { return csg_mesh(i); });
     if (!solid) return;
-    if (!add_csg_solid(&scene, std::move(*solid))) {
-      reader.warn("node '" + name +
-                  "': csg: the solid is empty (or under a tessellation cell); skipped");
-      return;
+    // The tessellation's inside tests each visit every primitive and mesh-leaf triangle.
+    double visits = 0.0;
+    for (const CsgPrimitive& p : solid->primitives) visits += 1.0 + p.triangles.size();
+    const double points = std::pow(solid->resolution + 4.0, 3.0);
+    csg_inside_tests += points * visits;
+    if (csg_inside_tests > kMaxCsgInsideTests) {
+      reader.fail("node '" + name + "': csg: resolution " + std::to_string(solid->resolution) +
+                  " over " + std::to_string(solid->primitives.size()) +
+                  " primitives is more tessellation work than the limit (lower the resolution)");
+    }
+    const std::size_t have = triangle_count(scene);
+    const std::size_t room =
+        reader.limits.max_triangles > have ? reader.limits.max_triangles - have : 0;
+    switch (add_csg_solid(&scene, std::move(*solid), room)) {
+      case CsgAdded::added:
+        break;
+      case CsgAdded::empty:
+        reader.warn("node '" + name +
+                    "': csg: the solid is empty (or under a tessellation cell); skipped");
+        return;
+      case CsgAdded::over_limit:
+        reader.fail("node '" + name + "': csg: the tessellation passes " +
+                    std::to_string(reader.limits.max_triangles) + " triangles, over the limit");
     }
     if (triangle_count(scene) > reader.limits.max_triangles) {
       reader.fail("more than " + std::to_string(reader.limits.max_triangles) +

@@ -32,9 +32,9 @@ TEST(CsgAgreement, TheExactSurfaceAndItsTessellationShowTheSameRadiosity) {
       glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(0.30f, 0.06f, 0.12f)), glm::vec3(0.06f));
   const int white = 1;  // the floor's material
   ASSERT_TRUE(add_csg_solid(
-      &scene, b.solid(b.subtract({b.box(glm::vec3(-1.0f), glm::vec3(1.0f), white),
-                                  b.sphere(glm::vec3(0.0f, 1.0f, 0.0f), 0.6f, white)}),
-                      place, 32)));
+                  &scene, b.solid(b.subtract({b.box(glm::vec3(-1.0f), glm::vec3(1.0f), white),
+                                              b.sphere(glm::vec3(0.0f, 1.0f, 0.0f), 0.6f, white)}),
+                                  place, 32)) == CsgAdded::added);
   const int first_csg = static_cast<int>(scene.surfaces.size()) - 1;
 
   RadiosityOptions options;

@@ -32,7 +32,7 @@ CsgSolid box_minus_sphere(float radius, glm::vec3 center) {
 Scene scene_of(CsgSolid solid, const Material& m = {}) {
   Scene scene;
   scene.materials.push_back(m);
-  EXPECT_TRUE(add_csg_solid(&scene, std::move(solid)));
+  EXPECT_EQ(add_csg_solid(&scene, std::move(solid)), CsgAdded::added);
   return scene;
 }
 

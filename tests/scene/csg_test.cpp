@@ -212,12 +212,29 @@ TEST_F(CsgGltf, MalformedTreesGetOneLineErrors) {
        "\"material\" is not a material index"},
       {{{"csg", sphere}, {"resolution", 2}}, "\"resolution\" must be an integer in 4-512"},
       {{{"csg", 3}}, "csg: not an object"},
+      // Numbers that would break floats: too small to be a float, too large to square.
+      {{{"csg", {{"sphere", {{"center", {0, 0, 0}}, {"radius", 1e-50}}}}}},
+       "csg.sphere: \"radius\" must be positive"},
+      {{{"csg", {{"sphere", {{"center", {1e20, 0, 0}}, {"radius", 1}}}}}},
+       "csg.sphere: \"center\" is not finite or too large"},
+      {{{"csg",
+         {{"cone", {{"base", {0, 0, 0}}, {"axis", {0, 1, 0}}, {"height", 1e-9}, {"radius", 1}}}}}},
+       "csg.cone: \"radius\" / \"height\" is beyond 1e6 either way"},
   };
   for (const auto& [radlab, fragment] : cases) {
     const std::string what = error_of(radlab);
     EXPECT_NE(what.find(fragment), std::string::npos) << what << "\nexpected: " << fragment;
     EXPECT_NE(what.find("node 'solid'"), std::string::npos) << what;
   }
+  // A box a denormal across has no tessellation grid: it loads, skipped, rather than crash.
+  EXPECT_EQ(error_of({{"csg", {{"box", {{"min", {0, 0, 0}}, {"max", {1e-43, 1e-43, 1e-43}}}}}}}),
+            "(loaded)");
+  // Too much tessellation work: 512³ grid points over 100 primitives.
+  json many = json::array();
+  for (int i = 0; i < 100; ++i)
+    many.push_back({{"sphere", {{"center", {i, 0, 0}}, {"radius", 0.5}}}});
+  const std::string work = error_of({{"csg", {{"union", many}}}, {"resolution", 512}});
+  EXPECT_NE(work.find("more tessellation work than the limit"), std::string::npos) << work;
   // Too deep: a chain of unions past the limit.
   json deep = sphere;
   for (int i = 0; i < kMaxCsgDepth + 2; ++i) deep = {{"union", {deep}}};

@@ -67,6 +67,15 @@ struct CsgSolid {
 
 // Limits on what a file may declare: deep trees and huge meshes are refused, not recursed into.
 constexpr int kMaxCsgDepth = 64;
+// Coordinates and sizes at most this large (squares stay finite in floats), and a cone's or
+// cylinder's radius / height within this ratio either way.
+constexpr double kMaxCsgMagnitude = 1e15;
+constexpr double kMaxCsgAspect = 1e6;
+// A file's CSG work: inside tests the tessellations may make in all, (resolution + 4)³ grid
+// points times the primitives and mesh-leaf triangles each test visits (about 20 s here), and
+// the mesh leaves' triangles in all (each ray tests every one).
+constexpr double kMaxCsgInsideTests = 4e9;
+constexpr std::size_t kMaxCsgMeshTriangles = 200000;
 constexpr int kMaxCsgPrimitives = 4096;
 constexpr int kMinCsgResolution = 4;
 constexpr int kMaxCsgResolution = 512;

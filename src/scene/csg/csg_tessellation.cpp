@@ -1,5 +1,6 @@
 #include "scene/csg/csg_tessellation.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -43,6 +44,8 @@ struct Tessellator {
   std::unordered_map<std::uint64_t, std::uint32_t> crossing_of_edge;  // grid edge -> crossing
   std::vector<glm::vec3> crossings;                     // points on the surface, solid's frame
   std::vector<std::array<std::uint32_t, 3>> triangles;  // crossings, outward winding
+  std::size_t max_triangles = std::numeric_limits<std::size_t>::max();
+  bool over_limit = false;
 
   // Where the surface crosses the edge from an inside point to an outside one: bisection
   // down to a millionth of a cell.
@@ -99,6 +102,10 @@ struct Tessellator {
     for (int k = 0; k + 1 < grid.points.z; ++k) {
       for (int j = 0; j + 1 < grid.points.y; ++j) {
         for (int i = 0; i + 1 < grid.points.x; ++i) {
+          if (triangles.size() > max_triangles) {
+            over_limit = true;
+            return;
+          }
           std::array<std::size_t, 8> id;
           std::array<glm::vec3, 8> pos;
           int in_count = 0;
@@ -132,7 +139,7 @@ int owning_primitive(const CsgSolid& solid, const glm::vec3& point) {
 
 }  // namespace
 
-CsgTessellation tessellate_csg(const CsgSolid& solid) {
+CsgTessellation tessellate_csg(const CsgSolid& solid, std::size_t max_triangles) {
   CsgTessellation out;
   out.primitive_surface.assign(solid.primitives.size(), -1);
   if (solid.nodes.empty()) return out;
@@ -143,8 +150,13 @@ CsgTessellation tessellate_csg(const CsgSolid& solid) {
   // Step 1: a grid a cell larger than the bounds all round, its origin off by an odd fraction
   // of a cell so that axis-aligned faces never sit exactly on grid points.
   Tessellator t{solid};
+  t.max_triangles = max_triangles;
   t.grid.cell =
       std::max(extent.x, std::max(extent.y, extent.z)) / static_cast<float>(solid.resolution);
+  // Bounds too small for a float cell (1e-43 across) have no grid.
+  if (!(t.grid.cell > 0.0f) ||
+      !std::isfinite(std::max({extent.x, extent.y, extent.z}) / t.grid.cell))
+    return out;
   t.grid.origin = b.min - 1.0f * t.grid.cell - 0.3137f * t.grid.cell;
   for (int a = 0; a < 3; ++a)
     t.grid.points[a] = static_cast<int>(std::ceil(extent[a] / t.grid.cell)) + 4;
@@ -153,6 +165,10 @@ CsgTessellation tessellate_csg(const CsgSolid& solid) {
 
   // Step 2: the crossings and triangles.
   t.run();
+  if (t.over_limit) {
+    out.over_limit = true;
+    return out;
+  }
 
   // Step 3: each triangle to its primitive's material; vertices shared within a primitive's
   // smooth face only, with the primitive's exact normal (times its sign: a subtracted sphere's
@@ -203,9 +219,10 @@ CsgTessellation tessellate_csg(const CsgSolid& solid) {
   return out;
 }
 
-bool add_csg_solid(Scene* scene, CsgSolid solid) {
-  CsgTessellation t = tessellate_csg(solid);
-  if (t.surfaces.empty()) return false;
+CsgAdded add_csg_solid(Scene* scene, CsgSolid solid, std::size_t max_triangles) {
+  CsgTessellation t = tessellate_csg(solid, max_triangles);
+  if (t.over_limit) return CsgAdded::over_limit;
+  if (t.surfaces.empty()) return CsgAdded::empty;
   const int solid_index = static_cast<int>(scene->csg_solids.size());
   const int first = static_cast<int>(scene->surfaces.size());
   for (Surface& s : t.surfaces) {
@@ -224,7 +241,7 @@ bool add_csg_solid(Scene* scene, CsgSolid solid) {
       std::max(glm::length(linear[0]), std::max(glm::length(linear[1]), glm::length(linear[2])));
   solid.cell_size = t.cell_size * stretch;
   scene->csg_solids.push_back(std::move(solid));
-  return true;
+  return CsgAdded::added;
 }
 
 }  // namespace radlab
