@@ -6,6 +6,7 @@ Writes, next to this script:
   furnace.gltf              closed unit cube, inward normals; analytic L = Le/(1-rho) = 2
   cornell_mirror_glass.gltf Cornell box with a mirror tall block and a glass sphere
   cornell_mirror_sphere.gltf the same, the glass sphere traced as an exact sphere
+  cornell_lampshade.gltf    Cornell box with a paper lampshade (diffuse transmission) round the light
   water_drop.gltf           Descartes' water drop: a refracting sphere lit from behind the eye
 
 Run: python3 assets/make_assets.py
@@ -65,6 +66,20 @@ WATER = {"name": "water", "pbrMetallicRoughness": {
                    "KHR_materials_ior": {"ior": 1.333}}}
 SUN = diffuse("sun", (0.0, 0.0, 0.0), emissiveFactor=[1.0, 0.95, 0.85],
               extensions={"KHR_materials_emissive_strength": {"emissiveStrength": 50.0}})
+# Paper: KHR_materials_diffuse_transmission sends 60 % of the diffuse light through, warmed
+# (rho = base * 0.4, tau = 0.6 * colour: the transmitted colour does not take the base colour).
+PAPER = diffuse("paper", (0.9, 0.88, 0.82), extensions={"KHR_materials_diffuse_transmission": {
+    "diffuseTransmissionFactor": 0.6, "diffuseTransmissionColorFactor": [1.0, 0.82, 0.55]}})
+# The shade: four sides and a bottom round the ceiling light (x 213..343, z 227..332 mm),
+# hanging from the ceiling (y 548.8) down to y 400; normals point out of the shade.
+def shade_quads(x0=180.0, x1=376.0, z0=195.0, z1=364.0, y0=400.0, y1=548.8):
+    return [
+        [(x0, y0, z0), (x1, y0, z0), (x1, y0, z1), (x0, y0, z1)],  # bottom, facing -y
+        [(x0, y0, z0), (x0, y1, z0), (x1, y1, z0), (x1, y0, z0)],  # front, facing -z
+        [(x1, y0, z1), (x1, y1, z1), (x0, y1, z1), (x0, y0, z1)],  # back, facing +z
+        [(x0, y0, z1), (x0, y1, z1), (x0, y1, z0), (x0, y0, z0)],  # facing -x
+        [(x1, y0, z0), (x1, y1, z0), (x1, y1, z1), (x1, y0, z1)],  # facing +x
+    ]
 DARK = diffuse("dark", (0.05, 0.05, 0.06))
 SPHERE = {"radlab": {"sphere": True}}  # node extras: the ray tracer traces an exact sphere
 FURNACE = diffuse("furnace", (0.5, 0.5, 0.5), emissiveFactor=[1.0, 1.0, 1.0])
@@ -272,6 +287,17 @@ def main():
     g.surface("glass_sphere", sphere_mesh((0.185, 0.165 + 0.09, 0.169), 0.09), GLASS, SPHERE)
     g.camera((0.278, 0.273, -0.800), cam_fov)
     g.write(os.path.join(here, "cornell_mirror_sphere.gltf"))
+
+    # A paper lampshade round the light: the room is lit through it (diffuse transmission).
+    g = Gltf()
+    cornell(g, WHITE)
+    quads = shade_quads()
+    centre = mean([v for q in quads for v in q])
+    for q in quads:
+        assert dot(newell(q), sub(mean(q), centre)) > 0
+    g.surface("lampshade", flat_mesh([metres(q) for q in quads]), PAPER)
+    g.camera((0.278, 0.273, -0.800), cam_fov)
+    g.write(os.path.join(here, "cornell_lampshade.gltf"))
 
     parallel_plates(here)
     water_drop(here)

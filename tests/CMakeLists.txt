@@ -101,6 +101,7 @@ radlab_test(radiosity_test radiosity
   radiosity/adaptive_mesh_test.cpp
   radiosity/analytic_solutions_test.cpp
   radiosity/covered_elements_test.cpp
+  radiosity/diffuse_transmission_test.cpp
   radiosity/element_textures_test.cpp
   radiosity/gather_filter_test.cpp
   radiosity/hierarchical_solver_test.cpp
@@ -117,6 +118,7 @@ target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)
 
 radlab_test(raytrace_test raytrace
   raytrace/area_lights_test.cpp
+  raytrace/diffuse_transmission_trace_test.cpp
   raytrace/optics_test.cpp
   raytrace/path_tracer_test.cpp
   raytrace/sky_trace_test.cpp

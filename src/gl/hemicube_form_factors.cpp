@@ -159,21 +159,29 @@ class HemicubeFormFactors final : public FormFactors {
     // Emitters last, so they can be drawn without the depth offset that the others get: where
     // a light lies in a ceiling's plane (the official Cornell data) the light wins, instead of
     // speckling.
+    // Translucent elements (two one-sided layers, radiosity/translucent_mesh.h) after the
+    // others in each half, drawn with back faces culled: each side of the surface is seen
+    // from its own hemisphere only, where the two coincident layers would otherwise fight.
+    int range = 0;
     for (bool emitters : {false, true}) {
-      if (emitters) first_emitter_vertex_ = static_cast<GLsizei>(positions.size());
-      for (std::uint32_t i = 0; i < mesh_.elements.size(); ++i) {
-        const Element& e = mesh_.elements[i];
-        if (e.covered || e.area <= 0.0f) continue;  // hidden under other geometry anyway
-        if ((mesh_.emission(e) != glm::vec3(0.0f)) != emitters) continue;
-        for_each_polygon(mesh_, e, [&](std::span<const std::uint32_t> v) {
-          for (int c : {0, 1, 2}) corner(v[c], e, i);
-          if (v.size() == 4) {
-            for (int c : {0, 2, 3}) corner(v[c], e, i);
-          }
-        });
+      for (bool translucent : {false, true}) {
+        range_start_[range++] = static_cast<GLsizei>(positions.size());
+        for (std::uint32_t i = 0; i < mesh_.elements.size(); ++i) {
+          const Element& e = mesh_.elements[i];
+          if (e.covered || e.area <= 0.0f) continue;  // hidden under other geometry anyway
+          if ((mesh_.emission(e) != glm::vec3(0.0f)) != emitters) continue;
+          if ((mesh_.patches[e.patch].twin >= 0) != translucent) continue;
+          for_each_polygon(mesh_, e, [&](std::span<const std::uint32_t> v) {
+            for (int c : {0, 1, 2}) corner(v[c], e, i);
+            if (v.size() == 4) {
+              for (int c : {0, 2, 3}) corner(v[c], e, i);
+            }
+          });
+        }
       }
     }
     vertex_count_ = static_cast<GLsizei>(positions.size());
+    range_start_[4] = vertex_count_;
     glCreateBuffers(3, vertex_buffers_);
     glNamedBufferStorage(vertex_buffers_[0], positions.size() * sizeof(glm::vec3), positions.data(),
                          0);
@@ -304,17 +312,30 @@ class HemicubeFormFactors final : public FormFactors {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
     glDisable(GL_BLEND);
     draw_.use();
     glBindVertexArray(vertex_arrays_[receivers]);
     for (const Face& f : faces) {
       glViewport(0, f.y, n_, f.height);
       draw_.set("u_view_projection", f.projection * glm::lookAt(eye, eye + f.axis, f.up));
-      glEnable(GL_POLYGON_OFFSET_FILL);
       glPolygonOffset(1.0f, 2.0f);  // away from the eye: coplanar emitters drawn next win
-      glDrawArrays(GL_TRIANGLES, 0, first_emitter_vertex_);
+      for (int r = 0; r < 4; ++r) {
+        const bool emitters = r >= 2, translucent = (r % 2) == 1;
+        if (range_start_[r + 1] == range_start_[r]) continue;
+        if (emitters)
+          glDisable(GL_POLYGON_OFFSET_FILL);
+        else
+          glEnable(GL_POLYGON_OFFSET_FILL);
+        if (translucent)
+          glEnable(GL_CULL_FACE);
+        else
+          glDisable(GL_CULL_FACE);
+        glDrawArrays(GL_TRIANGLES, range_start_[r], range_start_[r + 1] - range_start_[r]);
+      }
       glDisable(GL_POLYGON_OFFSET_FILL);
-      glDrawArrays(GL_TRIANGLES, first_emitter_vertex_, vertex_count_ - first_emitter_vertex_);
+      glDisable(GL_CULL_FACE);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     RADLAB_CHECK_GL("hemicube faces");
@@ -352,7 +373,9 @@ class HemicubeFormFactors final : public FormFactors {
   GLuint vertex_arrays_[2] = {0, 0};
   GLuint vertex_buffers_[3] = {0, 0, 0};  // positions, element ids, patch ids
   GLsizei vertex_count_ = 0;
-  GLsizei first_emitter_vertex_ = 0;
+  // Where each drawing range starts: opaque, translucent, opaque emitters, translucent
+  // emitters; [4] is the end.
+  GLsizei range_start_[5] = {0, 0, 0, 0, 0};
   glm::vec3 lo_{0.0f}, hi_{0.0f};  // the receivers' bounds
   Atlas hemicube_;
   Atlas cube_;  // made when a point light first shoots

@@ -157,6 +157,7 @@ void Renderer::set_mesh(const DisplayMesh& mesh) {
   vertex_count_ = mesh.positions.size();
   index_count_ = mesh.triangles.size() * 3;
   recessed_index_count_ = mesh.recessed_triangles * 3;
+  one_sided_index_count_ = mesh.one_sided_triangles * 3;
   upload_textures(mesh);
   RADLAB_CHECK_GL("Renderer::set_mesh");
 }
@@ -249,7 +250,15 @@ void Renderer::scene_pass(const glm::mat4& view_projection, const Camera& camera
     draw_triangles(0, recessed);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
-  draw_triangles(recessed, triangles - recessed);
+  const std::size_t one_sided = one_sided_index_count_ / 3;
+  draw_triangles(recessed, triangles - recessed - one_sided);
+  if (one_sided > 0) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    draw_triangles(triangles - one_sided, one_sided);
+    glDisable(GL_CULL_FACE);
+  }
   RADLAB_CHECK_GL("scene pass");
 
   // Pass 1b: the edges, if asked for, in a colour that reads on dark and light walls alike.

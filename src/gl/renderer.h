@@ -83,6 +83,7 @@ class Renderer {
   std::size_t vertex_count_ = 0;
   std::size_t index_count_ = 0;
   std::size_t recessed_index_count_ = 0;
+  std::size_t one_sided_index_count_ = 0;  // the last ones: DisplayMesh::one_sided_triangles
   // Textured surfaces: texture coordinates (two sets), ρ̄ and E per vertex; the GL textures
   // (one per scene texture, linear half floats with mipmaps) and the ranges drawn with them.
   unsigned texture_buffers_[4] = {0, 0, 0, 0};

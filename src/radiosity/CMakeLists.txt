@@ -24,5 +24,6 @@ add_library(radlab_radiosity
   solve_run.cpp
   solver_state.cpp
   southwell_solver.cpp
+  translucent_mesh.cpp
 )
 target_link_libraries(radlab_radiosity PUBLIC radlab_scene PRIVATE TBB::tbb Eigen3::Eigen)

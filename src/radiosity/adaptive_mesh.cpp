@@ -33,6 +33,8 @@ std::vector<bool> elements_to_refine(const RadiosityMesh& mesh,
     const Element& e = mesh.elements[i];
     // A grouped element is whole input triangles: there is no finer mesh to split it into.
     if (e.covered || e.area <= params.min_area || e.is_grouped()) continue;
+    // A translucent element stays whole: its twin on the other side must stay its match.
+    if (mesh.patches[e.patch].twin >= 0) continue;
     const double own = luminance(element_radiosity[i]);
     double variation = 0.0;
     for (int v = 0; v < e.vertex_count; ++v)
@@ -50,6 +52,7 @@ RadiosityMesh refine_mesh(const RadiosityMesh& mesh, const std::vector<bool>& sp
   out.grouped_sources = mesh.grouped_sources;
   out.surface_reflectance = mesh.surface_reflectance;
   out.surface_emission = mesh.surface_emission;
+  out.surface_transmittance = mesh.surface_transmittance;
   out.lights = mesh.lights;
 
   // Step 1: a midpoint on every edge of every element to split, shared by the elements on both

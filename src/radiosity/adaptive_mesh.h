@@ -24,7 +24,7 @@ struct RefinementParams {
 };
 
 // Which elements to split, judged from a solution (one radiosity per element). Covered
-// elements are never split.
+// and translucent elements are never split.
 std::vector<bool> elements_to_refine(const RadiosityMesh& mesh,
                                      const std::vector<glm::dvec3>& element_radiosity,
                                      const RefinementParams& params);

@@ -21,6 +21,11 @@ bool emits(const RadiosityMesh& mesh, int surface) {
   return mesh.surface_emission[surface] != glm::vec3(0.0f);
 }
 
+bool translucent_surface(const RadiosityMesh& mesh, int surface) {
+  return surface >= 0 && static_cast<std::size_t>(surface) < mesh.surface_transmittance.size() &&
+         mesh.surface_transmittance[surface] != glm::vec3(0.0f);
+}
+
 // Another surface lying on the element: parallel to it and in front of it within `contact`,
 // or exactly in its plane facing the same way (the official Cornell light in the ceiling).
 // Of two coincident surfaces the emitter is on top, else the later one in the file, so that
@@ -61,6 +66,8 @@ bool covered(const Element& e, const RadiosityMesh& mesh, const RayQueries& rays
     RayHit hit;
     if (!rays.intersect(origin, dir, 0.0f, 1e30f, &hit)) return false;  // sees the sky
     if (glm::dot(hit.geometric_normal, dir) < 0.0f) return false;       // sees a front face
+    if (translucent_surface(mesh, hit.surface))
+      return false;  // a translucent surface has two fronts
   }
   return true;
 }

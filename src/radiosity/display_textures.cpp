@@ -76,27 +76,27 @@ void add_display_textures(const Scene& scene, const RadiosityMesh& mesh, Display
   d->albedo_mean = vertex_radiosity(mesh, rho);
   d->emission_mean = vertex_radiance(mesh, emitted);
 
-  // The triangles in radiosity_display_mesh's order: covered elements first, then the rest.
+  // The triangles in radiosity_display_mesh's order (for_each_display_element).
   std::size_t triangle = 0;
   std::vector<glm::uvec3> scratch;
-  for (bool covered : {true, false}) {
-    for (const Element& e : mesh.elements) {
-      if (e.covered != covered) continue;
-      scratch.clear();
-      element_triangles(mesh, e, &scratch);
-      const int material = material_of[e.surface];
-      if (material >= 0 && !scratch.empty()) {
-        auto& ranges = d->textured_ranges;
-        if (!ranges.empty() && ranges.back().material == material &&
-            ranges.back().first_triangle + ranges.back().triangle_count == triangle) {
-          ranges.back().triangle_count += scratch.size();
-        } else {
-          ranges.push_back({triangle, scratch.size(), material});
+  for_each_display_element(
+      mesh,
+      [&](const Element& e) {
+        scratch.clear();
+        element_triangles(mesh, e, &scratch);
+        const int material = material_of[e.surface];
+        if (material >= 0 && !scratch.empty()) {
+          auto& ranges = d->textured_ranges;
+          if (!ranges.empty() && ranges.back().material == material &&
+              ranges.back().first_triangle + ranges.back().triangle_count == triangle) {
+            ranges.back().triangle_count += scratch.size();
+          } else {
+            ranges.push_back({triangle, scratch.size(), material});
+          }
         }
-      }
-      triangle += scratch.size();
-    }
-  }
+        triangle += scratch.size();
+      },
+      [](int) {});
 }
 
 }  // namespace radlab

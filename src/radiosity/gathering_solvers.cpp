@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "radiosity/solver.h"
+#include "radiosity/translucent_mesh.h"
 
 namespace radlab {
 
@@ -72,16 +73,26 @@ glm::dvec3 gather(const FormFactorMatrix& f, std::size_t i,
   return h;
 }
 
-// H = H_direct + F·B_patch and the residual E + ρH − B, the gathering solvers' "unshot".
+// What element i sends out given the irradiance on both sides: E + ρH (+ τH_twin).
+glm::dvec3 radiosity_from(const RadiosityMesh& mesh, std::size_t i,
+                          const std::vector<glm::dvec3>& irradiance) {
+  const Element& e = mesh.elements[i];
+  return glm::dvec3(mesh.emission(e)) + glm::dvec3(mesh.reflectance(e)) * irradiance[i] +
+         transmitted_irradiance(mesh, i, irradiance);
+}
+
+// H = H_direct + F·B_patch and the residual E + ρH + τH_twin − B, the gathering solvers'
+// "unshot".
 void update_irradiance_and_residual(const RadiosityMesh& mesh, const FormFactorMatrix& matrix,
                                     SolverState* state) {
   const std::vector<glm::dvec3> patch_b = patch_radiosity(mesh, state->radiosity);
   for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
-    const Element& e = mesh.elements[i];
-    if (e.covered) continue;
+    if (mesh.elements[i].covered) continue;
     state->irradiance[i] = state->direct_irradiance[i] + gather(matrix, i, patch_b);
-    state->unshot[i] = glm::dvec3(mesh.emission(e)) +
-                       glm::dvec3(mesh.reflectance(e)) * state->irradiance[i] - state->radiosity[i];
+  }
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+    if (mesh.elements[i].covered) continue;
+    state->unshot[i] = radiosity_from(mesh, i, state->irradiance) - state->radiosity[i];
   }
 }
 
@@ -117,13 +128,11 @@ class GatheringSolver : public Solver {
   }
 
  private:
-  // B ← E + ρH, with H (direct light included) from the previous sweep's B.
+  // B ← E + ρH (+ τH_twin), with H (direct light included) from the previous sweep's B.
   void sweep_jacobi() {
     for (std::size_t i = 0; i < mesh_.elements.size(); ++i) {
-      const Element& e = mesh_.elements[i];
-      if (e.covered) continue;
-      state_.radiosity[i] =
-          glm::dvec3(mesh_.emission(e)) + glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i];
+      if (mesh_.elements[i].covered) continue;
+      state_.radiosity[i] = radiosity_from(mesh_, i, state_.irradiance);
     }
   }
 
@@ -137,8 +146,13 @@ class GatheringSolver : public Solver {
     for (std::size_t i = 0; i < mesh_.elements.size(); ++i) {
       const Element& e = mesh_.elements[i];
       if (e.covered) continue;
-      const glm::dvec3 b = source_radiosity(mesh_, state_, i) +
-                           glm::dvec3(mesh_.reflectance(e)) * gather(matrix_, i, patch_b);
+      glm::dvec3 b = source_radiosity(mesh_, state_, i) +
+                     glm::dvec3(mesh_.reflectance(e)) * gather(matrix_, i, patch_b);
+      const glm::vec3 tau = mesh_.transmittance(e);
+      if (tau != glm::vec3(0.0f)) {
+        const auto twin = static_cast<std::size_t>(mesh_.twin_of(e));
+        b += glm::dvec3(tau) * gather(matrix_, twin, patch_b);
+      }
       patch_b[e.patch] +=
           (b - state_.radiosity[i]) * static_cast<double>(e.area) / patch_area[e.patch];
       state_.radiosity[i] = b;
@@ -152,8 +166,8 @@ class GatheringSolver : public Solver {
   bool gauss_seidel_;
 };
 
-// (I − ρ F P) B = E, with P averaging elements into patches: solved exactly per channel by
-// partial-pivoting LU. Covered elements keep B = E.
+// (I − ρ F P − τ F_twin P) B = E, with P averaging elements into patches: solved exactly per
+// channel by partial-pivoting LU. Covered elements keep B = E.
 class DirectSolver final : public Solver {
  public:
   DirectSolver(const RadiosityMesh& mesh, FormFactors& form_factors, const SolverParams& params)
@@ -185,11 +199,17 @@ class DirectSolver final : public Solver {
         rhs(i) = e.covered ? mesh_.emission(e)[c] : source_radiosity(mesh_, state_, i)[c];
         if (e.covered) continue;
         const double rho = mesh_.reflectance(e)[c];
+        const double tau = mesh_.transmittance(e)[c];
         const float* row = matrix_.row(i);
+        // A translucent element also passes on τ of what its twin's row gathers.
+        const float* twin_row =
+            tau > 0.0 ? matrix_.row(static_cast<std::size_t>(mesh_.twin_of(e))) : nullptr;
         for (std::size_t k = 0; k < n; ++k) {
           const Element& ek = mesh_.elements[k];
           if (ek.covered || patch_area[ek.patch] <= 0.0) continue;
-          m(i, k) -= rho * row[ek.patch] * ek.area / patch_area[ek.patch];
+          double f = rho * row[ek.patch];
+          if (twin_row) f += tau * twin_row[ek.patch];
+          m(i, k) -= f * ek.area / patch_area[ek.patch];
         }
       }
       const Eigen::VectorXd b = m.partialPivLu().solve(rhs);

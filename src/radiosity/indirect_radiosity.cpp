@@ -1,5 +1,7 @@
 #include "radiosity/indirect_radiosity.h"
 
+#include "radiosity/translucent_mesh.h"
+
 #include <cassert>
 
 #include <glm/common.hpp>
@@ -34,15 +36,18 @@ std::vector<glm::dvec3> indirect_radiosity(const RadiosityMesh& mesh, const Solv
     form_factors.from_patch(static_cast<int>(p), column);
     for (std::size_t i = 0; i < n; ++i) first_shot[i] += static_cast<double>(column[i]) * e;
   }
-  // Step 2: subtract emission and the reflected direct light.
+  // Step 2: subtract emission and the reflected direct light (and, on a translucent element,
+  // the direct light its other side receives and passes through).
+  std::vector<glm::dvec3> direct = first_shot;
+  for (std::size_t i = 0; i < n && i < state.direct_irradiance.size(); ++i)
+    direct[i] += state.direct_irradiance[i];
   std::vector<glm::dvec3> indirect(n, glm::dvec3(0.0));
   for (std::size_t i = 0; i < n; ++i) {
     const Element& el = mesh.elements[i];
     if (el.covered) continue;
-    glm::dvec3 direct = first_shot[i];
-    if (i < state.direct_irradiance.size()) direct += state.direct_irradiance[i];
-    const glm::dvec3 b =
-        radiosity[i] - glm::dvec3(mesh.emission(el)) - glm::dvec3(mesh.reflectance(el)) * direct;
+    const glm::dvec3 b = radiosity[i] - glm::dvec3(mesh.emission(el)) -
+                         glm::dvec3(mesh.reflectance(el)) * direct[i] -
+                         transmitted_irradiance(mesh, i, direct);
     indirect[i] = glm::max(b, glm::dvec3(0.0));
   }
   return indirect;

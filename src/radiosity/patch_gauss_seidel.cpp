@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "radiosity/translucent_mesh.h"
+
 namespace radlab {
 namespace {
 
@@ -46,8 +48,10 @@ class PatchGaussSeidel final : public Solver {
         if (row_[q] != 0.0f) gathered += static_cast<double>(row_[q]) * patch_b_[q];
       }
       state_.irradiance[i] = state_.direct_irradiance[i] + gathered;
-      const glm::dvec3 b =
-          glm::dvec3(mesh_.emission(e)) + glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i];
+      // A translucent element adds τ of its twin's irradiance as last gathered.
+      const glm::dvec3 b = glm::dvec3(mesh_.emission(e)) +
+                           glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i] +
+                           transmitted_irradiance(mesh_, i, state_.irradiance);
       state_.unshot[i] = b - state_.radiosity[i];  // this row's residual before the update
       state_.radiosity[i] = b;
     }

@@ -1,6 +1,7 @@
 #include "radiosity/radiosity_mesh.h"
 
 #include "radiosity/element_textures.h"
+#include "radiosity/translucent_mesh.h"
 
 #include <algorithm>
 #include <cassert>
@@ -431,6 +432,7 @@ RadiosityMesh build_radiosity_mesh(const Scene& scene, const MeshingParams& para
     const Material& material = scene.materials[surface.material];
     mesh.surface_reflectance.push_back(material.reflectance);
     mesh.surface_emission.push_back(material.emission * std::numbers::pi_v<float>);
+    mesh.surface_transmittance.push_back(material.transmittance);
 
     welder.start_surface();
     // Small faces wait for their group; the rest become patches at once.
@@ -473,6 +475,11 @@ RadiosityMesh build_radiosity_mesh(const Scene& scene, const MeshingParams& para
     }
   }
   apply_element_textures(scene, &mesh);
+  // Only a scene with a translucent surface keeps τ (RadiosityMesh::translucent()).
+  if (std::all_of(mesh.surface_transmittance.begin(), mesh.surface_transmittance.end(),
+                  [](const glm::vec3& t) { return t == glm::vec3(0.0f); }))
+    mesh.surface_transmittance.clear();
+  add_back_sides(&mesh);
   return mesh;
 }
 

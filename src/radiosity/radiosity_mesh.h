@@ -32,6 +32,13 @@ struct Patch {
   bool is_grouped() const { return corner_count == 0; }
   std::uint32_t first_element = 0;  // its elements are [first, first + count)
   std::uint32_t element_count = 0;
+  // A translucent surface (KHR_materials_diffuse_transmission) is meshed twice, once for each
+  // side, as two one-sided layers of patches facing apart (radiosity/translucent_mesh.h):
+  // `twin` is the patch on the other side (its elements the twins of these, in the same
+  // order), −1 on an opaque surface; `back` marks the layer facing against the surface's
+  // winding.
+  int twin = -1;
+  bool back = false;
 };
 
 // Which of the scene surface's triangles a piece of the mesh was cut from: `count` (1, or 2
@@ -76,6 +83,9 @@ struct RadiosityMesh {
   // Per scene surface: diffuse reflectance ρ and emitted exitance E = π × glTF radiance.
   std::vector<glm::vec3> surface_reflectance;
   std::vector<glm::vec3> surface_emission;
+  // Per scene surface: diffuse transmittance τ (empty: none). A translucent element passes τ
+  // of what it receives to its twin on the other side: B = E + ρH + τH_twin.
+  std::vector<glm::vec3> surface_transmittance;
   // The scene's point and spot lights (directional lights do not take part in radiosity).
   std::vector<Light> lights;
 
@@ -92,10 +102,31 @@ struct RadiosityMesh {
 
   // `e` is one of `elements` (its index is &e − elements.data()).
   glm::vec3 reflectance(const Element& e) const {
-    const glm::vec3 rho = surface_reflectance[e.surface];
-    if (element_albedo_scale.empty()) return rho;
-    return glm::min(rho * element_albedo_scale[index_of(e)], glm::vec3(kMaxReflectance));
+    glm::vec3 rho = surface_reflectance[e.surface];
+    if (!element_albedo_scale.empty())
+      rho = glm::min(rho * element_albedo_scale[index_of(e)], glm::vec3(kMaxReflectance));
+    // ρ + τ stays below 1 where a texture or an edit would push it over.
+    if (!surface_transmittance.empty())
+      rho = glm::min(rho, glm::vec3(kMaxReflectance) - surface_transmittance[e.surface]);
+    return rho;
   }
+  // The element on the other side of a translucent surface, or −1.
+  std::int64_t twin_of(const Element& e) const {
+    const Patch& p = patches[e.patch];
+    if (p.twin < 0) return -1;
+    const Patch& q = patches[p.twin];
+    assert(q.element_count == p.element_count);
+    return static_cast<std::int64_t>(q.first_element) +
+           (static_cast<std::int64_t>(index_of(e)) - p.first_element);
+  }
+  // τ: what of the light arriving on this element goes on to its twin's side (0 where the
+  // twin lies under other geometry: that light is absorbed).
+  glm::vec3 transmittance(const Element& e) const {
+    if (surface_transmittance.empty() || patches[e.patch].twin < 0) return glm::vec3(0.0f);
+    if (elements[static_cast<std::size_t>(twin_of(e))].covered) return glm::vec3(0.0f);
+    return surface_transmittance[e.surface];
+  }
+  bool translucent() const { return !surface_transmittance.empty(); }
   glm::vec3 emission(const Element& e) const {
     const glm::vec3 emitted = surface_emission[e.surface];
     if (element_emission_scale.empty()) return emitted;

@@ -20,7 +20,8 @@ std::vector<glm::dvec3> shown_radiosity(const RadiosityMesh& mesh, const SolverS
   if (!ambient) return b;
   const glm::dvec3 a = ambient_exitance(mesh, state);
   for (std::size_t i = 0; i < b.size(); ++i) {
-    if (!mesh.elements[i].covered) b[i] += glm::dvec3(mesh.reflectance(mesh.elements[i])) * a;
+    const Element& e = mesh.elements[i];
+    if (!e.covered) b[i] += glm::dvec3(mesh.reflectance(e) + mesh.transmittance(e)) * a;
   }
   return b;
 }
@@ -77,6 +78,7 @@ void add_edges(const RadiosityMesh& mesh, DisplayMesh* d) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, Use> edges;
   std::map<std::pair<std::uint32_t, std::uint32_t>, int> own;  // a grouped element's edges
   for (const Element& e : mesh.elements) {
+    if (mesh.patches[e.patch].back) continue;  // drawn from its front layer
     own.clear();
     for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
       for (std::size_t i = 0; i < v.size(); ++i) {
@@ -152,13 +154,14 @@ DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
   }
   // Covered elements first, recessed: they still fill the floor to the edge of a box standing
   // on it, but lose every depth tie with what covers them (no speckle under a coplanar light).
-  for (bool covered : {true, false}) {
-    for (const Element& e : mesh.elements) {
-      if (e.covered != covered) continue;
-      element_triangles(mesh, e, &d.triangles);
-    }
-    if (covered) d.recessed_triangles = d.triangles.size();
-  }
+  // Translucent elements last, both layers, one-sided: each side shows its own radiosity.
+  for_each_display_element(
+      mesh, [&](const Element& e) { element_triangles(mesh, e, &d.triangles); },
+      [&](int group) {
+        if (group == 0) d.recessed_triangles = d.triangles.size();
+        if (group == 1) d.one_sided_triangles = d.triangles.size();
+      });
+  d.one_sided_triangles = d.triangles.size() - d.one_sided_triangles;
   for (glm::vec3& n : d.normals) {
     const float len = glm::length(n);
     n = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
@@ -206,8 +209,10 @@ std::vector<BakedSurface> baked_surfaces(const Scene& scene, const RadiosityMesh
     }
     return static_cast<unsigned>(local[v]);
   };
-  // Vertices are never shared between surfaces, so one map serves them all.
+  // Vertices are never shared between surfaces, so one map serves them all. A translucent
+  // surface is written as its front layer.
   for (const Element& e : mesh.elements) {
+    if (mesh.patches[e.patch].back) continue;
     BakedSurface& b = baked[e.surface];
     for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
       const unsigned v0 = vertex(b, v[0]), v1 = vertex(b, v[1]), v2 = vertex(b, v[2]);
@@ -232,6 +237,7 @@ std::vector<SurfaceRadiosity> surface_radiosity(const Scene& scene, const Radios
   }
   for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
     const Element& e = mesh.elements[i];
+    if (mesh.patches[e.patch].back) continue;  // a translucent surface reports its front
     SurfaceRadiosity& r = result[e.surface];
     r.area += e.area;
     if (e.covered) continue;
@@ -253,6 +259,7 @@ std::vector<SurfaceRadiosity> surface_radiosity(const Scene& scene, const Radios
     std::vector<glm::dvec3> rho(n, glm::dvec3(0.0)), emitted(n, glm::dvec3(0.0));
     std::vector<double> area(n, 0.0);
     for (const Element& e : mesh.elements) {
+      if (mesh.patches[e.patch].back) continue;
       rho[e.surface] += glm::dvec3(mesh.reflectance(e)) * static_cast<double>(e.area);
       emitted[e.surface] += glm::dvec3(mesh.emission(e)) * static_cast<double>(e.area);
       area[e.surface] += e.area;

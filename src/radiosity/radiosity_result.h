@@ -34,6 +34,22 @@ std::vector<glm::vec3> vertex_radiance(const RadiosityMesh& mesh,
 void element_triangles(const RadiosityMesh& mesh, const Element& element,
                        std::vector<glm::uvec3>* triangles);
 
+// The elements in the display mesh's order: covered ones (group 0; a translucent surface's
+// front layer only), then the uncovered opaque ones (group 1), then both layers of the
+// uncovered translucent ones (group 2). `end(group)` is called after each group.
+template <class Element_fn, class End_fn>
+void for_each_display_element(const RadiosityMesh& mesh, Element_fn&& element, End_fn&& end) {
+  for (int group = 0; group < 3; ++group) {
+    for (const Element& e : mesh.elements) {
+      const bool translucent = mesh.patches[e.patch].twin >= 0;
+      const bool in = group == 0 ? e.covered && !mesh.patches[e.patch].back
+                                 : !e.covered && translucent == (group == 2);
+      if (in) element(e);
+    }
+    end(group);
+  }
+}
+
 // The mesh for the renderer: per-vertex radiance B/π, Gouraud-interpolated.
 DisplayMesh radiosity_display_mesh(const RadiosityMesh& mesh,
                                    const std::vector<glm::dvec3>& element_radiosity);

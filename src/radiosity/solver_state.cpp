@@ -6,6 +6,7 @@
 #include "radiosity/punctual_lights.h"
 #include "radiosity/sky_light.h"
 #include "radiosity/solver.h"
+#include "radiosity/translucent_mesh.h"
 
 #include <glm/geometric.hpp>
 
@@ -96,7 +97,8 @@ glm::dvec3 emitted_power(const RadiosityMesh& mesh, const SolverState& state) {
 glm::dvec3 source_radiosity(const RadiosityMesh& mesh, const SolverState& state, std::size_t i) {
   const Element& e = mesh.elements[i];
   return glm::dvec3(mesh.emission(e)) +
-         glm::dvec3(mesh.reflectance(e)) * state.direct_irradiance[i];
+         glm::dvec3(mesh.reflectance(e)) * state.direct_irradiance[i] +
+         transmitted_irradiance(mesh, i, state.direct_irradiance);
 }
 
 glm::dvec3 ambient_exitance(const RadiosityMesh& mesh, const SolverState& state) {
@@ -106,7 +108,8 @@ glm::dvec3 ambient_exitance(const RadiosityMesh& mesh, const SolverState& state)
     const Element& e = mesh.elements[i];
     if (e.covered) continue;
     unshot_power += state.unshot[i] * static_cast<double>(e.area);
-    reflectance_area += glm::dvec3(mesh.reflectance(e)) * static_cast<double>(e.area);
+    reflectance_area +=
+        glm::dvec3(mesh.reflectance(e) + mesh.transmittance(e)) * static_cast<double>(e.area);
     area += e.area;
   }
   if (area <= 0.0) return glm::dvec3(0.0);
@@ -134,7 +137,8 @@ PowerBalance power_balance(const RadiosityMesh& mesh, const SolverState& state) 
     const Element& e = mesh.elements[i];
     if (e.covered) continue;
     const double a = e.area;
-    const glm::dvec3 rho(mesh.reflectance(e));
+    // What neither side sends on: τ of it leaves from the twin (counted in its radiosity).
+    const glm::dvec3 rho(mesh.reflectance(e) + mesh.transmittance(e));
     balance.absorbed += (1.0 - rho) * state.irradiance[i] * a;
     balance.unshot += state.unshot[i] * a;
     arrived += state.irradiance[i] * a;

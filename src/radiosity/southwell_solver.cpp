@@ -7,6 +7,7 @@
 #include <glm/common.hpp>
 
 #include "radiosity/solver.h"
+#include "radiosity/translucent_mesh.h"
 
 namespace radlab {
 namespace {
@@ -34,8 +35,9 @@ class SouthwellSolver final : public Solver {
 
   bool finished() const override { return next_shooter() < 0; }
 
-  // B = E + ρH holds for every uncovered element at all times (Step 3 adds ρ·arriving to B as
-  // it adds arriving to H), so the new material's B is E' + ρ'H. The difference is light this
+  // B = E + ρH (+ τH_twin on a translucent element) holds for every uncovered element at all
+  // times (Step 3 adds ρ·arriving to B as it adds arriving to H), so the new material's B is
+  // E' + ρ'H. The difference is light this
   // element has not shot yet, whatever its sign: it joins the unshot radiosity, and the next
   // shots carry it (or its removal) through the scene.
   void surface_changed(int surface) override {
@@ -46,8 +48,9 @@ class SouthwellSolver final : public Solver {
         state_.radiosity[i] = glm::dvec3(mesh_.emission(e));
         continue;
       }
-      const glm::dvec3 b =
-          glm::dvec3(mesh_.emission(e)) + glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i];
+      const glm::dvec3 b = glm::dvec3(mesh_.emission(e)) +
+                           glm::dvec3(mesh_.reflectance(e)) * state_.irradiance[i] +
+                           transmitted_irradiance(mesh_, i, state_.irradiance);
       const glm::dvec3 change = b - state_.radiosity[i];
       state_.radiosity[i] = b;
       state_.unshot[i] += change;
@@ -83,23 +86,32 @@ class SouthwellSolver final : public Solver {
     patch_unshot_[p] = -overshoot * area;
     state_.shot_power += shoot * area;
 
-    // Step 3: every element receives ρ·F·ΔB and adds it to what it has to shoot.
+    // Step 3: every element receives ρ·F·ΔB and adds it to what it has to shoot; a
+    // translucent one hands τ·F·ΔB on to its twin, which shoots it from the other side.
     form_factors_.from_patch(p, column_);
     for (std::size_t i = 0; i < mesh_.elements.size(); ++i) {
       const float f = column_[i];
       if (f == 0.0f) continue;
       const Element& e = mesh_.elements[i];
       const glm::dvec3 arriving = static_cast<double>(f) * shoot;
-      const glm::dvec3 reflected = glm::dvec3(mesh_.reflectance(e)) * arriving;
       state_.irradiance[i] += arriving;
-      state_.radiosity[i] += reflected;
-      state_.unshot[i] += reflected;
-      patch_unshot_[e.patch] += reflected * static_cast<double>(e.area);
+      add_unshot(i, glm::dvec3(mesh_.reflectance(e)) * arriving);
+      const glm::vec3 tau = mesh_.transmittance(e);
+      if (tau != glm::vec3(0.0f))
+        add_unshot(static_cast<std::size_t>(mesh_.twin_of(e)), glm::dvec3(tau) * arriving);
     }
     ++state_.iterations;
   }
 
  private:
+  // Light element i now sends out and has not shot yet.
+  void add_unshot(std::size_t i, const glm::dvec3& radiosity) {
+    state_.radiosity[i] += radiosity;
+    state_.unshot[i] += radiosity;
+    patch_unshot_[mesh_.elements[i].patch] +=
+        radiosity * static_cast<double>(mesh_.elements[i].area);
+  }
+
   // What patch p can expect to reflect of the light still unshot elsewhere at its next bounce
   // (Feda & Purgathofer's first-order estimate, with each form factor approximated by the
   // other patches' share of the area): ρ_p · Σ_q Φ_q / A. Only positive parts count, and a

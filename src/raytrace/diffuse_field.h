@@ -19,6 +19,10 @@ struct DiffuseField {
   // gather reads this piecewise-constant solution, which is what the radiosity system solved
   // for and keeps its energy; the vertex averages shift light across corners and edges.
   std::vector<glm::vec3> triangle_radiance;
+  // Optional, per triangle: it lies on the back of a translucent surface, the side its
+  // winding faces away from (a translucent surface has a radiance on each side; the field
+  // gives each side's triangles their own look-up).
+  std::vector<unsigned char> triangle_back;
 
   bool empty() const { return triangles.empty(); }
 };

@@ -37,6 +37,16 @@ inline ShadingPoint shading_point(const TraceHit& hit, const glm::vec3& directio
   return point;
 }
 
+// The same point seen from the far side: where a translucent surface's transmitted light is
+// gathered (shadow rays and bounces leave from that side).
+inline ShadingPoint turned_over(const ShadingPoint& point) {
+  ShadingPoint far = point;
+  far.normal = -point.normal;
+  far.offset_normal = -point.offset_normal;
+  far.to_viewer = -point.to_viewer;
+  return far;
+}
+
 struct DirectLight {
   glm::vec3 irradiance{0.0f};  // W/m² arriving from lights and emitters, shadows included
   glm::vec3 highlight{0.0f};   // reflected radiance of the Phong lobe

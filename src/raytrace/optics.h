@@ -59,8 +59,11 @@ inline glm::vec3 schlick(const glm::vec3& f0, float cos_i) {
 // How a glTF material scatters, split into the lobes the tracers know.
 struct SurfaceResponse {
   glm::vec3 diffuse{0.0f};  // Lambertian ρ (Material::reflectance)
-  glm::vec3 metal{0.0f};    // mirror f0: base × metallic (Schlick on top)
-  glm::vec3 glass{0.0f};    // tint of the dielectric lobe: base × transmission × (1 − metallic)
+  // Lambertian transmittance τ into the far hemisphere (Material::transmittance,
+  // KHR_materials_diffuse_transmission).
+  glm::vec3 translucent{0.0f};
+  glm::vec3 metal{0.0f};  // mirror f0: base × metallic (Schlick on top)
+  glm::vec3 glass{0.0f};  // tint of the dielectric lobe: base × transmission × (1 − metallic)
   float ior = 1.5f;
   // Phong highlights on glossy, not mirror-smooth surfaces: exponent 2/r² − 2 (the Blinn–
   // Beckmann correspondence), weight the glTF specular share.
@@ -75,6 +78,7 @@ constexpr float kDullRoughness = 0.9f;
 inline SurfaceResponse surface_response(const Material& m) {
   SurfaceResponse r;
   r.diffuse = m.reflectance;
+  r.translucent = m.transmittance;
   r.metal = m.base_color * m.metallic;
   r.glass = m.base_color * (m.transmission * (1.0f - m.metallic));
   r.ior = std::max(m.ior, 1.0f);
@@ -88,6 +92,11 @@ inline SurfaceResponse surface_response(const Material& m) {
 }
 
 inline float max_component(const glm::vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
+
+// A textured translucent surface's ρ is kept below 1 − τ, as radiosity keeps it.
+inline glm::vec3 diffuse_beside_transmission(const SurfaceResponse& r) {
+  return glm::min(r.diffuse, glm::vec3(kMaxReflectance) - r.translucent);
+}
 
 inline bool finite_rgb(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);

@@ -50,27 +50,33 @@ glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& 
     // Step 2: pick one lobe in proportion to its weight. A glossy lobe (Phong in the Whitted
     // view) is traced as diffuse here: glTF's roughness is not a reference BRDF.
     SurfaceResponse r = surface_response(material);
-    r.diffuse = scene_.diffuse_at(hit, r.diffuse);
+    r.diffuse = diffuse_beside_transmission(
+        {.diffuse = scene_.diffuse_at(hit, r.diffuse), .translucent = r.translucent});
     const float w_diffuse = max_component(r.diffuse), w_metal = max_component(r.metal),
-                w_glass = max_component(r.glass);
-    const float w_total = w_diffuse + w_metal + w_glass;
+                w_glass = max_component(r.glass), w_translucent = max_component(r.translucent);
+    const float w_lambert = w_diffuse + w_translucent;
+    const float w_total = w_lambert + w_metal + w_glass;
     if (!(w_total > 0.0f)) break;
     float u = sampler.uniform() * w_total;
-    if (u < w_diffuse) {
-      // Step 3a: diffuse: next-event estimation, then a cosine-weighted bounce (f·cos/pdf = ρ).
-      const float p = w_diffuse / w_total;
+    if (u < w_lambert) {
+      // Step 3a: diffuse reflection, or (with τ) diffuse transmission: next-event estimation
+      // from that side, then a cosine-weighted bounce into its hemisphere (f·cos/pdf = ρ or τ).
+      const bool through = u >= w_diffuse;
+      const ShadingPoint side = through ? turned_over(point) : point;
+      const glm::vec3 lobe = through ? r.translucent : r.diffuse;
+      const float p = (through ? w_translucent : w_diffuse) / w_total;
       int shadow_rays = 0;
-      const glm::vec3 e = sampled_irradiance(scene_, point, sampler, &shadow_rays);
+      const glm::vec3 e = sampled_irradiance(scene_, side, sampler, &shadow_rays);
       counts->shadow += static_cast<std::uint64_t>(shadow_rays);
-      l += throughput * r.diffuse * e * (std::numbers::inv_pi_v<float> / p);
-      throughput *= r.diffuse / p;
+      l += throughput * lobe * e * (std::numbers::inv_pi_v<float> / p);
+      throughput *= lobe / p;
       const float u1 = sampler.uniform();  // named: argument order is unspecified
       const float u2 = sampler.uniform();
-      direction = cosine_direction(point.normal, u1, u2);
-      if (glm::dot(direction, point.offset_normal) <= 0.0f) break;  // under a bent normal
-      origin = hit.position + scene_.epsilon() * point.offset_normal;
-      bounce_pdf = glm::dot(direction, point.normal) * std::numbers::inv_pi_v<float>;
-    } else if ((u -= w_diffuse) < w_metal) {
+      direction = cosine_direction(side.normal, u1, u2);
+      if (glm::dot(direction, side.offset_normal) <= 0.0f) break;  // under a bent normal
+      origin = hit.position + scene_.epsilon() * side.offset_normal;
+      bounce_pdf = glm::dot(direction, side.normal) * std::numbers::inv_pi_v<float>;
+    } else if ((u -= w_lambert) < w_metal) {
       // Step 3b: mirror.
       const float p = w_metal / w_total;
       throughput *= schlick(r.metal, glm::dot(point.normal, point.to_viewer)) / p;

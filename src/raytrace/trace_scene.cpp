@@ -86,8 +86,8 @@ struct TraceScene::Embree {
   // Per surface: some vertex normal differs from its triangles' (a curved surface), so hits
   // interpolate them; flat surfaces (the Cornell box's every wall) skip that.
   std::vector<bool> smooth;
-  // The field: one BVH per scene surface (null where it has no field triangles), and for each
-  // of its primitives the field triangle it came from.
+  // The field: one BVH per scene surface and side (null where it has no field triangles), and
+  // for each of its primitives the field triangle it came from.
   DiffuseField field;
   std::vector<RTCScene> field_scenes;
   std::vector<std::vector<unsigned>> field_triangles;
@@ -154,14 +154,18 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
 
   // Step 2: the field's per-surface BVHs.
   e.field = std::move(field);
-  e.field_scenes.assign(scene.surfaces.size(), nullptr);
-  e.field_triangles.resize(scene.surfaces.size());
+  // Per surface and side (slot 2s + 1 holds a translucent surface's back triangles).
+  const std::size_t slots = 2 * scene.surfaces.size();
+  e.field_scenes.assign(slots, nullptr);
+  e.field_triangles.resize(slots);
+  const bool sided = e.field.triangle_back.size() == e.field.triangles.size();
   for (std::size_t t = 0; t < e.field.triangles.size(); ++t) {
     const int s = e.field.triangle_surface[t];
+    const std::size_t back = sided && e.field.triangle_back[t] ? 1 : 0;
     if (s >= 0 && static_cast<std::size_t>(s) < scene.surfaces.size())
-      e.field_triangles[s].push_back(static_cast<unsigned>(t));
+      e.field_triangles[2 * s + back].push_back(static_cast<unsigned>(t));
   }
-  for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
+  for (std::size_t s = 0; s < slots; ++s) {
     if (e.field_triangles[s].empty()) continue;
     std::vector<glm::uvec3> tris;
     for (unsigned t : e.field_triangles[s]) tris.push_back(e.field.triangles[t]);
@@ -388,10 +392,14 @@ void TraceScene::occluded_packet(const glm::vec3* origins, const glm::vec3* dire
 
 bool TraceScene::has_field() const { return !embree_->field.empty(); }
 
-glm::vec3 TraceScene::field_radiance(const TraceHit& hit, bool constant) const {
+glm::vec3 TraceScene::field_radiance(const TraceHit& hit, bool constant, bool back) const {
   const Embree& e = *embree_;
-  if (hit.surface < 0 || !e.field_scenes[hit.surface]) return glm::vec3(0.0f);
-  RTCScene field_scene = e.field_scenes[hit.surface];
+  if (hit.surface < 0) return glm::vec3(0.0f);
+  // A surface without back triangles (an opaque one) shows the same field from both sides.
+  std::size_t slot = 2 * static_cast<std::size_t>(hit.surface);
+  if (back && e.field_scenes[slot + 1]) ++slot;
+  if (!e.field_scenes[slot]) return glm::vec3(0.0f);
+  RTCScene field_scene = e.field_scenes[slot];
   // The field's triangles lie on the surface (a finer mesh of it), or, for an exact sphere,
   // on the tessellation it was fitted to: a short ray through the hit along the normal finds
   // the field triangle under it (from the centre, radially, on a sphere).
@@ -419,7 +427,7 @@ glm::vec3 TraceScene::field_radiance(const TraceHit& hit, bool constant) const {
     query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(field_scene, &context, &query);
     if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-    const unsigned t = e.field_triangles[hit.surface][query.hit.primID];
+    const unsigned t = e.field_triangles[slot][query.hit.primID];
     if (constant && !e.field.triangle_radiance.empty()) return e.field.triangle_radiance[t];
     const glm::uvec3 tri = e.field.triangles[t];
     const float u = query.hit.u, v = query.hit.v;

@@ -77,7 +77,9 @@ class TraceScene {
   // The field's radiance at a hit, on the hit's own surface; 0 without a field or off it.
   // `constant`: the field triangle's own value (DiffuseField::triangle_radiance, where the
   // field has it) instead of the interpolation.
-  glm::vec3 field_radiance(const TraceHit& hit, bool constant = false) const;
+  // `back`: the radiance leaving the back (against the winding) of a translucent surface,
+  // whose sides differ; the one field elsewhere.
+  glm::vec3 field_radiance(const TraceHit& hit, bool constant = false, bool back = false) const;
 
   // The scene's point, spot and directional lights, their falloff constants worked out, and
   // the sun of the scene's sky (scene/sky.h) as one more directional light.

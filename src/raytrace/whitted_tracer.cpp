@@ -81,7 +81,30 @@ void WhittedTracer::radiance_from_hits(const glm::vec3& origin, const glm::vec3*
 
 bool WhittedTracer::wants_direct_light(const SurfaceResponse& response) const {
   return params_.diffuse != DiffuseMode::gouraud &&
-         (max_component(response.diffuse) > 0.0f || response.phong_exponent > 0.0f);
+         (max_component(response.diffuse) > 0.0f || response.phong_exponent > 0.0f ||
+          max_component(response.translucent) > 0.0f);
+}
+
+glm::vec3 WhittedTracer::transmitted_radiance(const ShadingPoint& point,
+                                              const SurfaceResponse& response, Sampler& sampler,
+                                              RayCounts* counts) const {
+  // τ/π ∫ L cos θ dω over the far hemisphere: its direct light by shadow rays from that side,
+  // plus (gather) its indirect light by a final gather there, or (direct) the ambient. In the
+  // two-pass view the indirect part needs no rays: the near side's field value is
+  // ρH_near + τH_far of the radiosity solution (radiosity/translucent_mesh.h), the far side's
+  // transmitted light included.
+  const ShadingPoint far = turned_over(point);
+  SurfaceResponse lambert;
+  lambert.diffuse = response.translucent;
+  const DirectLight direct =
+      whitted_direct_light(scene_, far, lambert, params_.light_samples, sampler);
+  counts->shadow += static_cast<std::uint64_t>(direct.shadow_rays);
+  glm::vec3 l = response.translucent * direct.irradiance * std::numbers::inv_pi_v<float>;
+  if (params_.diffuse == DiffuseMode::gather)
+    l += response.translucent * gathered_radiance(far, sampler, counts);
+  else if (params_.diffuse == DiffuseMode::direct)
+    l += response.translucent * params_.ambient;
+  return l;
 }
 
 glm::vec3 WhittedTracer::gathered_radiance(const ShadingPoint& point, Sampler& sampler,
@@ -106,16 +129,26 @@ glm::vec3 WhittedTracer::gathered_radiance(const ShadingPoint& point, Sampler& s
       if (!scene_.intersect(origin, w, std::numeric_limits<float>::infinity(), &hit)) continue;
       SurfaceResponse response = responses_[hit.surface];
       response.diffuse = scene_.diffuse_at(hit, response.diffuse);
-      if (!(max_component(response.diffuse) > 0.0f)) continue;
+      const bool translucent = max_component(response.translucent) > 0.0f;
+      if (!(max_component(response.diffuse) > 0.0f) && !translucent) continue;
       bool front = false;
       const ShadingPoint y = shading_point(hit, w, &front);
-      if (!front) continue;  // inside a solid, or behind a one-sided wall: no light comes out
+      // Inside a solid, or behind a one-sided wall: no light comes out (a translucent
+      // surface has light on both sides).
+      if (!front && !translucent) continue;
       SurfaceResponse lambert = response;
       lambert.phong_exponent = 0.0f;  // the diffuse part only: glossy paths are the tracer's
       const DirectLight direct = whitted_direct_light(scene_, y, lambert, 1, sampler);
       counts->shadow += static_cast<std::uint64_t>(direct.shadow_rays);
       sum += response.diffuse * direct.irradiance * std::numbers::inv_pi_v<float> +
-             scene_.field_radiance(hit);
+             scene_.field_radiance(hit, false, !front);
+      if (translucent) {
+        // What y lets through from its far side's direct light, one more shadow ray.
+        const DirectLight through =
+            whitted_direct_light(scene_, turned_over(y), lambert, 1, sampler);
+        counts->shadow += static_cast<std::uint64_t>(through.shadow_rays);
+        sum += response.translucent * through.irradiance * std::numbers::inv_pi_v<float>;
+      }
     }
   }
   return sum / static_cast<float>(k * k);
@@ -148,8 +181,9 @@ glm::vec3 WhittedTracer::shade_point(const TraceHit& hit, const ShadingPoint& po
   if (front && params_.diffuse != DiffuseMode::gouraud) l += scene_.emission_at(hit);
 
   // Step 2: the diffuse term and the highlights.
+  // A translucent surface's field differs by side: the side the ray sees.
   if (params_.diffuse == DiffuseMode::gouraud) {
-    l += scene_.field_radiance(hit);
+    l += scene_.field_radiance(hit, false, !front);
   } else if (wants_direct_light(response)) {
     const DirectLight direct =
         precomputed ? *precomputed
@@ -157,11 +191,14 @@ glm::vec3 WhittedTracer::shade_point(const TraceHit& hit, const ShadingPoint& po
     counts->shadow += static_cast<std::uint64_t>(direct.shadow_rays);
     l += response.diffuse * direct.irradiance * std::numbers::inv_pi_v<float> + direct.highlight;
     if (params_.diffuse == DiffuseMode::radiosity)
-      l += scene_.field_radiance(hit);
+      l += scene_.field_radiance(hit, false, !front);
     else if (params_.diffuse == DiffuseMode::gather)
       l += response.diffuse * gathered_radiance(point, sampler, counts);
     else
       l += response.diffuse * params_.ambient;
+    // Step 2b: diffuse transmission: light arriving on the far side, scattered evenly.
+    if (max_component(response.translucent) > 0.0f)
+      l += transmitted_radiance(point, response, sampler, counts);
   }
   if (depth + 1 >= params_.max_depth) return l;
 

@@ -33,6 +33,9 @@ class WhittedTracer final : public Integrator {
                   Sampler& sampler, RayCounts* counts) const;
   // DiffuseMode::gather: the mean radiance the field sends towards `point` (see TraceParams).
   glm::vec3 gathered_radiance(const ShadingPoint& point, Sampler& sampler, RayCounts* counts) const;
+  // What a translucent surface lets through to `point` from its far side, times τ.
+  glm::vec3 transmitted_radiance(const ShadingPoint& point, const SurfaceResponse& response,
+                                 Sampler& sampler, RayCounts* counts) const;
   // Whether shade() takes direct light at a surface of this response.
   bool wants_direct_light(const SurfaceResponse& response) const;
   glm::vec3 shade(const TraceHit& hit, const glm::vec3& direction, float weight, int depth,

@@ -24,6 +24,9 @@ struct DisplayMesh {
   // The first this many triangles are drawn pushed back in depth (glPolygonOffset), so that
   // anything coplanar with them wins: surfaces lying under others.
   std::size_t recessed_triangles = 0;
+  // The last this many triangles are drawn with back faces culled: the two coincident layers
+  // of a translucent surface, each showing its own side's radiosity from that side.
+  std::size_t one_sided_triangles = 0;
   // Optional wireframe overlays, as vertex index pairs: the radiosity mesh's element edges,
   // and the subset that bounds patches.
   std::vector<glm::uvec2> element_edges;

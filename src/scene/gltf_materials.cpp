@@ -44,6 +44,37 @@ float unit_factor(const GltfReader& reader, const std::string& material, const c
   return static_cast<float>(std::clamp(value, 0.0, 1.0));
 }
 
+// KHR_materials_diffuse_transmission: diffuseTransmissionFactor and
+// diffuseTransmissionColorFactor, each on [0, 1]. Its textures are not supported.
+void read_diffuse_transmission(const GltfReader& reader, const tinygltf::Material& g, Material* m) {
+  const char* kName = "KHR_materials_diffuse_transmission";
+  auto it = g.extensions.find(kName);
+  if (it == g.extensions.end() || !it->second.IsObject()) return;
+  const tinygltf::Value& ext = it->second;
+  m->diffuse_transmission =
+      unit_factor(reader, m->name, "diffuseTransmissionFactor",
+                  extension_number(g.extensions, kName, "diffuseTransmissionFactor", 0.0));
+  if (ext.Has("diffuseTransmissionColorFactor")) {
+    const tinygltf::Value& c = ext.Get("diffuseTransmissionColorFactor");
+    if (!c.IsArray() || c.ArrayLen() != 3) {
+      reader.fail("material '" + m->name +
+                  "': diffuseTransmissionColorFactor must be an array of 3 numbers");
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (!c.Get(k).IsNumber()) {
+        reader.fail("material '" + m->name +
+                    "': diffuseTransmissionColorFactor must be an array of 3 numbers");
+      }
+      m->diffuse_transmission_color[k] = unit_factor(
+          reader, m->name, "diffuseTransmissionColorFactor", c.Get(k).GetNumberAsDouble());
+    }
+  }
+  for (const char* texture : {"diffuseTransmissionTexture", "diffuseTransmissionColorTexture"}) {
+    if (ext.Has(texture))
+      reader.warn("material '" + m->name + "': " + texture + " is not supported; ignored");
+  }
+}
+
 // Fills in the diffuse split and clamps it, as material.h describes. A base colour texture
 // multiplies the factor, so that the factor may be 1 (glTF's default) and ρ is clamped where the
 // texture is applied instead (read_textures clamps it if the texture is left out).
@@ -53,6 +84,18 @@ void finish_material(const GltfReader& reader, Material* m, bool textured) {
   if (m->reflectance != rho) {
     reader.warn("material '" + m->name + "': diffuse reflectance " + format_rgb(rho) +
                 " clamped to [0, 0.999]");
+  }
+  // Diffuse transmission: ρ + τ must stay below 1 (no closed scene may gain energy); both are
+  // scaled down together where they do not.
+  m->transmittance = unclamped_diffuse_transmittance(*m);
+  for (int c = 0; c < 3; ++c) {
+    const float sum = m->reflectance[c] + m->transmittance[c];
+    if (m->transmittance[c] > 0.0f && sum > kMaxReflectance) {
+      reader.warn("material '" + m->name + "': diffuse reflectance + transmittance " +
+                  std::to_string(sum) + " scaled down to 0.999");
+      m->reflectance[c] *= kMaxReflectance / sum;
+      m->transmittance[c] *= kMaxReflectance / sum;
+    }
   }
   if (m->emission.x < 0.0f || m->emission.y < 0.0f || m->emission.z < 0.0f) {
     reader.warn("material '" + m->name + "': negative emission " + format_rgb(m->emission) +
@@ -90,6 +133,8 @@ std::vector<Material> read_materials(const GltfReader& reader) {
     m.transmission = unit_factor(
         reader, m.name, "transmissionFactor",
         extension_number(g.extensions, "KHR_materials_transmission", "transmissionFactor", 0.0));
+
+    read_diffuse_transmission(reader, g, &m);
 
     const double ior = extension_number(g.extensions, "KHR_materials_ior", "ior", 1.5);
     if (!std::isfinite(ior) || (ior < 1.0 && ior != 0.0)) {

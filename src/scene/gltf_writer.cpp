@@ -129,6 +129,17 @@ tinygltf::Material write_material(const Material& m, std::set<std::string>* exte
         {{"transmissionFactor", tinygltf::Value(static_cast<double>(m.transmission))}});
     extensions->insert("KHR_materials_transmission");
   }
+  if (m.diffuse_transmission > 0.0f) {
+    const glm::vec3 c = m.diffuse_transmission_color;
+    g.extensions["KHR_materials_diffuse_transmission"] = object_value(
+        {{"diffuseTransmissionFactor",
+          tinygltf::Value(static_cast<double>(m.diffuse_transmission))},
+         {"diffuseTransmissionColorFactor",
+          tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(static_cast<double>(c.x)),
+                                                 tinygltf::Value(static_cast<double>(c.y)),
+                                                 tinygltf::Value(static_cast<double>(c.z))})}});
+    extensions->insert("KHR_materials_diffuse_transmission");
+  }
   if (m.ior != 1.5f) {
     g.extensions["KHR_materials_ior"] =
         object_value({{"ior", tinygltf::Value(static_cast<double>(m.ior))}});

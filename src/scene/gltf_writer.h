@@ -41,11 +41,11 @@ void write_baked_gltf(const std::string& path, const std::vector<BakedSurface>& 
 // reads it back the same: one node and mesh per surface with the surface's name, POSITION,
 // NORMAL (where there is one a position) and indices (16-bit where they fit); every material
 // (baseColorFactor, metallic and roughness factors, emission as emissiveFactor with
-// KHR_materials_emissive_strength when it exceeds 1, KHR_materials_transmission and
-// KHR_materials_ior where they differ from glTF's defaults); the cameras and the punctual
-// lights (KHR_lights_punctual) on nodes of their own; radlab's node extras (sphere,
-// analytic_radiance). Surfaces without triangles are left out. Throws Error(path) when the
-// file cannot be written.
+// KHR_materials_emissive_strength when it exceeds 1, KHR_materials_transmission,
+// KHR_materials_diffuse_transmission and KHR_materials_ior where they differ from glTF's defaults);
+// the cameras and the punctual lights (KHR_lights_punctual) on nodes of their own; radlab's node
+// extras (sphere, analytic_radiance). Surfaces without triangles are left out. Throws Error(path)
+// when the file cannot be written.
 void write_scene_gltf(const Scene& scene, const std::string& path);
 
 }  // namespace radlab

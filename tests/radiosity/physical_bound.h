@@ -65,7 +65,8 @@ inline PhysicalBound physical_bound(const RadiosityMesh& mesh, const SolverState
   for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
     const Element& e = mesh.elements[i];
     if (e.covered) continue;
-    const glm::dvec3 emission(mesh.emission(e)), rho(mesh.reflectance(e));
+    // A translucent element sends out ρ + τ of what it receives: B_back = ρH_b + τH_f.
+    const glm::dvec3 emission(mesh.emission(e)), rho(mesh.reflectance(e) + mesh.transmittance(e));
     const glm::dvec3 direct =
         i < state.direct_irradiance.size() ? state.direct_irradiance[i] : glm::dvec3(0.0);
     for (int c = 0; c < 3; ++c) {

@@ -28,6 +28,8 @@ DiffuseField radiosity_field(const RadiosityMesh& mesh,
     const glm::vec3 radiance =  // exitance → radiance
         glm::vec3(element_radiosity[&e - mesh.elements.data()]) * std::numbers::inv_pi_v<float>;
     field.triangle_radiance.resize(field.triangles.size(), radiance);
+    if (mesh.translucent())
+      field.triangle_back.resize(field.triangles.size(), mesh.patches[e.patch].back ? 1 : 0);
   }
   return field;
 }

@@ -80,6 +80,13 @@ std::unique_ptr<Solver> make_configured_solver(const RadiosityMesh& mesh, FormFa
                                                const RadiosityOptions& options, float scene_radius,
                                                const Sky& sky) {
   SolverParams params = options.solver;
+  if (params.method == SolverMethod::hierarchical && mesh.translucent()) {
+    // The links join one-sided nodes; a translucent element's two sides are not one of them.
+    std::fprintf(stderr,
+                 "note: hierarchical radiosity does not support diffuse transmission; "
+                 "solving with southwell\n");
+    params.method = SolverMethod::southwell;
+  }
   params.rays = options.form_factors == FormFactorMethod::analytic ? nullptr : &rays;
   params.scene_radius = scene_radius;
   params.sky = sky;

@@ -1,0 +1,115 @@
+// Diffuse transmission in the tracers: a Lambertian transmission lobe τ/π into the far
+// hemisphere (KHR_materials_diffuse_transmission), checked against Howell's closed form, and
+// the two-sided diffuse field of a translucent surface.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "raytrace/path_tracer.h"
+#include "raytrace/trace_scene.h"
+#include "raytrace/trace_test_scenes.h"
+#include "raytrace/whitted_tracer.h"
+
+namespace radlab {
+namespace {
+
+using testing::add_material;
+using testing::add_quad;
+
+int add_translucent(Scene* scene, float rho, float tau) {
+  Material m;
+  m.name = "paper";
+  m.metallic = 0.0f;
+  m.diffuse_transmission = tau;
+  m.base_color = glm::vec3(rho / (1.0f - tau));
+  m.reflectance = unclamped_diffuse_reflectance(m);
+  m.transmittance = unclamped_diffuse_transmittance(m);
+  scene->materials.push_back(m);
+  return static_cast<int>(scene->materials.size()) - 1;
+}
+
+// Howell's B-3: a point under a corner of a parallel a × b rectangle at distance c.
+double corner_form_factor(double a, double b, double c) {
+  const double x = a / c, y = b / c;
+  const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
+  return (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy)) / (2 * std::numbers::pi);
+}
+
+constexpr float kRho = 0.2f, kTau = 0.7f, kRadiance = 2.0f, kSize = 0.5f, kHeight = 0.5f;
+
+// A wide translucent sheet in z = 0 (front up) under a square emitter kSize across, kHeight
+// above its centre, facing down; nothing else. The centre of the sheet receives
+// H = π L F, F = 4 · B-3(kSize/2, kSize/2, kHeight), on its front only: it shows ρ L F from
+// above and τ L F from below.
+Scene sheet_under_a_lamp() {
+  Scene scene;
+  const int paper = add_translucent(&scene, kRho, kTau);
+  const int lamp = add_material(&scene, glm::vec3(0.0f), glm::vec3(kRadiance));
+  add_quad(&scene, "sheet", paper, {-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0});
+  const float h = kSize / 2;
+  add_quad(&scene, "lamp", lamp, {-h, -h, kHeight}, {-h, h, kHeight}, {h, h, kHeight},
+           {h, -h, kHeight});
+  return scene;
+}
+
+double lamp_factor() { return 4.0 * corner_form_factor(kSize / 2, kSize / 2, kHeight); }
+
+glm::vec3 mean_radiance(const Integrator& tracer, glm::vec3 origin, glm::vec3 direction,
+                        int samples) {
+  glm::vec3 sum(0.0f);
+  RayCounts counts;
+  for (int k = 0; k < samples; ++k) {
+    Sampler sampler(3, 0, static_cast<std::uint32_t>(k));
+    sum += tracer.radiance(origin, direction, sampler, &counts);
+  }
+  return sum / static_cast<float>(samples);
+}
+
+TEST(DiffuseTransmissionTrace, WhittedLightsTheFarSideThroughTau) {
+  const Scene scene = sheet_under_a_lamp();
+  const TraceScene trace(scene);
+  TraceParams params;
+  params.diffuse = DiffuseMode::direct;  // no ambient: direct light alone, exact here
+  const WhittedTracer tracer(trace, params);
+  const double f = lamp_factor();
+  const glm::vec3 below = mean_radiance(tracer, {0, 0, -1}, {0, 0, 1}, 16);
+  const glm::vec3 above = mean_radiance(tracer, {0.001f, 0, 0.2f}, {0, 0, -1}, 16);
+  EXPECT_NEAR(below.x / (kTau * kRadiance * f), 1.0, 1e-3);
+  EXPECT_NEAR(above.x / (kRho * kRadiance * f), 1.0, 1e-3);
+}
+
+TEST(DiffuseTransmissionTrace, PathTracerTransmitsIntoTheFarHemisphere) {
+  const Scene scene = sheet_under_a_lamp();
+  const TraceScene trace(scene);
+  TraceParams params;
+  const PathTracer tracer(trace, params);
+  const double f = lamp_factor();
+  const glm::vec3 below = mean_radiance(tracer, {0, 0, -1}, {0, 0, 1}, 8192);
+  EXPECT_NEAR(below.x / (kTau * kRadiance * f), 1.0, 0.03);
+}
+
+// A translucent surface's field has a value on each side; the tracers read the side they see.
+TEST(DiffuseTransmissionTrace, TheFieldHasAValueOnEachSide) {
+  Scene scene;
+  const int paper = add_translucent(&scene, kRho, kTau);
+  add_quad(&scene, "sheet", paper, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+  DiffuseField field;
+  field.positions = scene.surfaces[0].positions;
+  field.vertex_radiance.assign(4, glm::vec3(1.0f));
+  for (const glm::vec3& p : scene.surfaces[0].positions) field.positions.push_back(p);
+  field.vertex_radiance.resize(8, glm::vec3(3.0f));
+  field.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
+  field.triangle_surface.assign(4, 0);
+  field.triangle_back = {0, 0, 1, 1};
+  const TraceScene trace(scene, field);
+  TraceParams params;
+  params.diffuse = DiffuseMode::gouraud;
+  const WhittedTracer tracer(trace, params);
+  EXPECT_NEAR(mean_radiance(tracer, {0.1f, 0.2f, 1}, {0, 0, -1}, 1).x, 1.0f, 1e-5f);
+  EXPECT_NEAR(mean_radiance(tracer, {0.1f, 0.2f, -1}, {0, 0, 1}, 1).x, 3.0f, 1e-5f);
+}
+
+}  // namespace
+}  // namespace radlab
