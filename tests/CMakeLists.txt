@@ -62,6 +62,7 @@ radlab_test(gl_test gl
   gl/headless_render_test.cpp
   gl/hemicube_physical_bound_test.cpp
   gl/hemicube_test.cpp
+  gl/hemicube_translucent_test.cpp
   gl/screenshot_test.cpp
   gl/texture_render_test.cpp)
 target_link_libraries(gl_test PRIVATE radlab_gl radlab_raytrace)

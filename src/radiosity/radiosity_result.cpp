@@ -21,7 +21,8 @@ std::vector<glm::dvec3> shown_radiosity(const RadiosityMesh& mesh, const SolverS
   const glm::dvec3 a = ambient_exitance(mesh, state);
   for (std::size_t i = 0; i < b.size(); ++i) {
     const Element& e = mesh.elements[i];
-    if (!e.covered) b[i] += glm::dvec3(mesh.reflectance(e) + mesh.transmittance(e)) * a;
+    if (!e.covered)
+      b[i] += (glm::dvec3(mesh.reflectance(e)) + glm::dvec3(mesh.transmittance(e))) * a;
   }
   return b;
 }

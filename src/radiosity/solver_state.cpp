@@ -108,8 +108,8 @@ glm::dvec3 ambient_exitance(const RadiosityMesh& mesh, const SolverState& state)
     const Element& e = mesh.elements[i];
     if (e.covered) continue;
     unshot_power += state.unshot[i] * static_cast<double>(e.area);
-    reflectance_area +=
-        glm::dvec3(mesh.reflectance(e) + mesh.transmittance(e)) * static_cast<double>(e.area);
+    reflectance_area += (glm::dvec3(mesh.reflectance(e)) + glm::dvec3(mesh.transmittance(e))) *
+                        static_cast<double>(e.area);
     area += e.area;
   }
   if (area <= 0.0) return glm::dvec3(0.0);
@@ -138,7 +138,9 @@ PowerBalance power_balance(const RadiosityMesh& mesh, const SolverState& state) 
     if (e.covered) continue;
     const double a = e.area;
     // What neither side sends on: τ of it leaves from the twin (counted in its radiosity).
-    const glm::dvec3 rho(mesh.reflectance(e) + mesh.transmittance(e));
+    // Summed in double, as the solvers add ρ·H and τ·H: a float ρ + τ rounds, and the
+    // balance would miss that rounding (2e-8 of the power with ρ = 0.2, τ = 0.6).
+    const glm::dvec3 rho = glm::dvec3(mesh.reflectance(e)) + glm::dvec3(mesh.transmittance(e));
     balance.absorbed += (1.0 - rho) * state.irradiance[i] * a;
     balance.unshot += state.unshot[i] * a;
     arrived += state.irradiance[i] * a;

@@ -24,13 +24,20 @@ bool incoming_radiance(const TraceScene& scene, const glm::vec3& origin, const g
   if (!scene.intersect(origin, w, std::numeric_limits<float>::infinity(), &hit)) return true;
   bool front = false;
   const ShadingPoint y = shading_point(hit, w, &front);
-  if (!front) return false;
   SurfaceResponse lambert = surface_response(scene.material(hit.surface));
+  // A translucent surface sends light from both sides: its near side's field, and τ of the
+  // direct light on its far side.
+  const bool translucent = max_component(lambert.translucent) > 0.0f;
+  if (!front && !translucent) return false;
   lambert.phong_exponent = 0.0f;
-  if (!(max_component(lambert.diffuse) > 0.0f)) return true;
+  if (!(max_component(lambert.diffuse) > 0.0f) && !translucent) return true;
   const DirectLight direct = whitted_direct_light(scene, y, lambert, 1, sampler);
   *radiance = lambert.diffuse * direct.irradiance * std::numbers::inv_pi_v<float> +
-              scene.field_radiance(hit, true);
+              scene.field_radiance(hit, true, !front);
+  if (translucent) {
+    const DirectLight through = whitted_direct_light(scene, turned_over(y), lambert, 1, sampler);
+    *radiance += lambert.translucent * through.irradiance * std::numbers::inv_pi_v<float>;
+  }
   return true;
 }
 

@@ -1,50 +1,30 @@
 // Diffuse transmission (KHR_materials_diffuse_transmission) in radiosity: a translucent element
 // has a radiosity on each side, B_front = E + ρH_f + τH_b and B_back = ρH_b + τH_f
 // (radiosity/translucent_mesh.h). Exact answers from Howell's view factors and from the power
-// balance of a closed lampshade; radiosity against the path tracer on a translucent panel.
+// balance of a closed lampshade (radiosity/translucent_test_scenes.h); radiosity against the
+// path tracer on a translucent panel.
 
 #include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
-#include "howell_view_factors.h"
 #include "radiosity/translucent_mesh.h"
+#include "radiosity/translucent_test_scenes.h"
 #include "radiosity_test_scenes.h"
 #include "radiosity_test_support.h"
 #include "raytrace/path_tracer.h"
 #include "raytrace/trace_scene.h"
-#include "raytrace/trace_test_scenes.h"
 
 namespace radlab {
 namespace {
 
-using testing::add_closed_box;
-using testing::add_disk;
 using testing::add_material;
 using testing::add_quad;
-using testing::add_solid_box;
+using testing::add_translucent;
 using testing::Backend;
 using testing::solve_scene;
-
-int add_translucent(Scene* scene, float rho, float tau) {
-  Material m;
-  m.name = "translucent" + std::to_string(scene->materials.size());
-  m.metallic = 0.0f;
-  m.diffuse_transmission = tau;
-  m.base_color = glm::vec3(rho / (1.0f - tau));
-  m.reflectance = unclamped_diffuse_reflectance(m);
-  m.transmittance = unclamped_diffuse_transmittance(m);
-  scene->materials.push_back(m);
-  return static_cast<int>(scene->materials.size()) - 1;
-}
-
-int surface_index(const Scene& scene, const std::string& name) {
-  for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
-    if (scene.surfaces[s].name == name) return static_cast<int>(s);
-  }
-  return -1;
-}
+using testing::surface_named;
 
 // Area-weighted mean of `values` (red channel) over a surface's uncovered elements on one side.
 double side_mean(const testing::Solved& solved, int surface, bool back,
@@ -101,56 +81,23 @@ TEST(DiffuseTransmissionMesh, EachTranslucentElementHasATwinFacingTheOtherWay) {
   EXPECT_EQ(twins, 2u * 16u);  // 4 patches × 4 elements, on each side
 }
 
-// A thin translucent plate (disk radius r_t at height h₁ = 0.3, front up) between a black
-// emitter above it (disk r_e at 2h₁, facing down, exitance E) and a black receiver below
-// (disk r_r at 0, facing up), coaxial. The plate is wider than both, so it blocks every
-// straight path from emitter to receiver, and nothing else reflects: the light arriving on
-// the plate's front is H_f(x) = E · F(dx → emitter), its back receives nothing, so
-//   B_front(x) = ρ·H_f(x),  B_back(x) = τ·H_f(x),
-// the plate's mean front radiosity is ρ·E·F(T → E) (Howell C-41) and its back τ·E·F(T → E),
-// and the receiver's mean irradiance is
-//   H_R = (1/A_R) ∫_T τ E F(dx → E) F(dx → R) dA = (2π τ E / A_R) ∫₀^r_t F_E(r) F_R(r) r dr,
-// with F(r) the view factor from a point at radius r to a parallel coaxial disk (Howell B-13
-// off its axis): F = ½ [1 − (h² + r² − a²) / √((h² + r² + a²)² − 4a²r²)].
-double off_axis_point_to_disk(double r, double h, double a) {
-  const double s = h * h + r * r + a * a;
-  return 0.5 * (1.0 - (h * h + r * r - a * a) / std::sqrt(s * s - 4.0 * a * a * r * r));
-}
-
+// The plate between an emitter and a receiver (testing::ThinPlate): each side's mean radiosity
+// and the receiver's irradiance against Howell's view factors.
 class ThinPlate : public ::testing::TestWithParam<SolverMethod> {};
 
 TEST_P(ThinPlate, TransmitsTauOfWhatItReceivesToTheFarSide) {
   const SolverMethod method = GetParam();
-  const double rho = 0.3, tau = 0.5, h = 0.3, r_e = 0.3, r_t = 0.5, r_r = 0.4;
-  Scene scene;
-  const int lamp = add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));
-  const int black = add_material(&scene, glm::vec3(0.0f));
-  const int plate = add_translucent(&scene, static_cast<float>(rho), static_cast<float>(tau));
-  add_disk(&scene, "emitter", lamp, {0, 0, static_cast<float>(2 * h)}, r_e, false);
-  add_disk(&scene, "plate", plate, {0, 0, static_cast<float>(h)}, r_t, true);
-  add_disk(&scene, "receiver", black, {0, 0, 0}, r_r, true);
-  const auto solved = solve_scene(scene, {0.125f, 2}, method, Backend::raycast, 1e-9);
+  const testing::ThinPlate plate;
+  const Scene scene = plate.scene();
+  const auto solved = solve_scene(scene, {0.125f, 1}, method, Backend::raycast, 1e-9);
   ASSERT_TRUE(solved.run.converged);
-
-  const double e = std::numbers::pi;  // exitance of radiance 1
-  const double f_te = testing::coaxial_disks(r_t, r_e, h);
-  const int p = surface_index(scene, "plate"), r = surface_index(scene, "receiver");
-  EXPECT_NEAR(side_mean(solved, p, false, solved.state.radiosity) / (rho * e * f_te), 1.0, 0.02);
-  EXPECT_NEAR(side_mean(solved, p, true, solved.state.radiosity) / (tau * e * f_te), 1.0, 0.02);
+  const int p = surface_named(scene, "plate"), r = surface_named(scene, "receiver");
+  const auto& b = solved.state.radiosity;
+  EXPECT_NEAR(side_mean(solved, p, false, b) / plate.front_radiosity(), 1.0, 0.02);
+  EXPECT_NEAR(side_mean(solved, p, true, b) / plate.back_radiosity(), 1.0, 0.02);
   EXPECT_NEAR(side_mean(solved, p, true, solved.state.irradiance), 0.0, 1e-6);
-
-  // Simpson's rule on the radial integral (smooth: 400 intervals are exact to 1e-9).
-  const int n = 400;
-  double integral = 0.0;
-  for (int k = 0; k <= n; ++k) {
-    const double x = r_t * k / n;
-    const double w = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
-    integral += w * off_axis_point_to_disk(x, h, r_e) * off_axis_point_to_disk(x, h, r_r) * x;
-  }
-  integral *= r_t / n / 3.0;
-  const double expected_h =
-      2.0 * std::numbers::pi * tau * e * integral / (std::numbers::pi * r_r * r_r);
-  EXPECT_NEAR(side_mean(solved, r, false, solved.state.irradiance) / expected_h, 1.0, 0.02);
+  EXPECT_NEAR(side_mean(solved, r, false, solved.state.irradiance) / plate.receiver_irradiance(),
+              1.0, 0.02);
   expect_power_balance(solved, solver_method_name(method));
 }
 
@@ -164,41 +111,28 @@ INSTANTIATE_TEST_SUITE_P(ShootingAndGathering, ThinPlate,
                            return name;
                          });
 
-// A lampshade: a closed translucent box (ρ, τ) around a point light of power Φ, inside a black
-// room. Inside, the shade sees only itself: what its inner side receives, P, is Φ plus ρ·P
-// reflected back in, so P = Φ/(1 − ρ); τ·P leaves through it, all of it absorbed by the room,
-// and (1 − ρ − τ)·P is absorbed by the shade.
+// The lampshade (testing::Lampshade): τ/(1 − ρ) of the power on its inside reaches the room.
 TEST(Lampshade, PassesTauOverOneMinusRhoOfThePowerToTheRoom) {
-  const double rho = 0.3, tau = 0.5;
-  Scene scene;
-  const int black = add_material(&scene, glm::vec3(0.0f));
-  const int shade = add_translucent(&scene, static_cast<float>(rho), static_cast<float>(tau));
-  add_closed_box(&scene, black, 1.0f);
-  add_solid_box(&scene, "shade", shade, glm::vec3(0.3f), glm::vec3(0.7f));
-  Light bulb;
-  bulb.type = Light::Type::point;
-  bulb.position = glm::vec3(0.5f);
-  bulb.intensity = 1.0f;
-  scene.lights.push_back(bulb);
+  const testing::Lampshade lampshade;
+  const Scene scene = lampshade.scene();
   for (SolverMethod method : {SolverMethod::southwell, SolverMethod::gauss_seidel}) {
-    const auto solved = solve_scene(scene, {0.1f, 2}, method, Backend::raycast, 1e-9);
+    const auto solved = solve_scene(scene, {0.2f, 2}, method, Backend::raycast, 1e-9);
     ASSERT_TRUE(solved.run.converged);
     expect_power_balance(solved, solver_method_name(method));
-    const int s = surface_index(scene, "shade");
     double direct = 0.0, room = 0.0, outer = 0.0;
     for (std::size_t i = 0; i < solved.mesh.elements.size(); ++i) {
       const Element& e = solved.mesh.elements[i];
       if (e.covered) continue;
-      if (e.surface != s)
+      if (solved.mesh.patches[e.patch].twin < 0)
         room += solved.state.irradiance[i].x * e.area;
       else if (solved.mesh.patches[e.patch].back)  // the inner side
         direct += solved.state.direct_irradiance[i].x * e.area;
       else
         outer += solved.state.irradiance[i].x * e.area;
     }
-    const double phi = 4.0 * std::numbers::pi;
-    EXPECT_NEAR(direct / phi, 1.0, 0.02) << "the bulb's light all falls on the shade's inside";
-    EXPECT_NEAR(room / (tau / (1.0 - rho) * direct), 1.0, 0.02) << solver_method_name(method);
+    EXPECT_NEAR(direct / (4.0 * std::numbers::pi), 1.0, 0.02)
+        << "the bulb's light all falls on the shade's inside";
+    EXPECT_NEAR(room / (lampshade.room_share() * direct), 1.0, 0.02) << solver_method_name(method);
     EXPECT_NEAR(outer / direct, 0.0, 1e-9) << "the black room sends nothing back";
   }
 }
@@ -224,7 +158,7 @@ TEST(DiffuseTransmissionAgreement, RadiosityAndPathTracerSeeTheSameFloor) {
 
   // The floor's elements (0.125 across) inside the middle square |x|, |y| < 0.25.
   const float half = 0.25f;
-  const int floor = surface_index(scene, "floor");
+  const int floor = surface_named(scene, "floor");
   double sum = 0.0, area = 0.0;
   for (std::size_t i = 0; i < solved.mesh.elements.size(); ++i) {
     const Element& e = solved.mesh.elements[i];

@@ -3,12 +3,14 @@
 // The physical bound on a radiosity solution, for any back end and solver: no element's
 // irradiance can exceed the largest radiosity in the scene (which holds when Σ_p F(i → p) ≤ 1
 // for every element i), and the largest radiosity is an emitter's, so every element has
-//   B ≤ E + ρ · (H_d + max_emitter_B)
+//   B ≤ E + ρ · (H_d + max_emitter_B) + τ · (H_d,twin + max_emitter_B)
 // per channel (H_d: what the point and spot lights, the sky and the sun deliver directly, 0
-// without them). Under a sky and a sun (scene/sky.h) the brightest source may be the sky
-// itself, or a surface that they light directly, whose B is at most the largest direct
-// irradiance π L_zenith + E_sun: max_emitter_B is then max(max_emitter_B, that). Form
-// factors that blow up near a shooter or on tiny elements break it by whole factors.
+// without them; τ and H_d,twin: a translucent element passes on τ of what its other side
+// receives, and since ρ + τ < 1 the largest B is still an emitter's). Under a sky and a sun
+// (scene/sky.h) the brightest source may be the sky itself, or a surface that they light
+// directly, whose B is at most the largest direct irradiance π L_zenith + E_sun: max_emitter_B
+// is then max(max_emitter_B, that). Form factors that blow up near a shooter or on tiny
+// elements break it by whole factors.
 // Also: the near-field stress scenes that the back ends are checked on.
 
 #include <algorithm>
@@ -32,7 +34,8 @@ struct PhysicalBound {
   double worst_ratio = 0.0;  // max over uncovered elements and channels of B / bound
   std::size_t worst_element = 0;
   int worst_channel = 0;
-  // max over uncovered elements and channels with ρ > 0 of (B − E) / (ρ · (H_d + max B)):
+  // max over uncovered elements and channels with ρ + τ > 0 of (B − E) over its bound's
+  // ρ · (H_d + max B) + τ · (H_d,twin + max B):
   // the share of the largest physical irradiance that the worst element gets
   double worst_irradiance_ratio = 0.0;
   std::size_t violations = 0;  // element channels over the bound by more than the slack
@@ -65,19 +68,27 @@ inline PhysicalBound physical_bound(const RadiosityMesh& mesh, const SolverState
   for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
     const Element& e = mesh.elements[i];
     if (e.covered) continue;
-    // A translucent element sends out ρ + τ of what it receives: B_back = ρH_b + τH_f.
-    const glm::dvec3 emission(mesh.emission(e)), rho(mesh.reflectance(e) + mesh.transmittance(e));
-    const glm::dvec3 direct =
-        i < state.direct_irradiance.size() ? state.direct_irradiance[i] : glm::dvec3(0.0);
+    // A translucent element also sends on τ of what its twin receives (B = E + ρH + τH_twin),
+    // and the twin's direct light is its own: the bound is E + ρ(H_d + M) + τ(H_d,twin + M).
+    const glm::dvec3 emission(mesh.emission(e)), rho(mesh.reflectance(e)),
+        tau(mesh.transmittance(e));
+    auto direct_on = [&](std::size_t k) {
+      return k < state.direct_irradiance.size() ? state.direct_irradiance[k] : glm::dvec3(0.0);
+    };
+    const glm::dvec3 direct = direct_on(i);
+    const glm::dvec3 twin_direct = tau == glm::dvec3(0.0)
+                                       ? glm::dvec3(0.0)
+                                       : direct_on(static_cast<std::size_t>(mesh.twin_of(e)));
     for (int c = 0; c < 3; ++c) {
-      const double bound = emission[c] + rho[c] * (direct[c] + out.max_emitter_b[c]);
+      const double reflected = rho[c] * (direct[c] + out.max_emitter_b[c]) +
+                               tau[c] * (twin_direct[c] + out.max_emitter_b[c]);
+      const double bound = emission[c] + reflected;
       const double b = state.radiosity[i][c];
       // Rounding only where the bound itself is 0 (a black element must stay black).
       const double allowed = bound * (1.0 + slack) + 1e-9 * scale;
       const double ratio =
           bound > 0.0 ? b / bound : (b > allowed ? std::numeric_limits<double>::infinity() : 0.0);
       if (b > allowed) ++out.violations;
-      const double reflected = rho[c] * (direct[c] + out.max_emitter_b[c]);
       if (reflected > 0.0) {
         out.worst_irradiance_ratio =
             std::max(out.worst_irradiance_ratio, (b - emission[c]) / reflected);
@@ -92,8 +103,8 @@ inline PhysicalBound physical_bound(const RadiosityMesh& mesh, const SolverState
   return out;
 }
 
-// Checks every uncovered element: B ≤ (E + ρ · (H_d + max_emitter_B)) · (1 + slack), the sky
-// and sun counted as above. One
+// Checks every uncovered element: B ≤ (E + ρ · (H_d + max_emitter_B)
+// + τ · (H_d,twin + max_emitter_B)) · (1 + slack), the sky and sun counted as above. One
 // failure for the whole mesh, naming the worst element.
 inline PhysicalBound expect_physical_bound(const RadiosityMesh& mesh, const SolverState& state,
                                            const std::string& what = "", double slack = 1e-3,

@@ -1,4 +1,5 @@
-// The physical bound B ≤ E + ρ · max_emitter_B on every element, for the CPU back ends
+// The physical bound B ≤ E + ρ · max_emitter_B (+ τ · max_emitter_B on a translucent element)
+// on every element, for the CPU back ends
 // (analytic and ray-cast), on the Cornell box and on the near- and far-field stress scenes.
 // The hemicube's checks, which need OpenGL, are in tests/gl/hemicube_physical_bound_test.cpp.
 
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "radiosity/radiosity_test_support.h"
+#include "radiosity/translucent_test_scenes.h"
 #include "scene/gltf_loader.h"
 
 namespace radlab {
@@ -63,6 +65,32 @@ TEST(PhysicalBound, CatchesAnElementBrighterThanPhysicsAllows) {
   const testing::PhysicalBound bad = testing::physical_bound(s.mesh, state);
   EXPECT_EQ(bad.violations, 3u);  // all three channels
   EXPECT_NEAR(bad.worst_ratio, 2.0, 1e-9);
+}
+
+// A translucent element passes on τ of what its other side receives: the plate's back, lit
+// only through it, is far brighter than ρ · max_emitter_B (with ρ = 0.05, τ = 0.9), inside the
+// bound with τ; twice the most it could send is caught.
+TEST(PhysicalBound, CountsWhatATranslucentElementPassesOn) {
+  testing::ThinPlate plate;
+  plate.rho = 0.05;
+  plate.tau = 0.9;
+  const Scene scene = plate.scene();
+  const testing::Solved s =
+      solve_scene(scene, {0.125f, 2}, SolverMethod::southwell, Backend::raycast, 1e-6);
+  SolverState state = s.state;
+  const testing::PhysicalBound ok = expect_physical_bound(s.mesh, state, "thin plate");
+  double brightest_back = 0.0;
+  std::size_t back = 0;
+  for (std::size_t i = 0; i < s.mesh.elements.size(); ++i) {
+    const Element& e = s.mesh.elements[i];
+    if (e.covered || !s.mesh.patches[e.patch].back) continue;
+    if (state.radiosity[i].x > brightest_back) brightest_back = state.radiosity[i].x, back = i;
+  }
+  EXPECT_GT(brightest_back, 5.0 * plate.rho * ok.max_emitter_b.x) << "a bound of ρ alone fails";
+  state.radiosity[back] = 2.0 * (plate.rho + plate.tau) * ok.max_emitter_b;
+  const testing::PhysicalBound bad = testing::physical_bound(s.mesh, state);
+  EXPECT_EQ(bad.violations, 3u);  // all three channels
+  EXPECT_NEAR(bad.worst_ratio, 2.0, 1e-6);
 }
 
 }  // namespace

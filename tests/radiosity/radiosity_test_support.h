@@ -55,7 +55,7 @@ inline Solved solve_scene(const Scene& scene, const MeshingParams& meshing, Solv
   out.state = solver->state();
   out.power = power_balance(out.mesh, out.state);
   out.surfaces = surface_radiosity(scene, out.mesh, out.state.radiosity);
-  // Physics as an invariant: no element brighter than E + ρ·π·L_max, on every scene a test
+  // Physics as an invariant: no element brighter than E + (ρ + τ)·π·L_max, on every scene a test
   // solves with occlusion (unoccluded analytic factors overlap wherever something casts a
   // shadow, so they may sum past 1 there) and lit by emitting surfaces (the bound counts
   // point lights' direct light only, not what their lit surfaces pass on).

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "radiosity/translucent_test_scenes.h"
 #include "raytrace/path_tracer.h"
 #include "raytrace/trace_scene.h"
 #include "raytrace/trace_test_scenes.h"
@@ -17,21 +18,10 @@ namespace {
 
 using testing::add_material;
 using testing::add_quad;
-
-int add_translucent(Scene* scene, float rho, float tau) {
-  Material m;
-  m.name = "paper";
-  m.metallic = 0.0f;
-  m.diffuse_transmission = tau;
-  m.base_color = glm::vec3(rho / (1.0f - tau));
-  m.reflectance = unclamped_diffuse_reflectance(m);
-  m.transmittance = unclamped_diffuse_transmittance(m);
-  scene->materials.push_back(m);
-  return static_cast<int>(scene->materials.size()) - 1;
-}
+using testing::add_translucent;
 
 // Howell's B-3: a point under a corner of a parallel a × b rectangle at distance c.
-double corner_form_factor(double a, double b, double c) {
+double lamp_corner_factor(double a, double b, double c) {
   const double x = a / c, y = b / c;
   const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
   return (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy)) / (2 * std::numbers::pi);
@@ -54,7 +44,7 @@ Scene sheet_under_a_lamp() {
   return scene;
 }
 
-double lamp_factor() { return 4.0 * corner_form_factor(kSize / 2, kSize / 2, kHeight); }
+double lamp_factor() { return 4.0 * lamp_corner_factor(kSize / 2, kSize / 2, kHeight); }
 
 glm::vec3 mean_radiance(const Integrator& tracer, glm::vec3 origin, glm::vec3 direction,
                         int samples) {

@@ -77,7 +77,8 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   std::vector<float> weight(n, 0.0f);
   std::vector<int> surface(n, -1);
   for (const Element& e : mesh.elements) {
-    if (e.covered) continue;
+    // A translucent surface keeps its element values: the gather lights one side only.
+    if (e.covered || mesh.patches[e.patch].twin >= 0) continue;
     for_each_corner(mesh, e, [&](std::uint32_t i, float area, glm::vec3 n, glm::vec3 c) {
       normal[i] += area * n;
       centre[i] += area * c;
