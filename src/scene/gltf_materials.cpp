@@ -88,14 +88,18 @@ void finish_material(const GltfReader& reader, Material* m, bool textured) {
   // Diffuse transmission: ρ + τ must stay below 1 (no closed scene may gain energy); both are
   // scaled down together where they do not.
   m->transmittance = unclamped_diffuse_transmittance(*m);
+  const glm::vec3 sum = m->reflectance + m->transmittance;
+  bool scaled = false;
   for (int c = 0; c < 3; ++c) {
-    const float sum = m->reflectance[c] + m->transmittance[c];
-    if (m->transmittance[c] > 0.0f && sum > kMaxReflectance) {
-      reader.warn("material '" + m->name + "': diffuse reflectance + transmittance " +
-                  std::to_string(sum) + " scaled down to 0.999");
-      m->reflectance[c] *= kMaxReflectance / sum;
-      m->transmittance[c] *= kMaxReflectance / sum;
+    if (m->transmittance[c] > 0.0f && sum[c] > kMaxReflectance) {
+      m->reflectance[c] *= kMaxReflectance / sum[c];
+      m->transmittance[c] *= kMaxReflectance / sum[c];
+      scaled = true;
     }
+  }
+  if (scaled) {
+    reader.warn("material '" + m->name + "': diffuse reflectance + transmittance " +
+                format_rgb(sum) + " scaled down to 0.999");
   }
   if (m->emission.x < 0.0f || m->emission.y < 0.0f || m->emission.z < 0.0f) {
     reader.warn("material '" + m->name + "': negative emission " + format_rgb(m->emission) +

@@ -30,8 +30,9 @@ struct Material {
   // factor the texture multiplies, clamped to [0, 1]: ρ is clamped where the texture is applied
   // (textured_reflectance).
   glm::vec3 reflectance{0.0f};
-  // Diffuse transmittance τ = diffuse_transmission_color × diffuse_transmission (the spec's:
-  // it does not take the base colour), ρ + τ clamped below kMaxReflectance.
+  // Diffuse transmittance τ = diffuse_transmission_color × diffuse_transmission × (1 − metallic)
+  // × (1 − transmission) (the spec's: it does not take the base colour), ρ + τ clamped below
+  // kMaxReflectance.
   glm::vec3 transmittance{0.0f};
   // baseColorTexture and emissiveTexture: they multiply base_color (so ρ) and emission where
   // used. The Surface's texcoords hold the sets they name.
@@ -53,9 +54,11 @@ inline glm::vec3 unclamped_diffuse_reflectance(const Material& m) {
          (1.0f - m.diffuse_transmission);
 }
 
-// τ before clamping (KHR_materials_diffuse_transmission's diffuse BTDF weight).
+// τ before clamping (KHR_materials_diffuse_transmission's diffuse BTDF weight). It is a share
+// of the dielectric's diffuse part, as ρ is: metal and specular transmission take theirs first.
 inline glm::vec3 unclamped_diffuse_transmittance(const Material& m) {
-  return m.diffuse_transmission_color * m.diffuse_transmission;
+  return m.diffuse_transmission_color *
+         (m.diffuse_transmission * (1.0f - m.metallic) * (1.0f - m.transmission));
 }
 
 // ρ at a point of a textured surface: the factor times the texture, clamped as ρ must be.

@@ -404,6 +404,16 @@ def build():
          lit_square(pbrMetallicRoughness={"baseColorFactor": [1e39, 0.5, 0.5, 1]}).gltf())
     case("ior_below_one.gltf",
          lit_square(extensions={"KHR_materials_ior": {"ior": 0.5}}).gltf())
+    # KHR_materials_diffuse_transmission: ρ + τ over 1 is scaled down; a colour that is no
+    # colour is refused.
+    case("diffuse_transmission_over_one.gltf",
+         lit_square(pbrMetallicRoughness={"baseColorFactor": [1, 1, 1, 1], "metallicFactor": 0},
+                    extensions={"KHR_materials_diffuse_transmission": {
+                        "diffuseTransmissionFactor": 0.5,
+                        "diffuseTransmissionColorFactor": [1, 1, 1]}}).gltf())
+    case("diffuse_transmission_colour_not_array.gltf",
+         lit_square(extensions={"KHR_materials_diffuse_transmission": {
+             "diffuseTransmissionFactor": 0.5, "diffuseTransmissionColorFactor": "white"}}).gltf())
 
     # Geometry: degenerate, zero scale, not triangles.
     d = lit_square()

@@ -53,6 +53,14 @@ TEST(DiffuseTransmissionMaterial, SplitsTheBaseColourAsTheSpecSays) {
   EXPECT_NEAR(mat.reflectance.x, 0.3f, 1e-6f);    // baseColor × (1 − diffuseTransmissionFactor)
   EXPECT_NEAR(mat.transmittance.x, 0.6f, 1e-6f);  // colour factor 1 × factor: no baseColor
   EXPECT_TRUE(mat.translucent());
+  // Both are shares of the dielectric's diffuse part: metal and specular transmission first.
+  Material half = mat;
+  half.metallic = 0.5f;
+  half.transmission = 0.5f;
+  EXPECT_NEAR(unclamped_diffuse_reflectance(half).x, 0.3f * 0.25f, 1e-6f);
+  EXPECT_NEAR(unclamped_diffuse_transmittance(half).x, 0.6f * 0.25f, 1e-6f);
+  half.diffuse_transmission_color = glm::vec3(1.0f, 0.5f, 0.25f);
+  EXPECT_NEAR(unclamped_diffuse_transmittance(half).z, 0.25f * 0.6f * 0.25f, 1e-6f);
 }
 
 TEST(DiffuseTransmissionMesh, EachTranslucentElementHasATwinFacingTheOtherWay) {

@@ -196,6 +196,27 @@ TEST(CornellMirrorGlassAsset, MirrorAndGlassHaveNoDiffuseReflectance) {
   EXPECT_NEAR(hi, 0.345f, 1e-6f);
 }
 
+// KHR_materials_diffuse_transmission as its spec splits the paper's diffuse light: ρ = base ×
+// (1 − 0.6), τ = 0.6 × the transmission colour (no base colour in it); the shade's five faces
+// turn their fronts out, away from the light they hang round.
+TEST(CornellLampshadeAsset, PaperReflectsAndTransmitsAsTheExtensionSplitsIt) {
+  const Scene scene = load_clean(asset("cornell_lampshade.gltf"));
+  const Material& paper = material_of(scene, "lampshade");
+  EXPECT_EQ(paper.name, "paper");
+  EXPECT_TRUE(relative_near(paper.reflectance, 0.4f * glm::vec3(0.9f, 0.88f, 0.82f), 1e-6f));
+  EXPECT_TRUE(relative_near(paper.transmittance, 0.6f * glm::vec3(1.0f, 0.82f, 0.55f), 1e-6f));
+  const Surface& shade = asset_surface(scene, "lampshade");
+  glm::vec3 lo(1e9f), hi(-1e9f);
+  for (const glm::vec3& p : shade.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const glm::vec3 centre = 0.5f * (lo + hi);
+  ASSERT_EQ(shade.triangles.size(), 10u);
+  for (const glm::uvec3& t : shade.triangles) {
+    const glm::vec3 a = shade.positions[t.x], b = shade.positions[t.y], c = shade.positions[t.z];
+    EXPECT_GT(glm::dot(glm::cross(b - a, c - a), (a + b + c) / 3.0f - centre), 0.0f);
+  }
+  EXPECT_NEAR(hi.y, 0.5488f, 1e-4f);  // hung from the ceiling
+}
+
 TEST(KhronosSamples, BoxAppliesItsRootNodeMatrix) {
   const Scene box = load_clean(sample("Box.gltf"));
   ASSERT_EQ(box.surfaces.size(), 1u);
