@@ -49,7 +49,7 @@ json make_report(const SolveOptions& options, const Scene& scene, const Radiosit
   const RadiosityOptions& r = options.radiosity;
   json report;
   report["scene"] = options.scene;
-  report["method"] = solver_method_name(r.solver.method);
+  report["method"] = solver_method_name(out.method);  // what solved it, not what was asked
   report["form_factors"] = form_factor_method_name(r.form_factors);
   report["hemicube_res"] =
       r.form_factors == FormFactorMethod::hemicube ? json(r.hemicube_resolution) : json(nullptr);

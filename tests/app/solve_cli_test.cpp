@@ -71,6 +71,33 @@ TEST(SolveCli, ReportHasEveryContractField) {
               r["unshot_fraction"].get<double>(), 1e-12);
 }
 
+// The paper lampshade (KHR_materials_diffuse_transmission): the room, lit only through the
+// paper, is lit; the report's power balance closes per channel; the hierarchical solver, which
+// cannot pass light through, hands the solve to Southwell and the report names the one used.
+TEST(SolveCli, LampshadeBalancesItsPowerAndNamesTheMethodThatSolvedIt) {
+  const auto dir = testing::fresh_output_dir();
+  const auto report = dir / "lampshade.json";
+  const CommandRun run =
+      run_radlab("solve " RADLAB_ASSETS_DIR "/cornell_lampshade.gltf --report " + report.string() +
+                 " --method hierarchical --form-factors raycast"
+                 " --patch-size 0.2 --tolerance 1e-6");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("note: hierarchical radiosity does not support diffuse transmission"),
+            std::string::npos)
+      << run.output;
+  const nlohmann::json r = read_json(report);
+  EXPECT_EQ(r["method"], "southwell");
+  const auto& p = r["power"];
+  for (int c = 0; c < 3; ++c) {
+    const double sum = p["absorbed"][c].get<double>() + p["escaped"][c].get<double>() +
+                       p["unshot"][c].get<double>();
+    EXPECT_NEAR(sum / p["emitted"][c].get<double>(), 1.0, 1e-9) << "channel " << c;
+  }
+  for (const auto& s : r["surfaces"]) {
+    if (s["name"] == "floor") EXPECT_GT(s["radiosity"][0].get<double>(), 0.05);
+  }
+}
+
 TEST(SolveCli, FurnaceReportsEmissionOverOneMinusReflectance) {
   // assets/furnace.gltf: ρ = 0.5, emitted radiance 1, so B = π/(1 − 0.5) everywhere.
   const auto dir = testing::fresh_output_dir();

@@ -75,17 +75,22 @@ std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const 
   return make_raycast_form_factors(mesh, rays, RaycastParams{options.shadow_rays, scene_radius});
 }
 
+SolverMethod method_for(const RadiosityMesh& mesh, SolverMethod asked) {
+  // The links join one-sided nodes; a translucent element's two sides are not one of them.
+  if (asked == SolverMethod::hierarchical && mesh.translucent()) return SolverMethod::southwell;
+  return asked;
+}
+
 std::unique_ptr<Solver> make_configured_solver(const RadiosityMesh& mesh, FormFactors& form_factors,
                                                const RayQueries& rays,
                                                const RadiosityOptions& options, float scene_radius,
                                                const Sky& sky) {
   SolverParams params = options.solver;
-  if (params.method == SolverMethod::hierarchical && mesh.translucent()) {
-    // The links join one-sided nodes; a translucent element's two sides are not one of them.
+  params.method = method_for(mesh, options.solver.method);
+  if (params.method != options.solver.method) {
     std::fprintf(stderr,
-                 "note: hierarchical radiosity does not support diffuse transmission; "
-                 "solving with southwell\n");
-    params.method = SolverMethod::southwell;
+                 "note: %s radiosity does not support diffuse transmission; solving with %s\n",
+                 solver_method_name(options.solver.method), solver_method_name(params.method));
   }
   params.rays = options.form_factors == FormFactorMethod::analytic ? nullptr : &rays;
   params.scene_radius = scene_radius;
@@ -153,6 +158,7 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
     solver = make_configured_solver(out.mesh, *form_factors, *prepared.rays, options,
                                     prepared.scene_radius, scene.sky);
   }
+  out.method = method_for(out.mesh, options.solver.method);
   out.run = run_solver(*solver, out.mesh, options.stop, started);
   out.solve_seconds = seconds_since(solve_start);
   out.state = solver->state();

@@ -23,8 +23,9 @@ struct RadiosityOutcome {
   PowerBalance power;
   std::vector<glm::dvec3> shown;  // per element: B, with the ambient term when it is on
   std::size_t covered_elements = 0;
-  double mesh_seconds = 0.0;   // meshing, ray-query structure, covered elements
-  double solve_seconds = 0.0;  // form factors and iterations
+  SolverMethod method = SolverMethod::southwell;  // what solved it (method_for)
+  double mesh_seconds = 0.0;                      // meshing, ray-query structure, covered elements
+  double solve_seconds = 0.0;                     // form factors and iterations
   // Adaptive meshing: the first solve's mesh size and how many of its elements were split.
   std::size_t coarse_elements = 0, refined_elements = 0;
 };
@@ -51,9 +52,14 @@ std::unique_ptr<GlContext> context_for_form_factors(const RadiosityOptions& opti
 std::unique_ptr<FormFactors> make_form_factors(const RadiosityMesh& mesh, const RayQueries& rays,
                                                const RadiosityOptions& options, float scene_radius);
 
-// The solver the options ask for; hierarchical links cast their visibility rays against
-// `rays` (none with analytic form factors, which see no occlusion). The scene's `sky` and sun
-// are shot first, their visibility always cast against `rays`.
+// The method that solves `mesh` when `asked` is asked for: the hierarchical solver's links
+// join one-sided nodes, so a mesh with translucent surfaces is solved with Southwell instead.
+SolverMethod method_for(const RadiosityMesh& mesh, SolverMethod asked);
+
+// The solver the options ask for (method_for, with a note on stderr where it differs);
+// hierarchical links cast their visibility rays against `rays` (none with analytic form
+// factors, which see no occlusion). The scene's `sky` and sun are shot first, their visibility
+// always cast against `rays`.
 std::unique_ptr<Solver> make_configured_solver(const RadiosityMesh& mesh, FormFactors& form_factors,
                                                const RayQueries& rays,
                                                const RadiosityOptions& options, float scene_radius,
