@@ -101,5 +101,30 @@ TEST(DiffuseTransmissionTrace, TheFieldHasAValueOnEachSide) {
   EXPECT_NEAR(mean_radiance(tracer, {0.1f, 0.2f, -1}, {0, 0, 1}, 1).x, 3.0f, 1e-5f);
 }
 
+// The two-pass view (DiffuseMode::radiosity): each side shows its own field value (the indirect
+// light, its far side's τ share included) plus the direct light of its own side through ρ and
+// of the far side through τ, by shadow rays.
+TEST(DiffuseTransmissionTrace, TwoPassViewAddsEachSidesFieldToTheDirectLight) {
+  const Scene scene = sheet_under_a_lamp();
+  DiffuseField field;
+  const Surface& sheet = scene.surfaces[0];
+  for (int side = 0; side < 2; ++side) {
+    for (const glm::vec3& p : sheet.positions) field.positions.push_back(p);
+    field.vertex_radiance.resize(field.positions.size(), glm::vec3(side == 0 ? 0.25f : 0.5f));
+  }
+  field.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
+  field.triangle_surface.assign(4, 0);
+  field.triangle_back = {0, 0, 1, 1};
+  const TraceScene trace(scene, field);
+  TraceParams params;
+  params.diffuse = DiffuseMode::radiosity;
+  const WhittedTracer tracer(trace, params);
+  const double f = lamp_factor();
+  const glm::vec3 below = mean_radiance(tracer, {0, 0, -1}, {0, 0, 1}, 16);
+  const glm::vec3 above = mean_radiance(tracer, {0.001f, 0, 0.2f}, {0, 0, -1}, 16);
+  EXPECT_NEAR(below.x / (kTau * kRadiance * f + 0.5), 1.0, 1e-3);
+  EXPECT_NEAR(above.x / (kRho * kRadiance * f + 0.25), 1.0, 1e-3);
+}
+
 }  // namespace
 }  // namespace radlab
