@@ -5,6 +5,7 @@
 // path tracer on a translucent panel.
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -192,6 +193,8 @@ TEST(DiffuseTransmissionAgreement, RadiosityAndPathTracerSeeTheSameFloor) {
     traced += tracer.radiance({x, y, 0.3f}, {0, 0, -1}, sampler, &counts).x;
   }
   traced /= side * side;
+  std::printf("translucent panel: floor radiance %.5f by radiosity, %.5f path traced\n",
+              radiosity_radiance, traced);
   EXPECT_GT(traced, 0.0);
   EXPECT_NEAR(radiosity_radiance / traced, 1.0, 0.04)
       << "radiosity " << radiosity_radiance << ", path traced " << traced;
