@@ -179,19 +179,10 @@ void mesh_spans(const CsgPrimitive& p, int id, const glm::vec3& o, const glm::ve
   // Every crossing along the whole line (Möller–Trumbore, any t); inside by parity.
   std::vector<CsgEvent> crossings;
   for (const glm::uvec3& tri : p.triangles) {
-    const glm::vec3 v0 = p.positions[tri.x];
-    const glm::vec3 e1 = p.positions[tri.y] - v0, e2 = p.positions[tri.z] - v0;
-    const glm::vec3 h = glm::cross(d, e2);
-    const float det = glm::dot(e1, h);
-    if (det == 0.0f) continue;
-    const float inv = 1.0f / det;
-    const glm::vec3 s = o - v0;
-    const float u = inv * glm::dot(s, h);
-    if (u < 0.0f || u > 1.0f) continue;
-    const glm::vec3 q = glm::cross(s, e1);
-    const float v = inv * glm::dot(d, q);
-    if (v < 0.0f || u + v > 1.0f) continue;
-    crossings.push_back(event(inv * glm::dot(e2, q), id, glm::normalize(glm::cross(e1, e2))));
+    const glm::vec3 a = p.positions[tri.x], b = p.positions[tri.y], c = p.positions[tri.z];
+    float t;
+    if (line_meets_triangle(o, d, a, b, c, &t))
+      crossings.push_back(event(t, id, glm::normalize(glm::cross(b - a, c - a))));
   }
   std::sort(crossings.begin(), crossings.end(),
             [](const CsgEvent& a, const CsgEvent& b) { return a.t < b.t; });

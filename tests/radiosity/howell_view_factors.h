@@ -40,4 +40,11 @@ inline double coaxial_disks(double r1, double r2, double h) {
 // B-13: from a differential area to a parallel disk of radius r on its axis at distance h.
 inline double point_to_disk(double r, double h) { return r * r / (h * h + r * r); }
 
+// B-3: from a point to a parallel a × b rectangle at distance c, the point under a corner.
+inline double point_under_corner(double a, double b, double c) {
+  const double x = a / c, y = b / c;
+  const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
+  return (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy)) / (2 * std::numbers::pi);
+}
+
 }  // namespace radlab::testing

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "radiosity/howell_view_factors.h"
 #include "radiosity/translucent_test_scenes.h"
 #include "raytrace/path_tracer.h"
 #include "raytrace/trace_scene.h"
@@ -19,13 +20,6 @@ namespace {
 using testing::add_material;
 using testing::add_quad;
 using testing::add_translucent;
-
-// Howell's B-3: a point under a corner of a parallel a × b rectangle at distance c.
-double lamp_corner_factor(double a, double b, double c) {
-  const double x = a / c, y = b / c;
-  const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
-  return (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy)) / (2 * std::numbers::pi);
-}
 
 constexpr float kRho = 0.2f, kTau = 0.7f, kRadiance = 2.0f, kSize = 0.5f, kHeight = 0.5f;
 
@@ -44,7 +38,7 @@ Scene sheet_under_a_lamp() {
   return scene;
 }
 
-double lamp_factor() { return 4.0 * lamp_corner_factor(kSize / 2, kSize / 2, kHeight); }
+double lamp_factor() { return 4.0 * testing::point_under_corner(kSize / 2, kSize / 2, kHeight); }
 
 glm::vec3 mean_radiance(const Integrator& tracer, glm::vec3 origin, glm::vec3 direction,
                         int samples) {
@@ -55,6 +49,20 @@ glm::vec3 mean_radiance(const Integrator& tracer, glm::vec3 origin, glm::vec3 di
     sum += tracer.radiance(origin, direction, sampler, &counts);
   }
   return sum / static_cast<float>(samples);
+}
+
+// A field over a square sheet's two sides (as the radiosity mesh's two layers): `front` on the
+// side its normal faces, `back` on the other, each side's triangles wound its own way.
+DiffuseField two_sided_field(const Surface& sheet, float front, float back) {
+  DiffuseField field;
+  for (int side = 0; side < 2; ++side) {
+    for (const glm::vec3& p : sheet.positions) field.positions.push_back(p);
+    field.vertex_radiance.resize(field.positions.size(), glm::vec3(side == 0 ? front : back));
+  }
+  field.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
+  field.triangle_surface.assign(4, 0);
+  field.triangle_back = {0, 0, 1, 1};
+  return field;
 }
 
 TEST(DiffuseTransmissionTrace, WhittedLightsTheFarSideThroughTau) {
@@ -85,15 +93,7 @@ TEST(DiffuseTransmissionTrace, TheFieldHasAValueOnEachSide) {
   Scene scene;
   const int paper = add_translucent(&scene, kRho, kTau);
   add_quad(&scene, "sheet", paper, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
-  DiffuseField field;
-  field.positions = scene.surfaces[0].positions;
-  field.vertex_radiance.assign(4, glm::vec3(1.0f));
-  for (const glm::vec3& p : scene.surfaces[0].positions) field.positions.push_back(p);
-  field.vertex_radiance.resize(8, glm::vec3(3.0f));
-  field.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
-  field.triangle_surface.assign(4, 0);
-  field.triangle_back = {0, 0, 1, 1};
-  const TraceScene trace(scene, field);
+  const TraceScene trace(scene, two_sided_field(scene.surfaces[0], 1.0f, 3.0f));
   TraceParams params;
   params.diffuse = DiffuseMode::gouraud;
   const WhittedTracer tracer(trace, params);
@@ -106,16 +106,7 @@ TEST(DiffuseTransmissionTrace, TheFieldHasAValueOnEachSide) {
 // of the far side through τ, by shadow rays.
 TEST(DiffuseTransmissionTrace, TwoPassViewAddsEachSidesFieldToTheDirectLight) {
   const Scene scene = sheet_under_a_lamp();
-  DiffuseField field;
-  const Surface& sheet = scene.surfaces[0];
-  for (int side = 0; side < 2; ++side) {
-    for (const glm::vec3& p : sheet.positions) field.positions.push_back(p);
-    field.vertex_radiance.resize(field.positions.size(), glm::vec3(side == 0 ? 0.25f : 0.5f));
-  }
-  field.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
-  field.triangle_surface.assign(4, 0);
-  field.triangle_back = {0, 0, 1, 1};
-  const TraceScene trace(scene, field);
+  const TraceScene trace(scene, two_sided_field(scene.surfaces[0], 0.25f, 0.5f));
   TraceParams params;
   params.diffuse = DiffuseMode::radiosity;
   const WhittedTracer tracer(trace, params);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "radiosity/howell_view_factors.h"
 #include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
 #include "raytrace/trace_test_scenes.h"
@@ -19,14 +20,8 @@ using testing::add_quad;
 using testing::add_solid_box;
 using testing::looking;
 
-// Howell's B-3 with the point under a corner of a parallel a × b rectangle at distance c;
-// four of them make the centre of a unit cube's face to the opposite face.
-double corner_form_factor(double a, double b, double c) {
-  const double x = a / c, y = b / c;
-  const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
-  return (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy)) / (2 * std::numbers::pi);
-}
-const double kOpposite = 4 * corner_form_factor(0.5, 0.5, 1.0);  // ≈ 0.2395
+// Four of Howell's B-3 make the centre of a unit cube's face to the opposite face.
+const double kOpposite = 4 * testing::point_under_corner(0.5, 0.5, 1.0);  // ≈ 0.2395
 
 // The unit cube seen from inside: floor z = 0, ceiling z = 1 (radiance `ceiling_radiance`, if
 // any), four walls; every face is its own surface and faces in. ρ = 0.5 but the ceiling's 0.

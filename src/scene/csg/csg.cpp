@@ -103,21 +103,12 @@ bool mesh_contains(const CsgPrimitive& p, const glm::vec3& point) {
   }
   const glm::vec3 d = glm::normalize(glm::vec3(0.8017f, 0.3322f, 0.4967f));
   int crossings = 0;
-  for (const glm::uvec3& t : p.triangles) {
-    // Möller–Trumbore, t > 0 only.
-    const glm::vec3 a = p.positions[t.x];
-    const glm::vec3 e1 = p.positions[t.y] - a, e2 = p.positions[t.z] - a;
-    const glm::vec3 h = glm::cross(d, e2);
-    const float det = glm::dot(e1, h);
-    if (det == 0.0f) continue;
-    const float inv = 1.0f / det;
-    const glm::vec3 s = point - a;
-    const float u = inv * glm::dot(s, h);
-    if (u < 0.0f || u > 1.0f) continue;
-    const glm::vec3 q = glm::cross(s, e1);
-    const float v = inv * glm::dot(d, q);
-    if (v < 0.0f || u + v > 1.0f) continue;
-    if (inv * glm::dot(e2, q) > 0.0f) ++crossings;
+  for (const glm::uvec3& tri : p.triangles) {
+    float t;
+    if (line_meets_triangle(point, d, p.positions[tri.x], p.positions[tri.y], p.positions[tri.z],
+                            &t) &&
+        t > 0.0f)
+      ++crossings;
   }
   return crossings % 2 == 1;
 }
@@ -301,6 +292,24 @@ Bounds csg_bounds(const CsgSolid& solid, int node) {
 
 void assign_csg_signs(CsgSolid* solid) {
   if (!solid->nodes.empty()) assign_signs(solid, 0, 1.0f, 0);
+}
+
+bool line_meets_triangle(const glm::vec3& o, const glm::vec3& d, const glm::vec3& a,
+                         const glm::vec3& b, const glm::vec3& c, float* t) {
+  // Möller–Trumbore, without its t > 0 test.
+  const glm::vec3 e1 = b - a, e2 = c - a;
+  const glm::vec3 h = glm::cross(d, e2);
+  const float det = glm::dot(e1, h);
+  if (det == 0.0f) return false;
+  const float inv = 1.0f / det;
+  const glm::vec3 s = o - a;
+  const float u = inv * glm::dot(s, h);
+  if (u < 0.0f || u > 1.0f) return false;
+  const glm::vec3 q = glm::cross(s, e1);
+  const float v = inv * glm::dot(d, q);
+  if (v < 0.0f || u + v > 1.0f) return false;
+  *t = inv * glm::dot(e2, q);
+  return true;
 }
 
 }  // namespace radlab

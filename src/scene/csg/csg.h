@@ -80,6 +80,11 @@ constexpr int kMaxCsgPrimitives = 4096;
 constexpr int kMinCsgResolution = 4;
 constexpr int kMaxCsgResolution = 512;
 
+// Where the line o + t·d meets the triangle abc, at any t (Möller–Trumbore); false where it
+// misses or runs parallel. Mesh leaves' inside test and their spans along rays share it.
+bool line_meets_triangle(const glm::vec3& o, const glm::vec3& d, const glm::vec3& a,
+                         const glm::vec3& b, const glm::vec3& c, float* t);
+
 // Whether a point (in the solid's frame) is inside the primitive, or the solid.
 bool primitive_contains(const CsgPrimitive& p, const glm::vec3& point);
 bool csg_contains(const CsgSolid& solid, const glm::vec3& point);
