@@ -120,8 +120,11 @@ class FrameClock {
   }
   // How often new colours may reach the picture while the solve runs (seconds).
   double picture_interval() const {
-    const double cost_ms =
-        plain_frame_ms_ > 0.0 ? std::max(0.0, picture_frame_ms_ - plain_frame_ms_) : 0.0;
+    // Until a frame without a picture has been timed, the whole picture frame counts (else a
+    // slow machine that draws every frame would never time one).
+    const double cost_ms = plain_frame_ms_ > 0.0
+                               ? std::max(0.0, picture_frame_ms_ - plain_frame_ms_)
+                               : picture_frame_ms_;
     return std::max(kPictureRefreshSeconds, cost_ms / 1000.0 / kPictureShareOfTime);
   }
   int pictures() const { return pictures_; }
