@@ -78,7 +78,8 @@ radlab_test(app_test app
   app/solve_cli_test.cpp
   app/viewer_controls_test.cpp
   app/viewer_logic_test.cpp
-  app/plot_axis_test.cpp)
+  app/plot_axis_test.cpp
+  app/frame_clock_test.cpp)
 target_link_libraries(app_test PRIVATE radlab_app_lib nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE RADLAB_BINARY="$<TARGET_FILE:radlab>")
 add_dependencies(app_test radlab)
