@@ -99,6 +99,14 @@ std::vector<Material> read_materials(const GltfReader& reader) {
       m.ior = static_cast<float>(ior);
     }
 
+    const double dispersion =
+        extension_number(g.extensions, "KHR_materials_dispersion", "dispersion", 0.0);
+    if (!std::isfinite(dispersion) || dispersion < 0.0) {
+      reader.fail("material '" + m.name + "': dispersion " + std::to_string(dispersion) +
+                  " must be finite and at least 0");
+    }
+    m.dispersion = static_cast<float>(dispersion);
+
     const double strength =
         extension_number(g.extensions, "KHR_materials_emissive_strength", "emissiveStrength", 1.0);
     m.emission = rgb_of(g.emissiveFactor, glm::vec3(0.0f)) * static_cast<float>(strength);

@@ -134,6 +134,11 @@ tinygltf::Material write_material(const Material& m, std::set<std::string>* exte
         object_value({{"ior", tinygltf::Value(static_cast<double>(m.ior))}});
     extensions->insert("KHR_materials_ior");
   }
+  if (m.dispersion > 0.0f) {
+    g.extensions["KHR_materials_dispersion"] =
+        object_value({{"dispersion", tinygltf::Value(static_cast<double>(m.dispersion))}});
+    extensions->insert("KHR_materials_dispersion");
+  }
   return g;
 }
 

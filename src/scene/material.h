@@ -18,6 +18,9 @@ struct Material {
   float roughness = 1.0f;
   float transmission = 0.0f;  // KHR_materials_transmission
   float ior = 1.5f;           // KHR_materials_ior
+  // KHR_materials_dispersion: 20 / V_d, V_d the Abbe number at the d line; 0: none (the ior
+  // is the same at every wavelength). The tracers fit Cauchy's n(λ) through ior (spectrum.h).
+  float dispersion = 0.0f;
   // Emitted radiance in W·sr⁻¹·m⁻²: emissiveFactor × KHR_materials_emissive_strength. Reports
   // speak of exitance, which is π times this on a Lambertian emitter.
   glm::vec3 emission{0.0f};

@@ -404,6 +404,8 @@ def build():
          lit_square(pbrMetallicRoughness={"baseColorFactor": [1e39, 0.5, 0.5, 1]}).gltf())
     case("ior_below_one.gltf",
          lit_square(extensions={"KHR_materials_ior": {"ior": 0.5}}).gltf())
+    case("dispersion_negative.gltf",
+         lit_square(extensions={"KHR_materials_dispersion": {"dispersion": -1}}).gltf())
 
     # Geometry: degenerate, zero scale, not triangles.
     d = lit_square()

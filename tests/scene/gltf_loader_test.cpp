@@ -382,6 +382,24 @@ TEST_F(GltfLoaderTest, MaterialSplitsBaseColourIntoDiffuseReflectance) {
   EXPECT_TRUE(vec3_near(mat.base_color, glm::vec3(0.8f, 0.4f, 0.2f), 0.0f));
 }
 
+TEST_F(GltfLoaderTest, DispersionIsReadAndDefaultsToNone) {
+  GltfBuilder b;
+  json water = material_json("water", {1.0f, 1.0f, 1.0f}, 0.0);
+  water["extensions"] = {{"KHR_materials_transmission", {{"transmissionFactor", 1.0}}},
+                         {"KHR_materials_ior", {{"ior", 1.333}}},
+                         {"KHR_materials_dispersion", {{"dispersion", 20.0 / 55.7}}}};
+  b.doc["extensionsUsed"] = {"KHR_materials_transmission", "KHR_materials_ior",
+                             "KHR_materials_dispersion"};
+  b.add_triangles(kSquare, kSquareIndices, json::object(), b.add_material(water));
+  b.add_triangles(kSquare, kSquareIndices, json::object(),
+                  b.add_material(material_json("plain", {0.5f, 0.5f, 0.5f}, 0.0)));
+  const Scene scene = load(b);
+  EXPECT_TRUE(warnings_.empty()) << gltf_test::joined(warnings_);
+  ASSERT_EQ(scene.materials.size(), 2u);
+  EXPECT_FLOAT_EQ(scene.materials[0].dispersion, static_cast<float>(20.0 / 55.7));
+  EXPECT_EQ(scene.materials[1].dispersion, 0.0f);
+}
+
 TEST_F(GltfLoaderTest, ReflectanceAndEmissionOutOfRangeAreClampedWithWarnings) {
   GltfBuilder b;
   json dark = material_json("dark", {0.5f, 0.5f, 0.5f}, 0.0);

@@ -339,6 +339,9 @@ void expect_file_holds(const std::string& path, const Scene& scene, float tolera
     EXPECT_EQ(b.metallic, a.metallic) << a.name;
     EXPECT_EQ(b.roughness, a.roughness) << a.name;
     EXPECT_EQ(b.reflectance, a.reflectance) << a.name;
+    EXPECT_EQ(b.transmission, a.transmission) << a.name;
+    EXPECT_FLOAT_EQ(b.ior, a.ior) << a.name;
+    EXPECT_FLOAT_EQ(b.dispersion, a.dispersion) << a.name;
     EXPECT_TRUE(vec3_near(b.emission, a.emission, 1e-6f * glm::length(a.emission))) << a.name;
   }
   ASSERT_EQ(loaded.cameras.size(), 1u);
@@ -364,6 +367,14 @@ TEST(ProceduralScenes, GltfRoundTripKeepsTrianglesMaterialsAndCamera) {
   expect_round_trip(make_teapot_box(10), dir + "/teapot_box.glb");
   expect_round_trip(make_furnished_room(2), dir + "/furnished_room.glb");
   expect_round_trip(make_object_grid(30000), dir + "/object_grid.glb");
+  // A water sphere: KHR_materials_transmission, _ior and _dispersion.
+  Scene water = make_sphere_box(16);
+  Material& sphere = water.materials.at(surface(water, "sphere").material);
+  sphere.transmission = 1.0f;
+  sphere.reflectance = glm::vec3(0.0f);
+  sphere.ior = 1.333f;
+  sphere.dispersion = 20.0f / 55.7f;
+  expect_round_trip(water, dir + "/water_sphere_box.gltf");
   // 32-bit indices past 65535 vertices.
   Scene big = make_sphere_box(300);
   ASSERT_GT(surface(big, "sphere").positions.size(), 65535u);
