@@ -6,7 +6,7 @@ Writes, next to this script:
   furnace.gltf              closed unit cube, inward normals; analytic L = Le/(1-rho) = 2
   cornell_mirror_glass.gltf Cornell box with a mirror tall block and a glass sphere
   cornell_mirror_sphere.gltf the same, the glass sphere traced as an exact sphere
-  water_drop.gltf           Descartes' water drop: a refracting sphere lit from behind the eye
+  water_drop.gltf           Descartes' rainbow: a curtain of dispersive water drops, the sun behind the eye
 
 Run: python3 assets/make_assets.py
 """
@@ -62,10 +62,12 @@ GLASS = {"name": "glass", "pbrMetallicRoughness": {
 WATER = {"name": "water", "pbrMetallicRoughness": {
     "baseColorFactor": [1.0, 1.0, 1.0, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.0},
     "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1.0},
-                   "KHR_materials_ior": {"ior": 1.333}}}
-SUN = diffuse("sun", (0.0, 0.0, 0.0), emissiveFactor=[1.0, 0.95, 0.85],
+                   "KHR_materials_ior": {"ior": 1.333},
+                   # 20 / V_d, water's Abbe number V_d = 55.7
+                   "KHR_materials_dispersion": {"dispersion": 20.0 / 55.7}}}
+# White, so that the bows show the spectrum as the colour matching functions see it.
+SUN = diffuse("sun", (0.0, 0.0, 0.0), emissiveFactor=[1.0, 1.0, 1.0],
               extensions={"KHR_materials_emissive_strength": {"emissiveStrength": 50.0}})
-DARK = diffuse("dark", (0.05, 0.05, 0.06))
 SPHERE = {"radlab": {"sphere": True}}  # node extras: the ray tracer traces an exact sphere
 FURNACE = diffuse("furnace", (0.5, 0.5, 0.5), emissiveFactor=[1.0, 1.0, 1.0])
 # Parallel plates: a black emitter and a receiver of rho = 0.5 (B = rho * E * F, Howell C-11).
@@ -185,6 +187,22 @@ class Gltf:
             node["extras"] = extras
         self._node(node)
 
+    def instances(self, name, mesh, mat, translations, extras=None):
+        """One mesh, a node for each translation (name_0, name_1, ...)."""
+        pos, nrm, idx = mesh
+        ibuf = struct.pack("<%dH" % len(idx), *idx)
+        prim = {"attributes": {"POSITION": self._vec3(pos, True), "NORMAL": self._vec3(nrm, False)},
+                "indices": self._accessor({"bufferView": self._view(ibuf, 34963), "componentType": 5123,
+                                           "count": len(idx), "type": "SCALAR"}),
+                "material": self.material(mat), "mode": 4}
+        self.doc["meshes"].append({"name": name, "primitives": [prim]})
+        for k, t in enumerate(translations):
+            node = {"name": "%s_%d" % (name, k), "mesh": len(self.doc["meshes"]) - 1,
+                    "translation": [f32_repr(c) for c in t]}
+            if extras is not None:
+                node["extras"] = extras
+            self._node(node)
+
     def camera(self, pos, yfov, rotation=(0.0, 1.0, 0.0, 0.0)):
         # rotation [0,1,0,0] = 180 deg about +y: local -Z (view direction) becomes world +z.
         self.doc["cameras"] = [{"type": "perspective", "perspective": {
@@ -277,26 +295,58 @@ def main():
     water_drop(here)
 
 def water_drop(here):
-    # Descartes (1637): sunlight from behind the eye enters a drop, reflects once inside and
-    # leaves about 42 degrees from the antisolar point. So the square "sun" sits behind the
-    # camera, 42 degrees off the line of sight to the drop (ior 1.333): the drop shows the
-    # rainbow ray's glint near its rim, in front of a dark backdrop.
-    eye, dist = (0.0, 0.0, 2.2), 4.0
-    t = math.radians(42.0)
-    sun_c = (0.0, eye[1] + math.sin(t) * dist, eye[2] + math.cos(t) * dist)
-    facing = unit(sub((0.0, 0.0, 0.0), sun_c))
-    u = (0.6, 0.0, 0.0)
-    v = tuple(0.6 * x for x in cross(facing, unit(u)))
-    quad = [tuple(c + a * x + b * y for c, x, y in zip(sun_c, u, v))
-            for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
-    if dot(newell(quad), facing) < 0:
-        quad.reverse()
+    # Descartes (1637): sunlight entering a drop of water leaves it, after one reflection inside,
+    # at most 42 degrees from the antisolar point (the point opposite the sun), and after two at
+    # least 51 degrees from it; the index varies with wavelength (KHR_materials_dispersion, V_d
+    # 55.7), so each colour's bow lies at its own angle: red outside on the primary, inside on
+    # the secondary, and between the bows no singly or doubly reflected light at all (Alexander's
+    # dark band). A tracer only finds the sun along paths that end on it, so the scene is a
+    # curtain of drops (hexagonal, jittered, exact spheres) 1 unit in front of the eye, the
+    # camera's view centred 47 degrees from the antisolar point (the image spans about 37-57
+    # degrees from it vertically, the bows arcs about it), and the sun a disk of 1.5 degrees'
+    # angular radius (the real one's is 0.27: a larger sun lets far fewer samples find it, at the
+    # price of bows blurred by as much) 150 units behind the eye, far enough that it is nearly
+    # at the same angle from every drop (0.3 degrees' parallax, which the tests take out).
+    # Each drop shows the sun's glint where its own angle puts one; their sum is the bows.
+    view_off = math.radians(47.0)
+    sun_dir = (0.0, math.sin(view_off), math.cos(view_off))  # from the eye towards the sun
+    sun_dist, sun_radius = 150.0, 150.0 * math.tan(math.radians(1.5))
+    centre = tuple(sun_dist * x for x in sun_dir)
+    facing = tuple(-x for x in sun_dir)  # the disk faces the drops
+    u = (1.0, 0.0, 0.0)
+    v = cross(facing, u)
+    rim = [tuple(c + sun_radius * (math.cos(a) * x + math.sin(a) * y) for c, x, y in zip(centre, u, v))
+           for a in (2 * math.pi * k / 48 for k in range(48))]
+    if dot(newell(rim), facing) < 0:
+        rim.reverse()
+    pos = [centre] + rim
+    idx = []
+    for k in range(48):
+        idx += [0, 1 + k, 1 + (k + 1) % 48]
+    a, b, c = pos[idx[0]], pos[idx[1]], pos[idx[2]]
+    assert dot(cross(sub(b, a), sub(c, a)), facing) > 0  # counter-clockwise seen from the drops
     g = Gltf()
-    g.surface("drop", sphere_mesh((0.0, 0.0, 0.0), 0.5, 64, 32), WATER, SPHERE)
-    g.surface("backdrop", flat_mesh([[(-4.0, -4.0, -2.0), (4.0, -4.0, -2.0), (4.0, 4.0, -2.0), (-4.0, 4.0, -2.0)]]),
-              DARK)
-    g.surface("sun", flat_mesh([quad]), SUN)
-    g.camera(eye, 0.6, rotation=(0.0, 0.0, 0.0, 1.0))
+    g.surface("sun", (pos, [facing] * len(pos), idx), SUN)
+    radius, spacing = 0.0075, 0.0185
+    seed = [12345]
+    def jitter():  # a small LCG: the same drops on every run
+        seed[0] = (seed[0] * 1103515245 + 12345) % 2147483648
+        return seed[0] / 2147483648.0 - 0.5
+    # A hexagonal lattice, each drop moved at random within its cell (the gap between drops
+    # kept): no rows of drops for the sun's reflections to line up along.
+    free = spacing - 2.05 * radius
+    drops = []
+    row = 0
+    y = -0.21
+    while y <= 0.21:
+        x = -0.45 + (spacing / 2 if row % 2 else 0.0)
+        while x <= 0.45:
+            drops.append((x + free * jitter(), y + free * jitter(), -1.0 + 4 * radius * jitter()))
+            x += spacing
+        y += spacing * math.sqrt(3) / 2
+        row += 1
+    g.instances("drop", sphere_mesh((0.0, 0.0, 0.0), radius, 8, 4), WATER, drops, SPHERE)
+    g.camera((0.0, 0.0, 0.0), math.radians(20.0), rotation=(0.0, 0.0, 0.0, 1.0))
     g.write(os.path.join(here, "water_drop.gltf"))
 
 def analytic(radiance):

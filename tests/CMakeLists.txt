@@ -118,6 +118,7 @@ target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)
 radlab_test(raytrace_test raytrace
   raytrace/achromatic_trace_test.cpp
   raytrace/area_lights_test.cpp
+  raytrace/dispersion_test.cpp
   raytrace/optics_test.cpp
   raytrace/path_tracer_test.cpp
   raytrace/sky_trace_test.cpp

@@ -7,10 +7,12 @@ add_library(radlab_raytrace
   embree_ray_queries.cpp
   path_tracer.cpp
   progressive_trace.cpp
+  spectrum.cpp
   tile_renderer.cpp
   trace_params.cpp
   trace_scene.cpp
   vertex_gather.cpp
+  whitted_dispersion.cpp
   whitted_tracer.cpp
 )
 target_link_libraries(radlab_raytrace PUBLIC radlab_scene PRIVATE embree TBB::tbb)

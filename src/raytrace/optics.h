@@ -62,6 +62,7 @@ struct SurfaceResponse {
   glm::vec3 metal{0.0f};    // mirror f0: base × metallic (Schlick on top)
   glm::vec3 glass{0.0f};    // tint of the dielectric lobe: base × transmission × (1 − metallic)
   float ior = 1.5f;
+  float dispersion = 0.0f;  // Material::dispersion: the glass lobe's ior varies by wavelength
   // Phong highlights on glossy, not mirror-smooth surfaces: exponent 2/r² − 2 (the Blinn–
   // Beckmann correspondence), weight the glTF specular share.
   float phong_exponent = 0.0f;
@@ -78,6 +79,7 @@ inline SurfaceResponse surface_response(const Material& m) {
   r.metal = m.base_color * m.metallic;
   r.glass = m.base_color * (m.transmission * (1.0f - m.metallic));
   r.ior = std::max(m.ior, 1.0f);
+  r.dispersion = m.dispersion;
   if (m.roughness > kMirrorRoughness && m.roughness < kDullRoughness) {
     r.phong_exponent = 2.0f / (m.roughness * m.roughness) - 2.0f;
     // A glossy metal's highlight is its colour; a dielectric's is glTF's 4 % F0.

@@ -9,6 +9,7 @@
 
 #include "raytrace/direct_light.h"
 #include "raytrace/optics.h"
+#include "raytrace/spectrum.h"
 
 namespace radlab {
 
@@ -23,6 +24,8 @@ glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& 
   // have found the same light: multiple importance sampling), 0 after a camera ray or a
   // specular bounce (it could not: all of it counts).
   float bounce_pdf = 0.0f;
+  // The wavelength the path carries since it met a dispersive material (nm); 0: white light.
+  float wavelength = 0.0f;
   ++counts->camera;
   for (int depth = 0; depth < params_.max_depth; ++depth) {
     TraceHit hit;
@@ -79,8 +82,16 @@ glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& 
       bounce_pdf = 0.0f;
     } else {
       // Step 3c: glass: reflect with probability F, else refract (weights cancel to the tint).
+      // A dispersive one makes a white path pick one wavelength, uniformly, its sRGB weight
+      // (mean white) into the throughput; the index is that wavelength's from then on.
       const float p = w_glass / w_total;
-      const float eta = front ? 1.0f / r.ior : r.ior;
+      const bool dispersive = r.dispersion > 0.0f;
+      if (dispersive && wavelength == 0.0f) {
+        wavelength = sample_wavelength(sampler.uniform());
+        throughput *= wavelength_rgb(wavelength);
+      }
+      const float ior = dispersive ? ior_at(r, wavelength) : r.ior;
+      const float eta = front ? 1.0f / ior : ior;
       const float cos_i = glm::dot(point.normal, point.to_viewer);
       glm::vec3 t;
       const bool refracts = refract_direction(direction, point.normal, eta, &t);
@@ -93,6 +104,8 @@ glm::vec3 PathTracer::radiance(const glm::vec3& camera_origin, const glm::vec3& 
         direction = t;
         origin = hit.position - scene_.epsilon() * point.offset_normal;
       }
+      if (dispersive)  // a drop's exact geometry (spectrum.h)
+        origin = offset_along_ray(hit.position, direction, point.offset_normal, scene_.epsilon());
       bounce_pdf = 0.0f;
     }
     ++counts->secondary;

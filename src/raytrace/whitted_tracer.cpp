@@ -28,13 +28,14 @@ glm::vec3 WhittedTracer::radiance(const glm::vec3& origin, const glm::vec3& dire
 }
 
 glm::vec3 WhittedTracer::trace(const glm::vec3& origin, const glm::vec3& direction, float weight,
-                               int depth, Sampler& sampler, RayCounts* counts) const {
+                               int depth, Sampler& sampler, RayCounts* counts,
+                               float wavelength) const {
   TraceHit hit;
   if (!scene_.intersect(origin, direction, std::numeric_limits<float>::infinity(), &hit,
                         depth == 0)) {
     return scene_.sky_radiance(direction);  // nothing out there but the sky, if any
   }
-  return shade(hit, direction, weight, depth, sampler, counts);
+  return shade(hit, direction, weight, depth, sampler, counts, wavelength);
 }
 
 glm::vec3 WhittedTracer::radiance_from_hit(const glm::vec3& origin, const glm::vec3& direction,
@@ -122,17 +123,19 @@ glm::vec3 WhittedTracer::gathered_radiance(const ShadingPoint& point, Sampler& s
 }
 
 glm::vec3 WhittedTracer::shade(const TraceHit& hit, const glm::vec3& direction, float weight,
-                               int depth, Sampler& sampler, RayCounts* counts) const {
+                               int depth, Sampler& sampler, RayCounts* counts,
+                               float wavelength) const {
   bool front = false;
   ShadingPoint point;
   face_the_ray(hit, direction, &point, &front);
-  return shade_point(hit, point, front, direction, weight, depth, sampler, counts, nullptr);
+  return shade_point(hit, point, front, direction, weight, depth, sampler, counts, nullptr,
+                     wavelength);
 }
 
 glm::vec3 WhittedTracer::shade_point(const TraceHit& hit, const ShadingPoint& point, bool front,
                                      const glm::vec3& direction, float weight, int depth,
                                      Sampler& sampler, RayCounts* counts,
-                                     const DirectLight* precomputed) const {
+                                     const DirectLight* precomputed, float wavelength) const {
   // A textured surface's ρ is its texture's at the hit.
   SurfaceResponse textured_response;
   const SurfaceResponse* base = &responses_[hit.surface];
@@ -173,13 +176,17 @@ glm::vec3 WhittedTracer::shade_point(const TraceHit& hit, const ShadingPoint& po
       ++counts->secondary;
       const glm::vec3 r = reflect_direction(direction, point.normal);
       l += f * trace(hit.position + scene_.epsilon() * point.offset_normal, r,
-                     weight * max_component(f), depth + 1, sampler, counts);
+                     weight * max_component(f), depth + 1, sampler, counts, wavelength);
     }
   }
 
   // Step 4: a dielectric: Fresnel splits the weight between the reflected and the refracted
-  // ray; closed meshes are solid, so leaving through a back face goes from glass to air.
-  if (max_component(response.glass) > 0.0f) {
+  // ray; closed meshes are solid, so leaving through a back face goes from glass to air. A
+  // dispersive one bends each wavelength its own way (whitted_dispersion.cpp).
+  if (max_component(response.glass) > 0.0f && response.dispersion > 0.0f) {
+    l += dispersive_dielectric(hit, point, front, direction, response, weight, depth, sampler,
+                               counts, wavelength);
+  } else if (max_component(response.glass) > 0.0f) {
     const float eta = front ? 1.0f / response.ior : response.ior;
     glm::vec3 t;
     const bool refracts = refract_direction(direction, point.normal, eta, &t);
@@ -190,14 +197,14 @@ glm::vec3 WhittedTracer::shade_point(const TraceHit& hit, const ShadingPoint& po
       const glm::vec3 r = reflect_direction(direction, point.normal);
       l += response.glass * reflectance *
            trace(hit.position + scene_.epsilon() * point.offset_normal, r, w_reflect, depth + 1,
-                 sampler, counts);
+                 sampler, counts, wavelength);
     }
     const float w_refract = weight * (1.0f - reflectance) * max_component(response.glass);
     if (refracts && w_refract >= params_.min_weight) {
       ++counts->secondary;
       l += response.glass * (1.0f - reflectance) *
            trace(hit.position - scene_.epsilon() * point.offset_normal, t, w_refract, depth + 1,
-                 sampler, counts);
+                 sampler, counts, wavelength);
     }
   }
   return l;

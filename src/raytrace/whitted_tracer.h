@@ -29,19 +29,28 @@ class WhittedTracer final : public Integrator {
                           RayCounts* counts, glm::vec3* out) const override;
 
  private:
+  // `wavelength` (nm) is the one a ray carries after a dispersive split (spectrum.h); 0: white.
   glm::vec3 trace(const glm::vec3& origin, const glm::vec3& direction, float weight, int depth,
-                  Sampler& sampler, RayCounts* counts) const;
+                  Sampler& sampler, RayCounts* counts, float wavelength = 0.0f) const;
   // DiffuseMode::gather: the mean radiance the field sends towards `point` (see TraceParams).
   glm::vec3 gathered_radiance(const ShadingPoint& point, Sampler& sampler, RayCounts* counts) const;
   // Whether shade() takes direct light at a surface of this response.
   bool wants_direct_light(const SurfaceResponse& response) const;
   glm::vec3 shade(const TraceHit& hit, const glm::vec3& direction, float weight, int depth,
-                  Sampler& sampler, RayCounts* counts) const;
+                  Sampler& sampler, RayCounts* counts, float wavelength = 0.0f) const;
   // shade() at the hit turned towards the ray (`point`, `front`: face_the_ray()); `direct`,
   // when given, is its direct light, already computed (by the packet).
   glm::vec3 shade_point(const TraceHit& hit, const ShadingPoint& point, bool front,
                         const glm::vec3& direction, float weight, int depth, Sampler& sampler,
-                        RayCounts* counts, const DirectLight* direct) const;
+                        RayCounts* counts, const DirectLight* direct,
+                        float wavelength = 0.0f) const;
+  // shade_point()'s Step 4 at a dispersive dielectric (whitted_dispersion.cpp): white light
+  // splits into kWhittedWavelengths refracted rays, one wavelength each; a ray that carries a
+  // wavelength refracts at that wavelength's index.
+  glm::vec3 dispersive_dielectric(const TraceHit& hit, const ShadingPoint& point, bool front,
+                                  const glm::vec3& direction, const SurfaceResponse& response,
+                                  float weight, int depth, Sampler& sampler, RayCounts* counts,
+                                  float wavelength) const;
 
   const TraceScene& scene_;
   TraceParams params_;
