@@ -19,9 +19,10 @@ glm::vec3 WhittedTracer::dispersive_dielectric(const TraceHit& hit, const Shadin
   const glm::vec3 r = reflect_direction(direction, point.normal);
 
   // One ray on, `share` of this one's light (Fresnel's), `colour` its spectral weight. Below
-  // min_weight a ray here plays Russian roulette instead of stopping: a drop's secondary bow
-  // is all rays of weight T·R·R·T ≈ 0.0015, which the plain cut would leave black, and a
-  // survivor carries 1 / its chance, so the bows' light comes out unbiased.
+  // min_weight a ray here plays Russian roulette instead of stopping, a survivor carrying
+  // 1 / its chance, so that the bows' faint rays count on average: a drop's secondary bow is
+  // rays of weight T·R·R·T, 0.02 at its own ray (R 0.16, near the critical angle) but 0.001
+  // a little inside the drop, and the plain cut loses about a tenth of its light.
   const auto follow = [&](const glm::vec3& d, float share, const glm::vec3& colour,
                           float lambda) -> glm::vec3 {
     float w = weight * share * glass;

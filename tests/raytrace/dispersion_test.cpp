@@ -298,6 +298,8 @@ void expect_bows_where_descartes_puts_them(const WaterDrops& drops, const Image&
   EXPECT_GT(fitted_shift(profile, 0, primary, 37.0, 46.0),
             fitted_shift(profile, 2, primary, 37.0, 46.0) + 0.5);
   if (secondary) {
+    // The secondary is there: brighter than the band by far.
+    EXPECT_GT(profile.brightness(51.0, 55.0), 2.0 * profile.brightness(45.5, 47.5));
     EXPECT_NEAR(fitted_shift(profile, 3, descartes_profile(2, sun, luminance), 48.0, 56.0), 0.0,
                 0.5);
     const std::vector<double> model = descartes_profile(2, sun, white);
