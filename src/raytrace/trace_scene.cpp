@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <unordered_map>
 
 #include <glm/geometric.hpp>
 
@@ -163,11 +164,24 @@ TraceScene::TraceScene(const Scene& scene, DiffuseField field)
   }
   for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
     if (e.field_triangles[s].empty()) continue;
+    // Each BVH gets its own surface's field vertices only: the whole field's in every one
+    // costs surfaces × vertices (water_drop.gltf's 14 216 drops: over 50 GB).
+    std::vector<glm::vec3> positions;
+    std::unordered_map<unsigned, unsigned> local;
     std::vector<glm::uvec3> tris;
-    for (unsigned t : e.field_triangles[s]) tris.push_back(e.field.triangles[t]);
+    for (unsigned t : e.field_triangles[s]) {
+      glm::uvec3 tri;
+      for (int k = 0; k < 3; ++k) {
+        const unsigned v = e.field.triangles[t][k];
+        const auto [it, fresh] = local.try_emplace(v, static_cast<unsigned>(positions.size()));
+        if (fresh) positions.push_back(e.field.positions[v]);
+        tri[k] = it->second;
+      }
+      tris.push_back(tri);
+    }
     e.field_scenes[s] = rtcNewScene(e.device);
     rtcSetSceneFlags(e.field_scenes[s], RTC_SCENE_FLAG_ROBUST);
-    RTCGeometry geometry = triangle_geometry(e.device, e.field.positions, tris);
+    RTCGeometry geometry = triangle_geometry(e.device, positions, tris);
     rtcAttachGeometry(e.field_scenes[s], geometry);
     rtcReleaseGeometry(geometry);
     rtcCommitScene(e.field_scenes[s]);
