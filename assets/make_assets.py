@@ -198,7 +198,7 @@ class Gltf:
         self.doc["meshes"].append({"name": name, "primitives": [prim]})
         for k, t in enumerate(translations):
             node = {"name": "%s_%d" % (name, k), "mesh": len(self.doc["meshes"]) - 1,
-                    "translation": [f32_repr(c) for c in t]}
+                    "translation": [round(c, 5) for c in t]}
             if extras is not None:
                 node["extras"] = extras
             self._node(node)
@@ -214,7 +214,7 @@ class Gltf:
         self.doc["nodes"].append(node)
         self.doc["scenes"][0]["nodes"].append(len(self.doc["nodes"]) - 1)
 
-    def write(self, path):
+    def write(self, path, compact_nodes=False):
         exts = sorted({e for m in self.doc["materials"] for e in m.get("extensions", {})})
         if exts:
             self.doc["extensionsUsed"] = exts
@@ -222,9 +222,16 @@ class Gltf:
             self.blob.append(0)
         self.doc["buffers"] = [{"byteLength": len(self.blob), "uri": "data:application/octet-stream;base64,"
                                 + base64.b64encode(bytes(self.blob)).decode("ascii")}]
+        nodes = self.doc["nodes"]
+        if compact_nodes:  # a node a line: thousands of them stay a readable, modest file
+            self.doc["nodes"] = "@NODES@"
+        text = json.dumps(self.doc, indent=1)
+        self.doc["nodes"] = nodes
+        if compact_nodes:
+            text = text.replace('"@NODES@"', "[\n" + ",\n".join(
+                "  " + json.dumps(n, separators=(",", ":")) for n in nodes) + "\n ]")
         with open(path, "w", newline="\n") as f:
-            json.dump(self.doc, f, indent=1)
-            f.write("\n")
+            f.write(text + "\n")
 
 def metres(quad): return [tuple(c * MM for c in v) for v in quad]
 
@@ -301,16 +308,19 @@ def water_drop(here):
     # 55.7), so each colour's bow lies at its own angle: red outside on the primary, inside on
     # the secondary, and between the bows no singly or doubly reflected light at all (Alexander's
     # dark band). A tracer only finds the sun along paths that end on it, so the scene is a
-    # curtain of drops (hexagonal, jittered, exact spheres) 1 unit in front of the eye, the
-    # camera's view centred 47 degrees from the antisolar point (the image spans about 37-57
-    # degrees from it vertically, the bows arcs about it), and the sun a disk of 1.5 degrees'
-    # angular radius (the real one's is 0.27: a larger sun lets far fewer samples find it, at the
-    # price of bows blurred by as much) 150 units behind the eye, far enough that it is nearly
-    # at the same angle from every drop (0.3 degrees' parallax, which the tests take out).
-    # Each drop shows the sun's glint where its own angle puts one; their sum is the bows.
+    # curtain of drops (hexagonal, jittered, exact spheres, 0.17 degrees across: about a pixel
+    # of a 300 x 150 view, so that a pixel's samples see whole drops, as an eye sees a real
+    # rainbow's mist) 1 unit in front of the eye, the camera's view centred 47 degrees from the
+    # antisolar point (the image spans about 37-57 degrees from it vertically, the bows arcs
+    # about it), and the sun a disk of 1.5 degrees' angular radius (the real one's is 0.27: a
+    # smaller sun lets fewer samples find it, a larger one blurs the bows as much) 40 units
+    # behind the eye: far enough that it is at nearly the same angle from every drop (up to 0.5
+    # degrees' parallax, which the tests take out), near enough that the tracers' offset
+    # epsilon (1e-5 of the scene's size) stays a small part of a drop. Each drop shows the
+    # sun's glint where its own angle puts one; their sum is the bows.
     view_off = math.radians(47.0)
     sun_dir = (0.0, math.sin(view_off), math.cos(view_off))  # from the eye towards the sun
-    sun_dist, sun_radius = 150.0, 150.0 * math.tan(math.radians(1.5))
+    sun_dist, sun_radius = 40.0, 40.0 * math.tan(math.radians(1.5))
     centre = tuple(sun_dist * x for x in sun_dir)
     facing = tuple(-x for x in sun_dir)  # the disk faces the drops
     u = (1.0, 0.0, 0.0)
@@ -327,7 +337,7 @@ def water_drop(here):
     assert dot(cross(sub(b, a), sub(c, a)), facing) > 0  # counter-clockwise seen from the drops
     g = Gltf()
     g.surface("sun", (pos, [facing] * len(pos), idx), SUN)
-    radius, spacing = 0.0075, 0.0185
+    radius, spacing = 0.0015, 0.0048
     seed = [12345]
     def jitter():  # a small LCG: the same drops on every run
         seed[0] = (seed[0] * 1103515245 + 12345) % 2147483648
@@ -337,17 +347,18 @@ def water_drop(here):
     free = spacing - 2.05 * radius
     drops = []
     row = 0
-    y = -0.21
-    while y <= 0.21:
-        x = -0.45 + (spacing / 2 if row % 2 else 0.0)
-        while x <= 0.45:
+    y = -0.19
+    while y <= 0.19:
+        x = -0.37 + (spacing / 2 if row % 2 else 0.0)
+        while x <= 0.37:
             drops.append((x + free * jitter(), y + free * jitter(), -1.0 + 4 * radius * jitter()))
             x += spacing
         y += spacing * math.sqrt(3) / 2
         row += 1
-    g.instances("drop", sphere_mesh((0.0, 0.0, 0.0), radius, 8, 4), WATER, drops, SPHERE)
+    # Octahedra: the tracers fit the exact sphere to them, and radiosity needs no more.
+    g.instances("drop", sphere_mesh((0.0, 0.0, 0.0), radius, 4, 2), WATER, drops, SPHERE)
     g.camera((0.0, 0.0, 0.0), math.radians(20.0), rotation=(0.0, 0.0, 0.0, 1.0))
-    g.write(os.path.join(here, "water_drop.gltf"))
+    g.write(os.path.join(here, "water_drop.gltf"), compact_nodes=True)
 
 def analytic(radiance):
     # Node extras: the surface's exact mean radiance, for `radlab bench` to measure error against.
