@@ -122,9 +122,11 @@ radlab_test(radiosity_test radiosity
 target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)
 
 radlab_test(raytrace_test raytrace
+  raytrace/achromatic_trace_test.cpp
   raytrace/area_lights_test.cpp
   raytrace/csg_trace_test.cpp
   raytrace/diffuse_transmission_trace_test.cpp
+  raytrace/dispersion_test.cpp
   raytrace/optics_test.cpp
   raytrace/path_tracer_test.cpp
   raytrace/sky_trace_test.cpp

@@ -414,6 +414,8 @@ def build():
     case("diffuse_transmission_colour_not_array.gltf",
          lit_square(extensions={"KHR_materials_diffuse_transmission": {
              "diffuseTransmissionFactor": 0.5, "diffuseTransmissionColorFactor": "white"}}).gltf())
+    case("dispersion_negative.gltf",
+         lit_square(extensions={"KHR_materials_dispersion": {"dispersion": -1}}).gltf())
 
     # Geometry: degenerate, zero scale, not triangles.
     d = lit_square()
