@@ -136,8 +136,8 @@ void check_uris(const std::string& path, const nlohmann::json& doc, const char* 
 
 const std::vector<std::string>& supported_gltf_extensions() {
   static const std::vector<std::string> names = {
-      "KHR_lights_punctual",   "KHR_materials_emissive_strength",   "KHR_materials_transmission",
-      "KHR_materials_ior",     "KHR_draco_mesh_compression",        "EXT_meshopt_compression",
+      "KHR_lights_punctual",   "KHR_materials_emissive_strength",    "KHR_materials_transmission",
+      "KHR_materials_ior",     "KHR_draco_mesh_compression",         "EXT_meshopt_compression",
       "KHR_texture_transform", "KHR_materials_diffuse_transmission", "KHR_materials_dispersion"};
   return names;
 }
