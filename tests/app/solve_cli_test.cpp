@@ -106,9 +106,12 @@ TEST(SolveCli, FurnaceReportsEmissionOverOneMinusReflectance) {
     const bool hierarchical = std::string(method) == "hierarchical";
     // The hierarchical links fine enough to reach the elements (its default threshold leaves
     // the furnace 1 % dark: each curved or coarse receiver gets its links' mean).
-    const CommandRun run = run_radlab("solve " + kFurnace + " --report " + report.string() +
-                                      " --method " + method + " --ambient off --tolerance 1e-6" +
-                                      (hierarchical ? " --hierarchical-threshold 1e-7" : ""));
+    // A 64² hemicube: in a closed box form factors whose rows sum to one give the exact answer
+    // (a 64² hemicube's do within 1e-3), and Southwell's shots take a quarter of the time.
+    const CommandRun run =
+        run_radlab("solve " + kFurnace + " --report " + report.string() + " --method " + method +
+                   " --ambient off --tolerance 1e-6" +
+                   (hierarchical ? " --hierarchical-threshold 1e-7" : " --hemicube-res 64"));
     ASSERT_EQ(run.exit_code, 0) << run.output;
     const nlohmann::json r = read_json(report);
     EXPECT_EQ(r["method"], method);
