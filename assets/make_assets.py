@@ -191,7 +191,8 @@ class Gltf:
             self.doc["materials"].append(mat)
         return self.mat_index[mat["name"]]
 
-    def surface(self, name, mesh, mat, extras=None):
+    def _mesh(self, name, mesh, mat):
+        """Appends a one-primitive mesh (positions, normals, 16-bit indices); its index."""
         pos, nrm, idx = mesh
         ibuf = struct.pack("<%dH" % len(idx), *idx)
         prim = {"attributes": {"POSITION": self._vec3(pos, True), "NORMAL": self._vec3(nrm, False)},
@@ -199,22 +200,19 @@ class Gltf:
                                            "count": len(idx), "type": "SCALAR"}),
                 "material": self.material(mat), "mode": 4}
         self.doc["meshes"].append({"name": name, "primitives": [prim]})
-        node = {"name": name, "mesh": len(self.doc["meshes"]) - 1}
+        return len(self.doc["meshes"]) - 1
+
+    def surface(self, name, mesh, mat, extras=None):
+        node = {"name": name, "mesh": self._mesh(name, mesh, mat)}
         if extras is not None:
             node["extras"] = extras
         self._node(node)
 
     def instances(self, name, mesh, mat, translations, extras=None):
         """One mesh, a node for each translation (name_0, name_1, ...)."""
-        pos, nrm, idx = mesh
-        ibuf = struct.pack("<%dH" % len(idx), *idx)
-        prim = {"attributes": {"POSITION": self._vec3(pos, True), "NORMAL": self._vec3(nrm, False)},
-                "indices": self._accessor({"bufferView": self._view(ibuf, 34963), "componentType": 5123,
-                                           "count": len(idx), "type": "SCALAR"}),
-                "material": self.material(mat), "mode": 4}
-        self.doc["meshes"].append({"name": name, "primitives": [prim]})
+        index = self._mesh(name, mesh, mat)
         for k, t in enumerate(translations):
-            node = {"name": "%s_%d" % (name, k), "mesh": len(self.doc["meshes"]) - 1,
+            node = {"name": "%s_%d" % (name, k), "mesh": index,
                     "translation": [round(c, 5) for c in t]}
             if extras is not None:
                 node["extras"] = extras
