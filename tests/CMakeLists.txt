@@ -79,7 +79,8 @@ radlab_test(app_test app
   app/viewer_controls_test.cpp
   app/viewer_logic_test.cpp
   app/plot_axis_test.cpp
-  app/frame_clock_test.cpp)
+  app/frame_clock_test.cpp
+  app/gather_passes_test.cpp)
 target_link_libraries(app_test PRIVATE radlab_app_lib nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE RADLAB_BINARY="$<TARGET_FILE:radlab>")
 add_dependencies(app_test radlab)
@@ -122,6 +123,7 @@ radlab_test(radiosity_test radiosity
 target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)
 
 radlab_test(raytrace_test raytrace
+  raytrace/low_discrepancy_test.cpp
   raytrace/achromatic_trace_test.cpp
   raytrace/area_lights_test.cpp
   raytrace/csg_trace_test.cpp

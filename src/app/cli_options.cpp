@@ -105,7 +105,7 @@ struct RadiosityStrings {
   std::optional<double> tolerance, time_limit;
   bool adaptive = false;
   std::optional<float> adaptive_threshold;
-  std::optional<int> vertex_gather;
+  std::optional<int> vertex_gather, gather_passes;
   std::string gather_filter;
   std::optional<long long> max_elements;
   std::optional<double> max_matrix_gib;
@@ -150,6 +150,10 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
                   "Vertex values by final gathering, N rays a vertex, with exact direct light, "
                   "instead of averaging the elements (render, solve --export, view once converged; "
                   "default 0: off)");
+  app->add_option("--gather-passes", s->gather_passes,
+                  "Vertex gather passes, 1-8: each after the first gathers the indirect light "
+                  "again over the last pass's vertex values, where the first reads the solve's "
+                  "(default 2)");
   app->add_option("--gather-filter", s->gather_filter,
                   "on (default) or off: filter the vertex gather's indirect noise across "
                   "neighbouring vertices of a surface (against blotches on flat walls)");
@@ -270,6 +274,11 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     if (*s.vertex_gather < 0 || *s.vertex_gather > 65536)
       return "--vertex-gather must be between 0 and 65536";
     o->vertex_gather_rays = *s.vertex_gather;
+  }
+  if (s.gather_passes) {
+    if (*s.gather_passes < 1 || *s.gather_passes > 8)
+      return "--gather-passes must be between 1 and 8";
+    o->vertex_gather_passes = *s.gather_passes;
   }
   if (!s.gather_filter.empty() && !parse_on_off(s.gather_filter, &o->vertex_gather_filter)) {
     return "--gather-filter must be on or off";
@@ -549,10 +558,10 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
         static_cast<long long>(render.height) * render.supersample > 16384) {
       return usage_error("--supersample: the image times N must stay within 16384 pixels");
     }
-    render.quality_from_time_limit = r.time_limit && !r.patch_size && !r.elements_per_patch &&
-                                     r.form_factors.empty() && r.method.empty() &&
-                                     !r.hemicube_res && !r.tolerance && !r.steps && !r.adaptive &&
-                                     !r.shadow_rays && !r.vertex_gather && !render_trace.spp;
+    render.quality_from_time_limit =
+        r.time_limit && !r.patch_size && !r.elements_per_patch && r.form_factors.empty() &&
+        r.method.empty() && !r.hemicube_res && !r.tolerance && !r.steps && !r.adaptive &&
+        !r.shadow_rays && !r.vertex_gather && !r.gather_passes && !render_trace.spp;
     if (!(render.compare_settings.threshold >= 0.0 && render.compare_settings.threshold <= 1.0)) {
       return usage_error("--compare-threshold must be a share between 0 and 1");
     }

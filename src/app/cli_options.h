@@ -55,6 +55,9 @@ struct RadiosityOptions {
   // ... and the stratified shadow samples an area light of its direct light at each vertex.
   int vertex_gather_light_samples = 64;
   bool vertex_gather_filter = true;  // --gather-filter (radiosity/gather_filter.h)
+  // --gather-passes: the vertex gather's passes; each after the first gathers the indirect
+  // light again over the last one's vertex values (app/pipeline/radiosity_field.h).
+  int vertex_gather_passes = 2;
 };
 
 const char* form_factor_method_name(FormFactorMethod method);

@@ -71,16 +71,29 @@ int compare_with_reference(const RenderOptions& options, const Image8& image) {
   return 3;
 }
 
+bool has_translucent_surface(const Scene& scene) {
+  for (const Surface& s : scene.surfaces)
+    if (scene.materials[s.material].transmittance != glm::vec3(0.0f)) return true;
+  return false;
+}
+
 // The radiosity solution as the ray tracer's diffuse field: per-vertex radiance (exitance / π)
 // over the radiosity mesh, each triangle tagged with its scene surface. `indirect`: only what
 // arrived beyond the emitters' and lights' first shot (the tracer adds that part itself).
+//
+// With --vertex-gather, the gathered vertices' values instead: their indirect part for the
+// two-pass view, their totals for the Gouraud view, and (`reflected`: --diffuse gather) what
+// they reflect, which the final gather then reads where its rays land.
 DiffuseField diffuse_field(const Scene& scene, const RadiosityOptions& options,
-                           std::chrono::steady_clock::time_point started, bool indirect) {
+                           std::chrono::steady_clock::time_point started, bool indirect,
+                           bool reflected) {
   const RadiosityOutcome solved = solve_radiosity(scene, options, started);
   if (options.vertex_gather_rays > 0) {
     GatheredVertices g = gathered_vertices(scene, options, solved);
     DiffuseField field = radiosity_field(solved.mesh, solved.shown);
-    field.vertex_radiance = indirect ? std::move(g.indirect) : std::move(g.total);
+    field.vertex_radiance = reflected  ? g.reflected()
+                            : indirect ? std::move(g.indirect)
+                                       : std::move(g.total);
     field.triangle_radiance.clear();  // element totals: not what the gathered vertices hold
     return field;
   }
@@ -119,9 +132,14 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
   DiffuseField field;
   const bool whitted = options.mode == RenderMode::raytrace;
   if (whitted && params.diffuse != DiffuseMode::direct) {
-    field = diffuse_field(
-        scene, options.radiosity, started,
-        params.diffuse == DiffuseMode::radiosity || params.diffuse == DiffuseMode::gather);
+    const bool gather = params.diffuse == DiffuseMode::gather;
+    // The final gather over gathered vertices reads their totals (translucent surfaces keep
+    // their element values, which hold no vertex totals: there, the indirect field).
+    params.gather_reads_field_total =
+        gather && options.radiosity.vertex_gather_rays > 0 && !has_translucent_surface(scene);
+    field = diffuse_field(scene, options.radiosity, started,
+                          params.diffuse == DiffuseMode::radiosity || gather,
+                          params.gather_reads_field_total);
   }
   const auto traced = std::chrono::steady_clock::now();
   const TraceScene trace_scene(scene, std::move(field));

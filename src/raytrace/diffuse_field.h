@@ -23,6 +23,11 @@ struct DiffuseField {
   // winding faces away from (a translucent surface has a radiance on each side; the field
   // gives each side's triangles their own look-up).
   std::vector<unsigned char> triangle_back;
+  // Optional, per triangle: read triangle_radiance even where a look-up interpolates the
+  // vertices. An element whose edges cross other geometry (a ceiling element the partition
+  // under it cuts in two) has vertices on both sides of it, and blending them carries the
+  // light of one side through to the other.
+  std::vector<unsigned char> triangle_flat;
 
   bool empty() const { return triangles.empty(); }
 };

@@ -13,6 +13,17 @@ class Sampler {
     state_ = mix(mix(mix(0x853c49e6748fea9bull ^ seed) ^ pixel) ^ (std::uint64_t{sample} << 32));
     inc_ = (mix(state_ ^ 0xda3e39cb94b95bdbull) << 1u) | 1u;
     next();
+    scramble_ = mix(mix(0x2545f4914f6cdd1dull ^ seed) ^ pixel);
+    sample_ = sample;
+  }
+
+  // Which camera sample of its pixel this is (the pass), for sequences that stratify a
+  // pixel's samples across passes (raytrace/low_discrepancy.h).
+  std::uint32_t sample_index() const { return sample_; }
+  // Random bits of the pixel alone (the same for all its samples): the digital shift that
+  // decorrelates neighbouring pixels' sequences. Two 32-bit words, one per dimension.
+  std::uint32_t pixel_scramble(int dimension) const {
+    return static_cast<std::uint32_t>(dimension == 0 ? scramble_ : scramble_ >> 32);
   }
 
   std::uint32_t next() {
@@ -37,6 +48,8 @@ class Sampler {
 
   std::uint64_t state_ = 0;
   std::uint64_t inc_ = 1;
+  std::uint64_t scramble_ = 0;
+  std::uint32_t sample_ = 0;
 };
 
 }  // namespace radlab

@@ -31,9 +31,16 @@ struct TraceParams {
   // Stratified shadow samples per emissive triangle and camera sample (Whitted): a k × k grid,
   // k = ceil(sqrt(n)), over the triangle, jittered and rotated per pixel sample.
   int light_samples = 4;
-  // DiffuseMode::gather: final-gather rays per camera sample, stratified over a k × k grid of
-  // the cosine-weighted hemisphere, k = ceil(sqrt(n)).
+  // DiffuseMode::gather: final-gather rays per camera sample, n points of a Sobol (0, 2)
+  // sequence over the cosine-weighted hemisphere that runs on through the pixel's passes, so
+  // that a pixel's gather directions are stratified however many passes it takes (n is
+  // rounded up to a square, k = ceil(sqrt(n))).
   int gather_rays = 1;
+  // DiffuseMode::gather: the field holds all that each point reflects (gathered vertex totals
+  // less emission, app/pipeline/radiosity_field.h), so a gather ray reads it where it lands and
+  // casts no shadow ray there. The field's shadows are then blurred, but a bounce away, and
+  // the shadow rays' noise is gone.
+  bool gather_reads_field_total = false;
   std::uint32_t seed = 0;
   // DiffuseMode::direct: a radiance that every diffuse surface reflects times ρ, standing in
   // for the missing interreflection (TraceScene::default_ambient is a fair value).

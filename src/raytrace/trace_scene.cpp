@@ -542,6 +542,8 @@ glm::vec3 TraceScene::field_radiance(const TraceHit& hit, bool constant, bool ba
     if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
     const unsigned t = e.field_triangles[slot][query.hit.primID];
     if (constant && !e.field.triangle_radiance.empty()) return e.field.triangle_radiance[t];
+    if (!e.field.triangle_flat.empty() && e.field.triangle_flat[t])
+      return e.field.triangle_radiance[t];
     const glm::uvec3 tri = e.field.triangles[t];
     const float u = query.hit.u, v = query.hit.v;
     return (1.0f - u - v) * e.field.vertex_radiance[tri.x] + u * e.field.vertex_radiance[tri.y] +

@@ -20,7 +20,7 @@ namespace {
 // The radiance arriving from direction w: what the surface it hits reflects, less emission.
 // Returns false where the ray meets a back face.
 bool incoming_radiance(const TraceScene& scene, const glm::vec3& origin, const glm::vec3& w,
-                       Sampler& sampler, glm::vec3* radiance) {
+                       bool read_vertices, Sampler& sampler, glm::vec3* radiance) {
   *radiance = glm::vec3(0.0f);
   TraceHit hit;
   if (!scene.intersect(origin, w, std::numeric_limits<float>::infinity(), &hit)) return true;
@@ -35,7 +35,7 @@ bool incoming_radiance(const TraceScene& scene, const glm::vec3& origin, const g
   if (!(max_component(lambert.diffuse) > 0.0f) && !translucent) return true;
   const DirectLight direct = whitted_direct_light(scene, y, lambert, 1, sampler);
   *radiance = lambert.diffuse * direct.irradiance * std::numbers::inv_pi_v<float> +
-              scene.field_radiance(hit, true, !front);
+              scene.field_radiance(hit, !read_vertices, !front);
   if (translucent) {
     const DirectLight through = whitted_direct_light(scene, turned_over(y), lambert, 1, sampler);
     *radiance += lambert.translucent * through.irradiance * std::numbers::inv_pi_v<float>;
@@ -70,7 +70,8 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
       const float u1 = (i + sampler.uniform()) / k;
       const float u2 = (j + sampler.uniform()) / k;
       glm::vec3 l;
-      if (!incoming_radiance(scene, origin, cosine_direction(g.normal, u1, u2), sampler, &l))
+      if (!incoming_radiance(scene, origin, cosine_direction(g.normal, u1, u2),
+                             params.hits_read_vertices, sampler, &l))
         ++back_faces;
       sum += l;
     }

@@ -26,6 +26,11 @@ struct VertexGatherParams {
   // > 0: the seconds the gather may take. Where the rays asked for would not fit, fewer rays and
   // light samples a point (fit_gather_to_budget), the same at every point.
   double budget_seconds = 0.0;
+  // Where a gather ray lands, read the field's interpolated vertex values as its indirect
+  // light (a field of an earlier gather's vertex values: a further gather over a first one)
+  // instead of its element values (a solve's). The direct light there is a shadow ray's
+  // either way: vertex values blur a small light's shadows, which the rays would carry.
+  bool hits_read_vertices = false;
 };
 
 // What a point reflects, in radiance (W·m⁻²·sr⁻¹), split as the two-pass view needs it.

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "raytrace/direct_light.h"
+#include "raytrace/low_discrepancy.h"
 #include "raytrace/optics.h"
 
 namespace radlab {
@@ -121,9 +122,10 @@ glm::vec3 WhittedTracer::gathered_radiance(const ShadingPoint& point, Sampler& s
   glm::vec3 sum(0.0f);
   for (int i = 0; i < k; ++i) {
     for (int j = 0; j < k; ++j) {
-      const float u1 = (i + sampler.uniform()) / k;
-      const float u2 = (j + sampler.uniform()) / k;
-      const glm::vec3 w = cosine_direction(point.normal, u1, u2);
+      const auto index = sampler.sample_index() * static_cast<std::uint32_t>(k * k) +
+                         static_cast<std::uint32_t>(i * k + j);
+      const glm::vec2 u = sobol_2d(index, sampler.pixel_scramble(0), sampler.pixel_scramble(1));
+      const glm::vec3 w = cosine_direction(point.normal, u.x, u.y);
       if (glm::dot(w, point.offset_normal) <= 0.0f) continue;  // under a bent normal
       ++counts->secondary;
       TraceHit hit;
@@ -137,6 +139,10 @@ glm::vec3 WhittedTracer::gathered_radiance(const ShadingPoint& point, Sampler& s
       // Inside a solid, or behind a one-sided wall: no light comes out (a translucent
       // surface has light on both sides).
       if (!front && !translucent) continue;
+      if (params_.gather_reads_field_total) {
+        sum += scene_.field_radiance(hit, false, !front);
+        continue;
+      }
       SurfaceResponse lambert = response;
       lambert.phong_exponent = 0.0f;  // the diffuse part only: glossy paths are the tracer's
       const DirectLight direct = whitted_direct_light(scene_, y, lambert, 1, sampler);

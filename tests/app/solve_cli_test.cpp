@@ -408,6 +408,11 @@ TEST(RenderTimeLimit, StaysModestOnASceneOfManySmallTriangles) {
   EXPECT_LT(ss_small, ss_large);
   EXPECT_EQ(ss_large, 16);
   EXPECT_LE(supersample_for_time_limit(scene, 16.0, 2048, 2048), 4);  // GL's 8192² at most
+  // Above 3 samples, only the shifted grids (multiples of 4), at any budget.
+  for (double left = 0.01; left < 1.0; left *= 1.1) {
+    const int ss = supersample_within(scene, left, 128, 128, 16);
+    EXPECT_TRUE(ss < 4 || ss % 4 == 0) << left << " s: " << ss;
+  }
 }
 
 // --supersample N renders N × N samples a pixel and box-filters them (on the GPU): the large

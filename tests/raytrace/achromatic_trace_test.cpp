@@ -1,10 +1,11 @@
 // Dispersion (issue 16) must leave achromatic scenes alone: a scene without
-// KHR_materials_dispersion renders bit for bit as it did before the spectral code existed. The
-// golden images were rendered by the tracers of the commit before it (304fc8e); set
-// RADLAB_WRITE_GOLDEN=1 to write them again (only ever from a tracer known to be right).
+// KHR_materials_dispersion renders as it did before the spectral code existed, to float
+// rounding. The golden images were rendered by the tracers of the commit before it (304fc8e);
+// set RADLAB_WRITE_GOLDEN=1 to write them again (only ever from a tracer known to be right).
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -20,7 +21,11 @@
 namespace radlab {
 namespace {
 
-// The traced image against its golden, exactly: every float's bits.
+// The traced image against its golden, every float within 1e-4 of it, relatively. Bit for bit
+// held until an unrelated change to the sampler's layout let the compiler contract and
+// vectorise the same sums differently: up to 83 ulps (6e-6) in the Whitted image and 304
+// (2e-5) in the path-traced one. A change in what is sampled or shaded moves pixels by
+// percents.
 void expect_same_as_golden(const Image& image, const std::string& name) {
   const std::string path = std::string(RADLAB_GOLDEN_DIR) + "/" + name;
   const char* write = std::getenv("RADLAB_WRITE_GOLDEN");
@@ -30,7 +35,10 @@ void expect_same_as_golden(const Image& image, const std::string& name) {
   ASSERT_EQ(golden.height, image.height);
   int differing = 0, unlike_first = 0;
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    differing += std::memcmp(&image.pixels[i], &golden.pixels[i], sizeof(glm::vec3)) != 0;
+    for (int c = 0; c < 3; ++c) {
+      const float got = image.pixels[i][c], want = golden.pixels[i][c];
+      differing += !(std::fabs(got - want) <= 1e-4f * std::fabs(want) + 1e-30f);
+    }
     unlike_first += std::memcmp(&golden.pixels[i], &golden.pixels[0], sizeof(glm::vec3)) != 0;
   }
   EXPECT_EQ(differing, 0) << name << ": pixels that differ from the golden image";
@@ -47,7 +55,7 @@ struct MirrorSphereBox {
   TraceScene trace{scene};
 };
 
-TEST(Achromatic, WhittedImageIsBitForBitThePreDispersionOne) {
+TEST(Achromatic, WhittedImageIsThePreDispersionOne) {
   const MirrorSphereBox box;
   TraceParams params;
   params.diffuse = DiffuseMode::direct;
@@ -57,7 +65,7 @@ TEST(Achromatic, WhittedImageIsBitForBitThePreDispersionOne) {
   expect_same_as_golden(image, "achromatic_whitted_32.exr");
 }
 
-TEST(Achromatic, PathTracedImageIsBitForBitThePreDispersionOne) {
+TEST(Achromatic, PathTracedImageIsThePreDispersionOne) {
   const MirrorSphereBox box;
   TraceParams params;
   params.max_depth = 6;

@@ -108,6 +108,20 @@ TEST(VertexGather, APointInsideASolidIsEnclosed) {
   EXPECT_TRUE(g[0].enclosed);
 }
 
+TEST(VertexGather, AFurtherPassReadsTheFieldsVertexValuesWhereItsRaysLand) {
+  // A field whose vertices say 0.3 but whose elements say 0 (a first pass's vertex values over
+  // a solve that found no indirect light): a further pass reads the vertices.
+  const Scene scene = unit_room(0.0f);
+  DiffuseField field = wall_field(scene, 0.3f);
+  for (glm::vec3& l : field.triangle_radiance) l = glm::vec3(0.0f);
+  const TraceScene trace(scene, std::move(field));
+  VertexGatherParams params{4096, 16, 0};
+  EXPECT_NEAR(gather_at_points(trace, {floor_centre()}, params)[0].indirect.x, 0.0, 1e-9);
+  params.hits_read_vertices = true;
+  EXPECT_NEAR(gather_at_points(trace, {floor_centre()}, params)[0].indirect.x,
+              0.5 * 0.3 * (1.0 - kOpposite), 1e-3);
+}
+
 // A time budget cuts rays and light samples together, to what the pilot says fits, and only
 // where the whole would not fit; without a budget, or with few points, nothing changes.
 TEST(VertexGather, ABudgetCutsTheRaysToWhatFits) {
@@ -164,6 +178,47 @@ TEST(WhittedGather, APixelOnTheFloorSeesTheCosineWeightedWalls) {
   const Camera camera = looking({0.5f, 0.5f, 0.9f}, {0.5f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 0.01f);
   const Image image = render_image(tracer, camera, 4, 4, 16, 0);
   EXPECT_NEAR(image.at(2, 2).x, 0.5 * 0.3 * (1.0 - kOpposite), 2e-3);
+}
+
+TEST(WhittedGather, OneRayAPassIsStratifiedAcrossThePasses) {
+  // One gather ray a camera sample, 256 passes: the pixel's rays are one (0, 2)-sequence, so
+  // the walls' share of the hemisphere (a 0-or-0.3 integrand) comes out to about N^-3/4.
+  // Independent rays would leave an RMS of 0.5 · 0.3 · √(p(1 − p)/N) ≈ 0.004 over the pixels.
+  const Scene scene = unit_room(0.0f);
+  const TraceScene trace(scene, wall_field(scene, 0.3f));
+  TraceParams params;
+  params.diffuse = DiffuseMode::gather;
+  params.gather_rays = 1;
+  const WhittedTracer tracer(trace, params);
+  const Camera camera = looking({0.5f, 0.5f, 0.9f}, {0.5f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 0.01f);
+  const Image image = render_image(tracer, camera, 4, 4, 256, 3);
+  const double expected = 0.5 * 0.3 * (1.0 - kOpposite);
+  double sum_sq = 0.0;
+  for (const glm::vec3& p : image.pixels) sum_sq += (p.x - expected) * (p.x - expected);
+  EXPECT_LT(std::sqrt(sum_sq / image.pixels.size()), 0.0015);
+}
+
+TEST(WhittedGather, ReadingTotalsCastsNoShadowRayWhereTheRaysLand) {
+  // With the lamp on, a gather that reads the field as totals adds the walls' 0.3 only; the
+  // pixel's own direct light still comes by shadow rays.
+  const Scene scene = unit_room(1.0f);
+  const TraceScene trace(scene, wall_field(scene, 0.3f));
+  TraceParams params;
+  params.diffuse = DiffuseMode::gather;
+  params.gather_rays = 16;
+  params.light_samples = 64;
+  params.gather_reads_field_total = true;
+  const WhittedTracer tracer(trace, params);
+  const Camera camera = looking({0.5f, 0.5f, 0.9f}, {0.5f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 0.01f);
+  RayCounts counts;
+  const Image image = render_image(tracer, camera, 4, 4, 16, 0, &counts);
+  EXPECT_NEAR(image.at(2, 2).x, 0.5 * (kOpposite + 0.3 * (1.0 - kOpposite)), 2e-3);
+  // Without: a shadow ray at every gather ray's wall hit, on top of the pixel's own.
+  params.gather_reads_field_total = false;
+  RayCounts plain;
+  render_image(WhittedTracer(trace, params), camera, 4, 4, 16, 0, &plain);
+  EXPECT_EQ(plain.secondary, counts.secondary);
+  EXPECT_GT(plain.shadow, counts.shadow + counts.secondary / 2);
 }
 
 }  // namespace

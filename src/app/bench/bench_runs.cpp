@@ -177,9 +177,9 @@ std::vector<BenchPoint> run_bench_config(const std::string& path, const BenchCon
       VertexGatherParams params;
       params.gather_rays = config.radiosity.vertex_gather_rays;
       params.filter = config.radiosity.vertex_gather_filter;
-      gathered =
-          gather_vertices(scene, mesh, shown,
-                          indirect_radiosity(mesh, solver->state(), shown, *form_factors), params);
+      gathered = gather_vertices(scene, mesh, shown,
+                                 indirect_radiosity(mesh, solver->state(), shown, *form_factors),
+                                 params, config.radiosity.vertex_gather_passes);
       p.solve_seconds += seconds_since(image_start);
     }
     const auto view_start = Clock::now();

@@ -4,6 +4,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <span>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -61,12 +62,99 @@ std::optional<Scene> scene_with_mesh_materials(const Scene& scene, const Radiosi
   return out;
 }
 
+// Vertices under or inside other geometry (a floor vertex just inside a box's footprint) take
+// the mean of their gathered neighbours on the same surface, a few rings deep. Their own value
+// is the element average, dark for the part under the box, and the triangles that straddle
+// the contact line would fade the visible floor towards it right where it meets the box, and
+// darken what that floor lights in turn.
+void fill_enclosed_vertices(const RadiosityMesh& mesh, std::vector<std::uint32_t> pending,
+                            std::vector<unsigned char>* known, GatheredVertices* out) {
+  if (pending.empty()) return;
+  std::vector<std::vector<std::uint32_t>> neighbours(mesh.positions.size());
+  std::vector<unsigned char> wanted(mesh.positions.size(), 0);
+  for (std::uint32_t i : pending) wanted[i] = 1;
+  for (const Element& e : mesh.elements) {
+    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+      for (std::size_t c = 0; c < v.size(); ++c) {
+        const std::uint32_t a = v[c], b = v[(c + 1) % v.size()];
+        if (wanted[a]) neighbours[a].push_back(b);
+        if (wanted[b]) neighbours[b].push_back(a);
+      }
+    });
+  }
+  constexpr int kRings = 3;
+  for (int ring = 0; ring < kRings && !pending.empty(); ++ring) {
+    std::vector<std::uint32_t> filled, still;
+    std::vector<glm::vec3> total, indirect;
+    for (std::uint32_t i : pending) {
+      glm::vec3 t(0.0f), d(0.0f);
+      int count = 0;
+      for (std::uint32_t j : neighbours[i]) {
+        if (!(*known)[j]) continue;
+        t += out->total[j];
+        d += out->indirect[j];
+        ++count;
+      }
+      if (count == 0) {
+        still.push_back(i);
+        continue;
+      }
+      filled.push_back(i);
+      total.push_back(t / static_cast<float>(count));
+      indirect.push_back(d / static_cast<float>(count));
+    }
+    // Set after the pass, so that each ring reads only the rings before it.
+    for (std::size_t k = 0; k < filled.size(); ++k) {
+      out->total[filled[k]] = total[k];
+      out->indirect[filled[k]] = indirect[k];
+      (*known)[filled[k]] = 1;
+    }
+    pending = std::move(still);
+  }
+}
+
+// Per mesh position, the emitted radiance E/π of its elements (their area-weighted mean, as
+// vertex_radiance averages the totals).
+std::vector<glm::vec3> vertex_emission(const RadiosityMesh& mesh) {
+  std::vector<glm::dvec3> emitted(mesh.elements.size());
+  for (std::size_t e = 0; e < emitted.size(); ++e)
+    emitted[e] = glm::dvec3(mesh.emission(mesh.elements[e]));
+  return vertex_radiance(mesh, emitted);
+}
+
 }  // namespace
+
+std::vector<unsigned char> elements_across_geometry(const TraceScene& rays,
+                                                    const RadiosityMesh& mesh) {
+  std::vector<unsigned char> crossed(mesh.elements.size(), 0);
+  for (std::size_t k = 0; k < mesh.elements.size(); ++k) {
+    const Element& e = mesh.elements[k];
+    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+      for (std::size_t c = 0; c < v.size() && !crossed[k]; ++c) {
+        // Pulled in towards the centre (clear of the walls the element meets at a corner) and
+        // lifted off the surface by a hundredth of the edge.
+        const glm::vec3 a = mesh.positions[v[c]], b = mesh.positions[v[(c + 1) % v.size()]];
+        const glm::vec3 a_in = a + 0.02f * (e.center - a), b_in = b + 0.02f * (e.center - b);
+        const float length = glm::length(b_in - a_in);
+        if (!(length > 0.0f)) continue;
+        const glm::vec3 lift = std::max(rays.epsilon(), 0.01f * length) * e.normal;
+        crossed[k] = rays.occluded(a_in + lift, (b_in - a_in) / length, length) ? 1 : 0;
+      }
+    });
+  }
+  return crossed;
+}
+
+std::vector<glm::vec3> GatheredVertices::reflected() const {
+  std::vector<glm::vec3> out = total;
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = glm::max(out[i] - emission[i], 0.0f);
+  return out;
+}
 
 GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
                                  const std::vector<glm::dvec3>& shown,
                                  const std::vector<glm::dvec3>& indirect,
-                                 const VertexGatherParams& params) {
+                                 const VertexGatherParams& params, int passes) {
   const Clock::time_point start = Clock::now();
   GatheredVertices out;
   out.total = vertex_radiance(mesh, shown);
@@ -100,40 +188,87 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
     points.push_back(g);
     vertex_of_point.push_back(static_cast<std::uint32_t>(i));
   }
+  out.emission = vertex_emission(mesh);
+  auto emission_of = [&](std::size_t k) { return out.emission[vertex_of_point[k]]; };
+  // A translucent mesh keeps one pass: its twins' values are element values, which a field of
+  // vertex totals does not hold.
+  passes = mesh.translucent() ? 1 : std::max(1, passes);
 
   // Step 2: gather over the indirect field, element values unsmoothed, with the mesh's
   // materials (edits included).
   const std::optional<Scene> edited = scene_with_mesh_materials(scene, mesh);
-  const TraceScene trace_scene(edited ? *edited : scene, radiosity_field(mesh, indirect));
+  const Scene& shaded = edited ? *edited : scene;
+  std::optional<TraceScene> trace_scene(std::in_place, shaded, radiosity_field(mesh, indirect));
   // A time budget is the whole call's: the rays get what the set-up left, less the filter's
-  // share after them (about 3 µs a point on 2 cores, measured on the furnished room).
+  // share after them (about 3 µs a point on 2 cores, measured on the furnished room), split
+  // evenly between the passes (a later pass reads the field where the first casts a shadow
+  // ray, at about the same cost).
   VertexGatherParams for_rays = params;
   if (params.budget_seconds > 0.0) {
-    const double filter = params.filter ? 3e-6 * static_cast<double>(points.size()) : 0.0;
-    for_rays.budget_seconds = std::max(1e-3, params.budget_seconds - seconds_since(start) - filter);
+    const double filter = params.filter ? 3e-6 * static_cast<double>(points.size()) * passes : 0.0;
+    for_rays.budget_seconds =
+        std::max(1e-3, (params.budget_seconds - seconds_since(start) - filter) / passes);
   }
-  const VertexGatherParams fitted = fit_gather_to_budget(trace_scene, points, for_rays);
+  const VertexGatherParams fitted = fit_gather_to_budget(*trace_scene, points, for_rays);
   out.gather_rays = fitted.gather_rays;
   out.light_samples = fitted.light_samples;
-  const std::vector<GatheredRadiance> gathered = gather_at_points(trace_scene, points, fitted);
-  // Step 3: the indirect part's noise filtered out of its correction to the element solution
-  // (no blotches on flat walls); the direct part stays exact.
-  const std::vector<glm::vec3> guide = out.indirect;
-  std::vector<std::uint32_t> taken;
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    if (gathered[k].enclosed) continue;
-    out.indirect[vertex_of_point[k]] = gathered[k].indirect;
-    taken.push_back(vertex_of_point[k]);
+  const std::vector<GatheredRadiance> first = gather_at_points(*trace_scene, points, fitted);
+  std::vector<std::uint32_t> taken, enclosed;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    (first[k].enclosed ? enclosed : taken).push_back(vertex_of_point[k]);
+  out.gathered = taken.size();
+
+  // Step 3, once a pass: the indirect part's noise filtered out of its correction to the
+  // values before (no blotches on flat walls); the direct part stays exact; vertices under
+  // geometry take their neighbours'.
+  std::vector<glm::vec3> guide = out.indirect;
+  auto take = [&](const std::vector<GatheredRadiance>& gathered) {
+    for (std::size_t k = 0; k < points.size(); ++k)
+      if (!first[k].enclosed) out.indirect[vertex_of_point[k]] = gathered[k].indirect;
+    if (params.filter) filter_gathered_indirect(mesh, taken, guide, &out.indirect);
+    std::vector<unsigned char> known(n, 0);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      if (first[k].enclosed) continue;
+      const std::uint32_t i = vertex_of_point[k];
+      out.total[i] = emission_of(k) + first[k].direct + out.indirect[i];
+      known[i] = 1;
+    }
+    fill_enclosed_vertices(mesh, enclosed, &known, &out);
+  };
+  take(first);
+
+  // Step 4: each further pass gathers the indirect light again, its rays reading the last
+  // pass's indirect vertex values where they land (with the direct light there by a shadow
+  // ray, as before). The first pass's rays read the solve's element values there, which are
+  // too dark where light bounces between surfaces close together (a box's face above the
+  // floor it stands on: 3 % on the Cornell box); each pass puts that error one bounce
+  // further away, where ρ shrinks it.
+  // Where an element's edges cross other geometry its rays read its solved value, as the
+  // first pass's did (the occluded box's front room, lit through a doorway, took 13 % error
+  // instead of 9.7 % from light carried under its partition).
+  std::vector<unsigned char> flat;  // per field triangle, in radiosity_field's order
+  if (passes > 1) {
+    const std::vector<unsigned char> crossed = elements_across_geometry(*trace_scene, mesh);
+    std::vector<glm::uvec3> triangles;
+    for (std::size_t k = 0; k < mesh.elements.size(); ++k) {
+      triangles.clear();
+      element_triangles(mesh, mesh.elements[k], &triangles);
+      flat.resize(flat.size() + triangles.size(), crossed[k]);
+    }
   }
-  if (params.filter) filter_gathered_indirect(mesh, taken, guide, &out.indirect);
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    if (gathered[k].enclosed) continue;
-    const std::uint32_t i = vertex_of_point[k];
-    const glm::vec3 emission =
-        glm::vec3(mesh.surface_emission[points[k].surface]) * std::numbers::inv_pi_v<float>;
-    out.total[i] = emission + gathered[k].direct + out.indirect[i];
-    ++out.gathered;
+  for (int pass = 1; pass < passes; ++pass) {
+    DiffuseField field = radiosity_field(mesh, indirect);
+    field.vertex_radiance = out.indirect;
+    field.triangle_flat = flat;
+    trace_scene.reset();  // one ray scene at a time
+    trace_scene.emplace(shaded, std::move(field));
+    VertexGatherParams again = fitted;
+    again.hits_read_vertices = true;
+    again.seed = fitted.seed + static_cast<std::uint32_t>(pass);
+    guide = out.indirect;
+    take(gather_at_points(*trace_scene, points, again));
   }
+  out.passes = passes;
   return out;
 }
 
@@ -159,7 +294,8 @@ GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& o
     // What the indirect part left; a millisecond at least, so that the budget stays on.
     params.budget_seconds = std::max(1e-3, budget_seconds - seconds_since(start));
   }
-  GatheredVertices g = gather_vertices(scene, solved.mesh, solved.shown, indirect, params);
+  GatheredVertices g = gather_vertices(scene, solved.mesh, solved.shown, indirect, params,
+                                       options.vertex_gather_passes);
   std::printf("vertex gather: %zu of %zu vertices, %d rays each", g.gathered,
               solved.mesh.positions.size(), g.gather_rays);
   if (g.gather_rays < params.gather_rays || g.light_samples < params.light_samples)

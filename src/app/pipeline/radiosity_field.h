@@ -7,6 +7,7 @@
 #include "app/pipeline/radiosity_pipeline.h"
 #include "radiosity/radiosity_mesh.h"
 #include "raytrace/diffuse_field.h"
+#include "raytrace/trace_scene.h"
 #include "raytrace/vertex_gather.h"
 #include "scene/scene.h"
 
@@ -28,13 +29,27 @@ struct GatheredVertices {
   std::vector<glm::vec3> indirect;         // per mesh position: the indirect part (two-pass field)
   std::size_t gathered = 0;                // positions that took the gathered value
   int gather_rays = 0, light_samples = 0;  // what each point took (fit_gather_to_budget)
+  int passes = 1;
+  std::vector<glm::vec3> emission;  // per mesh position: E/π, part of total
+  // total less emission: what a final gather's ray brings back where it lands.
+  std::vector<glm::vec3> reflected() const;
 };
 
 // `shown` and `indirect` are per element, as shown_radiosity and indirect_radiosity give them.
+// `passes` > 1: gather the indirect light again over the last pass's vertex totals, so many
+// times (step 4 in radiosity_field.cpp).
 GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
                                  const std::vector<glm::dvec3>& shown,
                                  const std::vector<glm::dvec3>& indirect,
-                                 const VertexGatherParams& params);
+                                 const VertexGatherParams& params, int passes = 1);
+
+// Per element of the mesh, whether its edges cross other geometry of `rays`' scene: a ray
+// along each edge, just off the surface, is blocked (a ceiling element that the partition
+// under it cuts in two). Such an element has vertices on both sides of what cuts it, and
+// interpolating them carries one side's light through to the other; a further gather pass
+// reads its element value instead.
+std::vector<unsigned char> elements_across_geometry(const TraceScene& rays,
+                                                    const RadiosityMesh& mesh);
 
 // The solution's indirect part per element (the two-pass split), with form factors of its own.
 std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOptions& options,

@@ -37,18 +37,29 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
     float patch_scale;
     int elements_per_patch, shadow_rays;
     double tolerance;
-    int gather_rays;
+    int gather_rays, gather_passes;
     const char* what;
   };
+  // A second gather pass (its rays read the first's vertex values) pays once the mesh is 6x6:
+  // at S = 4 it took every bench scene's error down (the Cornell box 1.99 -> 1.87 %, the
+  // sphere box 1.65 -> 1.32 %, the furnished room 7.7 -> 7.0 %); with 4x4 elements at S = 1
+  // half the rays a pass made more noise than it took bias away (3.0 -> 4.5 % on the Cornell
+  // box). From S = 1.2, 6x6 elements and two passes beat the 4x4 row the Cornell box's front
+  // had put there on every model scene (S = 2, two runs each: the teapot box 4.9 -> 1.9 %,
+  // the furnished room 11.3 -> 8.5 %, the occluded box 19.8 -> 12.0 %; the Cornell box 2.56 ->
+  // 2.44 %).
   static constexpr Row kRows[] = {
-      {0.3, 2.0f, 4, 1, 0.05, 64, "coarse patches, 4x4 elements, to 5 %, vertex gather 64 rays"},
-      {0.6, 1.0f, 3, 1, 0.05, 128, "3x3 elements, to 5 %, vertex gather 128 rays"},
-      {1.2, 1.0f, 4, 1, 0.02, 256, "4x4 elements, to 2 %, vertex gather 256 rays"},
-      {2.5, 1.0f, 4, 4, 0.01, 512, "4x4 elements, 4 shadow rays, to 1 %, vertex gather 512 rays"},
-      {4.0, 1.0f, 6, 4, 0.01, 256, "6x6 elements, 4 shadow rays, to 1 %, vertex gather 256 rays"},
-      {7.0, 1.0f, 6, 4, 0.01, 1024, "6x6 elements, 4 shadow rays, to 1 %, vertex gather 1024 rays"},
-      {1e300, 1.0f, 8, 4, 0.01, 1024,
-       "8x8 elements, 4 shadow rays, to 1 %, vertex gather 1024 rays"},
+      {0.3, 2.0f, 4, 1, 0.05, 64, 1, "coarse patches, 4x4 elements, to 5 %, vertex gather 64 rays"},
+      {0.6, 1.0f, 3, 1, 0.05, 128, 1, "3x3 elements, to 5 %, vertex gather 128 rays"},
+      {1.2, 1.0f, 4, 1, 0.02, 256, 1, "4x4 elements, to 2 %, vertex gather 256 rays"},
+      {2.5, 1.0f, 6, 4, 0.01, 512, 2,
+       "6x6 elements, 4 shadow rays, to 1 %, vertex gather 512 rays, 2 passes"},
+      {4.0, 1.0f, 6, 4, 0.01, 256, 2,
+       "6x6 elements, 4 shadow rays, to 1 %, vertex gather 256 rays, 2 passes"},
+      {7.0, 1.0f, 6, 4, 0.01, 1024, 2,
+       "6x6 elements, 4 shadow rays, to 1 %, vertex gather 1024 rays, 2 passes"},
+      {1e300, 1.0f, 8, 4, 0.01, 1024, 2,
+       "8x8 elements, 4 shadow rays, to 1 %, vertex gather 1024 rays, 2 passes"},
   };
   const Row* row = &kRows[0];
   while (solve >= row->below) ++row;
@@ -78,21 +89,24 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   const double per_vertex = 0.3 * solve * kGatherRaysPerSecond / std::max(1.0, elements(row, k));
   const int light_samples = static_cast<int>(std::clamp(per_vertex / (2.0 * lights), 1.0, 64.0));
   radiosity->vertex_gather_light_samples = light_samples;
-  // Each gather ray casts a shadow ray where it lands: two rays a gather ray.
+  // Each gather ray casts a shadow ray where it lands: two rays a gather ray, in every pass.
   const double affordable = 0.5 * (per_vertex - lights * light_samples);
+  const int passes = row->gather_passes;
+  radiosity->vertex_gather_passes = passes;
+  const double per_pass = affordable / passes;
   radiosity->vertex_gather_rays =
-      affordable < 4.0
-          ? 0
-          : static_cast<int>(std::min(affordable, static_cast<double>(row->gather_rays)));
+      per_pass < 4.0 ? 0
+                     : static_cast<int>(std::min(per_pass, static_cast<double>(row->gather_rays)));
   std::string choice = row->what;
   if (radiosity->vertex_gather_rays == 0) {
     choice += " (for this scene: " + std::to_string(k) + "x" + std::to_string(k) +
               " elements, no vertex gather: it does not fit)";
   } else if (k != row->elements_per_patch || radiosity->vertex_gather_rays != row->gather_rays ||
-             light_samples < 64) {
+             light_samples < 64 || passes != row->gather_passes) {
     choice += " (for this scene: " + std::to_string(k) + "x" + std::to_string(k) + " elements, " +
               std::to_string(radiosity->vertex_gather_rays) + " gather rays, " +
-              std::to_string(light_samples) + " light samples)";
+              std::to_string(light_samples) + " light samples, " + std::to_string(passes) +
+              (passes == 1 ? " pass)" : " passes)");
   }
   if (traced) {
     // The solve's own stop: a third of S counted from the start, so the passes get the rest.
@@ -126,14 +140,24 @@ int supersample_within(const Scene& scene, double seconds, int width, int height
   // The samples' cost varies with depth complexity the model does not see (the occluded box
   // draws its 8 × 8 samples twice as slowly as the Cornell box): half again as much in hand.
   constexpr double kSafety = 1.5;
+  // Above 3, only multiples of 4: the renderer draws those as shifted grids with 4N distinct
+  // rows (gl/renderer.cpp), a plain grid's N rows quantise the coverage of a horizontal edge.
+  // On the Cornell box's light that made `render --time-limit 1` swing from 2.4 % to 6.2 %
+  // between runs as the time left gave 16, 13 or 12 samples.
+  auto drawable = [](int n) { return n < 4 || n % 4 == 0; };
   int ss = largest;
-  while (ss > 1 && kSafety * predicted_render_seconds(scene, ss, width, height) > seconds) --ss;
+  while (ss > 1 &&
+         (!drawable(ss) || kSafety * predicted_render_seconds(scene, ss, width, height) > seconds))
+    --ss;
   return ss;
 }
 
 int supersample_for_time_limit(const Scene& scene, double seconds, int width, int height) {
   // A tenth of S for the samples, beyond what one sample a pixel takes anyway; what the gather
-  // leaves over goes to more (render_command re-picks with supersample_within).
+  // leaves over goes to more (render_command re-picks with supersample_within). A fifth gave
+  // the Cornell box 12 × 12 samples at S = 0.5 and 4.0 % instead of 5.3 % (its error at fixed
+  // settings: 6.3 % at 4 × 4 samples, 4.1 % at 8 × 8, 2.1 % at 12 × 12, from the light's edge),
+  // but took from the furnished room's gather what its samples cost (14.9 -> 19.2 %).
   return supersample_within(
       scene, predicted_render_seconds(scene, 1, width, height) + 0.1 * seconds, width, height, 16);
 }

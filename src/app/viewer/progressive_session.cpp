@@ -186,7 +186,8 @@ const std::vector<glm::vec3>& ProgressiveSession::gathered_vertex_radiance(int r
   params.gather_rays = rays;
   gathered_.colors =
       gather_vertices(scene_, *mesh_, shown,
-                      indirect_radiosity(*mesh_, solver_->state(), shown, *form_factors_), params)
+                      indirect_radiosity(*mesh_, solver_->state(), shown, *form_factors_), params,
+                      options_.vertex_gather_passes)
           .total;
   gathered_.version = version_;
   gathered_.rays = rays;

@@ -1,0 +1,158 @@
+// The vertex gather's further passes (--gather-passes): each gathers the indirect light again
+// over the last pass's vertex totals, so an error in the solve's element values reaches the
+// vertices one more bounce away, shrunk by ρ.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "app/pipeline/radiosity_field.h"
+#include "app/pipeline/radiosity_pipeline.h"
+#include "radiosity/radiosity_result.h"
+#include "radiosity/radiosity_test_scenes.h"
+#include "scene/procedural_scenes.h"
+
+namespace radlab {
+namespace {
+
+using testing::add_material;
+using testing::add_quad;
+
+// The furnace: a closed unit cube whose six faces, facing in, each emit L_e = 1 and reflect
+// ρ = 1/2. Every point's radiance is L_e / (1 − ρ) = 2, whatever the mesh.
+Scene furnace_cube() {
+  Scene scene;
+  const int m = add_material(&scene, glm::vec3(0.5f), glm::vec3(1.0f));
+  add_quad(&scene, "floor", m, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+  add_quad(&scene, "ceiling", m, {0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1});
+  add_quad(&scene, "wall_y0", m, {0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0});
+  add_quad(&scene, "wall_y1", m, {0, 1, 0}, {1, 1, 0}, {1, 1, 1}, {0, 1, 1});
+  add_quad(&scene, "wall_x0", m, {0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1});
+  add_quad(&scene, "wall_x1", m, {1, 0, 0}, {1, 0, 1}, {1, 1, 1}, {1, 1, 0});
+  return scene;
+}
+
+// Mean |L − 2| over the gathered vertices after `passes` passes, over a solve stopped after
+// two shots (no ambient term): element values far too dark.
+double furnace_vertex_error(int passes, std::size_t* gathered = nullptr) {
+  const Scene scene = furnace_cube();
+  RadiosityOptions options;
+  options.form_factors = FormFactorMethod::raycast;
+  options.meshing.patch_size = 0.5f;
+  options.meshing.elements_per_patch = 2;
+  options.stop.max_steps = 2;
+  options.ambient = false;
+  const RadiosityOutcome solved = solve_radiosity(scene, options, std::chrono::steady_clock::now());
+  VertexGatherParams params;
+  params.gather_rays = 1024;
+  params.light_samples = 16;
+  params.filter = false;
+  const GatheredVertices g = gather_vertices(
+      scene, solved.mesh, solved.shown, element_indirect(scene, options, solved), params, passes);
+  EXPECT_EQ(g.passes, passes);
+  if (gathered) *gathered = g.gathered;
+  double sum = 0.0;
+  for (const glm::vec3& l : g.total) sum += std::abs(l.x - 2.0);
+  // Nothing is ever brighter than the answer: every pass only adds light that is there.
+  for (const glm::vec3& l : g.total) EXPECT_LT(l.x, 2.0 + 0.05);
+  return sum / static_cast<double>(g.total.size());
+}
+
+TEST(GatherPasses, EachPassShrinksTheSolvesErrorByRho) {
+  std::size_t gathered = 0;
+  const double one = furnace_vertex_error(1, &gathered);
+  EXPECT_EQ(gathered, 6u * 25u);  // every vertex of the six 5 × 5 grids
+  const double two = furnace_vertex_error(2);
+  const double three = furnace_vertex_error(3);
+  // Two shots are the emitters' own first shot: the solve's indirect part is still 0, where
+  // it should be ρ(L − L_e) = 1/2. Pass 1 has the direct light (ρ·L_e = 1/2) exactly and,
+  // where its rays land, the direct light but not that 1/2, so it misses ρ × 1/2; each pass
+  // after it reads the last one's totals and misses ρ times less: 1/4, 1/8, 1/16 (the
+  // furnace's hemisphere is all emitter, so the shadow rays carry no noise here).
+  EXPECT_NEAR(one, 0.25, 0.01);
+  EXPECT_NEAR(two, 0.125, 0.01);
+  EXPECT_NEAR(three, 0.0625, 0.01);
+}
+
+// Two rooms: the closed unit box, its wall x = 0 emitting, cut by a partition 2 cm thick at
+// x = 0.26 … 0.28 that closes the lit room off. On 0.25 m elements, those of the floor,
+// ceiling and the walls z = 0 and z = 1 between x = 0.25 and 0.5 straddle it.
+Scene partitioned_box() {
+  Scene scene;
+  const int white = add_material(&scene, glm::vec3(0.7f));
+  const int light = add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));
+  testing::add_closed_box(&scene, white, 1.0f);
+  scene.surfaces[2].material = light;  // x0
+  scene.surfaces.push_back(
+      make_box("partition", white, glm::vec3(0.26f, 0, 0), glm::vec3(0.28f, 1, 1), false));
+  return scene;
+}
+
+RadiosityOptions partitioned_box_options() {
+  RadiosityOptions options;
+  options.form_factors = FormFactorMethod::raycast;
+  options.meshing.patch_size = 0.25f;
+  options.meshing.elements_per_patch = 1;
+  return options;
+}
+
+TEST(GatherPasses, ElementsThatAWallCutsAreFound) {
+  const Scene scene = partitioned_box();
+  const RadiosityOutcome solved =
+      solve_radiosity(scene, partitioned_box_options(), std::chrono::steady_clock::now());
+  const TraceScene rays(scene);
+  const std::vector<unsigned char> crossed = elements_across_geometry(rays, solved.mesh);
+  ASSERT_EQ(crossed.size(), solved.mesh.elements.size());
+  int room_elements = 0, found = 0;
+  for (std::size_t k = 0; k < crossed.size(); ++k) {
+    const Element& e = solved.mesh.elements[k];
+    const std::string& surface = scene.surfaces[e.surface].name;
+    if (surface == "partition") continue;
+    ++room_elements;
+    const bool cut =
+        (surface == "floor" || surface == "ceiling" || surface == "z0" || surface == "z1") &&
+        e.center.x > 0.25f && e.center.x < 0.5f;
+    EXPECT_EQ(crossed[k] != 0, cut)
+        << surface << " element at " << e.center.x << ", " << e.center.y << ", " << e.center.z;
+    found += crossed[k];
+  }
+  EXPECT_EQ(room_elements, 6 * 16);
+  EXPECT_EQ(found, 4 * 4);  // a row of 4 on each of the four surfaces the partition meets
+}
+
+// Mean total radiance over the vertices of the dark room (x ≥ 0.5), which no light reaches:
+// whatever is there came under the partition.
+double dark_room_radiance(int passes) {
+  const Scene scene = partitioned_box();
+  const RadiosityOptions options = partitioned_box_options();
+  const RadiosityOutcome solved = solve_radiosity(scene, options, std::chrono::steady_clock::now());
+  VertexGatherParams params;
+  params.gather_rays = 512;
+  params.light_samples = 16;
+  params.filter = false;
+  const GatheredVertices g = gather_vertices(
+      scene, solved.mesh, solved.shown, element_indirect(scene, options, solved), params, passes);
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t i = 0; i < g.total.size(); ++i) {
+    if (solved.mesh.positions[i].x < 0.5f) continue;
+    sum += g.total[i].x;
+    ++count;
+  }
+  EXPECT_GT(count, 0);
+  return sum / std::max(count, 1);
+}
+
+TEST(GatherPasses, AFurtherPassCarriesNoLightUnderAWall) {
+  // The first pass's rays read the elements that straddle the partition at their solved
+  // value (whatever of the lit side their samples saw); a further pass's rays read vertex
+  // values, and between a lit vertex and a dark one they would bring the lit room's light
+  // into the dark one. They read the element value there too: no more light than before.
+  const double one = dark_room_radiance(1);
+  const double two = dark_room_radiance(2);
+  EXPECT_LE(two, 1.1 * one + 1e-4) << "one pass " << one << ", two " << two;
+}
+
+}  // namespace
+}  // namespace radlab
