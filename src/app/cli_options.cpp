@@ -562,6 +562,7 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
         r.time_limit && !r.patch_size && !r.elements_per_patch && r.form_factors.empty() &&
         r.method.empty() && !r.hemicube_res && !r.tolerance && !r.steps && !r.adaptive &&
         !r.shadow_rays && !r.vertex_gather && !r.gather_passes && !render_trace.spp;
+    render.diffuse_from_time_limit = render.quality_from_time_limit && render_trace.diffuse.empty();
     if (!(render.compare_settings.threshold >= 0.0 && render.compare_settings.threshold <= 1.0)) {
       return usage_error("--compare-threshold must be a share between 0 and 1");
     }

@@ -107,6 +107,8 @@ struct RenderOptions {
   // Not an option: render's time-limit chooser picked `supersample` (no --supersample given), so
   // it may pick again from what the gather leaves.
   bool supersample_from_time_limit = false;
+  // Not an option: no --diffuse given, so under --time-limit raytrace's chooser picks it.
+  bool diffuse_from_time_limit = false;
 };
 
 struct SolveOptions {

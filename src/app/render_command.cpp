@@ -192,8 +192,9 @@ int run_render(const RenderOptions& options) {
   apply_sky_options(&scene, options.sky, options.mode == RenderMode::albedo);
   RenderOptions chosen = options;
   if (options.quality_from_time_limit && options.mode != RenderMode::albedo) {
-    const std::string choice = choose_for_time_limit(
-        scene, options.mode, options.radiosity.stop.time_limit_s, &chosen.radiosity, &chosen.trace);
+    const std::string choice =
+        choose_for_time_limit(scene, options.mode, options.radiosity.stop.time_limit_s,
+                              &chosen.radiosity, &chosen.trace, options.diffuse_from_time_limit);
     // The Gouraud view antialiased as the references are (16 × 16 box-filtered samples, as
     // large as GL allows), which costs a little of the budget and is worth most of the error.
     if (options.mode == RenderMode::radiosity && options.supersample == 1) {

@@ -21,6 +21,7 @@
 #include "core/image_error.h"
 #include "core/image_io.h"
 #include "radiosity/howell_view_factors.h"
+#include "scene/scene_loader.h"
 #include "test_output.h"
 
 namespace radlab {
@@ -391,11 +392,14 @@ TEST(RenderTimeLimit, StaysModestOnASceneOfManySmallTriangles) {
     choose_for_time_limit(scene, RenderMode::radiosity, seconds, &radiosity, &trace);
     const double elements = estimate_element_count(scene, radiosity.meshing);
     EXPECT_LE(elements, 150000.0) << seconds;
-    // The gather fits its share of S (a third, at 4.5 M rays a second), or is left out.
+    // The gather fits its share of S (a third, at 4.5 M rays a second), all its passes
+    // together, or is left out.
     const int rays = radiosity.vertex_gather_rays;
+    const int passes = radiosity.vertex_gather_passes;
     EXPECT_TRUE(rays == 0 || rays >= 4) << seconds;
+    EXPECT_TRUE(passes == 1 || passes == 2) << seconds;
     if (rays > 0) {
-      EXPECT_LE((2 * rays + radiosity.vertex_gather_light_samples) * elements,
+      EXPECT_LE((2 * rays * passes + radiosity.vertex_gather_light_samples) * elements,
                 0.3 * seconds * 4.5e6)
           << seconds;
     }
@@ -413,6 +417,25 @@ TEST(RenderTimeLimit, StaysModestOnASceneOfManySmallTriangles) {
     const int ss = supersample_within(scene, left, 128, 128, 16);
     EXPECT_TRUE(ss < 4 || ss % 4 == 0) << left << " s: " << ss;
   }
+}
+
+// Raytrace's diffuse term under --time-limit: the chooser's only where no --diffuse was given,
+// a final gather a sample once S leaves passes enough for its noise to average out.
+TEST(RenderTimeLimit, RaytraceGathersPerPixelFromThreeSeconds) {
+  const Scene scene = load_scene(kCornell, nullptr);
+  auto chosen = [&](RenderMode mode, double seconds, bool choose) {
+    RadiosityOptions radiosity;
+    TraceParams trace;
+    trace.diffuse = DiffuseMode::radiosity;
+    choose_for_time_limit(scene, mode, seconds, &radiosity, &trace, choose);
+    return trace.diffuse;
+  };
+  EXPECT_EQ(chosen(RenderMode::raytrace, 2.0, true), DiffuseMode::radiosity);
+  EXPECT_EQ(chosen(RenderMode::raytrace, 3.0, true), DiffuseMode::gather);
+  EXPECT_EQ(chosen(RenderMode::raytrace, 30.0, true), DiffuseMode::gather);
+  EXPECT_EQ(chosen(RenderMode::raytrace, 30.0, false), DiffuseMode::radiosity);  // --diffuse
+  EXPECT_EQ(chosen(RenderMode::pathtrace, 30.0, true), DiffuseMode::radiosity);
+  EXPECT_EQ(chosen(RenderMode::radiosity, 30.0, true), DiffuseMode::radiosity);
 }
 
 // --supersample N renders N × N samples a pixel and box-filters them (on the GPU): the large

@@ -19,7 +19,8 @@ std::size_t emitting_surfaces(const Scene& scene) {
 }  // namespace
 
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
-                                  RadiosityOptions* radiosity, TraceParams* trace) {
+                                  RadiosityOptions* radiosity, TraceParams* trace,
+                                  bool choose_diffuse) {
   const bool traced = mode == RenderMode::raytrace || mode == RenderMode::pathtrace;
   // The passes of a traced mode take the time the solve leaves, so as many as fit.
   if (traced) trace->spp = 1 << 20;
@@ -111,7 +112,19 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   if (traced) {
     // The solve's own stop: a third of S counted from the start, so the passes get the rest.
     radiosity->stop.time_limit_s = solve;
-    choice += ", then tracing until the time is up";
+    // Each pass's samples gathering one ray over the gathered vertices (--diffuse gather)
+    // instead of reading the radiosity field where the camera's rays land: its noise averages
+    // out over the passes, the field's interpolation error does not. `--mode raytrace
+    // --time-limit S` (128², one run each, --diffuse radiosity -> gather): at S = 4 the
+    // Cornell box 3.17 -> 2.40 %, the furnished room 4.68 -> 2.82 %, the teapot box 2.00 ->
+    // 1.23 %, the occluded box 9.97 -> 7.33 %; at S = 16 the Cornell box 1.02 -> 0.89 %. At
+    // S = 2 the Cornell box's 3.17 % became 3.87 %: too few passes.
+    if (choose_diffuse && mode == RenderMode::raytrace && seconds >= 3.0) {
+      trace->diffuse = DiffuseMode::gather;
+      choice += ", then tracing with a final gather a sample until the time is up";
+    } else {
+      choice += ", then tracing until the time is up";
+    }
   } else {
     // Room for the gather and the render after the solve (a headless context, one frame, the
     // file). The Cornell box converges well before this stop.

@@ -17,8 +17,10 @@ namespace radlab {
 //   0.15 s ~ 7 %, 0.27 s ~ 4.5 %, 0.6 s ~ 3.2 %, 1.1 s ~ 2.6 %, 1.8 s ~ 2.4 %, 3.1 s ~ 2.0 %,
 //   5.3 s ~ 1.9 %.
 // Traced modes give the solve a third of S (raytrace's diffuse field) and the passes the rest.
+// choose_diffuse (no --diffuse given): raytrace's diffuse term too (--diffuse gather from 3 s).
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
-                                  RadiosityOptions* radiosity, TraceParams* trace);
+                                  RadiosityOptions* radiosity, TraceParams* trace,
+                                  bool choose_diffuse = false);
 
 // The Gouraud view's samples a pixel along each axis under `render --time-limit`: as the
 // references are antialiased (16 × 16, as large as GL allows) where a tenth of S pays for it.
