@@ -19,6 +19,17 @@ namespace {
 using testing::add_material;
 using testing::add_quad;
 
+// The vertex gather over the solve, without the noise filter (16 light samples).
+GatheredVertices gather_unfiltered(const Scene& scene, const RadiosityOptions& options,
+                                   const RadiosityOutcome& solved, int rays, int passes) {
+  VertexGatherParams params;
+  params.gather_rays = rays;
+  params.light_samples = 16;
+  params.filter = false;
+  return gather_vertices(scene, solved.mesh, solved.shown, element_indirect(scene, options, solved),
+                         params, passes);
+}
+
 // The furnace: a closed unit cube whose six faces, facing in, each emit L_e = 1 and reflect
 // ρ = 1/2. Every point's radiance is L_e / (1 − ρ) = 2, whatever the mesh.
 Scene furnace_cube() {
@@ -44,12 +55,7 @@ double furnace_vertex_error(int passes, std::size_t* gathered = nullptr) {
   options.stop.max_steps = 2;
   options.ambient = false;
   const RadiosityOutcome solved = solve_radiosity(scene, options, std::chrono::steady_clock::now());
-  VertexGatherParams params;
-  params.gather_rays = 1024;
-  params.light_samples = 16;
-  params.filter = false;
-  const GatheredVertices g = gather_vertices(
-      scene, solved.mesh, solved.shown, element_indirect(scene, options, solved), params, passes);
+  const GatheredVertices g = gather_unfiltered(scene, options, solved, 1024, passes);
   EXPECT_EQ(g.passes, passes);
   if (gathered) *gathered = g.gathered;
   double sum = 0.0;
@@ -127,12 +133,7 @@ double dark_room_radiance(int passes) {
   const Scene scene = partitioned_box();
   const RadiosityOptions options = partitioned_box_options();
   const RadiosityOutcome solved = solve_radiosity(scene, options, std::chrono::steady_clock::now());
-  VertexGatherParams params;
-  params.gather_rays = 512;
-  params.light_samples = 16;
-  params.filter = false;
-  const GatheredVertices g = gather_vertices(
-      scene, solved.mesh, solved.shown, element_indirect(scene, options, solved), params, passes);
+  const GatheredVertices g = gather_unfiltered(scene, options, solved, 512, passes);
   double sum = 0.0;
   int count = 0;
   for (std::size_t i = 0; i < g.total.size(); ++i) {

@@ -166,17 +166,23 @@ TEST(VertexGather, ABudgetCutsTheRaysToWhatFits) {
   EXPECT_LT(fitted.light_samples, 16);
 }
 
-TEST(WhittedGather, APixelOnTheFloorSeesTheCosineWeightedWalls) {
-  // --diffuse gather looking straight down at the floor's centre, no lights: the pixel is
-  // the floor's ρ times the walls' radiance times their share of its hemisphere.
+// --diffuse gather looking straight down at the unlit room's floor centre (its walls 0.3):
+// 4 × 4 pixels, `passes` passes of one camera sample a pixel each.
+Image gathered_floor_centre(int gather_rays, int passes, std::uint32_t seed) {
   const Scene scene = unit_room(0.0f);
   const TraceScene trace(scene, wall_field(scene, 0.3f));
   TraceParams params;
   params.diffuse = DiffuseMode::gather;
-  params.gather_rays = 64;
+  params.gather_rays = gather_rays;
   const WhittedTracer tracer(trace, params);
   const Camera camera = looking({0.5f, 0.5f, 0.9f}, {0.5f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 0.01f);
-  const Image image = render_image(tracer, camera, 4, 4, 16, 0);
+  return render_image(tracer, camera, 4, 4, passes, seed);
+}
+
+TEST(WhittedGather, APixelOnTheFloorSeesTheCosineWeightedWalls) {
+  // No lights: the pixel is the floor's ρ times the walls' radiance times their share of its
+  // hemisphere.
+  const Image image = gathered_floor_centre(64, 16, 0);
   EXPECT_NEAR(image.at(2, 2).x, 0.5 * 0.3 * (1.0 - kOpposite), 2e-3);
 }
 
@@ -184,14 +190,7 @@ TEST(WhittedGather, OneRayAPassIsStratifiedAcrossThePasses) {
   // One gather ray a camera sample, 256 passes: the pixel's rays are one (0, 2)-sequence, so
   // the walls' share of the hemisphere (a 0-or-0.3 integrand) comes out to about N^-3/4.
   // Independent rays would leave an RMS of 0.5 · 0.3 · √(p(1 − p)/N) ≈ 0.004 over the pixels.
-  const Scene scene = unit_room(0.0f);
-  const TraceScene trace(scene, wall_field(scene, 0.3f));
-  TraceParams params;
-  params.diffuse = DiffuseMode::gather;
-  params.gather_rays = 1;
-  const WhittedTracer tracer(trace, params);
-  const Camera camera = looking({0.5f, 0.5f, 0.9f}, {0.5f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 0.01f);
-  const Image image = render_image(tracer, camera, 4, 4, 256, 3);
+  const Image image = gathered_floor_centre(1, 256, 3);
   const double expected = 0.5 * 0.3 * (1.0 - kOpposite);
   double sum_sq = 0.0;
   for (const glm::vec3& p : image.pixels) sum_sq += (p.x - expected) * (p.x - expected);
