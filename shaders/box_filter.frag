@@ -1,11 +1,11 @@
 #version 450 core
 // Supersampling's box filter on the GPU: each output pixel gets its share of the n × n radiance
-// samples under it (one pass of several, added up by blending), so only the small image is
+// samples under it (one pass of several, kept as a running mean by blending), so only the small image is
 // read back (the references' pixel filter).
 
 layout(binding = 0) uniform sampler2D u_samples;
 uniform int u_factor;   // n
-uniform float u_scale;  // 1 / (n² × the passes accumulated)
+uniform float u_scale;  // 1 / (n² × the passes so far, this one included)
 
 layout(location = 0) out vec4 o_radiance;
 

@@ -268,9 +268,24 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
 
   HeadlessRenderer renderer;
   // n × n samples a pixel, box-filtered on the GPU: the pixel filter of path-traced references.
+  // Under --time-limit the passes stop where 1.05 S less the file's and the exit's margin
+  // begins: the render's cost varies with the scene's depth complexity (the occluded box draws
+  // its samples twice as slowly as the Cornell box), which predicted_render_seconds does not
+  // see. Not at S itself: a cut costs far more than its time (the Cornell box's light edge,
+  // white on display, wants all 16 passes' rows: 4.4 % at 8 × 8 samples, 10 % when 8 of the
+  // 16 passes are drawn, 38 % with 4), and S may be overrun by 10 %.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  if (options.quality_from_time_limit && options.time_limit_s > 0.0) {
+    const double s = options.time_limit_s;
+    deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(1.05 * s - exit_margin_seconds(s)));
+  }
   const RenderedFrame frame =
       renderer.render(mesh, camera, scene_bounds(scene), options.width, options.height, shading,
-                      options.display, supersample);
+                      options.display, supersample, deadline);
+  if (frame.samples < supersample * supersample)
+    std::printf("render: %d samples a pixel of %d (the time limit cut the passes)\n", frame.samples,
+                supersample * supersample);
   if (format == ImageFormat::png)
     write_png(options.output, frame.display);
   else

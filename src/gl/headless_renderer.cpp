@@ -11,14 +11,15 @@ HeadlessRenderer::HeadlessRenderer()
 // The renderer's GL objects go before the context that owns them.
 HeadlessRenderer::~HeadlessRenderer() { renderer_.reset(); }
 
-RenderedFrame HeadlessRenderer::render(const DisplayMesh& mesh, const Camera& camera,
-                                       const Bounds& bounds, int width, int height,
-                                       const ShadingSettings& shading,
-                                       const DisplaySettings& display, int supersample) {
+RenderedFrame HeadlessRenderer::render(
+    const DisplayMesh& mesh, const Camera& camera, const Bounds& bounds, int width, int height,
+    const ShadingSettings& shading, const DisplaySettings& display, int supersample,
+    std::optional<std::chrono::steady_clock::time_point> deadline) {
   context_->make_current();
   renderer_->set_mesh(mesh);
-  renderer_->render(camera, bounds, width, height, shading, display, supersample);
-  return RenderedFrame{renderer_->read_radiance(), renderer_->read_display()};
+  renderer_->render(camera, bounds, width, height, shading, display, supersample, deadline);
+  return RenderedFrame{renderer_->read_radiance(), renderer_->read_display(),
+                       renderer_->samples_drawn()};
 }
 
 RenderedFrame HeadlessRenderer::render_view(const Camera& camera, const Bounds& bounds, int width,
@@ -26,7 +27,8 @@ RenderedFrame HeadlessRenderer::render_view(const Camera& camera, const Bounds& 
                                             const DisplaySettings& display, int supersample) {
   context_->make_current();
   renderer_->render(camera, bounds, width, height, shading, display, supersample);
-  return RenderedFrame{renderer_->read_radiance(), renderer_->read_display()};
+  return RenderedFrame{renderer_->read_radiance(), renderer_->read_display(),
+                       renderer_->samples_drawn()};
 }
 
 std::string HeadlessRenderer::context_description() const { return context_->description(); }

@@ -14,8 +14,9 @@ namespace radlab {
 class GlContext;
 
 struct RenderedFrame {
-  Image radiance;  // linear, for .exr / .pfm
-  Image8 display;  // sRGB 8-bit, for .png
+  Image radiance;   // linear, for .exr / .pfm
+  Image8 display;   // sRGB 8-bit, for .png
+  int samples = 1;  // a pixel, as drawn
 };
 
 // The renderer on an OSMesa context: what `radlab render` and the screenshot tests use.
@@ -25,9 +26,11 @@ class HeadlessRenderer {
   HeadlessRenderer();
   ~HeadlessRenderer();
 
-  RenderedFrame render(const DisplayMesh& mesh, const Camera& camera, const Bounds& bounds,
-                       int width, int height, const ShadingSettings& shading,
-                       const DisplaySettings& display, int supersample = 1);
+  // `deadline`: Renderer::render's (the shifted grids' passes cut to what fits before it).
+  RenderedFrame render(
+      const DisplayMesh& mesh, const Camera& camera, const Bounds& bounds, int width, int height,
+      const ShadingSettings& shading, const DisplaySettings& display, int supersample = 1,
+      std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
   // Another view of the mesh the last render() drew, which stays on the GPU: what each view
   // after the first costs in a fly-through.
   RenderedFrame render_view(const Camera& camera, const Bounds& bounds, int width, int height,

@@ -187,36 +187,61 @@ SamplePlan sample_plan(int supersample) {
   return {supersample, 1};
 }
 
-// Pass k's shift in grid cells, in (-0.5, 0.5): x by k, y by a permutation that spreads the
-// 16 rooks over the cell (no two share a row or a column).
+// Pass k's shift in grid cells, in (-0.5, 0.5): the first 16 points of the 2D Sobol sequence
+// on a 16 × 16 grid (x by bit reversal, y by Sobol's second dimension), digitally shifted by
+// 8 so that pass 0 lies near the cell's centre. No two passes share a row or a column, and
+// every prefix of 2, 4 or 8 passes is itself a rooks pattern on its coarser grid: a render
+// cut short at such a prefix is still stratified.
 glm::vec2 rook_offset(int k, int passes) {
   if (passes == 1) return glm::vec2(0.0f);
-  static constexpr int kRows[16] = {5, 11, 1, 14, 8, 2, 12, 7, 0, 10, 4, 15, 9, 3, 13, 6};
-  return glm::vec2((k + 0.5f) / passes - 0.5f, (kRows[k % 16] + 0.5f) / passes - 0.5f);
+  static constexpr int kColumns[16] = {0, 8, 4, 12, 2, 10, 6, 14, 1, 9, 5, 13, 3, 11, 7, 15};
+  static constexpr int kRows[16] = {0, 8, 12, 4, 10, 2, 6, 14, 15, 7, 3, 11, 5, 13, 9, 1};
+  const int x = kColumns[k % 16] ^ 8, y = kRows[k % 16] ^ 8;
+  return glm::vec2((x + 0.5f) / 16.0f - 0.5f, (y + 0.5f) / 16.0f - 0.5f);
 }
 
 }  // namespace
 
 void Renderer::render(const Camera& camera, const Bounds& bounds, int output_width,
                       int output_height, const ShadingSettings& shading,
-                      const DisplaySettings& display, int supersample) {
+                      const DisplaySettings& display, int supersample,
+                      std::optional<std::chrono::steady_clock::time_point> deadline) {
   assert(supersample >= 1);
-  const SamplePlan plan = sample_plan(supersample);
+  using Clock = std::chrono::steady_clock;
+  SamplePlan plan = sample_plan(supersample);
   const int width = output_width * plan.grid, height = output_height * plan.grid;
   targets_->resize(width, height);
   shown_ = targets_.get();
   if (supersample > 1) filtered_targets_->resize(output_width, output_height);
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   const glm::mat4 view_projection = projection_matrix(camera, aspect, bounds) * view_matrix(camera);
+  // Under a deadline, at 1, 2, 4 and 8 passes done: go on to twice as many only where the
+  // passes so far say they fit. The first pass's time counts only at 1 (it holds the shaders'
+  // compilation, often several passes' worth on llvmpipe); later checks time those after it.
+  const bool timed = deadline && plan.passes > 1;
+  Clock::time_point first_done;
+  auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
+  const Clock::time_point start = Clock::now();
+  int drawn = 0;
   for (int pass = 0; pass < plan.passes; ++pass) {
+    if (timed && pass > 0 && (pass & (pass - 1)) == 0) {
+      glFinish();
+      const Clock::time_point now = Clock::now();
+      if (pass == 1) first_done = now;
+      const double each = pass == 1 ? seconds(now - start) : seconds(now - first_done) / (pass - 1);
+      if (static_cast<double>(pass) * each > seconds(*deadline - now)) break;
+    }
     // A shift of (dx, dy) grid cells is 2·dx / width in normalised device coordinates.
     const glm::vec2 shift = rook_offset(pass, plan.passes);
     glm::mat4 nudge(1.0f);
     nudge[3][0] = 2.0f * shift.x / static_cast<float>(width);
     nudge[3][1] = 2.0f * shift.y / static_cast<float>(height);
     scene_pass(nudge * view_projection, camera, shading);
-    if (supersample > 1) box_filter_pass(plan.grid, pass, plan.passes);
+    if (supersample > 1) box_filter_pass(plan.grid, pass);
+    ++drawn;
   }
+  plan.passes = drawn;
+  samples_drawn_ = plan.grid * plan.grid * plan.passes;
   if (supersample > 1) shown_ = filtered_targets_.get();
   display_pass(display);
 }
@@ -326,19 +351,22 @@ void Renderer::draw_triangles(std::size_t first, std::size_t count) {
   draw(at, end - at);
 }
 
-void Renderer::box_filter_pass(int grid, int pass, int passes) {
-  // Pass 1c: each pass's grid × grid samples to a pixel, added into the small target's
-  // radiance (float blending), each pass's share 1 / passes.
+void Renderer::box_filter_pass(int grid, int pass) {
+  // Pass 1c: each pass's grid × grid samples to a pixel, into the small target's radiance as
+  // a running mean (float blending: the mean so far times k / (k + 1), plus this pass's
+  // times 1 / (k + 1)), so that the passes may stop after any one of them.
   glViewport(0, 0, filtered_targets_->width(), filtered_targets_->height());
   glBindFramebuffer(GL_FRAMEBUFFER, filtered_targets_->radiance_framebuffer());
   glDisable(GL_DEPTH_TEST);
   if (pass > 0) {
+    const float kept = static_cast<float>(pass) / static_cast<float>(pass + 1);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE);
+    glBlendColor(kept, kept, kept, kept);
+    glBlendFunc(GL_ONE, GL_CONSTANT_COLOR);
   }
   box_filter_program_->use();
   box_filter_program_->set("u_factor", grid);
-  box_filter_program_->set("u_scale", 1.0f / static_cast<float>(grid * grid * passes));
+  box_filter_program_->set("u_scale", 1.0f / static_cast<float>(grid * grid * (pass + 1)));
   glBindTextureUnit(0, targets_->radiance_texture());
   glBindVertexArray(empty_vertex_array_);
   glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <chrono>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -42,8 +44,14 @@ class Renderer {
   // filter of path-traced references), with only the small image left to read back. For N a
   // multiple of 4 the samples lie on shifted grids with 4N distinct rows and columns (see
   // renderer.cpp), else on an N × N grid.
+  // `deadline` (a time, or none): the shifted grids' 16 passes become the most of 1, 2, 4, 8
+  // and 16 that the passes' times say fit before it (each such prefix of the passes is itself
+  // a rooks pattern); the render still draws one pass at least.
   void render(const Camera& camera, const Bounds& bounds, int width, int height,
-              const ShadingSettings& shading, const DisplaySettings& display, int supersample = 1);
+              const ShadingSettings& shading, const DisplaySettings& display, int supersample = 1,
+              std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+  // Samples a pixel the last render() took (supersample² unless a deadline cut its passes).
+  int samples_drawn() const { return samples_drawn_; }
 
   // An image made elsewhere (the ray tracer's radiance) through the same display pass, into
   // the targets, sized as the image.
@@ -63,7 +71,7 @@ class Renderer {
   void display_pass(const DisplaySettings& display);
   void scene_pass(const glm::mat4& view_projection, const Camera& camera,
                   const ShadingSettings& shading);
-  void box_filter_pass(int grid, int pass, int passes);
+  void box_filter_pass(int grid, int pass);
   void draw_triangles(std::size_t first, std::size_t count);
   void upload_textures(const DisplayMesh& mesh);
   void release_textures();
@@ -90,6 +98,7 @@ class Renderer {
   std::vector<unsigned> textures_;
   std::vector<DisplayMesh::Material> materials_;
   std::vector<DisplayMesh::TexturedRange> textured_ranges_;
+  int samples_drawn_ = 1;
 };
 
 // The window's default framebuffer as it is now (panels included), before the buffers swap.

@@ -2,6 +2,7 @@
 // linear target unchanged, the display pass is the CPU display transform, the headlight is
 // |n·v|, depth testing works, and images are the right way up.
 
+#include <chrono>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -159,6 +160,30 @@ TEST_F(HeadlessRenderTest, SupersamplingResolvesAnEdgeToASixtyFourthOfAPixel) {
     EXPECT_FLOAT_EQ(vertical ? frame.radiance.at(3, 6).x : frame.radiance.at(6, 4).x, 1.0f);
     EXPECT_FLOAT_EQ(vertical ? frame.radiance.at(5, 6).x : frame.radiance.at(6, 2).x, 0.0f);
   }
+}
+
+TEST_F(HeadlessRenderTest, ADeadlineCutsThePassesAndKeepsTheirMean) {
+  // The edge of SupersamplingResolves…, 16 × 16 samples: 16 passes of a 4 × 4 grid. With the
+  // deadline already past, the first pass alone (one pass at least), near the cell's centre:
+  // of its 4 columns at 0.13, 0.38, 0.63, 0.88 of the pixel, one lies left of the edge at 0.3.
+  // Covered pixels stay exactly 1: the passes drawn are averaged, not summed into 16ths.
+  const float edge = 0.075f * 5.0f * std::tan(glm::radians(20.0f));
+  DisplayMesh mesh;
+  add_square(&mesh, 10.0f, 0.0f, glm::vec3(0.0f), glm::vec3(1.0f), glm::vec2(edge - 10.0f, 0.0f));
+  const auto now = std::chrono::steady_clock::now();
+  const RenderedFrame cut = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 8, 8,
+                                              ShadingSettings{}, DisplaySettings{}, 16, now);
+  EXPECT_EQ(cut.samples, 16);
+  EXPECT_FLOAT_EQ(cut.radiance.at(4, 6).x, 0.25f);
+  EXPECT_FLOAT_EQ(cut.radiance.at(3, 6).x, 1.0f);
+  EXPECT_FLOAT_EQ(cut.radiance.at(5, 6).x, 0.0f);
+  // A deadline far off draws all 16 passes, as none does.
+  const RenderedFrame whole =
+      renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 8, 8, ShadingSettings{},
+                        DisplaySettings{}, 16, now + std::chrono::hours(1));
+  EXPECT_EQ(whole.samples, 256);
+  EXPECT_NEAR(whole.radiance.at(4, 6).x, 0.3f, 0.006f);
+  EXPECT_FLOAT_EQ(whole.radiance.at(3, 6).x, 1.0f);
 }
 
 }  // namespace

@@ -140,12 +140,15 @@ double predicted_render_seconds(const Scene& scene, int ss, int width, int heigh
   // Measured at 128² with the other core busy (the bench's and CI's conditions): 17 ms for the
   // context and one sample a pixel on the Cornell box, 27 ms with the furnished room's 35 700
   // triangles; then about 45 ns a sample on the Cornell box and 90 ns on the furnished room
-  // (depth complexity), 16 × 16 samples included.
+  // (depth complexity), 16 × 16 samples included. A multiple of 4 draws the scene 16 times
+  // (shifted grids, gl/renderer.cpp): about 0.16 µs a triangle each time, which the furnished
+  // room's 4 × 4 samples spend 0.1 s on (0.14 s in all, where the samples alone said 0.05).
   const double triangles = static_cast<double>(triangle_count(scene));
   const double base = 0.017 + 3e-7 * triangles;
   const double per_sample = 4.5e-8 * (1.0 + triangles / 35000.0);
   const double samples = static_cast<double>(width) * height * ss * ss;
-  return base + per_sample * samples;
+  const double draws = ss >= 4 && ss % 4 == 0 ? 16.0 : 1.0;
+  return base + (draws - 1.0) * 1.6e-7 * triangles + per_sample * samples;
 }
 
 int supersample_within(const Scene& scene, double seconds, int width, int height, int at_most) {
