@@ -80,7 +80,8 @@ radlab_test(app_test app
   app/viewer_logic_test.cpp
   app/plot_axis_test.cpp
   app/frame_clock_test.cpp
-  app/gather_passes_test.cpp)
+  app/gather_passes_test.cpp
+  app/split_across_geometry_test.cpp)
 target_link_libraries(app_test PRIVATE radlab_app_lib nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE RADLAB_BINARY="$<TARGET_FILE:radlab>")
 add_dependencies(app_test radlab)
@@ -108,6 +109,7 @@ radlab_test(radiosity_test radiosity
   radiosity/analytic_solutions_test.cpp
   radiosity/covered_elements_test.cpp
   radiosity/diffuse_transmission_test.cpp
+  radiosity/elements_across_geometry_test.cpp
   radiosity/element_textures_test.cpp
   radiosity/gather_filter_test.cpp
   radiosity/hierarchical_solver_test.cpp

@@ -103,7 +103,7 @@ struct RadiosityStrings {
   std::optional<int> elements_per_patch, shadow_rays, steps, hemicube_res;
   bool hemicube_jitter = false;
   std::optional<double> tolerance, time_limit;
-  bool adaptive = false;
+  bool adaptive = false, split_across_geometry = false;
   std::optional<float> adaptive_threshold;
   std::optional<int> vertex_gather, gather_passes;
   std::string gather_filter;
@@ -140,6 +140,9 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
   app->add_option("--time-limit", s->time_limit, "Stop after S seconds of the whole solve");
   app->add_option("--ambient", s->ambient, "on (default) or off: Cohen et al.'s ambient term");
   app->add_option("--overshooting", s->overshooting, "on or off (default): Southwell overshooting");
+  app->add_flag("--split-across-geometry", s->split_across_geometry,
+                "Before solving, split in four the elements that other geometry cuts (a box on "
+                "the floor, a wall under the ceiling): contact lines get elements of their own");
   app->add_flag("--adaptive", s->adaptive,
                 "Adaptive meshing: solve, split the elements where the radiosity varies most, "
                 "solve again");
@@ -265,6 +268,9 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     return "--overshooting must be on or off";
   }
   o->adaptive = o->adaptive || s.adaptive;
+  o->split_across_geometry = o->split_across_geometry || s.split_across_geometry;
+  if (o->split_across_geometry && o->adaptive)
+    return "--split-across-geometry and --adaptive both split the mesh: give one";
   if (s.adaptive_threshold) {
     if (!(*s.adaptive_threshold > 0.0f && *s.adaptive_threshold < 1e6f))
       return "--adaptive-threshold must be > 0";
@@ -558,10 +564,11 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
         static_cast<long long>(render.height) * render.supersample > 16384) {
       return usage_error("--supersample: the image times N must stay within 16384 pixels");
     }
-    render.quality_from_time_limit =
-        r.time_limit && !r.patch_size && !r.elements_per_patch && r.form_factors.empty() &&
-        r.method.empty() && !r.hemicube_res && !r.tolerance && !r.steps && !r.adaptive &&
-        !r.shadow_rays && !r.vertex_gather && !r.gather_passes && !render_trace.spp;
+    render.quality_from_time_limit = r.time_limit && !r.patch_size && !r.elements_per_patch &&
+                                     r.form_factors.empty() && r.method.empty() &&
+                                     !r.hemicube_res && !r.tolerance && !r.steps && !r.adaptive &&
+                                     !r.shadow_rays && !r.vertex_gather && !r.gather_passes &&
+                                     !r.split_across_geometry && !render_trace.spp;
     render.diffuse_from_time_limit = render.quality_from_time_limit && render_trace.diffuse.empty();
     if (!(render.compare_settings.threshold >= 0.0 && render.compare_settings.threshold <= 1.0)) {
       return usage_error("--compare-threshold must be a share between 0 and 1");

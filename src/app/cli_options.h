@@ -58,6 +58,9 @@ struct RadiosityOptions {
   // --gather-passes: the vertex gather's passes; each after the first gathers the indirect
   // light again over the last one's vertex values (app/pipeline/radiosity_field.h).
   int vertex_gather_passes = 2;
+  // --split-across-geometry: split in four the elements that other geometry cuts (a box on the
+  // floor, a partition under the ceiling) before solving (radiosity/elements_across_geometry.h).
+  bool split_across_geometry = false;
 };
 
 const char* form_factor_method_name(FormFactorMethod method);

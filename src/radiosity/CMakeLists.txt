@@ -3,6 +3,7 @@
 add_library(radlab_radiosity
   adaptive_mesh.cpp
   element_geometry.cpp
+  elements_across_geometry.cpp
   element_textures.cpp
   cluster_tree.cpp
   covered_elements.cpp

@@ -44,7 +44,8 @@ TEST(Cli, BadUsageExitsTwo) {
         "render -o x.png --size 9000x10", "render -o x.png --eye 1,2,3",
         "render -o x.png --mode fancy", "render -o x.png --no-such-flag",
         "render -o x.png --compare-threshold 2", "render -o x.png --tone-map aces",
-        "frobnicate a b"}) {
+        "render -o x.png --gather-passes 0", "render -o x.png --gather-passes 9",
+        "render -o x.png --split-across-geometry --adaptive", "frobnicate a b"}) {
     const CommandRun run = run_radlab(args);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.output;
     EXPECT_EQ(run.output.rfind("error: ", 0), 0u) << args << "\n" << run.output;

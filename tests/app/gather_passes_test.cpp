@@ -11,13 +11,13 @@
 #include "app/pipeline/radiosity_pipeline.h"
 #include "radiosity/radiosity_result.h"
 #include "radiosity/radiosity_test_scenes.h"
-#include "scene/procedural_scenes.h"
 
 namespace radlab {
 namespace {
 
 using testing::add_material;
 using testing::add_quad;
+using testing::partitioned_box;
 
 // The vertex gather over the solve, without the noise filter (16 light samples).
 GatheredVertices gather_unfiltered(const Scene& scene, const RadiosityOptions& options,
@@ -81,50 +81,13 @@ TEST(GatherPasses, EachPassShrinksTheSolvesErrorByRho) {
   EXPECT_NEAR(three, 0.0625, 0.01);
 }
 
-// Two rooms: the closed unit box, its wall x = 0 emitting, cut by a partition 2 cm thick at
-// x = 0.26 … 0.28 that closes the lit room off. On 0.25 m elements, those of the floor,
-// ceiling and the walls z = 0 and z = 1 between x = 0.25 and 0.5 straddle it.
-Scene partitioned_box() {
-  Scene scene;
-  const int white = add_material(&scene, glm::vec3(0.7f));
-  const int light = add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));
-  testing::add_closed_box(&scene, white, 1.0f);
-  scene.surfaces[2].material = light;  // x0
-  scene.surfaces.push_back(
-      make_box("partition", white, glm::vec3(0.26f, 0, 0), glm::vec3(0.28f, 1, 1), false));
-  return scene;
-}
-
+// testing::partitioned_box on 0.25 m elements, ray-cast.
 RadiosityOptions partitioned_box_options() {
   RadiosityOptions options;
   options.form_factors = FormFactorMethod::raycast;
   options.meshing.patch_size = 0.25f;
   options.meshing.elements_per_patch = 1;
   return options;
-}
-
-TEST(GatherPasses, ElementsThatAWallCutsAreFound) {
-  const Scene scene = partitioned_box();
-  const RadiosityOutcome solved =
-      solve_radiosity(scene, partitioned_box_options(), std::chrono::steady_clock::now());
-  const TraceScene rays(scene);
-  const std::vector<unsigned char> crossed = elements_across_geometry(rays, solved.mesh);
-  ASSERT_EQ(crossed.size(), solved.mesh.elements.size());
-  int room_elements = 0, found = 0;
-  for (std::size_t k = 0; k < crossed.size(); ++k) {
-    const Element& e = solved.mesh.elements[k];
-    const std::string& surface = scene.surfaces[e.surface].name;
-    if (surface == "partition") continue;
-    ++room_elements;
-    const bool cut =
-        (surface == "floor" || surface == "ceiling" || surface == "z0" || surface == "z1") &&
-        e.center.x > 0.25f && e.center.x < 0.5f;
-    EXPECT_EQ(crossed[k] != 0, cut)
-        << surface << " element at " << e.center.x << ", " << e.center.y << ", " << e.center.z;
-    found += crossed[k];
-  }
-  EXPECT_EQ(room_elements, 6 * 16);
-  EXPECT_EQ(found, 4 * 4);  // a row of 4 on each of the four surfaces the partition meets
 }
 
 // Mean total radiance over the vertices of the dark room (x ≥ 0.5), which no light reaches:

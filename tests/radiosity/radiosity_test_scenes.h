@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "scene/procedural_scenes.h"
 #include "scene/scene.h"
 
 namespace radlab::testing {
@@ -73,6 +74,21 @@ inline void add_closed_box(Scene* scene, int material, float size, int emitting_
   add_quad(scene, "x1", material, p100, p101, p111, p110);  // normal −x
   add_quad(scene, "z0", material, p000, p100, p110, p010);  // normal +z
   add_quad(scene, "z1", material, p001, p011, p111, p101);  // normal −z
+}
+
+// Two rooms: the closed unit box, its wall x = 0 emitting L_e = 1, cut by a partition 2 cm
+// thick at x = 0.26 … 0.28 that closes the lit room off from the dark one. On 0.25 m
+// elements, those of the floor, the ceiling and the walls z = 0 and z = 1 between x = 0.25
+// and 0.5 straddle it.
+inline Scene partitioned_box() {
+  Scene scene;
+  const int white = add_material(&scene, glm::vec3(0.7f));
+  const int light = add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));
+  add_closed_box(&scene, white, 1.0f);
+  scene.surfaces[2].material = light;  // x0
+  scene.surfaces.push_back(
+      make_box("partition", white, glm::vec3(0.26f, 0, 0), glm::vec3(0.28f, 1, 1), false));
+  return scene;
 }
 
 }  // namespace radlab::testing

@@ -12,6 +12,7 @@
 
 #include "core/stopwatch.h"
 #include "gl/gl_context.h"
+#include "radiosity/elements_across_geometry.h"
 #include "radiosity/gather_filter.h"
 #include "radiosity/indirect_radiosity.h"
 #include "radiosity/radiosity_result.h"
@@ -124,27 +125,6 @@ std::vector<glm::vec3> vertex_emission(const RadiosityMesh& mesh) {
 
 }  // namespace
 
-std::vector<unsigned char> elements_across_geometry(const TraceScene& rays,
-                                                    const RadiosityMesh& mesh) {
-  std::vector<unsigned char> crossed(mesh.elements.size(), 0);
-  for (std::size_t k = 0; k < mesh.elements.size(); ++k) {
-    const Element& e = mesh.elements[k];
-    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
-      for (std::size_t c = 0; c < v.size() && !crossed[k]; ++c) {
-        // Pulled in towards the centre (clear of the walls the element meets at a corner) and
-        // lifted off the surface by a hundredth of the edge.
-        const glm::vec3 a = mesh.positions[v[c]], b = mesh.positions[v[(c + 1) % v.size()]];
-        const glm::vec3 a_in = a + 0.02f * (e.center - a), b_in = b + 0.02f * (e.center - b);
-        const float length = glm::length(b_in - a_in);
-        if (!(length > 0.0f)) continue;
-        const glm::vec3 lift = std::max(rays.epsilon(), 0.01f * length) * e.normal;
-        crossed[k] = rays.occluded(a_in + lift, (b_in - a_in) / length, length) ? 1 : 0;
-      }
-    });
-  }
-  return crossed;
-}
-
 std::vector<glm::vec3> GatheredVertices::reflected() const {
   std::vector<glm::vec3> out = total;
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = glm::max(out[i] - emission[i], 0.0f);
@@ -248,12 +228,13 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   // instead of 9.7 % from light carried under its partition).
   std::vector<unsigned char> flat;  // per field triangle, in radiosity_field's order
   if (passes > 1) {
-    const std::vector<unsigned char> crossed = elements_across_geometry(*trace_scene, mesh);
+    const std::vector<bool> crossed =
+        elements_across_geometry(mesh, *build_embree_ray_queries(shaded));
     std::vector<glm::uvec3> triangles;
     for (std::size_t k = 0; k < mesh.elements.size(); ++k) {
       triangles.clear();
       element_triangles(mesh, mesh.elements[k], &triangles);
-      flat.resize(flat.size() + triangles.size(), crossed[k]);
+      flat.resize(flat.size() + triangles.size(), crossed[k] ? 1 : 0);
     }
   }
   for (int pass = 1; pass < passes; ++pass) {

@@ -7,7 +7,6 @@
 #include "app/pipeline/radiosity_pipeline.h"
 #include "radiosity/radiosity_mesh.h"
 #include "raytrace/diffuse_field.h"
-#include "raytrace/trace_scene.h"
 #include "raytrace/vertex_gather.h"
 #include "scene/scene.h"
 
@@ -42,14 +41,6 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
                                  const std::vector<glm::dvec3>& shown,
                                  const std::vector<glm::dvec3>& indirect,
                                  const VertexGatherParams& params, int passes = 1);
-
-// Per element of the mesh, whether its edges cross other geometry of `rays`' scene: a ray
-// along each edge, just off the surface, is blocked (a ceiling element that the partition
-// under it cuts in two). Such an element has vertices on both sides of what cuts it, and
-// interpolating them carries one side's light through to the other; a further gather pass
-// reads its element value instead.
-std::vector<unsigned char> elements_across_geometry(const TraceScene& rays,
-                                                    const RadiosityMesh& mesh);
 
 // The solution's indirect part per element (the two-pass split), with form factors of its own.
 std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOptions& options,

@@ -8,6 +8,7 @@
 #include "gl/gl_context.h"
 #include "gl/hemicube_form_factors.h"
 #include "radiosity/covered_elements.h"
+#include "radiosity/elements_across_geometry.h"
 #include "radiosity/form_factors.h"
 #include "radiosity/radiosity_result.h"
 #include "raytrace/embree_ray_queries.h"
@@ -38,6 +39,19 @@ PreparedRadiosity prepare_radiosity(const Scene& scene, const RadiosityOptions& 
   out.rays = build_embree_ray_queries(scene);
   out.scene_radius = scene_bounds(scene).radius();
   out.covered_elements = mark_covered_elements(&out.mesh, *out.rays, out.scene_radius);
+  if (options.split_across_geometry) {
+    std::size_t split = 0;
+    RadiosityMesh fine = split_across_geometry(out.mesh, *out.rays, out.scene_radius, &split);
+    if (fine.elements.size() > options.max_elements) {
+      throw Error(scene.source, "splitting the elements across other geometry would make " +
+                                    std::to_string(fine.elements.size()) +
+                                    " elements, over the limit of " +
+                                    std::to_string(options.max_elements));
+    }
+    out.mesh = std::move(fine);
+    out.covered_elements = 0;
+    for (const Element& e : out.mesh.elements) out.covered_elements += e.covered ? 1 : 0;
+  }
 
   const std::size_t bytes = solver_matrix_bytes(options.solver.method, out.mesh);
   if (bytes > options.matrix_memory_budget) {

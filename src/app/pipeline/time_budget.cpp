@@ -28,6 +28,11 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   const double solve = mode == RenderMode::raytrace ? seconds / 3.0 : seconds;
   const float patch = default_patch_size(scene);
   radiosity->form_factors = FormFactorMethod::raycast;
+  // Elements that other geometry cuts split in four before the solve (contact lines): at
+  // fixed settings (6x6, 4 shadow rays, vertex gather 256, 16x16 samples) the occluded box
+  // 9.26 -> 5.20 %, the furnished room 6.03 -> 5.72 %, the others unchanged, for 2-5 % more
+  // time.
+  radiosity->split_across_geometry = true;
   radiosity->solver.method = SolverMethod::southwell;
   // From the bench's Pareto front (the Cornell box at 128², against Mitsuba): final gathering
   // at the vertices beats every finer mesh, and it needs only a rough solution underneath to

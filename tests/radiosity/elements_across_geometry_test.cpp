@@ -1,0 +1,75 @@
+// Elements that other geometry cuts (contact lines), found by rays along their edges, and
+// split so that each side of the cut gets elements of its own.
+
+#include "radiosity/elements_across_geometry.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "radiosity/covered_elements.h"
+#include "radiosity_test_scenes.h"
+#include "raytrace/embree_ray_queries.h"
+
+namespace radlab {
+namespace {
+
+bool cut_by_the_partition(const Scene& scene, const Element& e, float width) {
+  const std::string& surface = scene.surfaces[e.surface].name;
+  const bool meets =
+      surface == "floor" || surface == "ceiling" || surface == "z0" || surface == "z1";
+  // The partition spans x = 0.26 … 0.28; an element of this width centred at c straddles it.
+  return meets && e.center.x - 0.5f * width < 0.26f && e.center.x + 0.5f * width > 0.26f;
+}
+
+TEST(ElementsAcrossGeometry, AreThoseAWallCuts) {
+  const Scene scene = testing::partitioned_box();
+  RadiosityMesh mesh = build_radiosity_mesh(scene, {0.25f, 1});
+  const auto rays = build_embree_ray_queries(scene);
+  mark_covered_elements(&mesh, *rays, scene_bounds(scene).radius());
+  const std::vector<bool> crossed = elements_across_geometry(mesh, *rays);
+  ASSERT_EQ(crossed.size(), mesh.elements.size());
+  int room_elements = 0, found = 0;
+  for (std::size_t k = 0; k < crossed.size(); ++k) {
+    const Element& e = mesh.elements[k];
+    if (scene.surfaces[e.surface].name == "partition") continue;
+    ++room_elements;
+    EXPECT_EQ(crossed[k], cut_by_the_partition(scene, e, 0.25f))
+        << scene.surfaces[e.surface].name << " element at " << e.center.x << ", " << e.center.y
+        << ", " << e.center.z;
+    found += crossed[k] ? 1 : 0;
+  }
+  EXPECT_EQ(room_elements, 6 * 16);
+  EXPECT_EQ(found, 4 * 4);  // a row of 4 on each of the four surfaces the partition meets
+}
+
+TEST(ElementsAcrossGeometry, SplittingThemHalvesWhatStraddles) {
+  const Scene scene = testing::partitioned_box();
+  RadiosityMesh mesh = build_radiosity_mesh(scene, {0.25f, 1});
+  const auto rays = build_embree_ray_queries(scene);
+  const float radius = scene_bounds(scene).radius();
+  mark_covered_elements(&mesh, *rays, radius);
+  std::size_t split = 0;
+  const RadiosityMesh fine = split_across_geometry(mesh, *rays, radius, &split);
+  EXPECT_EQ(split, 16u);
+  EXPECT_EQ(fine.elements.size(), mesh.elements.size() + 3 * 16);
+  double area = 0.0, fine_area = 0.0;
+  for (const Element& e : mesh.elements) area += e.area;
+  for (const Element& e : fine.elements) fine_area += e.area;
+  EXPECT_NEAR(fine_area, area, 1e-5 * area);
+  // Of each split element's four, the two on the partition's side still straddle it: the
+  // strip where the two rooms' light is blended is half as wide.
+  const std::vector<bool> crossed = elements_across_geometry(fine, *rays);
+  int still = 0;
+  for (std::size_t k = 0; k < crossed.size(); ++k) {
+    if (scene.surfaces[fine.elements[k].surface].name == "partition") continue;
+    EXPECT_EQ(crossed[k],
+              cut_by_the_partition(scene, fine.elements[k], std::sqrt(fine.elements[k].area)))
+        << fine.elements[k].center.x;
+    still += crossed[k] ? 1 : 0;
+  }
+  EXPECT_EQ(still, 16 * 2);
+}
+
+}  // namespace
+}  // namespace radlab
