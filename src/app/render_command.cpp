@@ -259,13 +259,15 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
         mesh.colors = gathered_vertices(scene, options.radiosity, solved, budget).total;
     }
     if (limit > 0.0 && options.supersample_from_time_limit) {
-      // More samples only where half of what is left pays for them: a render the deadline cuts
-      // short is far worse than a smaller one drawn whole (the Cornell box at S = 2: 16 x 16
-      // samples cut to 8 of their 16 passes, 3.6 %; 12 x 12 drawn whole, 2.6-2.8 %; at fixed
-      // settings the two differ by 0.05 %). Fewer only where the gather took the render's time.
+      // More samples only where three quarters of what is left pay for them: a render the
+      // deadline cuts short is far worse than a smaller one drawn whole (the Cornell box at
+      // S = 2: 16 x 16 samples cut to 8 of their 16 passes, 3.6 %; 12 x 12 drawn whole,
+      // 2.6-2.8 %; at fixed settings the two differ by 0.05 %). Half made the low budgets
+      // worse (the Cornell box at S = 0.25: 7.5 -> 10.8 %). Fewer only where the gather took
+      // the render's time.
       const double left = limit - seconds_since(started) - exit_margin_seconds(limit);
       supersample =
-          std::max(supersample_within(scene, 0.5 * left, options.width, options.height, 16),
+          std::max(supersample_within(scene, 0.75 * left, options.width, options.height, 16),
                    supersample_within(scene, left, options.width, options.height, supersample));
       if (supersample != options.supersample)
         std::printf("render: %dx%d samples a pixel (what the time limit left)\n", supersample,
