@@ -21,7 +21,8 @@
 namespace radlab {
 
 DiffuseField radiosity_field(const RadiosityMesh& mesh,
-                             const std::vector<glm::dvec3>& element_radiosity) {
+                             const std::vector<glm::dvec3>& element_radiosity,
+                             const std::vector<bool>* flat_elements) {
   DiffuseField field;
   field.positions = mesh.positions;
   field.vertex_radiance = vertex_radiance(mesh, element_radiosity);
@@ -33,6 +34,9 @@ DiffuseField radiosity_field(const RadiosityMesh& mesh,
     field.triangle_radiance.resize(field.triangles.size(), radiance);
     if (mesh.translucent())
       field.triangle_back.resize(field.triangles.size(), mesh.patches[e.patch].back ? 1 : 0);
+    if (flat_elements)
+      field.triangle_flat.resize(field.triangles.size(),
+                                 (*flat_elements)[&e - mesh.elements.data()] ? 1 : 0);
   }
   return field;
 }
@@ -226,28 +230,22 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   // Where an element's edges cross other geometry its rays read its solved value, as the
   // first pass's did (the occluded box's front room, lit through a doorway, took 13 % error
   // instead of 9.7 % from light carried under its partition).
-  std::vector<unsigned char> flat;  // per field triangle, in radiosity_field's order
   if (passes > 1) {
+    // One field for the further passes; each swaps in the last pass's vertex values.
     const std::vector<bool> crossed =
         elements_across_geometry(mesh, *build_embree_ray_queries(shaded));
-    std::vector<glm::uvec3> triangles;
-    for (std::size_t k = 0; k < mesh.elements.size(); ++k) {
-      triangles.clear();
-      element_triangles(mesh, mesh.elements[k], &triangles);
-      flat.resize(flat.size() + triangles.size(), crossed[k] ? 1 : 0);
+    DiffuseField further = radiosity_field(mesh, indirect, &crossed);
+    for (int pass = 1; pass < passes; ++pass) {
+      DiffuseField field = further;
+      field.vertex_radiance = out.indirect;
+      trace_scene.reset();  // one ray scene at a time
+      trace_scene.emplace(shaded, std::move(field));
+      VertexGatherParams again = fitted;
+      again.hits_read_vertices = true;
+      again.seed = fitted.seed + static_cast<std::uint32_t>(pass);
+      guide = out.indirect;
+      take(gather_at_points(*trace_scene, points, again));
     }
-  }
-  for (int pass = 1; pass < passes; ++pass) {
-    DiffuseField field = radiosity_field(mesh, indirect);
-    field.vertex_radiance = out.indirect;
-    field.triangle_flat = flat;
-    trace_scene.reset();  // one ray scene at a time
-    trace_scene.emplace(shaded, std::move(field));
-    VertexGatherParams again = fitted;
-    again.hits_read_vertices = true;
-    again.seed = fitted.seed + static_cast<std::uint32_t>(pass);
-    guide = out.indirect;
-    take(gather_at_points(*trace_scene, points, again));
   }
   out.passes = passes;
   return out;

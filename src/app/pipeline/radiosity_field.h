@@ -16,8 +16,10 @@ namespace radlab {
 // over the radiosity mesh, each triangle tagged with its scene surface. Pass the whole shown
 // radiosity for --diffuse gouraud, or its indirect part (indirect_radiosity) for the two-pass
 // split, where the tracer adds the direct part itself.
+// `flat_elements` (per element, optional): their triangles are marked triangle_flat.
 DiffuseField radiosity_field(const RadiosityMesh& mesh,
-                             const std::vector<glm::dvec3>& element_radiosity);
+                             const std::vector<glm::dvec3>& element_radiosity,
+                             const std::vector<bool>* flat_elements = nullptr);
 
 // Vertex radiances by final gathering (raytrace/vertex_gather.h) instead of averaging the
 // elements around each vertex: point values, with exact direct light, that Gouraud shading
