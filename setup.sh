@@ -13,7 +13,7 @@ cd "$(dirname "$0")"
 packages=(
   cmake ninja-build g++ pkg-config python3-glad
   libglfw3-dev libosmesa6-dev libglm-dev libembree-dev libtinygltf-dev libimgui-dev
-  libgtest-dev nlohmann-json3-dev libstb-dev libcli11-dev libopenexr-dev libeigen3-dev libtbb-dev
+  libgtest-dev nlohmann-json3-dev libstb-dev libpng-dev libcli11-dev libopenexr-dev libeigen3-dev libtbb-dev
   libtinyobjloader-dev libdraco-dev libmeshoptimizer-dev
   xvfb xauth libgl1-mesa-dri
   clang libclang-rt-14-dev

@@ -25,6 +25,7 @@ add_library(radlab_app_lib
   viewer/viewer_panels.cpp
   # radlab bench: the error-against-time grid, its references and report, and the suites.
   bench/bench_command.cpp
+  bench/bench_process.cpp
   bench/bench_reference.cpp
   bench/bench_report.cpp
   bench/bench_runs.cpp

@@ -9,4 +9,4 @@ add_library(radlab_core
 target_include_directories(radlab_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(radlab_core
   PUBLIC glm::glm
-  PRIVATE PkgConfig::stb OpenEXR::OpenEXR)
+  PRIVATE PkgConfig::stb PNG::PNG OpenEXR::OpenEXR Threads::Threads)

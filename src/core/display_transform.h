@@ -31,6 +31,10 @@ glm::vec3 display_color(glm::vec3 radiance, const DisplaySettings& settings);
 // Quantises a display value in [0, 1] to 8 bits, rounding to nearest.
 std::uint8_t quantize_unorm8(float value);
 
+// quantize_unorm8(srgb_encode(linear)), exactly, for any linear value (NaN aside), without the
+// power: the first linear value of each of the 255 steps is found once, then a binary search.
+std::uint8_t srgb_encode_unorm8(float linear);
+
 Image8 to_display(const Image& linear, const DisplaySettings& settings);
 
 }  // namespace radlab

@@ -542,6 +542,21 @@ TEST(BenchCli, ErrorSuiteWritesResultsReportAndPlot) {
   EXPECT_NE(md.find("## parallel_plates.gltf"), std::string::npos);
   EXPECT_NE(md.find("Goals"), std::string::npos);
   EXPECT_NE(md.find("# Ray tracer speed"), std::string::npos);
+  // The Whitted view timed with the Cornell box's light as a point light too: the scene written
+  // for the process has the point light and nothing emitting, and the process ran.
+  const Scene point_lit = load_scene((dir / "cornell_box-point-lights.glb").string(), nullptr);
+  ASSERT_EQ(point_lit.lights.size(), 1u);
+  EXPECT_EQ(point_lit.lights[0].type, Light::Type::point);
+  EXPECT_GT(point_lit.lights[0].position.y, 0.54f);  // just under the ceiling's light
+  for (const Material& m : point_lit.materials) EXPECT_EQ(m.emission, glm::vec3(0.0f));
+  const std::size_t point_row =
+      md.find("| cornell_box-point-lights.glb | emitters as point lights |");
+  ASSERT_NE(point_row, std::string::npos) << md;
+  std::vector<std::string> cells;
+  std::stringstream row_text(md.substr(point_row, md.find('\n', point_row) - point_row));
+  for (std::string cell; std::getline(row_text, cell, '|');) cells.push_back(cell);
+  ASSERT_GE(cells.size(), 9u);
+  EXPECT_NE(cells[8], " - ") << "the radlab render process failed on the point-lit scene";
   EXPECT_NE(md.find("# Skipping what a scene does not need"), std::string::npos);
   EXPECT_NE(md.find("hidden inside the tall block"), std::string::npos);
   EXPECT_NE(md.find("A material edit"), std::string::npos);

@@ -131,7 +131,8 @@ int run_bench(const BenchOptions& options) {
   std::vector<TraceSpeed> trace_rows;
   for (const std::string& path : options.scenes) {
     if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\rbench: ray tracer speed   ");
-    trace_rows.push_back(measure_trace_speed(path, options));
+    const std::vector<TraceSpeed> rows = measure_trace_speed(path, options);
+    trace_rows.insert(trace_rows.end(), rows.begin(), rows.end());
   }
 
   if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\rbench: skips                ");

@@ -1,6 +1,5 @@
 #include "app/bench/bench_time_limit.h"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,6 +10,7 @@
 #include <limits>
 #include <map>
 
+#include "app/bench/bench_process.h"
 #include "app/bench/bench_reference.h"
 #include "app/bench/bench_report.h"
 #include "app/pipeline/scene_setup.h"
@@ -22,29 +22,13 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Runs this very program as `radlab render`, as a user's shell would, and returns its wall
-// time, or a negative number when it failed.
+// `radlab render SCENE -o OUTPUT --size NxN --time-limit S` as its own process: its wall time.
 double run_render(const std::string& scene, const std::string& output, int size, double limit) {
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  const std::string size_arg = std::to_string(size) + "x" + std::to_string(size);
   char limit_arg[32];
   std::snprintf(limit_arg, sizeof limit_arg, "%g", limit);
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid < 0) return -1.0;
-  if (pid == 0) {
-    // The child's chatter would break the bench's progress line.
-    std::freopen("/dev/null", "w", stdout);
-    std::freopen("/dev/null", "w", stderr);
-    execl(self.c_str(), self.c_str(), "render", scene.c_str(), "-o", output.c_str(), "--size",
-          size_arg.c_str(), "--time-limit", limit_arg, static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid) return -1.0;
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? seconds : -1.0;
+  return run_radlab_process({"render", scene, "-o", output, "--size",
+                             std::to_string(size) + "x" + std::to_string(size), "--time-limit",
+                             limit_arg});
 }
 
 double front_at(const std::vector<BenchPoint>& points, const std::string& scene, double limit) {

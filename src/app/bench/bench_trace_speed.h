@@ -14,16 +14,19 @@ namespace radlab {
 // viewer's is its whole process (start, OBJ parse, BVH, frame, PPM), so the ratio flatters it
 // by its start-up, and against it by its shading (it traces no shadow rays).
 struct TraceSpeed {
-  std::string scene;
+  std::string scene;   // the file traced
+  std::string lights;  // "as authored", or "emitters as point lights"
   int size = 0;
   double seconds = 0.0;
   double rays_per_second = 0.0;
   unsigned long long camera_rays = 0, shadow_rays = 0;
+  double process_seconds = -1.0;  // the whole `radlab render`; < 0: it failed
   double embree_seconds = -1.0;  // < 0: not measured (embree_note says why)
   std::string embree_note;
 };
 
-TraceSpeed measure_trace_speed(const std::string& path, const BenchOptions& options);
+// The scene as authored and, where it has emitting surfaces, with point lights in their place.
+std::vector<TraceSpeed> measure_trace_speed(const std::string& path, const BenchOptions& options);
 
 std::string trace_speed_report(const std::vector<TraceSpeed>& rows);
 
