@@ -3,6 +3,7 @@
 add_library(radlab_app_lib
   # The commands, and the one place their options are parsed.
   cli_options.cpp
+  cli_option_groups.cpp
   sky_options.cpp
   generate_command.cpp
   render_command.cpp
@@ -25,6 +26,7 @@ add_library(radlab_app_lib
   viewer/viewer_panels.cpp
   # radlab bench: the error-against-time grid, its references and report, and the suites.
   bench/bench_command.cpp
+  bench/bench_cost_model.cpp
   bench/bench_process.cpp
   bench/bench_reference.cpp
   bench/bench_report.cpp
@@ -36,7 +38,7 @@ add_library(radlab_app_lib
 )
 target_link_libraries(radlab_app_lib
   PUBLIC radlab_gl radlab_radiosity radlab_raytrace
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::imgui)
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::imgui Eigen3::Eigen)
 
 add_executable(radlab main.cpp)
 target_link_libraries(radlab PRIVATE radlab_app_lib)

@@ -10,12 +10,12 @@
 #include "app/sky_options.h"
 #include "core/display_transform.h"
 #include "core/image_compare.h"
-#include "radiosity/adaptive_mesh.h"
-#include "radiosity/radiosity_mesh.h"
-#include "radiosity/solve_run.h"
-#include "radiosity/solver.h"
+#include "radiosity/meshing/adaptive_mesh.h"
+#include "radiosity/meshing/radiosity_mesh.h"
+#include "radiosity/solvers/solve_run.h"
+#include "radiosity/solvers/solver.h"
 #include "raytrace/trace_params.h"
-#include "scene/gltf_loader.h"
+#include "scene/gltf/gltf_loader.h"
 
 namespace radlab {
 
@@ -59,7 +59,8 @@ struct RadiosityOptions {
   // light again over the last one's vertex values (app/pipeline/radiosity_field.h).
   int vertex_gather_passes = 2;
   // --split-across-geometry: split in four the elements that other geometry cuts (a box on the
-  // floor, a partition under the ceiling) before solving (radiosity/elements_across_geometry.h).
+  // floor, a partition under the ceiling) before solving
+  // (radiosity/meshing/elements_across_geometry.h).
   bool split_across_geometry = false;
 };
 
@@ -138,7 +139,8 @@ struct BenchOptions {
   std::size_t max_triangles = GltfLoadLimits{}.max_triangles;  // --max-triangles
 };
 
-// `radlab generate KIND -o OUT`: a generated test scene (scene/procedural_scenes.h) as glTF.
+// `radlab generate KIND -o OUT`: a generated test scene (scene/procedural/procedural_scenes.h) as
+// glTF.
 struct GenerateOptions {
   std::string kind;    // sphere-box, teapot-box, furnished-room or object-grid
   std::string output;  // OUT.glb or OUT.gltf

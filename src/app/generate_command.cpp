@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "scene/gltf_writer.h"
-#include "scene/procedural_scenes.h"
+#include "scene/gltf/gltf_writer.h"
+#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 

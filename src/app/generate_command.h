@@ -5,7 +5,7 @@
 
 namespace radlab {
 
-// The scene `radlab generate` writes for these options (scene/procedural_scenes.h).
+// The scene `radlab generate` writes for these options (scene/procedural/procedural_scenes.h).
 Scene generate_scene(const GenerateOptions& options);
 
 // `radlab generate KIND -o OUT`: builds the scene, writes it as .glb or .gltf and prints one

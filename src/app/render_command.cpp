@@ -24,10 +24,10 @@
 #include "radiosity/indirect_radiosity.h"
 #include "radiosity/radiosity_result.h"
 #include "raytrace/embree_ray_queries.h"
-#include "raytrace/path_tracer.h"
-#include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/path_tracer.h"
+#include "raytrace/tracers/tile_renderer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 #include "scene/albedo_mesh.h"
 
 namespace radlab {
@@ -237,11 +237,16 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
   DisplayMesh mesh;
   ShadingSettings shading;
   int supersample = options.supersample;
+  // Where the time went, for `--time-limit` (the bench fits time_budget's cost model to it).
+  const double loaded_at = seconds_since(started);
+  double mesh_seconds = 0.0, solve_seconds = 0.0, gather_seconds = 0.0;
   if (options.mode == RenderMode::albedo) {
     mesh = albedo_mesh(scene);
     shading.headlight = true;
   } else {
     const RadiosityOutcome solved = solve_radiosity(scene, options.radiosity, started);
+    mesh_seconds = solved.mesh_seconds;
+    solve_seconds = solved.solve_seconds;
     mesh = radiosity_display_mesh(solved.mesh, solved.shown);
     add_display_textures(scene, solved.mesh, &mesh);
     // Under --time-limit the gather takes what the solve left, less the render's share; what
@@ -255,8 +260,11 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
                       : 0.0;
       if (limit > 0.0 && budget <= gather_overhead_seconds(scene, solved.mesh.positions.size()))
         std::printf("vertex gather: none (the time limit leaves no time for it)\n");
-      else
+      else {
+        const double gather_start = seconds_since(started);
         mesh.colors = gathered_vertices(scene, options.radiosity, solved, budget).total;
+        gather_seconds = seconds_since(started) - gather_start;
+      }
     }
     if (limit > 0.0 && options.supersample_from_time_limit) {
       // More samples only where three quarters of what is left pay for them: a render the
@@ -275,6 +283,7 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
     }
   }
 
+  const double render_start = seconds_since(started);  // the GL context's start included
   HeadlessRenderer renderer;
   // n × n samples a pixel, box-filtered on the GPU: the pixel filter of path-traced references.
   // Under --time-limit the passes stop where 1.05 S less the file's and the exit's margin
@@ -292,6 +301,7 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
   const RenderedFrame frame =
       renderer.render(mesh, camera, scene_bounds(scene), options.width, options.height, shading,
                       options.display, supersample, deadline);
+  const double render_seconds = seconds_since(started) - render_start;
   if (frame.samples < supersample * supersample)
     std::printf("render: %d samples a pixel of %d (the time limit cut the passes)\n", frame.samples,
                 supersample * supersample);
@@ -301,6 +311,16 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
     write_linear_image(options.output, frame.radiance);
   std::printf("wrote %s (%dx%d, %s, camera '%s')\n", options.output.c_str(), options.width,
               options.height, render_mode_name(options.mode), camera.name.c_str());
+  if (options.quality_from_time_limit) {
+    // One line in a fixed form: `radlab bench` reads it (bench/bench_cost_model.cpp).
+    std::printf(
+        "stages: load %.4f s, mesh %.4f s, solve %.4f s, gather %.4f s, render %.4f s "
+        "(predicted %.4f s, %dx%d samples, %d drawn, %d triangles), total %.4f s\n",
+        loaded_at, mesh_seconds, solve_seconds, gather_seconds, render_seconds,
+        predicted_render_seconds(scene, supersample, options.width, options.height), supersample,
+        supersample, frame.samples, static_cast<int>(triangle_count(scene)),
+        seconds_since(started));
+  }
 
   if (!options.compare.empty()) return compare_with_reference(options, frame.display);
   return 0;

@@ -16,7 +16,7 @@
 
 #include "gl/gl_api.h"
 #include "gl/shader_program.h"
-#include "radiosity/hemicube_column_correction.h"
+#include "radiosity/form_factors/hemicube_column_correction.h"
 
 namespace radlab {
 namespace {
@@ -68,7 +68,7 @@ class HemicubeFormFactors final : public FormFactors {
 
   // The hemicube measures F(patch → element) from one point, the patch's centre: its cells,
   // summed per element, are turned into the column F(element → patch), kept to physics, by
-  // HemicubeColumnCorrection (radiosity/hemicube_column_correction.h).
+  // HemicubeColumnCorrection (radiosity/form_factors/hemicube_column_correction.h).
   void from_patch(int patch, std::span<float> out) override {
     assert(out.size() == mesh_.elements.size());
     const Patch& p = mesh_.patches[patch];
@@ -159,7 +159,7 @@ class HemicubeFormFactors final : public FormFactors {
     // Emitters last, so they can be drawn without the depth offset that the others get: where
     // a light lies in a ceiling's plane (the official Cornell data) the light wins, instead of
     // speckling.
-    // Translucent elements (two one-sided layers, radiosity/translucent_mesh.h) after the
+    // Translucent elements (two one-sided layers, radiosity/meshing/translucent_mesh.h) after the
     // others in each half, drawn with back faces culled: each side of the surface is seen
     // from its own hemisphere only, where the two coincident layers would otherwise fight.
     int range = 0;

@@ -2,8 +2,8 @@
 
 #include <memory>
 
-#include "radiosity/form_factors.h"
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/form_factors/form_factors.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 
 namespace radlab {
 

@@ -1,31 +1,33 @@
-# radiosity: meshing, form factors and solvers. No GL, no Embree: ray queries come through
-# scene/ray_queries.h, the GPU hemicube plugs in through radiosity/form_factors.h.
+# radiosity: meshing/ (patches, elements, their refinement), form_factors/ (the back-end seam and
+# the analytic kernels), solvers/ (Southwell, Jacobi, Gauss–Seidel, hierarchical), lights/ (point
+# lights, sky and sun as sources); the solution's display and the gather's filter at the top. No GL, no Embree: ray queries come through
+# scene/ray_queries.h, the GPU hemicube plugs in through radiosity/form_factors/form_factors.h.
 add_library(radlab_radiosity
-  adaptive_mesh.cpp
-  element_geometry.cpp
-  elements_across_geometry.cpp
-  element_textures.cpp
-  cluster_tree.cpp
-  covered_elements.cpp
+  meshing/adaptive_mesh.cpp
+  meshing/element_geometry.cpp
+  meshing/elements_across_geometry.cpp
+  meshing/element_textures.cpp
+  solvers/cluster_tree.cpp
+  meshing/covered_elements.cpp
   display_normals.cpp
   display_textures.cpp
-  form_factors.cpp
+  form_factors/form_factors.cpp
   gather_filter.cpp
-  gathering_solvers.cpp
+  solvers/gathering_solvers.cpp
   grouped_shading.cpp
-  hemicube_column_correction.cpp
-  hierarchical_solver.cpp
-  link_form_factor.cpp
+  form_factors/hemicube_column_correction.cpp
+  solvers/hierarchical_solver.cpp
+  form_factors/link_form_factor.cpp
   indirect_radiosity.cpp
-  patch_gauss_seidel.cpp
-  polygon_form_factor.cpp
-  punctual_lights.cpp
-  radiosity_mesh.cpp
+  solvers/patch_gauss_seidel.cpp
+  form_factors/polygon_form_factor.cpp
+  lights/punctual_lights.cpp
+  meshing/radiosity_mesh.cpp
   radiosity_result.cpp
-  sky_light.cpp
-  solve_run.cpp
-  solver_state.cpp
-  southwell_solver.cpp
-  translucent_mesh.cpp
+  lights/sky_light.cpp
+  solvers/solve_run.cpp
+  solvers/solver_state.cpp
+  solvers/southwell_solver.cpp
+  meshing/translucent_mesh.cpp
 )
 target_link_libraries(radlab_radiosity PUBLIC radlab_scene PRIVATE TBB::tbb Eigen3::Eigen)

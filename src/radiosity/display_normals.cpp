@@ -2,7 +2,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "radiosity/element_textures.h"
+#include "radiosity/meshing/element_textures.h"
 
 namespace radlab {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 #include "scene/display_mesh.h"
 #include "scene/scene.h"
 

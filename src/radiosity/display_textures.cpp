@@ -4,7 +4,7 @@
 #include <numbers>
 #include <span>
 
-#include "radiosity/element_textures.h"
+#include "radiosity/meshing/element_textures.h"
 #include "radiosity/radiosity_result.h"
 
 namespace radlab {

@@ -5,7 +5,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 
 namespace radlab {
 

@@ -1,6 +1,6 @@
 #include "radiosity/indirect_radiosity.h"
 
-#include "radiosity/translucent_mesh.h"
+#include "radiosity/meshing/translucent_mesh.h"
 
 #include <cassert>
 

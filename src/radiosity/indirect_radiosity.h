@@ -4,9 +4,9 @@
 
 #include <glm/vec3.hpp>
 
-#include "radiosity/form_factors.h"
-#include "radiosity/radiosity_mesh.h"
-#include "radiosity/solver.h"
+#include "radiosity/form_factors/form_factors.h"
+#include "radiosity/meshing/radiosity_mesh.h"
+#include "radiosity/solvers/solver.h"
 
 namespace radlab {
 

@@ -5,10 +5,10 @@
 
 #include <glm/vec3.hpp>
 
-#include "radiosity/radiosity_mesh.h"
-#include "radiosity/solver.h"
+#include "radiosity/meshing/radiosity_mesh.h"
+#include "radiosity/solvers/solver.h"
 #include "scene/display_mesh.h"
-#include "scene/gltf_writer.h"
+#include "scene/gltf/gltf_writer.h"
 #include "scene/scene.h"
 
 namespace radlab {

@@ -1,20 +1,21 @@
 # raytrace: Embree lives here and nowhere else (only in this folder's .cpp files; the headers
 # are Embree-free). The ray queries behind scene/ray_queries.h that the radiosity solver's
-# ray-cast form factors use, and the Whitted and path tracers. No GL.
+# ray-cast form factors use, and the Whitted and path tracers (tracers/, with the tile renderer)
+# and their direct light (lights/). No GL.
 add_library(radlab_raytrace
-  area_lights.cpp
+  lights/area_lights.cpp
   csg_intersect.cpp
-  direct_light.cpp
+  lights/direct_light.cpp
   embree_ray_queries.cpp
-  path_tracer.cpp
-  progressive_trace.cpp
+  tracers/path_tracer.cpp
+  tracers/progressive_trace.cpp
   spectrum.cpp
-  tile_renderer.cpp
+  tracers/tile_renderer.cpp
   trace_params.cpp
   trace_scene.cpp
   vertex_gather.cpp
-  whitted_dispersion.cpp
-  whitted_tracer.cpp
+  tracers/whitted_dispersion.cpp
+  tracers/whitted_tracer.cpp
 )
 target_link_libraries(radlab_raytrace PUBLIC radlab_scene PRIVATE embree TBB::tbb)
 # The tracers' square roots need no errno: without it they are single instructions.

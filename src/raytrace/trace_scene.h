@@ -6,10 +6,10 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "raytrace/area_lights.h"
 #include "raytrace/diffuse_field.h"
-#include "raytrace/emitter_triangle.h"
-#include "raytrace/punctual_lights.h"
+#include "raytrace/lights/area_lights.h"
+#include "raytrace/lights/emitter_triangle.h"
+#include "raytrace/lights/punctual_lights.h"
 #include "scene/scene.h"
 
 namespace radlab {

@@ -10,7 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/stopwatch.h"
-#include "raytrace/direct_light.h"
+#include "raytrace/lights/direct_light.h"
 #include "raytrace/optics.h"
 #include "raytrace/sampler.h"
 

@@ -1,34 +1,36 @@
 # scene: the GL-free scene model (world-space triangles, materials, cameras, lights) and the
-# scene loaders: glTF (tinygltf is confined to the gltf_*.cpp files of this folder, Draco and
-# meshoptimizer to gltf_draco.cpp and gltf_meshopt.cpp) and Wavefront OBJ (tinyobjloader is
-# confined to obj_loader.cpp).
+# scene loaders: glTF in gltf/ (tinygltf is confined to its .cpp files, Draco and meshoptimizer
+# to gltf/gltf_draco.cpp and gltf/gltf_meshopt.cpp) and Wavefront OBJ in obj/ (tinyobjloader is
+# confined to obj/obj_loader.cpp); procedural/ the generated scenes (the bench's and the tests').
 add_library(radlab_scene
   albedo_mesh.cpp
   camera.cpp
   csg/csg.cpp
   csg/csg_tessellation.cpp
-  gltf_accessors.cpp
-  gltf_csg.cpp
-  gltf_draco.cpp
-  gltf_loader.cpp
-  gltf_materials.cpp
-  gltf_meshopt.cpp
-  gltf_preflight.cpp
-  gltf_textures.cpp
-  gltf_tinygltf_compat.cpp
-  gltf_writer.cpp
+  gltf/gltf_accessors.cpp
+  gltf/gltf_csg.cpp
+  gltf/gltf_draco.cpp
+  gltf/gltf_loader.cpp
+  gltf/gltf_materials.cpp
+  gltf/gltf_meshopt.cpp
+  gltf/gltf_node_geometry.cpp
+  gltf/gltf_parse.cpp
+  gltf/gltf_preflight.cpp
+  gltf/gltf_textures.cpp
+  gltf/gltf_tinygltf_compat.cpp
+  gltf/gltf_writer.cpp
   light_falloff.cpp
-  obj_geometry.cpp
-  obj_loader.cpp
-  obj_materials.cpp
-  obj_orientation.cpp
-  obj_text_checks.cpp
-  procedural_scenes.cpp
+  obj/obj_geometry.cpp
+  obj/obj_loader.cpp
+  obj/obj_materials.cpp
+  obj/obj_orientation.cpp
+  obj/obj_text_checks.cpp
+  procedural/procedural_scenes.cpp
   scene.cpp
   scene_loader.cpp
   sky.cpp
-  teapot_mesh.cpp
-  teapot_patches.cpp
+  procedural/teapot_mesh.cpp
+  procedural/teapot_patches.cpp
   texture.cpp
 )
 target_link_libraries(radlab_scene

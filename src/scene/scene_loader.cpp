@@ -4,8 +4,8 @@
 #include <cctype>
 #include <filesystem>
 
-#include "scene/gltf_loader.h"
-#include "scene/obj_loader.h"
+#include "scene/gltf/gltf_loader.h"
+#include "scene/obj/obj_loader.h"
 
 namespace radlab {
 

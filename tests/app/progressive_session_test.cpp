@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "radiosity/radiosity_test_scenes.h"
-#include "scene/gltf_loader.h"
+#include "scene/gltf/gltf_loader.h"
 
 namespace radlab {
 namespace {

@@ -11,10 +11,10 @@
 #include "app/pipeline/radiosity_field.h"
 #include "app/pipeline/radiosity_pipeline.h"
 #include "radiosity/sky_scenes.h"
-#include "raytrace/path_tracer.h"
-#include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/path_tracer.h"
+#include "raytrace/tracers/tile_renderer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 
 namespace radlab {
 namespace {

@@ -10,7 +10,7 @@
 #include "app/viewer/step_comparison.h"
 #include "app/viewer/viewer_controls.h"
 #include "core/error.h"
-#include "scene/gltf_loader.h"
+#include "scene/gltf/gltf_loader.h"
 
 namespace radlab {
 namespace {

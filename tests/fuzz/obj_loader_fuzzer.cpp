@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "scene/obj_loader.h"
+#include "scene/obj/obj_loader.h"
 #include "scene/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

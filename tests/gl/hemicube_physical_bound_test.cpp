@@ -1,9 +1,9 @@
 // The hemicube back end against the physical bound B ≤ E + ρ · max_emitter_B (see
 // tests/radiosity/physical_bound.h): a hemicube at a patch's centre, turned into F(i → p) by
 // reciprocity, blows up for receivers near the shooter and for elements smaller than a cell;
-// HemicubeColumnCorrection (radiosity/hemicube_column_correction.h) replaces the near field by the
-// exact form factor, caps the rest at it, and keeps each receiving surface's power where it is
-// within kExactSlack of the exact values' total.
+// HemicubeColumnCorrection (radiosity/form_factors/hemicube_column_correction.h) replaces the near
+// field by the exact form factor, caps the rest at it, and keeps each receiving surface's power
+// where it is within kExactSlack of the exact values' total.
 
 #include <algorithm>
 #include <chrono>
@@ -21,11 +21,11 @@
 #include "core/error.h"
 #include "gl/gl_context.h"
 #include "gl/hemicube_form_factors.h"
-#include "radiosity/covered_elements.h"
+#include "radiosity/meshing/covered_elements.h"
 #include "radiosity/physical_bound.h"
-#include "radiosity/solve_run.h"
+#include "radiosity/solvers/solve_run.h"
 #include "raytrace/embree_ray_queries.h"
-#include "scene/gltf_loader.h"
+#include "scene/gltf/gltf_loader.h"
 
 namespace radlab {
 namespace {

@@ -15,14 +15,14 @@
 
 #include "core/error.h"
 #include "gl/gl_context.h"
-#include "radiosity/covered_elements.h"
 #include "radiosity/howell_view_factors.h"
+#include "radiosity/meshing/covered_elements.h"
 #include "radiosity/radiosity_result.h"
 #include "radiosity/radiosity_test_scenes.h"
-#include "radiosity/solve_run.h"
+#include "radiosity/solvers/solve_run.h"
 #include "raytrace/embree_ray_queries.h"
-#include "scene/gltf_loader.h"
-#include "scene/procedural_scenes.h"
+#include "scene/gltf/gltf_loader.h"
+#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {

@@ -10,9 +10,9 @@
 #include "gl_context_fixture.h"
 
 #include "gl/hemicube_form_factors.h"
-#include "radiosity/covered_elements.h"
+#include "radiosity/meshing/covered_elements.h"
 #include "radiosity/physical_bound.h"
-#include "radiosity/solve_run.h"
+#include "radiosity/solvers/solve_run.h"
 #include "radiosity/translucent_test_scenes.h"
 #include "raytrace/embree_ray_queries.h"
 

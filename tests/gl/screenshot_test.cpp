@@ -16,7 +16,7 @@
 #include "gl/headless_renderer.h"
 #include "scene/albedo_mesh.h"
 #include "scene/camera.h"
-#include "scene/gltf_loader.h"
+#include "scene/gltf/gltf_loader.h"
 #include "test_output.h"
 
 namespace radlab {

@@ -10,9 +10,9 @@
 #include "core/error.h"
 #include "gl/headless_renderer.h"
 #include "radiosity/display_textures.h"
-#include "radiosity/form_factors.h"
+#include "radiosity/form_factors/form_factors.h"
 #include "radiosity/radiosity_result.h"
-#include "radiosity/solve_run.h"
+#include "radiosity/solvers/solve_run.h"
 
 namespace radlab {
 namespace {

@@ -1,7 +1,7 @@
 // Adaptive meshing: which elements split, the refined mesh's bookkeeping, and no T-vertex
 // cracks in what the renderer draws.
 
-#include "radiosity/adaptive_mesh.h"
+#include "radiosity/meshing/adaptive_mesh.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
-#include "radiosity/covered_elements.h"
+#include "radiosity/meshing/covered_elements.h"
 
 #include <gtest/gtest.h>
 
 #include "radiosity_test_scenes.h"
 #include "raytrace/embree_ray_queries.h"
-#include "scene/gltf_loader.h"
+#include "scene/gltf/gltf_loader.h"
 
 namespace radlab {
 namespace {

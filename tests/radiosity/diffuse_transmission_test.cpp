@@ -1,7 +1,7 @@
 // Diffuse transmission (KHR_materials_diffuse_transmission) in radiosity: a translucent element
 // has a radiosity on each side, B_front = E + ρH_f + τH_b and B_back = ρH_b + τH_f
-// (radiosity/translucent_mesh.h). Exact answers from Howell's view factors and from the power
-// balance of a closed lampshade (radiosity/translucent_test_scenes.h); radiosity against the
+// (radiosity/meshing/translucent_mesh.h). Exact answers from Howell's view factors and from the
+// power balance of a closed lampshade (radiosity/translucent_test_scenes.h); radiosity against the
 // path tracer on a translucent panel.
 
 #include <cmath>
@@ -10,12 +10,12 @@
 
 #include <gtest/gtest.h>
 
-#include "radiosity/translucent_mesh.h"
+#include "radiosity/meshing/translucent_mesh.h"
 #include "radiosity/translucent_test_scenes.h"
 #include "radiosity_test_scenes.h"
 #include "radiosity_test_support.h"
-#include "raytrace/path_tracer.h"
 #include "raytrace/trace_scene.h"
+#include "raytrace/tracers/path_tracer.h"
 
 namespace radlab {
 namespace {

@@ -1,6 +1,6 @@
 // Textured surfaces in radiosity: each element's ρ and E are the texture's mean over it.
 
-#include "radiosity/element_textures.h"
+#include "radiosity/meshing/element_textures.h"
 
 #include <random>
 
@@ -8,8 +8,8 @@
 
 #include "radiosity_test_scenes.h"
 #include "radiosity_test_support.h"
-#include "scene/gltf_loader.h"
-#include "scene/gltf_writer.h"
+#include "scene/gltf/gltf_loader.h"
+#include "scene/gltf/gltf_writer.h"
 
 namespace radlab {
 namespace {

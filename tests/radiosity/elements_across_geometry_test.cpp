@@ -1,13 +1,13 @@
 // Elements that other geometry cuts (contact lines), found by rays along their edges, and
 // split so that each side of the cut gets elements of its own.
 
-#include "radiosity/elements_across_geometry.h"
+#include "radiosity/meshing/elements_across_geometry.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "radiosity/covered_elements.h"
+#include "radiosity/meshing/covered_elements.h"
 #include "radiosity_test_scenes.h"
 #include "raytrace/embree_ray_queries.h"
 

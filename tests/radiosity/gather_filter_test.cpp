@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 #include "radiosity_test_scenes.h"
 
 namespace radlab {

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "physical_bound.h"
-#include "radiosity/cluster_tree.h"
+#include "radiosity/solvers/cluster_tree.h"
 #include "radiosity_test_support.h"
-#include "scene/procedural_scenes.h"
+#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {

@@ -9,9 +9,9 @@
 #include <glm/geometric.hpp>
 
 #include "radiosity/display_normals.h"
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 #include "radiosity/radiosity_result.h"
-#include "scene/procedural_scenes.h"
+#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {

@@ -1,7 +1,7 @@
 // Gauss–Seidel a patch's row a step (the lecture figures' count) and the display mesh's edge
 // overlays.
 
-#include "radiosity/patch_gauss_seidel.h"
+#include "radiosity/solvers/patch_gauss_seidel.h"
 
 #include <gtest/gtest.h>
 

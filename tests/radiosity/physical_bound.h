@@ -24,9 +24,9 @@
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
 
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 #include "radiosity/radiosity_test_scenes.h"
-#include "radiosity/solver.h"
+#include "radiosity/solvers/solver.h"
 
 namespace radlab::testing {
 

@@ -13,7 +13,7 @@
 
 #include "radiosity/radiosity_test_support.h"
 #include "radiosity/translucent_test_scenes.h"
-#include "scene/gltf_loader.h"
+#include "scene/gltf/gltf_loader.h"
 
 namespace radlab {
 namespace {

@@ -1,6 +1,6 @@
 // Lambert's point-to-polygon formula against closed forms from Howell's catalogue.
 
-#include "radiosity/polygon_form_factor.h"
+#include "radiosity/form_factors/polygon_form_factor.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,7 +1,7 @@
 // Point and spot lights (KHR_lights_punctual) as radiosity sources, against closed forms:
 // B = ρ I cos θ / r² under a point light, the glTF spot falloff, energy in a closed room.
 
-#include "radiosity/punctual_lights.h"
+#include "radiosity/lights/punctual_lights.h"
 
 #include <cmath>
 #include <numbers>

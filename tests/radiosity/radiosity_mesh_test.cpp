@@ -1,4 +1,4 @@
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 
 #include <numbers>
 #include <set>

@@ -10,7 +10,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "scene/procedural_scenes.h"
+#include "scene/procedural/procedural_scenes.h"
 #include "scene/scene.h"
 
 namespace radlab::testing {

@@ -3,10 +3,10 @@
 #include <chrono>
 #include <memory>
 
-#include "radiosity/covered_elements.h"
-#include "radiosity/form_factors.h"
+#include "radiosity/form_factors/form_factors.h"
+#include "radiosity/meshing/covered_elements.h"
 #include "radiosity/radiosity_result.h"
-#include "radiosity/solve_run.h"
+#include "radiosity/solvers/solve_run.h"
 #include "raytrace/embree_ray_queries.h"
 
 #include "radiosity/physical_bound.h"

@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "radiosity/form_factors.h"
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/form_factors/form_factors.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 #include "radiosity_test_scenes.h"
 #include "raytrace/embree_ray_queries.h"
 

@@ -1,8 +1,8 @@
-// The sky and the sun as radiosity sources (radiosity/sky_light.h), against closed forms: a
+// The sky and the sun as radiosity sources (radiosity/lights/sky_light.h), against closed forms: a
 // floor under the open sky, an open-topped box through its opening (Howell's view factors),
 // the sun's cosine and a wall's shadow; every solver bounces them and balances its energy.
 
-#include "radiosity/sky_light.h"
+#include "radiosity/lights/sky_light.h"
 
 #include <cmath>
 #include <numbers>

@@ -7,11 +7,11 @@
 #include <memory>
 #include <string>
 
-#include "radiosity/covered_elements.h"
-#include "radiosity/form_factors.h"
+#include "radiosity/form_factors/form_factors.h"
+#include "radiosity/meshing/covered_elements.h"
 #include "radiosity/radiosity_result.h"
-#include "radiosity/solve_run.h"
-#include "radiosity/solver.h"
+#include "radiosity/solvers/solve_run.h"
+#include "radiosity/solvers/solver.h"
 #include "radiosity_test_scenes.h"
 #include "raytrace/embree_ray_queries.h"
 #include "scene/scene.h"

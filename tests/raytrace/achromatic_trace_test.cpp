@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "core/image_io.h"
-#include "raytrace/path_tracer.h"
-#include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/path_tracer.h"
+#include "raytrace/tracers/tile_renderer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 #include "scene/scene_loader.h"
 
 namespace radlab {

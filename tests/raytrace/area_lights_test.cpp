@@ -1,13 +1,13 @@
 // Emissive triangles grouped into planar area lights: one outline, the same exact irradiance
 // as the triangles one by one, points spread over the whole light.
 
-#include "raytrace/area_lights.h"
+#include "raytrace/lights/area_lights.h"
 
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 
-#include "raytrace/direct_light.h"
+#include "raytrace/lights/direct_light.h"
 
 namespace radlab {
 namespace {

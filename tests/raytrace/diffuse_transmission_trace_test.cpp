@@ -9,10 +9,10 @@
 
 #include "radiosity/howell_view_factors.h"
 #include "radiosity/translucent_test_scenes.h"
-#include "raytrace/path_tracer.h"
 #include "raytrace/trace_scene.h"
 #include "raytrace/trace_test_scenes.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/path_tracer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 
 namespace radlab {
 namespace {

@@ -15,11 +15,11 @@
 #include <glm/vec4.hpp>
 
 #include "raytrace/optics.h"
-#include "raytrace/path_tracer.h"
 #include "raytrace/spectrum.h"
-#include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/path_tracer.h"
+#include "raytrace/tracers/tile_renderer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 #include "scene/scene_loader.h"
 
 namespace radlab {

@@ -1,4 +1,4 @@
-#include "raytrace/path_tracer.h"
+#include "raytrace/tracers/path_tracer.h"
 
 #include <gtest/gtest.h>
 
@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "core/image_io.h"
-#include "raytrace/progressive_trace.h"
-#include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/progressive_trace.h"
+#include "raytrace/tracers/tile_renderer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 #include "scene/camera.h"
-#include "scene/gltf_loader.h"
+#include "scene/gltf/gltf_loader.h"
 
 namespace radlab {
 namespace {

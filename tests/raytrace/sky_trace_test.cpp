@@ -8,11 +8,11 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "raytrace/path_tracer.h"
-#include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
 #include "raytrace/trace_test_scenes.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/path_tracer.h"
+#include "raytrace/tracers/tile_renderer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 
 namespace radlab {
 namespace {

@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "raytrace/path_tracer.h"
-#include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/path_tracer.h"
+#include "raytrace/tracers/tile_renderer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 #include "scene/camera.h"
 
 namespace radlab {

@@ -9,11 +9,11 @@
 
 #include <glm/geometric.hpp>
 
-#include "raytrace/direct_light.h"
-#include "raytrace/punctual_lights.h"
+#include "raytrace/lights/direct_light.h"
+#include "raytrace/lights/punctual_lights.h"
 #include "raytrace/sampler.h"
 #include "raytrace/trace_test_scenes.h"
-#include "scene/gltf_loader.h"
+#include "scene/gltf/gltf_loader.h"
 #include "scene/light_falloff.h"
 
 namespace radlab {

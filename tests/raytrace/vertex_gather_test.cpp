@@ -7,10 +7,10 @@
 #include <numbers>
 
 #include "radiosity/howell_view_factors.h"
-#include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
 #include "raytrace/trace_test_scenes.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/tile_renderer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 
 namespace radlab {
 namespace {

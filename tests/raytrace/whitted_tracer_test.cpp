@@ -1,4 +1,4 @@
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 #include <glm/geometric.hpp>
 
 #include "raytrace/optics.h"
-#include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
 #include "raytrace/trace_test_scenes.h"
+#include "raytrace/tracers/tile_renderer.h"
 #include "scene/light_falloff.h"
 
 namespace radlab {

@@ -11,8 +11,8 @@
 #include <glm/trigonometric.hpp>
 
 #include "scene/camera.h"
+#include "scene/gltf/gltf_loader.h"
 #include "scene/gltf_builder.h"
-#include "scene/gltf_loader.h"
 
 namespace radlab {
 namespace {

@@ -14,8 +14,8 @@
 #include "core/error.h"
 #include "scene/csg/csg_tessellation.h"
 #include "scene/csg_builder.h"
+#include "scene/gltf/gltf_loader.h"
 #include "scene/gltf_builder.h"
-#include "scene/gltf_loader.h"
 
 namespace radlab {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 #include "scene/compressed_gltf.h"
-#include "scene/gltf_loader.h"
+#include "scene/gltf/gltf_loader.h"
 
 namespace radlab {
 namespace {

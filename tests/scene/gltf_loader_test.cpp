@@ -11,8 +11,8 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "scene/gltf/gltf_loader.h"
 #include "scene/gltf_builder.h"
-#include "scene/gltf_loader.h"
 #include "scene/material.h"
 #include "scene/scene.h"
 

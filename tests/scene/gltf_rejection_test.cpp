@@ -15,8 +15,8 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "scene/gltf/gltf_loader.h"
 #include "scene/gltf_builder.h"
-#include "scene/gltf_loader.h"
 
 namespace radlab {
 namespace {

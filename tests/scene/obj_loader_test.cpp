@@ -9,7 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "scene/gltf_builder.h"
-#include "scene/obj_loader.h"
+#include "scene/obj/obj_loader.h"
 #include "scene/scene_loader.h"
 
 namespace radlab {

@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 #include "scene/gltf_builder.h"
-#include "scene/obj_loader.h"
+#include "scene/obj/obj_loader.h"
 
 namespace radlab {
 namespace {

@@ -1,7 +1,7 @@
-// The generated test scenes (scene/procedural_scenes.h): their triangle counts, geometry,
-// lights and determinism, and their round trip through write_scene_gltf and load_gltf.
+// The generated test scenes (scene/procedural/procedural_scenes.h): their triangle counts,
+// geometry, lights and determinism, and their round trip through write_scene_gltf and load_gltf.
 
-#include "scene/procedural_scenes.h"
+#include "scene/procedural/procedural_scenes.h"
 
 #include <algorithm>
 #include <chrono>
@@ -18,9 +18,9 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "scene/gltf/gltf_loader.h"
+#include "scene/gltf/gltf_writer.h"
 #include "scene/gltf_builder.h"
-#include "scene/gltf_loader.h"
-#include "scene/gltf_writer.h"
 #include "scene/material.h"
 #include "scene/scene.h"
 

@@ -15,8 +15,8 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "scene/csg/csg.h"
+#include "scene/gltf/gltf_loader.h"
 #include "scene/gltf_builder.h"
-#include "scene/gltf_loader.h"
 #include "scene/material.h"
 #include "scene/scene.h"
 

@@ -11,8 +11,8 @@
 
 #include "core/error.h"
 #include "core/image_io.h"
+#include "scene/gltf/gltf_loader.h"
 #include "scene/gltf_builder.h"
-#include "scene/gltf_loader.h"
 #include "scene/scene.h"
 #include "scene/scene_loader.h"
 #include "scene/texture.h"

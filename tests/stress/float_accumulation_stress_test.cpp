@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "radiosity/polygon_form_factor.h"
+#include "radiosity/form_factors/polygon_form_factor.h"
 #include "radiosity/radiosity_result.h"
 #include "stress_support.h"
 

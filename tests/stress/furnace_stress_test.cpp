@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "radiosity/radiosity_result.h"
-#include "radiosity/solver.h"
+#include "radiosity/solvers/solver.h"
 #include "stress_support.h"
 
 namespace radlab {

@@ -10,10 +10,10 @@
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
 
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 #include "radiosity/radiosity_test_scenes.h"
 #include "radiosity/radiosity_test_support.h"
-#include "scene/gltf_loader.h"
+#include "scene/gltf/gltf_loader.h"
 #include "scene/scene.h"
 
 namespace radlab::stress {

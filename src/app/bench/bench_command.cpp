@@ -18,8 +18,8 @@
 #include "gl/gl_context.h"
 #include "gl/headless_renderer.h"
 #include "gl/hemicube_form_factors.h"
-#include "radiosity/covered_elements.h"
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/meshing/covered_elements.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 #include "raytrace/embree_ray_queries.h"
 
 namespace radlab {
@@ -127,6 +127,8 @@ int run_bench(const BenchOptions& options) {
 
   const std::vector<TimeLimitRow> limit_rows = run_time_limit_suite(options, points);
   write_text(out / "time_limit.csv", time_limit_csv(limit_rows));
+  const std::vector<CostSample> cost = cost_samples(limit_rows, options.size);
+  write_text(out / "cost_model.csv", cost_model_csv(cost));
 
   std::vector<TraceSpeed> trace_rows;
   for (const std::string& path : options.scenes) {
@@ -147,8 +149,8 @@ int run_bench(const BenchOptions& options) {
       "# radlab bench\n\n# Error against time\n\n" +
       std::string(plotted ? "![error against time](error_vs_time.png)\n\n"
                           : "(no plot: " + why + ")\n\n") +
-      error_md + time_limit_report(limit_rows) + skips_md + trace_speed_report(trace_rows) +
-      scale_report(scale_rows) +
+      error_md + time_limit_report(limit_rows) + cost_model_report(cost) + skips_md +
+      trace_speed_report(trace_rows) + scale_report(scale_rows) +
       "# Hemicube shots per second\n\nThe real path (five faces, GPU "
       "reduction, one value per element read back) against the bare loop that draws the five "
       "faces and reads the whole id buffer back. Goal: ratio >= 0.9.\n\n"

@@ -9,7 +9,7 @@
 
 namespace radlab {
 
-double run_radlab_process(const std::vector<std::string>& args) {
+double run_radlab_process(const std::vector<std::string>& args, const std::string& stdout_path) {
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
   std::vector<std::string> owned = {self};
   owned.insert(owned.end(), args.begin(), args.end());
@@ -20,7 +20,8 @@ double run_radlab_process(const std::vector<std::string>& args) {
   const pid_t pid = fork();
   if (pid < 0) return -1.0;
   if (pid == 0) {
-    std::freopen("/dev/null", "w", stdout);
+    if (!std::freopen(stdout_path.empty() ? "/dev/null" : stdout_path.c_str(), "w", stdout))
+      _exit(126);
     std::freopen("/dev/null", "w", stderr);
     execv(self.c_str(), argv.data());
     _exit(127);

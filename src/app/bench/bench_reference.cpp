@@ -10,9 +10,9 @@
 #include "core/error.h"
 #include "core/image_error.h"
 #include "core/image_io.h"
-#include "raytrace/path_tracer.h"
-#include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
+#include "raytrace/tracers/path_tracer.h"
+#include "raytrace/tracers/tile_renderer.h"
 #include "scene/camera.h"
 
 namespace radlab {

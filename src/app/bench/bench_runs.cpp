@@ -14,10 +14,10 @@
 #include "core/stopwatch.h"
 #include "radiosity/indirect_radiosity.h"
 #include "radiosity/radiosity_result.h"
-#include "raytrace/path_tracer.h"
-#include "raytrace/progressive_trace.h"
 #include "raytrace/trace_scene.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/path_tracer.h"
+#include "raytrace/tracers/progressive_trace.h"
+#include "raytrace/tracers/whitted_tracer.h"
 
 namespace radlab {
 namespace {

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "app/pipeline/radiosity_pipeline.h"
-#include "scene/procedural_scenes.h"
+#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {

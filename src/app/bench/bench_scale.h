@@ -8,7 +8,7 @@
 namespace radlab {
 
 // Time and memory against triangle count (the scale issue): generated grids of tessellated
-// objects (scene/procedural_scenes.h) at 1k, 10k, 100k and 1M triangles (1k alone with
+// objects (scene/procedural/procedural_scenes.h) at 1k, 10k, 100k and 1M triangles (1k alone with
 // --quick), solved to 1 % unshot (or residual) by Southwell (ray-cast) and by the hierarchical
 // solver, each within the bench's --time-cap.
 struct ScaleRow {

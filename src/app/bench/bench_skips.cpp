@@ -12,9 +12,9 @@
 #include "core/stopwatch.h"
 #include "gl/headless_renderer.h"
 #include "radiosity/radiosity_result.h"
-#include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/tile_renderer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 
 namespace radlab {
 namespace {

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 
@@ -22,13 +24,21 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// `radlab render SCENE -o OUTPUT --size NxN --time-limit S` as its own process: its wall time.
-double run_render(const std::string& scene, const std::string& output, int size, double limit) {
+// `radlab render SCENE -o OUTPUT --size NxN --time-limit S` as its own process: its wall time,
+// its stdout in `log`.
+double run_render(const std::string& scene, const std::string& output, int size, double limit,
+                  const std::string& log) {
   char limit_arg[32];
   std::snprintf(limit_arg, sizeof limit_arg, "%g", limit);
-  return run_radlab_process({"render", scene, "-o", output, "--size",
-                             std::to_string(size) + "x" + std::to_string(size), "--time-limit",
-                             limit_arg});
+  return run_radlab_process(
+      {"render", scene, "-o", output, "--size", std::to_string(size) + "x" + std::to_string(size),
+       "--time-limit", limit_arg},
+      log);
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 double front_at(const std::vector<BenchPoint>& points, const std::string& scene, double limit) {
@@ -67,8 +77,11 @@ std::vector<TimeLimitRow> run_time_limit_suite(const BenchOptions& options,
       row.limit = limit;
       const std::string image =
           (std::filesystem::path(options.out) / "time_limit_render.exr").string();
-      row.wall_seconds = run_render(path, image, options.size, limit);
+      const std::string log =
+          (std::filesystem::path(options.out) / "time_limit_render.log").string();
+      row.wall_seconds = run_render(path, image, options.size, limit, log);
       row.ok = row.wall_seconds >= 0.0;
+      if (row.ok) row.stages = parse_render_stages(read_text(log));
       row.error = kNaN;
       if (row.ok) {
         const Image rendered = read_linear_image(image);
@@ -115,6 +128,13 @@ std::string time_limit_report(const std::vector<TimeLimitRow>& rows) {
           "), wall time " + fmt("%.2f", worst_time) + " x S (" + worst_time_at + ").\n\n";
   }
   return md;
+}
+
+std::vector<CostSample> cost_samples(const std::vector<TimeLimitRow>& rows, int size) {
+  std::vector<CostSample> samples;
+  for (const TimeLimitRow& r : rows)
+    if (r.ok && r.stages.parsed) samples.push_back({r.scene, r.limit, size, size, r.stages});
+  return samples;
 }
 
 std::string time_limit_csv(const std::vector<TimeLimitRow>& rows) {

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "app/bench/bench_cost_model.h"
+
 #include "app/bench/bench_runs.h"
 #include "app/cli_options.h"
 
@@ -19,6 +21,7 @@ struct TimeLimitRow {
   double error = 0.0;        // display-referred relative RMSE against the scene's reference
   double front_error = 0.0;  // the front's best error within S (NaN: nothing finishes so soon)
   bool ok = false;           // the render ran and wrote its image
+  RenderStages stages;       // where its time went, as it printed it
 };
 
 // One row per scene with an image reference and per limit (0.25 ... 16 s; --quick: 0.25).
@@ -29,5 +32,8 @@ std::vector<TimeLimitRow> run_time_limit_suite(const BenchOptions& options,
 // The markdown section: a table per scene and the worst error and time ratios across scenes.
 std::string time_limit_report(const std::vector<TimeLimitRow>& rows);
 std::string time_limit_csv(const std::vector<TimeLimitRow>& rows);
+
+// The rows as the cost model's samples (at the bench's image size).
+std::vector<CostSample> cost_samples(const std::vector<TimeLimitRow>& rows, int size);
 
 }  // namespace radlab

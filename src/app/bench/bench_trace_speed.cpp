@@ -15,11 +15,11 @@
 
 #include "app/bench/bench_process.h"
 #include "app/pipeline/scene_setup.h"
-#include "raytrace/tile_renderer.h"
 #include "raytrace/trace_scene.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/tile_renderer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 #include "scene/camera.h"
-#include "scene/gltf_writer.h"
+#include "scene/gltf/gltf_writer.h"
 
 extern char** environ;
 

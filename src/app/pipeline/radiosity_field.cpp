@@ -12,9 +12,9 @@
 
 #include "core/stopwatch.h"
 #include "gl/gl_context.h"
-#include "radiosity/elements_across_geometry.h"
 #include "radiosity/gather_filter.h"
 #include "radiosity/indirect_radiosity.h"
+#include "radiosity/meshing/elements_across_geometry.h"
 #include "radiosity/radiosity_result.h"
 #include "raytrace/embree_ray_queries.h"
 

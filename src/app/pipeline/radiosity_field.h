@@ -5,7 +5,7 @@
 #include <glm/vec3.hpp>
 
 #include "app/pipeline/radiosity_pipeline.h"
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 #include "raytrace/diffuse_field.h"
 #include "raytrace/vertex_gather.h"
 #include "scene/scene.h"

@@ -7,9 +7,9 @@
 #include "core/stopwatch.h"
 #include "gl/gl_context.h"
 #include "gl/hemicube_form_factors.h"
-#include "radiosity/covered_elements.h"
-#include "radiosity/elements_across_geometry.h"
-#include "radiosity/form_factors.h"
+#include "radiosity/form_factors/form_factors.h"
+#include "radiosity/meshing/covered_elements.h"
+#include "radiosity/meshing/elements_across_geometry.h"
 #include "radiosity/radiosity_result.h"
 #include "raytrace/embree_ray_queries.h"
 

@@ -7,10 +7,10 @@
 
 #include "app/cli_options.h"
 #include "gl/gl_context.h"
-#include "radiosity/form_factors.h"
-#include "radiosity/radiosity_mesh.h"
-#include "radiosity/solve_run.h"
-#include "radiosity/solver.h"
+#include "radiosity/form_factors/form_factors.h"
+#include "radiosity/meshing/radiosity_mesh.h"
+#include "radiosity/solvers/solve_run.h"
+#include "radiosity/solvers/solver.h"
 #include "scene/scene.h"
 
 namespace radlab {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 
 namespace radlab {
 namespace {
@@ -133,27 +133,48 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   } else {
     // Room for the gather and the render after the solve (a headless context, one frame, the
     // file). The Cornell box converges well before this stop.
-    // Loading, the ray queries' BVH, meshing and drawing grow with the triangles (about 8 µs
-    // each here, measured on the furnished room).
-    const double overhead = 0.05 + 8e-6 * static_cast<double>(triangle_count(scene));
+    const double overhead = predicted_setup_seconds(scene);
     radiosity->stop.time_limit_s = std::max(0.3 * seconds, 0.6 * seconds - overhead);
   }
   return choice;
 }
 
-double predicted_render_seconds(const Scene& scene, int ss, int width, int height) {
+RenderCostTerms render_cost_terms(double triangles, int ss, int width, int height) {
+  const double samples = static_cast<double>(width) * height * ss * ss;
+  const double draws = ss >= 4 && ss % 4 == 0 ? 16.0 : 1.0;
+  return {1.0, triangles, (draws - 1.0) * triangles, samples, samples * triangles};
+}
+
+const RenderCostTerms& render_cost_coefficients() {
   // Measured at 128² with the other core busy (the bench's and CI's conditions): 17 ms for the
   // context and one sample a pixel on the Cornell box, 27 ms with the furnished room's 35 700
   // triangles; then about 45 ns a sample on the Cornell box and 90 ns on the furnished room
   // (depth complexity), 16 × 16 samples included. A multiple of 4 draws the scene 16 times
   // (shifted grids, gl/renderer.cpp): about 0.16 µs a triangle each time, which the furnished
   // room's 4 × 4 samples spend 0.1 s on (0.14 s in all, where the samples alone said 0.05).
-  const double triangles = static_cast<double>(triangle_count(scene));
-  const double base = 0.017 + 3e-7 * triangles;
-  const double per_sample = 4.5e-8 * (1.0 + triangles / 35000.0);
-  const double samples = static_cast<double>(width) * height * ss * ss;
-  const double draws = ss >= 4 && ss % 4 == 0 ? 16.0 : 1.0;
-  return base + (draws - 1.0) * 1.6e-7 * triangles + per_sample * samples;
+  static constexpr RenderCostTerms kCoefficients = {0.017, 3e-7, 1.6e-7, 4.5e-8, 4.5e-8 / 35000.0};
+  return kCoefficients;
+}
+
+double predicted_render_seconds(const Scene& scene, int ss, int width, int height) {
+  const RenderCostTerms terms =
+      render_cost_terms(static_cast<double>(triangle_count(scene)), ss, width, height);
+  const RenderCostTerms& c = render_cost_coefficients();
+  double seconds = 0.0;
+  for (int i = 0; i < kRenderCostTerms; ++i) seconds += c[i] * terms[i];
+  return seconds;
+}
+
+const SetupCostTerms& setup_cost_coefficients() {
+  // Loading, the ray queries' BVH, meshing and drawing grow with the triangles (about 8 µs
+  // each here, measured on the furnished room).
+  static constexpr SetupCostTerms kCoefficients = {0.05, 8e-6};
+  return kCoefficients;
+}
+
+double predicted_setup_seconds(const Scene& scene) {
+  const SetupCostTerms& c = setup_cost_coefficients();
+  return c[0] + c[1] * static_cast<double>(triangle_count(scene));
 }
 
 int supersample_within(const Scene& scene, double seconds, int width, int height, int at_most) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "app/cli_options.h"
@@ -26,9 +27,28 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
 // references are antialiased (16 × 16, as large as GL allows) where a tenth of S pays for it.
 int supersample_for_time_limit(const Scene& scene, double seconds, int width, int height);
 
+// The Gouraud render's cost model, linear in its coefficients so that `radlab bench` can fit them
+// to what its `render --time-limit` runs measured (bench/bench_cost_model.cpp):
+//   seconds = c0 + c1·T + c2·(D − 1)·T + c3·N + c4·N·T
+// T triangles, D draws of the scene (16 for the shifted grids of ss a multiple of 4, else 1),
+// N samples (pixels × ss²). c0 is the headless context and one frame; c1 the mesh's upload and
+// first draw; c2 each further draw; c3 and c4 the samples, dearer with depth complexity.
+constexpr int kRenderCostTerms = 5;
+using RenderCostTerms = std::array<double, kRenderCostTerms>;
+RenderCostTerms render_cost_terms(double triangles, int ss, int width, int height);
+// The coefficients the chooser uses (fitted on the bench; see time_budget.cpp).
+const RenderCostTerms& render_cost_coefficients();
+
 // About what drawing the Gouraud view at ss × ss samples a pixel takes (a headless context, the
-// mesh, the samples, the box filter, the file), on llvmpipe on these 2 cores, a little loaded.
+// mesh, the samples, the box filter), on llvmpipe on these 2 cores, a little loaded: the model
+// above with render_cost_coefficients().
 double predicted_render_seconds(const Scene& scene, int ss, int width, int height);
+
+// The same for what `render` does before the solve (the file's load, meshing, the ray queries'
+// BVH): seconds = c0 + c1·T.
+using SetupCostTerms = std::array<double, 2>;
+const SetupCostTerms& setup_cost_coefficients();
+double predicted_setup_seconds(const Scene& scene);
 
 // The most samples a pixel (up to `at_most` along each axis) whose render fits in `seconds`.
 int supersample_within(const Scene& scene, double seconds, int width, int height, int at_most);

@@ -2,7 +2,7 @@
 
 #include "app/pipeline/radiosity_field.h"
 #include "radiosity/indirect_radiosity.h"
-#include "raytrace/whitted_tracer.h"
+#include "raytrace/tracers/whitted_tracer.h"
 #include "scene/camera.h"
 
 namespace radlab {

@@ -5,10 +5,10 @@
 
 #include "app/viewer/progressive_session.h"
 #include "core/image.h"
-#include "raytrace/integrator.h"
-#include "raytrace/progressive_trace.h"
 #include "raytrace/trace_params.h"
 #include "raytrace/trace_scene.h"
+#include "raytrace/tracers/integrator.h"
+#include "raytrace/tracers/progressive_trace.h"
 #include "scene/scene.h"
 
 namespace radlab {

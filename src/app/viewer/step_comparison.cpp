@@ -4,8 +4,8 @@
 #include <cassert>
 #include <chrono>
 
-#include "radiosity/patch_gauss_seidel.h"
 #include "radiosity/radiosity_result.h"
+#include "radiosity/solvers/patch_gauss_seidel.h"
 
 namespace radlab {
 

@@ -11,7 +11,7 @@
 #include <limits>
 
 #include "app/viewer/plot_axis.h"
-#include "radiosity/radiosity_mesh.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 
 namespace radlab {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 // Constructive solid geometry: solids made of spheres, boxes, cylinders, cones and closed
 // meshes, combined by union, intersection and difference to any depth. A glTF node declares
-// one in its extras (scene/gltf_csg.cpp reads them):
+// one in its extras (scene/gltf/gltf_csg.cpp reads them):
 //   "extras": {"radlab": {"material": M, "csg": TREE}}
 // The tracers intersect the tree exactly (raytrace/csg_intersect.h: interval lists along the
 // ray); radiosity and the raster view see a tessellation of its surface (csg_tessellation.h).

@@ -1,0 +1,225 @@
+#include "radiosity/form_factors/form_factors.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <tbb/parallel_for.h>
+#include <glm/geometric.hpp>
+
+#include "radiosity/form_factors/polygon_form_factor.h"
+#include "radiosity/form_factors/split_mix.h"
+
+namespace radlab {
+namespace {
+
+double polygon_factor(const Element& e, std::span<const glm::dvec3> polygon,
+                      const glm::vec3& normal) {
+  return point_to_polygon_form_factor(glm::dvec3(e.center), glm::dvec3(e.normal), polygon,
+                                      glm::dvec3(normal));
+}
+
+// Where a receiver counts as near a grouped patch: closer than this many times its radius,
+// the patch's own elements are summed one by one; farther, the patch is a small source.
+constexpr float kGroupedNearField = 3.0f;
+
+// The exact unoccluded F(element → patch); for a grouped patch, the sum over its elements'
+// polygons where the receiver is near, else the patch as a small source of its vector area
+// N = Σ A·n (its projected area towards a direction ω is then N·ω, exact while its elements
+// all face ω): F ≈ cos θ · (N·ω) / (π r² + A).
+double analytic(const RadiosityMesh& mesh, const Element& e, const Patch& p,
+                const glm::vec3& vector_area) {
+  if (e.covered || e.patch == &p - mesh.patches.data()) return 0.0;
+  glm::dvec3 polygon[4];
+  if (!p.is_grouped()) {
+    for (int c = 0; c < p.corner_count; ++c) polygon[c] = glm::dvec3(p.corners[c]);
+    return polygon_factor(e, std::span<const glm::dvec3>(polygon, p.corner_count), p.normal);
+  }
+  const glm::vec3 to_patch = p.center - e.center;
+  const float d2 = glm::dot(to_patch, to_patch);
+  if (d2 > kGroupedNearField * kGroupedNearField * p.radius * p.radius) {
+    const float d = std::sqrt(d2);
+    const float cos_e = glm::dot(e.normal, to_patch) / d;
+    const float projected = -glm::dot(vector_area, to_patch) / d;
+    if (cos_e <= 0.0f || projected <= 0.0f) return 0.0;
+    return cos_e * projected / (std::numbers::pi * d2 + p.area);
+  }
+  double sum = 0.0;
+  for (std::uint32_t m = p.first_element; m < p.first_element + p.element_count; ++m) {
+    const Element& member = mesh.elements[m];
+    if (member.area <= 0.0f) continue;
+    for_each_exact_polygon(mesh, member, [&](std::span<const glm::dvec3> corners, glm::dvec3 n) {
+      sum += polygon_factor(e, corners, glm::vec3(n));
+    });
+  }
+  return sum;
+}
+
+std::vector<glm::vec3> vector_areas(const RadiosityMesh& mesh) {
+  std::vector<glm::vec3> out(mesh.patches.size(), glm::vec3(0.0f));
+  for (const Element& e : mesh.elements) out[e.patch] += e.area * e.normal;
+  return out;
+}
+
+class AnalyticFormFactors : public FormFactors {
+ public:
+  explicit AnalyticFormFactors(const RadiosityMesh& mesh)
+      : mesh_(mesh), vector_area_(vector_areas(mesh)) {}
+
+  void from_patch(int patch, std::span<float> out) override {
+    assert(out.size() == mesh_.elements.size());
+    const Patch& p = mesh_.patches[patch];
+    tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t i) {
+      out[i] = static_cast<float>(factor(mesh_.elements[i], p));
+    });
+  }
+
+  void to_patches(int element, std::span<float> out) override {
+    assert(out.size() == mesh_.patches.size());
+    const Element& e = mesh_.elements[element];
+    for (std::size_t p = 0; p < out.size(); ++p) {
+      out[p] = static_cast<float>(factor(e, mesh_.patches[p]));
+    }
+  }
+
+  const char* name() const override { return "analytic"; }
+
+  void from_point(const glm::vec3& position, std::span<float> out) override {
+    assert(out.size() == mesh_.elements.size());
+    tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t i) {
+      const Element& e = mesh_.elements[i];
+      const glm::vec3 to_light = position - e.center;
+      const float d2 = glm::dot(to_light, to_light);
+      const float cosine = glm::dot(e.normal, to_light) / std::sqrt(d2);
+      out[i] = (e.covered || cosine <= 0.0f || d2 <= 0.0f)
+                   ? 0.0f
+                   : cosine / d2 * point_visibility(e, position);
+    });
+  }
+
+ protected:
+  virtual double factor(const Element& e, const Patch& p) const {
+    return analytic(mesh_, e, p, vector_area_[&p - mesh_.patches.data()]);
+  }
+  virtual float point_visibility(const Element&, const glm::vec3&) const { return 1.0f; }
+  const RadiosityMesh& mesh_;
+  std::vector<glm::vec3> vector_area_;  // per patch: Σ A·n over its elements
+};
+
+class RaycastFormFactors final : public AnalyticFormFactors {
+ public:
+  RaycastFormFactors(const RadiosityMesh& mesh, const RayQueries& rays, const RaycastParams& params)
+      : AnalyticFormFactors(mesh), rays_(rays), params_(params) {
+    side_ = std::max(1, static_cast<int>(std::lround(std::sqrt(params.shadow_rays))));
+    // Grouped patches are sampled through their elements, picked by area.
+    cumulative_area_.resize(mesh.elements.size());
+    for (const Patch& p : mesh.patches) {
+      float sum = 0.0f;
+      for (std::uint32_t i = p.first_element; i < p.first_element + p.element_count; ++i) {
+        sum += std::max(mesh.elements[i].area, 0.0f);
+        cumulative_area_[i] = sum;
+      }
+    }
+  }
+
+  const char* name() const override { return "raycast"; }
+  bool columns_include_covered_parts() const override { return false; }
+
+ private:
+  // One shadow ray: a point source casts hard shadows.
+  float point_visibility(const Element& e, const glm::vec3& position) const override {
+    const glm::vec3 origin = e.center + params_.scene_radius * 1e-5f * e.normal;
+    return rays_.occluded(origin, position - origin, 0.0f, 0.9999f) ? 0.0f : 1.0f;
+  }
+
+  double factor(const Element& e, const Patch& p) const override {
+    const double unoccluded = analytic(mesh_, e, p, vector_area_[&p - mesh_.patches.data()]);
+    if (unoccluded == 0.0) return 0.0;
+    return unoccluded * visible_fraction(e, p);
+  }
+
+  // Stratified samples over the patch: a side × side grid in its parametrisation (bilinear for
+  // quads, the square folded onto the triangle for triangles), jittered within each cell.
+  // Each visible sample counts with the form factor's integrand cos θ cos θ' / r², the share
+  // it stands for: unweighted, the part of a patch behind the element's plane (which the
+  // analytic factor has already clipped away) would count as shadow, and a box's faces would
+  // lose the light of every wall their plane cuts.
+  double visible_fraction(const Element& e, const Patch& p) const {
+    const float offset = params_.scene_radius * 1e-5f;
+    const glm::vec3 origin = e.center + offset * e.normal;
+    SplitMix rng{(static_cast<std::uint64_t>(&p - mesh_.patches.data()) << 32) ^
+                 static_cast<std::uint64_t>(&e - mesh_.elements.data())};
+    double weight = 0.0, visible = 0.0;
+    const int n = side_ * side_;
+    for (int s = 0; s < n; ++s) {
+      const float u = (s % side_ + rng.next()) / side_;
+      const float v = (s / side_ + rng.next()) / side_;
+      glm::vec3 target;
+      glm::vec3 target_normal = p.normal;
+      if (p.is_grouped()) {
+        // The stratum picks an element by area (u), and a point in it (v and a fresh number).
+        const Element& m = member_at(p, u);
+        target_normal = m.normal;
+        target = point_in(m, rng.next(), v);
+      } else {
+        target = point_in_polygon(p.corners, p.corner_count, u, v);
+      }
+      const glm::vec3 d = target - e.center;
+      const float r2 = glm::dot(d, d);
+      const float f = std::max(0.0f, glm::dot(d, e.normal)) *
+                      std::max(0.0f, -glm::dot(d, target_normal)) / (r2 * r2);
+      if (!(f > 0.0f)) continue;
+      weight += f;
+      target += offset * target_normal;
+      // Stop just short of the target: the patch's own surface is not an occluder.
+      if (!rays_.occluded(origin, target - origin, 0.0f, 0.9999f)) visible += f;
+    }
+    // No sample in front (a sliver the grid missed): no evidence of a way through, and light
+    // leaking into closed boxes is worse than a sliver's worth of light lost.
+    return weight > 0.0 ? visible / weight : 0.0;
+  }
+
+  static glm::vec3 point_in_polygon(const std::array<glm::vec3, 4>& c, int count, float u,
+                                    float v) {
+    if (count == 4) {
+      return (1 - u) * (1 - v) * c[0] + u * (1 - v) * c[1] + u * v * c[2] + (1 - u) * v * c[3];
+    }
+    const bool fold = u + v > 1.0f;
+    const float a = fold ? 1.0f - u : u, b = fold ? 1.0f - v : v;
+    return c[0] + a * (c[1] - c[0]) + b * (c[2] - c[0]);
+  }
+
+  glm::vec3 point_in(const Element& m, float u, float v) const {
+    return point_on_element(mesh_, m, u, v);
+  }
+
+  const Element& member_at(const Patch& p, float u) const {
+    const auto first = cumulative_area_.begin() + p.first_element;
+    const auto last = first + p.element_count;
+    const float target = u * *(last - 1);
+    const auto it = std::upper_bound(first, last, target);
+    return mesh_.elements[std::min<std::size_t>(it - cumulative_area_.begin(),
+                                                p.first_element + p.element_count - 1)];
+  }
+
+  const RayQueries& rays_;
+  RaycastParams params_;
+  int side_ = 4;
+  std::vector<float> cumulative_area_;  // per element: its patch's area up to and including it
+};
+
+}  // namespace
+
+std::unique_ptr<FormFactors> make_analytic_form_factors(const RadiosityMesh& mesh) {
+  return std::make_unique<AnalyticFormFactors>(mesh);
+}
+
+std::unique_ptr<FormFactors> make_raycast_form_factors(const RadiosityMesh& mesh,
+                                                       const RayQueries& rays,
+                                                       const RaycastParams& params) {
+  return std::make_unique<RaycastFormFactors>(mesh, rays, params);
+}
+
+}  // namespace radlab

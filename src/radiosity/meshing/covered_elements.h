@@ -1,0 +1,19 @@
+#pragma once
+
+#include "radiosity/meshing/radiosity_mesh.h"
+#include "scene/ray_queries.h"
+
+namespace radlab {
+
+// Marks elements that other geometry covers, so that they neither receive light nor darken
+// their neighbours' vertices (uncorrected, the Cornell ceiling behind its light puts a dark
+// ring around the light). An element is covered when
+//  - another surface lies on it: parallel and just in front (within 1e-3 of the scene's
+//    radius), as a light fitted into a ceiling is, or exactly in its plane facing the same way
+//    (the official Cornell data), where the emitter is taken to be on top, or
+//  - every probe ray into its hemisphere hits a back face: it is shut inside a solid, as the
+//    floor under a box standing on it is.
+// Returns the number of covered elements.
+std::size_t mark_covered_elements(RadiosityMesh* mesh, const RayQueries& rays, float scene_radius);
+
+}  // namespace radlab

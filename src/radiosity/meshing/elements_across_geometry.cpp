@@ -1,0 +1,49 @@
+#include "radiosity/meshing/elements_across_geometry.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <span>
+
+#include <glm/geometric.hpp>
+
+#include "radiosity/meshing/adaptive_mesh.h"
+#include "radiosity/meshing/covered_elements.h"
+#include "radiosity/radiosity_result.h"
+
+namespace radlab {
+
+std::vector<bool> elements_across_geometry(const RadiosityMesh& mesh, const RayQueries& rays) {
+  std::vector<bool> crossed(mesh.elements.size(), false);
+  for (std::size_t k = 0; k < mesh.elements.size(); ++k) {
+    const Element& e = mesh.elements[k];
+    if (e.covered) continue;
+    bool cut = false;
+    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+      for (std::size_t c = 0; c < v.size() && !cut; ++c) {
+        const glm::vec3 a = mesh.positions[v[c]], b = mesh.positions[v[(c + 1) % v.size()]];
+        const glm::vec3 a_in = a + 0.02f * (e.center - a), b_in = b + 0.02f * (e.center - b);
+        const float length = glm::length(b_in - a_in);
+        if (!(length > 0.0f)) continue;
+        const glm::vec3 origin = a_in + 0.01f * length * e.normal;
+        cut = rays.occluded(origin, (b_in - a_in) / length, 0.0f, length);
+      }
+    });
+    crossed[k] = cut;
+  }
+  return crossed;
+}
+
+RadiosityMesh split_across_geometry(const RadiosityMesh& mesh, const RayQueries& rays,
+                                    float scene_radius, std::size_t* split_count) {
+  std::vector<bool> split = elements_across_geometry(mesh, rays);
+  // Translucent and grouped elements stay whole, as refine_mesh's other callers keep them.
+  for (std::size_t k = 0; k < split.size(); ++k)
+    split[k] = split[k] && !mesh.elements[k].is_grouped() && !mesh.translucent();
+  *split_count = static_cast<std::size_t>(std::count(split.begin(), split.end(), true));
+  if (*split_count == 0) return mesh;
+  RadiosityMesh fine = refine_mesh(mesh, split);
+  mark_covered_elements(&fine, rays, scene_radius);
+  return fine;
+}
+
+}  // namespace radlab

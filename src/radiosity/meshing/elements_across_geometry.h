@@ -1,0 +1,25 @@
+#pragma once
+
+#include <vector>
+
+#include "radiosity/meshing/radiosity_mesh.h"
+#include "scene/ray_queries.h"
+
+namespace radlab {
+
+// Per element, whether other geometry cuts it: a ray along one of its edges, pulled in a
+// little towards its centre (clear of the walls it meets at a corner) and lifted off the
+// surface by a hundredth of the edge, is blocked. A partition under a ceiling, a box standing
+// on a floor: such an element has vertices on both sides of what cuts it, so interpolating
+// them carries one side's light to the other (the occluded box's bright line where its
+// partition meets the ceiling), and its one value averages a lit part and a dark one.
+// These are the contact lines of discontinuity meshing (Heckbert 1992's D0 discontinuities),
+// found by rays instead of by intersecting the geometry. Covered elements are never marked.
+std::vector<bool> elements_across_geometry(const RadiosityMesh& mesh, const RayQueries& rays);
+
+// The mesh with the elements that other geometry cuts split in four (refine_mesh), covered
+// ones marked anew; counts the split elements in *split_count.
+RadiosityMesh split_across_geometry(const RadiosityMesh& mesh, const RayQueries& rays,
+                                    float scene_radius, std::size_t* split_count);
+
+}  // namespace radlab
