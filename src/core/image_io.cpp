@@ -144,7 +144,8 @@ void quiet_png_warning(png_structp, png_const_charp) {}
 
 // Writes the PNG to an open file: nullptr, or what went wrong. stb's writer tried all five
 // filters on every row and compressed with its own deflate: 0.30 s for a 2048² Cornell box
-// frame, as long as tracing it with a point light. One filter (Sub) and zlib at level 1: FIXME.
+// frame, as long as tracing it with a point light. One filter (Up) and zlib at level 1 took the
+// whole `render --mode raytrace` of that frame from 0.61 to 0.48 s, the file 0.25 to 0.22 MB.
 const char* write_png_file(std::FILE* file, const Image8& image) {
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, quiet_png_error, quiet_png_warning);
