@@ -35,6 +35,7 @@ radlab_test(scene_test scene
   scene/compressed_gltf.cpp
   scene/csg_test.cpp
   scene/corpus_load_test.cpp
+  scene/emitter_footprint_test.cpp
   scene/gltf_builder.cpp
   scene/gltf_compression_test.cpp
   scene/gltf_loader_test.cpp
@@ -71,6 +72,7 @@ target_link_libraries(gl_test PRIVATE radlab_gl radlab_raytrace)
 radlab_test(app_test app
   app/cli_test.cpp
   app/csg_agreement_test.cpp
+  app/emitter_edges_test.cpp
   app/limits_cli_test.cpp
   app/progressive_session_test.cpp
   app/sky_agreement_test.cpp

@@ -107,6 +107,11 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
       ->add_option("--supersample", render.supersample,
                    "radiosity, albedo: N x N samples a pixel, box-filtered (default 1)")
       ->check(CLI::Range(1, 16));
+  render_cmd
+      ->add_option("--emitter-edge-samples", render.emitter_edge_supersample,
+                   "radiosity, albedo: draw the pixels round the emitters again at N x N samples "
+                   "a pixel, 2-32 (default: chosen by --time-limit, else none)")
+      ->check(CLI::Range(2, 32));
   render_cmd->add_option("--compare", render.compare,
                          "Screenshot test: compare with REF.png|REF.exr; exit 3 and write "
                          "OUT-diff.png when over the threshold");

@@ -108,6 +108,9 @@ struct RenderOptions {
   bool quality_from_time_limit = false;
   double time_limit_s = 0.0;  // --time-limit: the whole render, load to image (0: none)
   int supersample = 1;        // radiosity, albedo: n × n samples a pixel, box-filtered
+  // --emitter-edge-samples: the pixels round the emitters drawn again at n × n samples
+  // (radiosity, albedo; 0: not, unless --time-limit chooses them).
+  int emitter_edge_supersample = 0;
   // Not an option: render's time-limit chooser picked `supersample` (no --supersample given), so
   // it may pick again from what the gather leaves.
   bool supersample_from_time_limit = false;

@@ -29,9 +29,14 @@
 #include "raytrace/tracers/tile_renderer.h"
 #include "raytrace/tracers/whitted_tracer.h"
 #include "scene/albedo_mesh.h"
+#include "scene/camera.h"
+#include "scene/emitter_footprint.h"
 
 namespace radlab {
 namespace {
+
+// The most of what is left that the emitters' edges may take under --time-limit.
+constexpr double kRefineShare = 0.25;
 
 // The reference as the display sees it: PNGs are display values already; linear images go
 // through the same exposure and tone map as the render.
@@ -240,6 +245,30 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
   // Where the time went, for `--time-limit` (the bench fits time_budget's cost model to it).
   const double loaded_at = seconds_since(started);
   double mesh_seconds = 0.0, solve_seconds = 0.0, gather_seconds = 0.0;
+  Refinement refinement;
+  long long refine_pixels = 0;
+  double refine_reserve = 0.0;  // seconds the refinement is predicted to take
+  const double time_limit = options.quality_from_time_limit ? options.time_limit_s : 0.0;
+  // The emitters' edges drawn again at many more samples than the frame (Renderer::refine):
+  // there one pixel's coverage decides whether it shows white, and with it most of the
+  // display-referred error (the Cornell box at fixed settings: 6.3 % at 4 × 4 samples a
+  // pixel, 4.1 % at 8 × 8, 2.1 % at 12 × 12). Their cost is kept back from the gather.
+  if ((time_limit > 0.0 && options.supersample_from_time_limit) ||
+      options.emitter_edge_supersample > 0) {
+    const glm::mat4 view_projection =
+        projection_matrix(camera,
+                          static_cast<float>(options.width) / static_cast<float>(options.height),
+                          scene_bounds(scene)) *
+        view_matrix(camera);
+    refinement.rects = emitter_pixel_rects(scene, view_projection, options.width, options.height);
+    for (const PixelRect& r : refinement.rects) refine_pixels += r.area();
+    refinement.supersample = options.emitter_edge_supersample;
+    if (refinement.supersample == 0)
+      refinement.supersample = light_edge_supersample_within(
+          scene, kRefineShare * (time_limit - seconds_since(started)), refine_pixels, supersample);
+    if (refinement.supersample > 0)
+      refine_reserve = predicted_refine_seconds(scene, refinement.supersample, refine_pixels);
+  }
   if (options.mode == RenderMode::albedo) {
     mesh = albedo_mesh(scene);
     shading.headlight = true;
@@ -254,10 +283,10 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
     // overruns S whatever the scene.
     const double limit = options.quality_from_time_limit ? options.time_limit_s : 0.0;
     if (options.radiosity.vertex_gather_rays > 0) {
-      const double budget =
-          limit > 0.0 ? gather_budget_for_time_limit(scene, limit, seconds_since(started),
-                                                     supersample, options.width, options.height)
-                      : 0.0;
+      const double budget = limit > 0.0 ? gather_budget_for_time_limit(
+                                              scene, limit, seconds_since(started) + refine_reserve,
+                                              supersample, options.width, options.height)
+                                        : 0.0;
       if (limit > 0.0 && budget <= gather_overhead_seconds(scene, solved.mesh.positions.size()))
         std::printf("vertex gather: none (the time limit leaves no time for it)\n");
       else {
@@ -273,13 +302,32 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
       // 2.6-2.8 %; at fixed settings the two differ by 0.05 %). Half made the low budgets
       // worse (the Cornell box at S = 0.25: 7.5 -> 10.8 %). Fewer only where the gather took
       // the render's time.
-      const double left = limit - seconds_since(started) - exit_margin_seconds(limit);
+      double left = limit - seconds_since(started) - exit_margin_seconds(limit);
+      if (refine_pixels > 0 && options.emitter_edge_supersample == 0) {
+        // What was kept back for the edges before the gather stays theirs while it is left:
+        // they are worth more than the frame's samples, which the gather's overrun cuts first.
+        const double for_edges = std::max(kRefineShare * left, std::min(left, refine_reserve));
+        refinement.supersample = light_edge_supersample_within(scene, for_edges, refine_pixels, 1);
+        if (refinement.supersample > 0)
+          left -= predicted_refine_seconds(scene, refinement.supersample, refine_pixels);
+      }
       supersample =
           std::max(supersample_within(scene, 0.75 * left, options.width, options.height, 16),
                    supersample_within(scene, left, options.width, options.height, supersample));
       if (supersample != options.supersample)
         std::printf("render: %dx%d samples a pixel (what the time limit left)\n", supersample,
                     supersample);
+      if (refinement.supersample <= supersample && options.emitter_edge_supersample == 0)
+        refinement.supersample = 0;
+      if (refinement.supersample > 0) {
+        refine_reserve = predicted_refine_seconds(scene, refinement.supersample, refine_pixels);
+        std::printf(
+            "render: the emitters' edges at %dx%d samples a pixel (%lld pixels in %zu "
+            "rectangles)\n",
+            refinement.supersample, refinement.supersample, refine_pixels, refinement.rects.size());
+      } else {
+        refine_reserve = 0.0;
+      }
     }
   }
 
@@ -295,12 +343,15 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
   std::optional<std::chrono::steady_clock::time_point> deadline;
   if (options.quality_from_time_limit && options.time_limit_s > 0.0) {
     const double s = options.time_limit_s;
-    deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                             std::chrono::duration<double>(1.05 * s - exit_margin_seconds(s)));
+    deadline =
+        started +
+        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::duration<double>(1.05 * s - exit_margin_seconds(s) - refine_reserve));
   }
+  if (refinement.supersample == 0) refinement.rects.clear();
   const RenderedFrame frame =
       renderer.render(mesh, camera, scene_bounds(scene), options.width, options.height, shading,
-                      options.display, supersample, deadline);
+                      options.display, supersample, deadline, refinement);
   const double render_seconds = seconds_since(started) - render_start;
   if (frame.samples < supersample * supersample)
     std::printf("render: %d samples a pixel of %d (the time limit cut the passes)\n", frame.samples,

@@ -27,10 +27,12 @@ class HeadlessRenderer {
   ~HeadlessRenderer();
 
   // `deadline`: Renderer::render's (the shifted grids' passes cut to what fits before it).
-  RenderedFrame render(
-      const DisplayMesh& mesh, const Camera& camera, const Bounds& bounds, int width, int height,
-      const ShadingSettings& shading, const DisplaySettings& display, int supersample = 1,
-      std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+  // `refinement`: pixels drawn again at more samples after the frame (Renderer::refine).
+  RenderedFrame render(const DisplayMesh& mesh, const Camera& camera, const Bounds& bounds,
+                       int width, int height, const ShadingSettings& shading,
+                       const DisplaySettings& display, int supersample = 1,
+                       std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt,
+                       const Refinement& refinement = {});
   // Another view of the mesh the last render() drew, which stays on the GPU: what each view
   // after the first costs in a fly-through.
   RenderedFrame render_view(const Camera& camera, const Bounds& bounds, int width, int height,

@@ -28,6 +28,8 @@ Renderer::Renderer()
       display_program_(std::make_unique<ShaderProgram>("fullscreen.vert", "display.frag")),
       filtered_targets_(std::make_unique<RenderTargets>()),
       shown_(targets_.get()),
+      window_samples_(std::make_unique<RenderTargets>()),
+      window_filtered_(std::make_unique<RenderTargets>()),
       box_filter_program_(std::make_unique<ShaderProgram>("fullscreen.vert", "box_filter.frag")) {
   glCreateBuffers(5, buffers_);
   glCreateVertexArrays(1, &vertex_array_);
@@ -236,8 +238,8 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int output_wid
     glm::mat4 nudge(1.0f);
     nudge[3][0] = 2.0f * shift.x / static_cast<float>(width);
     nudge[3][1] = 2.0f * shift.y / static_cast<float>(height);
-    scene_pass(nudge * view_projection, camera, shading);
-    if (supersample > 1) box_filter_pass(plan.grid, pass);
+    scene_pass(nudge * view_projection, camera, shading, *targets_);
+    if (supersample > 1) box_filter_pass(plan.grid, pass, *targets_, *filtered_targets_);
     ++drawn;
   }
   plan.passes = drawn;
@@ -247,16 +249,16 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int output_wid
 }
 
 void Renderer::scene_pass(const glm::mat4& view_projection, const Camera& camera,
-                          const ShadingSettings& shading) {
-  glViewport(0, 0, targets_->width(), targets_->height());
+                          const ShadingSettings& shading, const RenderTargets& into) {
+  glViewport(0, 0, into.width(), into.height());
 
   // Pass 1: the scene's radiance. Both faces are drawn: radlab's scenes are often open boxes
   // seen from outside, and a back face still shows its own colour.
-  glBindFramebuffer(GL_FRAMEBUFFER, targets_->radiance_framebuffer());
+  glBindFramebuffer(GL_FRAMEBUFFER, into.radiance_framebuffer());
   const float black[4] = {0.0f, 0.0f, 0.0f, 1.0f};
   const float far_depth = 1.0f;
-  glClearNamedFramebufferfv(targets_->radiance_framebuffer(), GL_COLOR, 0, black);
-  glClearNamedFramebufferfv(targets_->radiance_framebuffer(), GL_DEPTH, 0, &far_depth);
+  glClearNamedFramebufferfv(into.radiance_framebuffer(), GL_COLOR, 0, black);
+  glClearNamedFramebufferfv(into.radiance_framebuffer(), GL_DEPTH, 0, &far_depth);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
@@ -351,12 +353,13 @@ void Renderer::draw_triangles(std::size_t first, std::size_t count) {
   draw(at, end - at);
 }
 
-void Renderer::box_filter_pass(int grid, int pass) {
+void Renderer::box_filter_pass(int grid, int pass, const RenderTargets& samples,
+                               const RenderTargets& filtered) {
   // Pass 1c: each pass's grid × grid samples to a pixel, into the small target's radiance as
   // a running mean (float blending: the mean so far times k / (k + 1), plus this pass's
   // times 1 / (k + 1)), so that the passes may stop after any one of them.
-  glViewport(0, 0, filtered_targets_->width(), filtered_targets_->height());
-  glBindFramebuffer(GL_FRAMEBUFFER, filtered_targets_->radiance_framebuffer());
+  glViewport(0, 0, filtered.width(), filtered.height());
+  glBindFramebuffer(GL_FRAMEBUFFER, filtered.radiance_framebuffer());
   glDisable(GL_DEPTH_TEST);
   if (pass > 0) {
     const float kept = static_cast<float>(pass) / static_cast<float>(pass + 1);
@@ -367,11 +370,60 @@ void Renderer::box_filter_pass(int grid, int pass) {
   box_filter_program_->use();
   box_filter_program_->set("u_factor", grid);
   box_filter_program_->set("u_scale", 1.0f / static_cast<float>(grid * grid * (pass + 1)));
-  glBindTextureUnit(0, targets_->radiance_texture());
+  glBindTextureUnit(0, samples.radiance_texture());
   glBindVertexArray(empty_vertex_array_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDisable(GL_BLEND);
   RADLAB_CHECK_GL("box filter pass");
+}
+
+void Renderer::refine(const Camera& camera, const Bounds& bounds,
+                      const std::vector<PixelRect>& rects, int supersample,
+                      const ShadingSettings& shading, const DisplaySettings& display) {
+  assert(supersample >= 1);
+  const int width = shown_->width(), height = shown_->height();
+  const SamplePlan plan = sample_plan(supersample);
+  const glm::mat4 view_projection =
+      projection_matrix(camera, static_cast<float>(width) / static_cast<float>(height), bounds) *
+      view_matrix(camera);
+  GLint largest = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &largest);
+  bool drawn = false;
+  for (const PixelRect& r : rects) {
+    if (r.width <= 0 || r.height <= 0 || r.x < 0 || r.y < 0 || r.x + r.width > width ||
+        r.y + r.height > height)
+      continue;
+    if (std::max(r.width, r.height) * plan.grid > largest) continue;  // the frame's samples stay
+    window_samples_->resize(r.width * plan.grid, r.height * plan.grid);
+    window_filtered_->resize(r.width, r.height);
+    // The window's pixels stretched over the whole clip square: scale by W / w about the
+    // window's centre in normalised device coordinates (rows top-down there, up in NDC). The
+    // scale multiplies clip x and y, the shift their w, so the map holds after the divide.
+    const float sx = static_cast<float>(width) / static_cast<float>(r.width);
+    const float sy = static_cast<float>(height) / static_cast<float>(r.height);
+    const float cx = -1.0f + 2.0f * (static_cast<float>(r.x) + 0.5f * r.width) / width;
+    const float cy = 1.0f - 2.0f * (static_cast<float>(r.y) + 0.5f * r.height) / height;
+    glm::mat4 window(1.0f);
+    window[0][0] = sx, window[1][1] = sy;
+    window[3][0] = -sx * cx, window[3][1] = -sy * cy;
+    const float samples_w = static_cast<float>(window_samples_->width());
+    const float samples_h = static_cast<float>(window_samples_->height());
+    for (int pass = 0; pass < plan.passes; ++pass) {
+      const glm::vec2 shift = rook_offset(pass, plan.passes);
+      glm::mat4 nudge(1.0f);
+      nudge[3][0] = 2.0f * shift.x / samples_w;
+      nudge[3][1] = 2.0f * shift.y / samples_h;
+      scene_pass(nudge * window * view_projection, camera, shading, *window_samples_);
+      box_filter_pass(plan.grid, pass, *window_samples_, *window_filtered_);
+    }
+    // Into the frame's radiance, whose rows run bottom-up.
+    glCopyImageSubData(window_filtered_->radiance_texture(), GL_TEXTURE_2D, 0, 0, 0, 0,
+                       shown_->radiance_texture(), GL_TEXTURE_2D, 0, r.x, height - r.y - r.height,
+                       0, r.width, r.height, 1);
+    drawn = true;
+  }
+  RADLAB_CHECK_GL("Renderer::refine");
+  if (drawn) display_pass(display);
 }
 
 void Renderer::show_image(const Image& radiance, const DisplaySettings& display) {

@@ -11,6 +11,7 @@
 #include "core/image.h"
 #include "scene/camera.h"
 #include "scene/display_mesh.h"
+#include "scene/emitter_footprint.h"
 #include "scene/scene.h"
 
 namespace radlab {
@@ -23,6 +24,12 @@ enum class EdgeOverlay { none, patches, elements };
 struct ShadingSettings {
   bool headlight = false;  // shade colours by |n·v| (albedo view); off for radiosity
   EdgeOverlay edges = EdgeOverlay::none;  // the mesh's edges, drawn over it as lines
+};
+
+// Pixels to draw again at more samples after a frame (Renderer::refine).
+struct Refinement {
+  std::vector<PixelRect> rects;
+  int supersample = 0;  // samples a pixel along each axis; 0: no refinement
 };
 
 // Draws a DisplayMesh, Gouraud-shaded, through the radiance and display targets. The same code
@@ -50,6 +57,15 @@ class Renderer {
   void render(const Camera& camera, const Bounds& bounds, int width, int height,
               const ShadingSettings& shading, const DisplaySettings& display, int supersample = 1,
               std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+  // Draws each rectangle of the last render()'s pixels again at supersample × supersample
+  // samples (as render() lays them out) and puts them in place of what it drew, then the display
+  // pass again: the pixels where many more samples pay than the frame as a whole could afford,
+  // such as the emitters' edges (see emitter_pixel_rects). Each such draw is the whole scene
+  // through a projection narrowed to the rectangle: a rectangle redrawn at render()'s own
+  // samples gives its pixels back as they were. Rectangles outside the image, or too large for
+  // a GL texture at these samples, are left as drawn.
+  void refine(const Camera& camera, const Bounds& bounds, const std::vector<PixelRect>& rects,
+              int supersample, const ShadingSettings& shading, const DisplaySettings& display);
   // Samples a pixel the last render() took (supersample² unless a deadline cut its passes).
   int samples_drawn() const { return samples_drawn_; }
 
@@ -70,8 +86,9 @@ class Renderer {
  private:
   void display_pass(const DisplaySettings& display);
   void scene_pass(const glm::mat4& view_projection, const Camera& camera,
-                  const ShadingSettings& shading);
-  void box_filter_pass(int grid, int pass);
+                  const ShadingSettings& shading, const RenderTargets& into);
+  void box_filter_pass(int grid, int pass, const RenderTargets& samples,
+                       const RenderTargets& filtered);
   void draw_triangles(std::size_t first, std::size_t count);
   void upload_textures(const DisplayMesh& mesh);
   void release_textures();
@@ -81,6 +98,8 @@ class Renderer {
   std::unique_ptr<ShaderProgram> display_program_;
   std::unique_ptr<RenderTargets> filtered_targets_;  // a supersampled frame, box-filtered
   RenderTargets* shown_ = nullptr;  // which of the two holds the frame: read, present
+  std::unique_ptr<RenderTargets> window_samples_;   // refine()'s rectangle, supersampled
+  std::unique_ptr<RenderTargets> window_filtered_;  // and box-filtered
   std::unique_ptr<ShaderProgram> box_filter_program_;
   unsigned vertex_array_ = 0;
   unsigned empty_vertex_array_ = 0;          // the full-screen pass draws without attributes

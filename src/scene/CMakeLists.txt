@@ -7,6 +7,7 @@ add_library(radlab_scene
   camera.cpp
   csg/csg.cpp
   csg/csg_tessellation.cpp
+  emitter_footprint.cpp
   gltf/gltf_accessors.cpp
   gltf/gltf_csg.cpp
   gltf/gltf_draco.cpp

@@ -186,5 +186,62 @@ TEST_F(HeadlessRenderTest, ADeadlineCutsThePassesAndKeepsTheirMean) {
   EXPECT_FLOAT_EQ(whole.radiance.at(3, 6).x, 1.0f);
 }
 
+// Renderer::refine draws a window of the frame through a narrowed projection; at the frame's own
+// samples that must give the window's pixels back (the same samples at the same places), and
+// leave every pixel outside it as it was.
+TEST_F(HeadlessRenderTest, ARefinedWindowAtTheFramesOwnSamplesIsTheFrame) {
+  DisplayMesh mesh;
+  add_square(&mesh, 0.6f, 0.0f, glm::vec3(0.2f, 0.4f, 0.1f), glm::vec3(0.0f));
+  add_square(&mesh, 0.3f, 0.5f, glm::vec3(0.0f), glm::vec3(3.0f, 1.0f, 0.5f),
+             glm::vec2(0.2f, -0.1f));
+  add_square(&mesh, 0.25f, 0.25f, glm::vec3(0.9f, 0.1f, 0.3f), glm::vec3(0.0f),
+             glm::vec2(-0.4f, 0.35f));
+  const Camera camera = looking_down_minus_z(3.0f);
+  const RenderedFrame frame =
+      renderer_->render(mesh, camera, kBounds, 40, 30, ShadingSettings{}, DisplaySettings{}, 8);
+  Refinement refinement;
+  refinement.rects = {PixelRect{7, 4, 13, 9}, PixelRect{22, 15, 11, 12}};
+  refinement.supersample = 8;
+  const RenderedFrame refined = renderer_->render(mesh, camera, kBounds, 40, 30, ShadingSettings{},
+                                                  DisplaySettings{}, 8, std::nullopt, refinement);
+  int inside = 0;
+  for (int y = 0; y < 30; ++y) {
+    for (int x = 0; x < 40; ++x) {
+      const glm::vec3 a = frame.radiance.at(x, y), b = refined.radiance.at(x, y);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(b[c], a[c], 1e-5f) << x << "," << y;
+    }
+  }
+  for (const PixelRect& r : refinement.rects) inside += static_cast<int>(r.area());
+  EXPECT_EQ(inside, 13 * 9 + 11 * 12);
+  // The display target follows the radiance it shows.
+  EXPECT_EQ(refined.display.rgb, to_display(refined.radiance, DisplaySettings{}).rgb);
+}
+
+// An edge 77/128 of the way into a pixel: 16 × 16 samples (64 columns) can only say 38/64,
+// 0.0078 off; the emitters' refinement at 32 × 32 (128 columns) says 77/128. Only the window
+// changes: the pixels beside it keep the frame's one sample a pixel.
+TEST_F(HeadlessRenderTest, ARefinedWindowResolvesAnEdgeToAHundredAndTwentyEighthOfAPixel) {
+  const float pixel = 2.0f * 5.0f * std::tan(glm::radians(20.0f)) / 8.0f;  // at z = 0
+  const float covered = 77.0f / 128.0f;
+  DisplayMesh mesh;  // covers x < 4 + covered pixels (x = 0 is 4 pixels in)
+  add_square(&mesh, 10.0f, 0.0f, glm::vec3(0.0f), glm::vec3(1.0f),
+             glm::vec2(covered * pixel - 10.0f, 0.0f));
+  const Camera camera = looking_down_minus_z(5.0f);
+  const RenderedFrame sixteen =
+      renderer_->render(mesh, camera, kBounds, 8, 8, ShadingSettings{}, DisplaySettings{}, 16);
+  EXPECT_GT(std::abs(sixteen.radiance.at(4, 6).x - covered), 0.007f);
+  Refinement refinement;
+  refinement.rects = {PixelRect{3, 5, 3, 2}};
+  refinement.supersample = 32;
+  const RenderedFrame refined = renderer_->render(mesh, camera, kBounds, 8, 8, ShadingSettings{},
+                                                  DisplaySettings{}, 1, std::nullopt, refinement);
+  EXPECT_NEAR(refined.radiance.at(4, 6).x, covered, 0.001f);
+  EXPECT_NEAR(refined.radiance.at(4, 5).x, covered, 0.001f);
+  EXPECT_FLOAT_EQ(refined.radiance.at(3, 6).x, 1.0f);
+  EXPECT_FLOAT_EQ(refined.radiance.at(5, 6).x, 0.0f);
+  // Outside the window, the frame's single sample at the pixel's centre: covered (0.5 < 0.6).
+  EXPECT_FLOAT_EQ(refined.radiance.at(4, 4).x, 1.0f);
+}
+
 }  // namespace
 }  // namespace radlab

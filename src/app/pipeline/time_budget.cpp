@@ -165,6 +165,28 @@ double predicted_render_seconds(const Scene& scene, int ss, int width, int heigh
   return seconds;
 }
 
+double predicted_refine_seconds(const Scene& scene, int ss, long long pixels) {
+  // The render's model without its context and upload, for the rectangles' pixels: the scene's
+  // draws (16 for the shifted grids) and the samples.
+  const double triangles = static_cast<double>(triangle_count(scene));
+  const RenderCostTerms terms = render_cost_terms(triangles, ss, 1, 1);
+  const RenderCostTerms& c = render_cost_coefficients();
+  const double draws = 1.0 + terms[2] / std::max(triangles, 1.0);
+  return c[2] * draws * triangles +
+         (c[3] + c[4] * triangles) * static_cast<double>(pixels) * ss * ss;
+}
+
+int light_edge_supersample_within(const Scene& scene, double seconds, long long pixels,
+                                  int frame_ss) {
+  // 32 × 32 samples: 128 distinct rows and columns a pixel, so that the coverage that turns an
+  // edge pixel white (4 % on the Cornell box) is resolved; 16 × 16 (64) where that does not fit.
+  for (int ss : {32, 16}) {
+    if (ss <= frame_ss) break;
+    if (predicted_refine_seconds(scene, ss, pixels) <= seconds) return ss;
+  }
+  return 0;
+}
+
 const SetupCostTerms& setup_cost_coefficients() {
   // Loading, the ray queries' BVH, meshing and drawing grow with the triangles (about 8 µs
   // each here, measured on the furnished room).

@@ -50,6 +50,13 @@ using SetupCostTerms = std::array<double, 2>;
 const SetupCostTerms& setup_cost_coefficients();
 double predicted_setup_seconds(const Scene& scene);
 
+// What drawing `pixels` pixels again at ss × ss samples takes (Renderer::refine: the emitters'
+// edges), by the render's model less its context.
+double predicted_refine_seconds(const Scene& scene, int ss, long long pixels);
+// The samples a pixel along each axis for the emitters' rectangles (`pixels` in all) that fit
+// in `seconds` and are more than the frame's `frame_ss`: 32 or 16, else 0 (none).
+int light_edge_supersample_within(const Scene& scene, double seconds, long long pixels,
+                                  int frame_ss);
 // The most samples a pixel (up to `at_most` along each axis) whose render fits in `seconds`.
 int supersample_within(const Scene& scene, double seconds, int width, int height, int at_most);
 
