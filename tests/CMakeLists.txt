@@ -84,6 +84,7 @@ radlab_test(app_test app
   app/frame_clock_test.cpp
   app/gather_passes_test.cpp
   app/split_across_geometry_test.cpp
+  app/time_budget_test.cpp
   app/bench_cost_model_test.cpp)
 target_link_libraries(app_test PRIVATE radlab_app_lib nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE RADLAB_BINARY="$<TARGET_FILE:radlab>")

@@ -69,6 +69,16 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   };
   const Row* row = &kRows[0];
   while (solve >= row->below) ++row;
+  // A scene of a few large polygons (the Cornell box's 32 triangles) converges at 4x4 elements
+  // within S = 1.2 … 2.5, where 6x6 is cut short, and its error is then the gather's noise;
+  // with curved or furnished models the mesh's resolution of their shadows is worth more.
+  // `render --time-limit S` at S = 1.6, one run each (4x4 → the 6x6 row): the Cornell box
+  // 2.26 → 2.75 %, the occluded box (2 038 triangles) 7.7 → 8.8 %; but the teapot box
+  // (6 332) 5.0 → 1.98 %, the sphere box 2.37 → 1.99 %, the furnished room 11.2 → 9.2 %.
+  static constexpr Row kFewPolygons = {
+      2.5,  1.0f, 4, 4,
+      0.01, 256,  2, "4x4 elements, 4 shadow rays, to 1 %, vertex gather 256 rays, 2 passes"};
+  constexpr std::size_t kFewPolygonsTriangles = 1000;
   // The rows were measured on the Cornell box. A scene of many small triangles (each its own
   // patch) would make millions of elements on the finer rows: step down while the mesh is
   // large, and give the gather (which runs after the solve, at about 7 M rays a second on 2
@@ -78,6 +88,7 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
     return estimate_element_count(scene, MeshingParams{r->patch_scale * patch, k});
   };
   while (row > kRows && elements(row, row->elements_per_patch) > kMaxElements) --row;
+  if (row == &kRows[3] && triangle_count(scene) <= kFewPolygonsTriangles) row = &kFewPolygons;
   int k = row->elements_per_patch;
   while (k > 1 && elements(row, k) > kMaxElements) --k;
   radiosity->meshing.patch_size = row->patch_scale * patch;
