@@ -302,18 +302,32 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
       // 2.6-2.8 %; at fixed settings the two differ by 0.05 %). Half made the low budgets
       // worse (the Cornell box at S = 0.25: 7.5 -> 10.8 %). Fewer only where the gather took
       // the render's time.
-      double left = limit - seconds_since(started) - exit_margin_seconds(limit);
+      const double left = limit - seconds_since(started) - exit_margin_seconds(limit);
+      const int planned = supersample;
+      auto samples_within = [&](double seconds) {
+        return std::max(
+            supersample_within(scene, 0.75 * seconds, options.width, options.height, 16),
+            supersample_within(scene, seconds, options.width, options.height, planned));
+      };
+      const int without_edges = samples_within(left);
+      supersample = without_edges;
       if (refine_pixels > 0 && options.emitter_edge_supersample == 0) {
         // What was kept back for the edges before the gather stays theirs while it is left:
         // they are worth more than the frame's samples, which the gather's overrun cuts first.
         const double for_edges = std::max(kRefineShare * left, std::min(left, refine_reserve));
         refinement.supersample = light_edge_supersample_within(scene, for_edges, refine_pixels, 1);
-        if (refinement.supersample > 0)
-          left -= predicted_refine_seconds(scene, refinement.supersample, refine_pixels);
+        if (refinement.supersample > 0) {
+          supersample = samples_within(
+              left - predicted_refine_seconds(scene, refinement.supersample, refine_pixels));
+          // Not at the price of a frame below 4 × 4 that would have had more: its aliasing
+          // everywhere then costs more than the edges gain (the sphere box at S = 0.25: 3 × 3
+          // samples, 4.9 %; 1 × 1 with the edges at 32 × 32, 7.5 %).
+          if (supersample < std::min(without_edges, 4)) {
+            refinement.supersample = 0;
+            supersample = without_edges;
+          }
+        }
       }
-      supersample =
-          std::max(supersample_within(scene, 0.75 * left, options.width, options.height, 16),
-                   supersample_within(scene, left, options.width, options.height, supersample));
       if (supersample != options.supersample)
         std::printf("render: %dx%d samples a pixel (what the time limit left)\n", supersample,
                     supersample);
