@@ -262,8 +262,10 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
         view_matrix(camera);
     refinement.rects = emitter_pixel_rects(scene, view_projection, options.width, options.height);
     for (const PixelRect& r : refinement.rects) refine_pixels += r.area();
-    refinement.supersample = options.emitter_edge_supersample;
-    if (refinement.supersample == 0)
+    // No emitter in view (or none the rectangles may hold): nothing to draw again, nor to keep
+    // time back for.
+    refinement.supersample = refine_pixels > 0 ? options.emitter_edge_supersample : 0;
+    if (refinement.supersample == 0 && refine_pixels > 0)
       refinement.supersample = light_edge_supersample_within(
           scene, kRefineShare * (time_limit - seconds_since(started)), refine_pixels, supersample);
     if (refinement.supersample > 0)

@@ -49,6 +49,15 @@ TEST(EmitterEdges, RenderTimeLimitDrawsThemWhereTheyFit) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("the emitters' edges at 32x32 samples a pixel"), std::string::npos)
       << run.output;
+  // Looking down at the floor from under the light: no emitter in view, no time kept for one
+  // (a reserve for nothing took the furnished room's whole gather at S = 0.5).
+  const CommandRun away = run_radlab("render " + kCornell +
+                                     " --time-limit 1 --size 64x64 --eye 0.278,0.4,0.278"
+                                     " --target 0.28,0,0.27 -o " +
+                                     (dir / "away.exr").string());
+  ASSERT_EQ(away.exit_code, 0) << away.output;
+  EXPECT_EQ(away.output.find("emitters' edges"), std::string::npos) << away.output;
+  EXPECT_EQ(away.output.find("vertex gather: none"), std::string::npos) << away.output;
 }
 
 // The refinement's samples: 32 × 32 where they fit, else 16 × 16, and none that the frame's
@@ -67,6 +76,7 @@ TEST(EmitterEdges, GetTheMostSamplesTheirBudgetAllows) {
   EXPECT_EQ(light_edge_supersample_within(scene, 10.0, pixels, 16), 32);
   EXPECT_EQ(light_edge_supersample_within(scene, 0.5 * (s16 + s32), pixels, 16), 0);
   EXPECT_EQ(light_edge_supersample_within(scene, 10.0, pixels, 32), 0);
+  EXPECT_EQ(light_edge_supersample_within(scene, 10.0, 0, 1), 0);  // no emitter in view
 }
 
 }  // namespace

@@ -191,6 +191,7 @@ int light_edge_supersample_within(const Scene& scene, double seconds, long long 
                                   int frame_ss) {
   // 32 × 32 samples: 128 distinct rows and columns a pixel, so that the coverage that turns an
   // edge pixel white (4 % on the Cornell box) is resolved; 16 × 16 (64) where that does not fit.
+  if (pixels <= 0) return 0;  // nothing to draw again
   for (int ss : {32, 16}) {
     if (ss <= frame_ss) break;
     if (predicted_refine_seconds(scene, ss, pixels) <= seconds) return ss;
