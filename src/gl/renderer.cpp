@@ -202,6 +202,16 @@ glm::vec2 rook_offset(int k, int passes) {
   return glm::vec2((x + 0.5f) / 16.0f - 0.5f, (y + 0.5f) / 16.0f - 0.5f);
 }
 
+// Pass k's shift onto its cell of the rooks pattern, for a target of width × height samples:
+// (dx, dy) grid cells is 2·dx / width in normalised device coordinates.
+glm::mat4 pass_nudge(int pass, int passes, int width, int height) {
+  const glm::vec2 shift = rook_offset(pass, passes);
+  glm::mat4 nudge(1.0f);
+  nudge[3][0] = 2.0f * shift.x / static_cast<float>(width);
+  nudge[3][1] = 2.0f * shift.y / static_cast<float>(height);
+  return nudge;
+}
+
 }  // namespace
 
 void Renderer::render(const Camera& camera, const Bounds& bounds, int output_width,
@@ -233,12 +243,8 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int output_wid
       const double each = pass == 1 ? seconds(now - start) : seconds(now - first_done) / (pass - 1);
       if (static_cast<double>(pass) * each > seconds(*deadline - now)) break;
     }
-    // A shift of (dx, dy) grid cells is 2·dx / width in normalised device coordinates.
-    const glm::vec2 shift = rook_offset(pass, plan.passes);
-    glm::mat4 nudge(1.0f);
-    nudge[3][0] = 2.0f * shift.x / static_cast<float>(width);
-    nudge[3][1] = 2.0f * shift.y / static_cast<float>(height);
-    scene_pass(nudge * view_projection, camera, shading, *targets_);
+    scene_pass(pass_nudge(pass, plan.passes, width, height) * view_projection, camera, shading,
+               *targets_);
     if (supersample > 1) box_filter_pass(plan.grid, pass, *targets_, *filtered_targets_);
     ++drawn;
   }
@@ -406,13 +412,9 @@ void Renderer::refine(const Camera& camera, const Bounds& bounds,
     glm::mat4 window(1.0f);
     window[0][0] = sx, window[1][1] = sy;
     window[3][0] = -sx * cx, window[3][1] = -sy * cy;
-    const float samples_w = static_cast<float>(window_samples_->width());
-    const float samples_h = static_cast<float>(window_samples_->height());
     for (int pass = 0; pass < plan.passes; ++pass) {
-      const glm::vec2 shift = rook_offset(pass, plan.passes);
-      glm::mat4 nudge(1.0f);
-      nudge[3][0] = 2.0f * shift.x / samples_w;
-      nudge[3][1] = 2.0f * shift.y / samples_h;
+      const glm::mat4 nudge =
+          pass_nudge(pass, plan.passes, window_samples_->width(), window_samples_->height());
       scene_pass(nudge * window * view_projection, camera, shading, *window_samples_);
       box_filter_pass(plan.grid, pass, *window_samples_, *window_filtered_);
     }

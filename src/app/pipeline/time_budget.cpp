@@ -150,9 +150,16 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   return choice;
 }
 
+namespace {
+
+// The scene's draws at ss × ss samples: 16 shifted grids for a multiple of 4 (gl/renderer.cpp).
+double scene_draws(int ss) { return ss >= 4 && ss % 4 == 0 ? 16.0 : 1.0; }
+
+}  // namespace
+
 RenderCostTerms render_cost_terms(double triangles, int ss, int width, int height) {
   const double samples = static_cast<double>(width) * height * ss * ss;
-  const double draws = ss >= 4 && ss % 4 == 0 ? 16.0 : 1.0;
+  const double draws = scene_draws(ss);
   return {1.0, triangles, (draws - 1.0) * triangles, samples, samples * triangles};
 }
 
@@ -180,10 +187,8 @@ double predicted_refine_seconds(const Scene& scene, int ss, long long pixels) {
   // The render's model without its context and upload, for the rectangles' pixels: the scene's
   // draws (16 for the shifted grids) and the samples.
   const double triangles = static_cast<double>(triangle_count(scene));
-  const RenderCostTerms terms = render_cost_terms(triangles, ss, 1, 1);
   const RenderCostTerms& c = render_cost_coefficients();
-  const double draws = 1.0 + terms[2] / std::max(triangles, 1.0);
-  return c[2] * draws * triangles +
+  return c[2] * scene_draws(ss) * triangles +
          (c[3] + c[4] * triangles) * static_cast<double>(pixels) * ss * ss;
 }
 
