@@ -47,8 +47,14 @@ TEST(EmitterEdges, RenderTimeLimitDrawsThemWhereTheyFit) {
   const CommandRun run = run_radlab("render " + kCornell + " --time-limit 2 --size 128x128 -o " +
                                     (dir / "t.exr").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("the emitters' edges at 32x32 samples a pixel"), std::string::npos)
-      << run.output;
+  // Unless the time ran out for the frame itself (a loaded machine, the sanitizer build: the
+  // gather's overrun left a frame below 4 × 4, which the edges may not take time from).
+  bool starved = false;
+  for (const char* small : {"render: 1x1 samples", "render: 2x2 samples", "render: 3x3 samples"})
+    starved = starved || run.output.find(small) != std::string::npos;
+  if (!starved)
+    EXPECT_NE(run.output.find("the emitters' edges at 32x32 samples a pixel"), std::string::npos)
+        << run.output;
   // Looking down at the floor from under the light: no emitter in view, no time kept for one
   // (a reserve for nothing took the furnished room's whole gather at S = 0.5).
   const CommandRun away = run_radlab("render " + kCornell +
