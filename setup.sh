@@ -63,11 +63,15 @@ case "$command" in
     build
     ctest --test-dir build --output-on-failure -j "$(nproc)"
     # The same tests under ASan + UBSan (every finding fatal; Mesa's own leaks suppressed in
-    # tests/lsan.supp).
+    # tests/lsan.supp), but for six long ones (below).
     cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRADLAB_SANITIZE=ON \
       "$unity"
     cmake --build build-sanitize -j "$(nproc)"
-    ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
+    # Six long accuracy checks (20-30 s each there, a fifth of the sanitized run) only in the
+    # Release run above: their code runs under the sanitizers in shorter tests too (the other
+    # Hierarchical, Furnace*, HemicubeTest, coplanar-light, ViewFactors and Dispersion tests).
+    long_accuracy_checks='^(Hierarchical\.AgreesWithSouthwellOnTheTeapotBox|SolveCli\.FurnaceReportsEmissionOverOneMinusReflectance|HemicubePhysicalBound\.HoldsOnTheCornellBox|CoplanarLightStress\.AgreesWithTheLoweredLightAndStaysFinite|ViewFactors\.CoaxialParallelDisks|Dispersion\.PathTracedPrimaryBowOfTheWaterDropsIsDescartes)$'
+    ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "$long_accuracy_checks"
     # The scene loaders under libFuzzer (clang; ASan + UBSan) for a bounded time, 60 s in all
     # (glTF 40 s, OBJ 20 s), seeded with the bad-input corpus; any crash fails.
     .ci/fuzz.sh 60

@@ -186,8 +186,9 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
   return image;
 }
 
+// drawn_estimate: drawn_triangles_estimate for options' meshing where already known, else < 0.
 int render_loaded(const Scene& scene, const RenderOptions& options,
-                  std::chrono::steady_clock::time_point started);
+                  std::chrono::steady_clock::time_point started, double drawn_estimate);
 
 }  // namespace
 
@@ -197,6 +198,7 @@ int run_render(const RenderOptions& options) {
   // The albedo view shows no light at all: no note for it.
   apply_sky_options(&scene, options.sky, options.mode == RenderMode::albedo);
   RenderOptions chosen = options;
+  double drawn_estimate = -1.0;  // the meshing's estimate of the triangles drawn, once known
   if (options.quality_from_time_limit && options.mode != RenderMode::albedo) {
     const std::string choice =
         choose_for_time_limit(scene, options.mode, options.radiosity.stop.time_limit_s,
@@ -204,8 +206,9 @@ int run_render(const RenderOptions& options) {
     // The Gouraud view antialiased as the references are (16 × 16 box-filtered samples, as
     // large as GL allows), which costs a little of the budget and is worth most of the error.
     if (options.mode == RenderMode::radiosity && options.supersample == 1) {
-      chosen.supersample = supersample_for_time_limit(scene, options.radiosity.stop.time_limit_s,
-                                                      options.width, options.height);
+      drawn_estimate = drawn_triangles_estimate(scene, chosen.radiosity.meshing);
+      chosen.supersample = supersample_for_time_limit(
+          drawn_estimate, options.radiosity.stop.time_limit_s, options.width, options.height);
       chosen.supersample_from_time_limit = true;
     }
     std::printf("time limit %.3g s: %s", options.radiosity.stop.time_limit_s, choice.c_str());
@@ -213,13 +216,13 @@ int run_render(const RenderOptions& options) {
       std::printf(", %dx%d samples a pixel", chosen.supersample, chosen.supersample);
     std::printf("\n");
   }
-  return render_loaded(scene, chosen, started);
+  return render_loaded(scene, chosen, started, drawn_estimate);
 }
 
 namespace {
 
 int render_loaded(const Scene& scene, const RenderOptions& options,
-                  std::chrono::steady_clock::time_point started) {
+                  std::chrono::steady_clock::time_point started, double drawn_estimate) {
   const Camera camera = choose_camera(scene, options.camera);
 
   ImageFormat format;
@@ -249,6 +252,11 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
   long long refine_pixels = 0;
   double refine_reserve = 0.0;  // seconds the refinement is predicted to take
   const double time_limit = options.quality_from_time_limit ? options.time_limit_s : 0.0;
+  // The triangles the render will draw, which its cost follows: estimated from the meshing
+  // until the solve has made them (the estimate walks every surface: the furnished room's
+  // 35 700 take 6 ms, so only where the edges' reserve needs it, and once).
+  double drawn = options.mode == RenderMode::albedo ? static_cast<double>(triangle_count(scene))
+                                                    : drawn_estimate;
   // The emitters' edges drawn again at many more samples than the frame (Renderer::refine):
   // there one pixel's coverage decides whether it shows white, and with it most of the
   // display-referred error (the Cornell box at fixed settings: 6.3 % at 4 × 4 samples a
@@ -265,11 +273,13 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
     // No emitter in view (or none the rectangles may hold): nothing to draw again, nor to keep
     // time back for.
     refinement.supersample = refine_pixels > 0 ? options.emitter_edge_supersample : 0;
+    if (refine_pixels > 0 && drawn < 0.0)
+      drawn = drawn_triangles_estimate(scene, options.radiosity.meshing);
     if (refinement.supersample == 0 && refine_pixels > 0)
       refinement.supersample = light_edge_supersample_within(
-          scene, kRefineShare * (time_limit - seconds_since(started)), refine_pixels, supersample);
+          drawn, kRefineShare * (time_limit - seconds_since(started)), refine_pixels, supersample);
     if (refinement.supersample > 0)
-      refine_reserve = predicted_refine_seconds(scene, refinement.supersample, refine_pixels);
+      refine_reserve = predicted_refine_seconds(drawn, refinement.supersample, refine_pixels);
   }
   if (options.mode == RenderMode::albedo) {
     mesh = albedo_mesh(scene);
@@ -280,13 +290,14 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
     solve_seconds = solved.solve_seconds;
     mesh = radiosity_display_mesh(solved.mesh, solved.shown);
     add_display_textures(scene, solved.mesh, &mesh);
+    drawn = static_cast<double>(mesh.triangles.size());
     // Under --time-limit the gather takes what the solve left, less the render's share; what
     // the gather leaves in turn goes to the antialiasing (time_budget.h), so that neither
     // overruns S whatever the scene.
     const double limit = options.quality_from_time_limit ? options.time_limit_s : 0.0;
     if (options.radiosity.vertex_gather_rays > 0) {
       const double budget = limit > 0.0 ? gather_budget_for_time_limit(
-                                              scene, limit, seconds_since(started) + refine_reserve,
+                                              drawn, limit, seconds_since(started) + refine_reserve,
                                               supersample, options.width, options.height)
                                         : 0.0;
       if (limit > 0.0 && budget <= gather_overhead_seconds(scene, solved.mesh.positions.size()))
@@ -308,8 +319,8 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
       const int planned = supersample;
       auto samples_within = [&](double seconds) {
         return std::max(
-            supersample_within(scene, 0.75 * seconds, options.width, options.height, 16),
-            supersample_within(scene, seconds, options.width, options.height, planned));
+            supersample_within(drawn, 0.75 * seconds, options.width, options.height, 16),
+            supersample_within(drawn, seconds, options.width, options.height, planned));
       };
       const int without_edges = samples_within(left);
       supersample = without_edges;
@@ -317,14 +328,19 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
         // What was kept back for the edges before the gather stays theirs while it is left:
         // they are worth more than the frame's samples, which the gather's overrun cuts first.
         const double for_edges = std::max(kRefineShare * left, std::min(left, refine_reserve));
-        refinement.supersample = light_edge_supersample_within(scene, for_edges, refine_pixels, 1);
+        refinement.supersample = light_edge_supersample_within(drawn, for_edges, refine_pixels, 1);
         if (refinement.supersample > 0) {
           supersample = samples_within(
-              left - predicted_refine_seconds(scene, refinement.supersample, refine_pixels));
-          // Not at the price of a frame below 4 × 4 that would have had more: its aliasing
-          // everywhere then costs more than the edges gain (the sphere box at S = 0.25: 3 × 3
-          // samples, 4.9 %; 1 × 1 with the edges at 32 × 32, 7.5 %).
-          if (supersample < std::min(without_edges, 4)) {
+              left - predicted_refine_seconds(drawn, refinement.supersample, refine_pixels));
+          // Not at the price of a frame below 3 × 3 that would have had 3 × 3 or more: its
+          // aliasing everywhere then costs more than the edges gain (the sphere box at S = 0.25:
+          // 3 × 3 samples, 4.9 %; 1 × 1 with the edges at 32 × 32, 7.5 %). Otherwise the edges
+          // win: a 2 × 2 frame's two rows of samples can put a light's edge at half coverage,
+          // white on display (the sphere box at S = 0.25: 2 × 2, 15.0 %; 1 × 1 with the edges
+          // at 16 × 16, 7.5 %), and 4 × 4 without them lost to 3 × 3 with them everywhere (the
+          // Cornell box at S = 0.25: 10.8 against 6.6 %, the teapot box at S = 1: 6.6 against
+          // 4.6 %, the sphere box at S = 2: 5.2 against 2.0 %).
+          if (without_edges >= 3 && supersample < 3) {
             refinement.supersample = 0;
             supersample = without_edges;
           }
@@ -336,7 +352,7 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
       if (refinement.supersample <= supersample && options.emitter_edge_supersample == 0)
         refinement.supersample = 0;
       if (refinement.supersample > 0) {
-        refine_reserve = predicted_refine_seconds(scene, refinement.supersample, refine_pixels);
+        refine_reserve = predicted_refine_seconds(drawn, refinement.supersample, refine_pixels);
         std::printf(
             "render: the emitters' edges at %dx%d samples a pixel (%lld pixels in %zu "
             "rectangles)\n",
@@ -380,13 +396,19 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
               options.height, render_mode_name(options.mode), camera.name.c_str());
   if (options.quality_from_time_limit) {
     // One line in a fixed form: `radlab bench` reads it (bench/bench_cost_model.cpp).
+    // The render's time and prediction include the emitters' edges drawn again (0x0 on 0
+    // pixels where none were); the prediction counts the triangles drawn (the last field).
+    const int edge_ss = refinement.rects.empty() ? 0 : refinement.supersample;
+    const long long edge_pixels = edge_ss > 0 ? refine_pixels : 0;
     std::printf(
         "stages: load %.4f s, mesh %.4f s, solve %.4f s, gather %.4f s, render %.4f s "
-        "(predicted %.4f s, %dx%d samples, %d drawn, %d triangles), total %.4f s\n",
+        "(predicted %.4f s, %dx%d samples, %d drawn, %d triangles), total %.4f s, "
+        "edges %dx%d on %lld pixels, %zu triangles drawn\n",
         loaded_at, mesh_seconds, solve_seconds, gather_seconds, render_seconds,
-        predicted_render_seconds(scene, supersample, options.width, options.height), supersample,
-        supersample, frame.samples, static_cast<int>(triangle_count(scene)),
-        seconds_since(started));
+        predicted_render_seconds(drawn, supersample, options.width, options.height) +
+            (edge_ss > 0 ? predicted_refine_seconds(drawn, edge_ss, edge_pixels) : 0.0),
+        supersample, supersample, frame.samples, static_cast<int>(triangle_count(scene)),
+        seconds_since(started), edge_ss, edge_ss, edge_pixels, mesh.triangles.size());
   }
 
   if (!options.compare.empty()) return compare_with_reference(options, frame.display);

@@ -228,10 +228,13 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int output_wid
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   const glm::mat4 view_projection = projection_matrix(camera, aspect, bounds) * view_matrix(camera);
   // Under a deadline, at 1, 2, 4 and 8 passes done: go on to twice as many only where the
-  // passes so far say they fit. The first pass's time counts only at 1 (it holds the shaders'
-  // compilation, often several passes' worth on llvmpipe); later checks time those after it.
+  // passes so far say they fit. First the passes' shaders are compiled, by drawing each pass
+  // into one pixel: llvmpipe compiles a shader's code for the state it is drawn with at its
+  // first draw, often several passes' worth of time (the Cornell box at 128²: 20 ms, where a
+  // pass takes 2), which would otherwise count as the first pass's cost and cut the render to
+  // one pass (1 of 16 samples at S = 0.17 and 0.3: 9-10 % where the whole render gives 5 %).
   const bool timed = deadline && plan.passes > 1;
-  Clock::time_point first_done;
+  if (timed) compile_passes(view_projection, camera, shading, plan.grid, display);
   auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
   const Clock::time_point start = Clock::now();
   int drawn = 0;
@@ -239,8 +242,7 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int output_wid
     if (timed && pass > 0 && (pass & (pass - 1)) == 0) {
       glFinish();
       const Clock::time_point now = Clock::now();
-      if (pass == 1) first_done = now;
-      const double each = pass == 1 ? seconds(now - start) : seconds(now - first_done) / (pass - 1);
+      const double each = seconds(now - start) / pass;
       if (static_cast<double>(pass) * each > seconds(*deadline - now)) break;
     }
     scene_pass(pass_nudge(pass, plan.passes, width, height) * view_projection, camera, shading,
@@ -252,6 +254,27 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int output_wid
   samples_drawn_ = plan.grid * plan.grid * plan.passes;
   if (supersample > 1) shown_ = filtered_targets_.get();
   display_pass(display);
+}
+
+void Renderer::compile_passes(const glm::mat4& view_projection, const Camera& camera,
+                              const ShadingSettings& shading, int grid,
+                              const DisplaySettings& display) {
+  // One pixel of each pass (the scissor bounds clears and draws alike); render() draws them
+  // all again in full, pass 0 without blending, so nothing of this stays.
+  // The scene's first triangle is enough to compile its pass: a model's million would cost a
+  // pass's vertex work.
+  const std::size_t counts[3] = {index_count_, recessed_index_count_, one_sided_index_count_};
+  index_count_ = std::min<std::size_t>(index_count_, 3);
+  recessed_index_count_ = one_sided_index_count_ = 0;
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 0, 1, 1);
+  scene_pass(view_projection, camera, shading, *targets_);
+  index_count_ = counts[0], recessed_index_count_ = counts[1], one_sided_index_count_ = counts[2];
+  box_filter_pass(grid, 0, *targets_, *filtered_targets_);
+  box_filter_pass(grid, 1, *targets_, *filtered_targets_);  // the blended passes' state
+  display_pass(display);
+  glDisable(GL_SCISSOR_TEST);
+  glFinish();
 }
 
 void Renderer::scene_pass(const glm::mat4& view_projection, const Camera& camera,

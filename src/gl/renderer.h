@@ -85,6 +85,10 @@ class Renderer {
 
  private:
   void display_pass(const DisplaySettings& display);
+  // Draws one pixel of each pass, so that the shaders' compilation is done before the passes
+  // are timed.
+  void compile_passes(const glm::mat4& view_projection, const Camera& camera,
+                      const ShadingSettings& shading, int grid, const DisplaySettings& display);
   void scene_pass(const glm::mat4& view_projection, const Camera& camera,
                   const ShadingSettings& shading, const RenderTargets& into);
   void box_filter_pass(int grid, int pass, const RenderTargets& samples,

@@ -65,13 +65,24 @@ TEST(ParseRenderStages, ReadsTheLineAndRefusesOthers) {
   EXPECT_EQ(s.samples_drawn, 144);
   EXPECT_DOUBLE_EQ(s.triangles, 36.0);
   EXPECT_DOUBLE_EQ(s.total, 0.75);
+  EXPECT_EQ(s.edge_supersample, 0);  // a line from before the edges' field: none drawn
+  EXPECT_EQ(s.edge_pixels, 0);
+  const RenderStages e = parse_render_stages(
+      "stages: load 0.0120 s, mesh 0.0300 s, solve 0.4000 s, gather 0.2000 s, render 0.0900 s "
+      "(predicted 0.0800 s, 8x8 samples, 64 drawn, 36 triangles), total 0.7500 s, edges 32x32 on "
+      "208 pixels, 4584 triangles drawn\nwrote x.exr\n");
+  ASSERT_TRUE(e.parsed);
+  EXPECT_EQ(e.edge_supersample, 32);
+  EXPECT_EQ(e.edge_pixels, 208);
+  EXPECT_DOUBLE_EQ(e.drawn_triangles, 4584.0);
+  EXPECT_DOUBLE_EQ(s.drawn_triangles, 36.0);  // without the field: the scene's
   EXPECT_FALSE(parse_render_stages("wrote x.exr\n").parsed);
   EXPECT_FALSE(parse_render_stages("stages: load 0.1 s, mesh\n").parsed);
 }
 
 // What render --time-limit prints is what the bench reads: the stages add up to no more than the
-// total, the render's prediction is time_budget's model for the samples it planned, and the
-// triangles are the Cornell box's.
+// total, the render's prediction is time_budget's model for the samples it planned (the
+// emitters' edges included), and the triangles are the Cornell box's.
 TEST(ParseRenderStages, ReadsWhatRenderTimeLimitPrints) {
   const auto dir = testing::fresh_output_dir();
   const CommandRun run = run_radlab("render " RADLAB_ASSETS_DIR "/cornell_box.gltf -o " +
@@ -87,7 +98,9 @@ TEST(ParseRenderStages, ReadsWhatRenderTimeLimitPrints) {
   EXPECT_GT(s.solve, 0.0);
   EXPECT_GT(s.render, 0.0);
   EXPECT_LE(s.load + s.mesh + s.solve + s.gather + s.render, s.total + 1e-3);
-  const RenderCostTerms terms = render_cost_terms(s.triangles, s.supersample, 32, 32);
+  EXPECT_GT(s.drawn_triangles, s.triangles);  // the elements' triangles
+  const RenderCostTerms terms = render_cost_terms(s.drawn_triangles, s.supersample, 32, 32,
+                                                  s.edge_supersample, s.edge_pixels);
   double predicted = 0.0;
   for (int i = 0; i < kRenderCostTerms; ++i) predicted += render_cost_coefficients()[i] * terms[i];
   EXPECT_NEAR(s.predicted_render, predicted, 1e-4);

@@ -69,13 +69,19 @@ TEST(EmitterEdges, RenderTimeLimitDrawsThemWhereTheyFit) {
 // The refinement's samples: 32 × 32 where they fit, else 16 × 16, and none that the frame's
 // own samples already match; the cost grows with the pixels and the samples.
 TEST(EmitterEdges, GetTheMostSamplesTheirBudgetAllows) {
-  const Scene scene = load_scene(kCornell, nullptr);
+  const double scene = 2000.0;  // triangles drawn
   const long long pixels = 400;
   const double s16 = predicted_refine_seconds(scene, 16, pixels);
   const double s32 = predicted_refine_seconds(scene, 32, pixels);
   EXPECT_GT(s16, 0.0);
-  EXPECT_GT(s32, 3.0 * s16);
-  EXPECT_GT(predicted_refine_seconds(scene, 32, 2 * pixels), 1.9 * s32);
+  EXPECT_GT(s32, s16);
+  // Both draw the scene 16 times (shifted grids); beyond that the cost is the samples',
+  // linear in the pixels.
+  const double s32_twice = predicted_refine_seconds(scene, 32, 2 * pixels);
+  EXPECT_GT(s32_twice, s32);
+  EXPECT_NEAR(predicted_refine_seconds(scene, 32, 3 * pixels) - s32_twice, s32_twice - s32, 1e-12);
+  // 32² − 16² samples a pixel are three times 16²: so is their cost.
+  EXPECT_NEAR(s32 - s16, 3.0 * (predicted_refine_seconds(scene, 16, 2 * pixels) - s16), 1e-12);
   EXPECT_EQ(light_edge_supersample_within(scene, s32, pixels, 1), 32);
   EXPECT_EQ(light_edge_supersample_within(scene, 0.5 * (s16 + s32), pixels, 1), 16);
   EXPECT_EQ(light_edge_supersample_within(scene, 0.9 * s16, pixels, 1), 0);

@@ -406,15 +406,17 @@ TEST(RenderTimeLimit, StaysModestOnASceneOfManySmallTriangles) {
     EXPECT_LT(radiosity.stop.time_limit_s, seconds) << seconds;
   }
   // The Gouraud view's antialiasing shrinks with the triangles and grows with S.
-  const int ss_small = supersample_for_time_limit(scene, 0.25, 128, 128);
-  const int ss_large = supersample_for_time_limit(scene, 16.0, 128, 128);
+  const double drawn = drawn_triangles_estimate(scene, MeshingParams{});
+  EXPECT_GE(drawn, static_cast<double>(triangle_count(scene)));
+  const int ss_small = supersample_for_time_limit(drawn, 0.25, 128, 128);
+  const int ss_large = supersample_for_time_limit(drawn, 16.0, 128, 128);
   EXPECT_GE(ss_small, 1);
   EXPECT_LT(ss_small, ss_large);
   EXPECT_EQ(ss_large, 16);
-  EXPECT_LE(supersample_for_time_limit(scene, 16.0, 2048, 2048), 4);  // GL's 8192² at most
+  EXPECT_LE(supersample_for_time_limit(drawn, 16.0, 2048, 2048), 4);  // GL's 8192² at most
   // Above 3 samples, only the shifted grids (multiples of 4), at any budget.
   for (double left = 0.01; left < 1.0; left *= 1.1) {
-    const int ss = supersample_within(scene, left, 128, 128, 16);
+    const int ss = supersample_within(drawn, left, 128, 128, 16);
     EXPECT_TRUE(ss < 4 || ss % 4 == 0) << left << " s: " << ss;
   }
 }
@@ -462,48 +464,43 @@ TEST(RenderSupersample, IsTheLargeRenderBoxFiltered) {
   EXPECT_EQ(run_radlab(common + "--size 2048x16 --supersample 16 -o " + small).exit_code, 2);
 }
 
-TEST(BenchCli, HemicubeSuiteWritesItsTables) {
-  const auto dir = testing::fresh_output_dir();
-  const CommandRun run = run_radlab("bench " + kCornell + " --quick --size 16 --reference-spp 4" +
-                                    " --out " + (dir / "bench").string() + " --shots 1");
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  std::ifstream csv(dir / "bench" / "hemicube.csv");
-  std::string header;
-  std::getline(csv, header);
-  EXPECT_EQ(header, "scene,elements,patches,resolution,shots_per_s,bare_loop_per_s,ratio");
-  int rows = 0;
-  for (std::string line; std::getline(csv, line);) {
-    ++rows;
-    EXPECT_NE(line.find("cornell_box.gltf"), std::string::npos) << line;
-  }
-  EXPECT_EQ(rows, 6);  // about 5k and 20k elements, resolutions 128, 256, 512
-  EXPECT_TRUE(std::filesystem::exists(dir / "bench" / "report.md"));
-  EXPECT_EQ(run_radlab("bench").exit_code, 2);  // --out is required
-
-  // `render --time-limit 0.25` as a user runs it, against the front: one row (--quick), which
-  // ran, with an error measured against the 16² reference.
-  std::ifstream limits(dir / "bench" / "time_limit.csv");
-  std::getline(limits, header);
-  EXPECT_EQ(header, "scene,limit_s,wall_s,display_error,front_error,ok");
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(limits, line);) lines.push_back(line);
-  ASSERT_EQ(lines.size(), 1u);
-  EXPECT_NE(lines[0].find("cornell_box.gltf,0.25,"), std::string::npos) << lines[0];
-  EXPECT_EQ(lines[0].back(), '1') << lines[0];
-  EXPECT_EQ(lines[0].find("nan"), std::string::npos) << lines[0];
-}
-
-// The error-against-time suite, on its quick grid: the analytic scene against its closed form,
+// One quick bench (each of its suites on its quick grid; the whole bench is the slowest thing
+// CI runs under the sanitizers, so once): the hemicube's tables, `render --time-limit` against
+// the front, the error-against-time suite with the analytic scene against its closed form and
 // the Cornell box against a reference the path tracer makes (and caches in the output folder).
-TEST(BenchCli, ErrorSuiteWritesResultsReportAndPlot) {
+TEST(BenchCli, QuickRunWritesEveryTableTheReportAndThePlot) {
   const auto dir = testing::fresh_output_dir() / "bench";
   const std::string plates = std::string(RADLAB_ASSETS_DIR) + "/parallel_plates.gltf";
   const CommandRun run =
       run_radlab("bench " + kCornell + " " + plates +
                  " --quick --size 24 --reference-spp 8 --shots 1 --out " + dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  std::ifstream csv(dir / "results.csv");
+  EXPECT_EQ(run_radlab("bench").exit_code, 2);  // --out is required
   std::string header;
+  {
+    std::ifstream hemicube(dir / "hemicube.csv");
+    std::getline(hemicube, header);
+    EXPECT_EQ(header, "scene,elements,patches,resolution,shots_per_s,bare_loop_per_s,ratio");
+    int cornell = 0;
+    for (std::string line; std::getline(hemicube, line);)
+      cornell += line.find("cornell_box.gltf") != std::string::npos;
+    EXPECT_EQ(cornell, 6);  // about 5k and 20k elements, resolutions 128, 256, 512
+  }
+  {
+    // `render --time-limit 0.25` as a user runs it, against the front: one row a scene with a
+    // reference (--quick), which ran, with an error measured against the 24² reference.
+    std::ifstream limits(dir / "time_limit.csv");
+    std::getline(limits, header);
+    EXPECT_EQ(header, "scene,limit_s,wall_s,display_error,front_error,ok");
+    std::vector<std::string> cornell;
+    for (std::string line; std::getline(limits, line);)
+      if (line.find("cornell_box.gltf") != std::string::npos) cornell.push_back(line);
+    ASSERT_EQ(cornell.size(), 1u);
+    EXPECT_NE(cornell[0].find("cornell_box.gltf,0.25,"), std::string::npos) << cornell[0];
+    EXPECT_EQ(cornell[0].back(), '1') << cornell[0];
+    EXPECT_EQ(cornell[0].find("nan"), std::string::npos) << cornell[0];
+  }
+  std::ifstream csv(dir / "results.csv");
   std::getline(csv, header);
   for (const char* column :
        {"scene", "config", "kind", "method", "form_factors", "elements", "steps", "seconds",

@@ -46,7 +46,8 @@ ModelData render_data(const std::vector<CostSample>& samples) {
         s.stages.samples_drawn < s.stages.supersample * s.stages.supersample)
       continue;
     const RenderCostTerms t =
-        render_cost_terms(s.stages.triangles, s.stages.supersample, s.width, s.height);
+        render_cost_terms(s.stages.drawn_triangles, s.stages.supersample, s.width, s.height,
+                          s.stages.edge_supersample, s.stages.edge_pixels);
     d.terms.insert(d.terms.end(), t.begin(), t.end());
     d.measured.push_back(s.stages.render);
     d.scene.push_back(s.scene);
@@ -135,6 +136,23 @@ RenderStages parse_render_stages(const std::string& log) {
       &s.samples_drawn, &s.triangles, &s.total);
   s.parsed = read == 11 && ss_x == ss_y && ss_x > 0;
   s.supersample = ss_x;
+  // The edges' field came later: a line without it drew none.
+  const std::size_t edges = log.find(", edges ", at);
+  const std::size_t line_end = log.find('\n', at);
+  s.drawn_triangles = s.triangles;
+  if (s.parsed && edges != std::string::npos && edges < line_end) {
+    int ex = 0, ey = 0;
+    long long pixels = 0;
+    double drawn = 0.0;
+    const int fields =
+        std::sscanf(log.c_str() + edges, ", edges %dx%d on %lld pixels, %lf triangles drawn", &ex,
+                    &ey, &pixels, &drawn);
+    if (fields >= 3 && ex == ey && ex >= 0 && pixels >= 0) {
+      s.edge_supersample = ex;
+      s.edge_pixels = pixels;
+      if (fields == 4 && drawn > 0.0) s.drawn_triangles = drawn;
+    }
+  }
   return s;
 }
 
@@ -184,7 +202,8 @@ std::string cost_model_report(const std::vector<CostSample>& samples) {
   const RenderCostTerms& render = render_cost_coefficients();
   md += model_section(
       "Gouraud render",
-      "seconds = c0 + c1·T + c2·(D − 1)·T + c3·N + c4·N·T (T triangles, D draws, N samples)",
+      "seconds = c0 + c1·T + c2·(D − 1)·T + c3·N + c4·N·T + c5·D (T triangles drawn, D draws, "
+      "N samples; the emitters' edges' draws and samples included)",
       render_data(samples), std::vector<double>(render.begin(), render.end()));
   const SetupCostTerms& setup = setup_cost_coefficients();
   md += model_section("Set-up before the solve (load and meshing)", "seconds = c0 + c1·T",

@@ -13,6 +13,9 @@ struct RenderStages {
   int supersample = 0;            // ss: ss × ss samples a pixel planned
   int samples_drawn = 0;          // of the ss², what the render's deadline let it draw
   double triangles = 0.0;
+  int edge_supersample = 0;      // the emitters' edges drawn again at this × this (0: not)
+  long long edge_pixels = 0;     // on this many pixels
+  double drawn_triangles = 0.0;  // the display mesh's (the scene's where the line lacks it)
 };
 
 // Reads the `stages:` line out of a render's stdout; parsed stays false without one.

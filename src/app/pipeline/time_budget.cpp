@@ -157,49 +157,65 @@ double scene_draws(int ss) { return ss >= 4 && ss % 4 == 0 ? 16.0 : 1.0; }
 
 }  // namespace
 
-RenderCostTerms render_cost_terms(double triangles, int ss, int width, int height) {
-  const double samples = static_cast<double>(width) * height * ss * ss;
-  const double draws = scene_draws(ss);
-  return {1.0, triangles, (draws - 1.0) * triangles, samples, samples * triangles};
+RenderCostTerms render_cost_terms(double triangles, int ss, int width, int height, int edge_ss,
+                                  long long edge_pixels) {
+  // The edges' draws and samples count a third of the frame's: their windows are small, so
+  // most triangles are clipped before they are set up, and the targets are a few tiles (the
+  // Cornell box, the teapot box at 2 000–21 000 triangles drawn: 13–27 ms measured for 32 × 32
+  // samples, 0.33–0.34 of what the frame's terms said).
+  constexpr double kEdgeShare = 0.34;
+  const bool edges = edge_ss > 0 && edge_pixels > 0;
+  const double edge_draws = edges ? kEdgeShare * scene_draws(edge_ss) : 0.0;
+  const double samples =
+      static_cast<double>(width) * height * ss * ss +
+      (edges ? kEdgeShare * static_cast<double>(edge_pixels) * edge_ss * edge_ss : 0.0);
+  const double draws = scene_draws(ss) + edge_draws;
+  return {1.0, triangles, (draws - 1.0) * triangles, samples, samples * triangles, draws};
 }
 
 const RenderCostTerms& render_cost_coefficients() {
-  // Measured at 128² with the other core busy (the bench's and CI's conditions): 17 ms for the
-  // context and one sample a pixel on the Cornell box, 27 ms with the furnished room's 35 700
-  // triangles; then about 45 ns a sample on the Cornell box and 90 ns on the furnished room
-  // (depth complexity), 16 × 16 samples included. A multiple of 4 draws the scene 16 times
-  // (shifted grids, gl/renderer.cpp): about 0.16 µs a triangle each time, which the furnished
-  // room's 4 × 4 samples spend 0.1 s on (0.14 s in all, where the samples alone said 0.05).
-  static constexpr RenderCostTerms kCoefficients = {0.017, 3e-7, 1.6e-7, 4.5e-8, 4.5e-8 / 35000.0};
+  // Fitted as `radlab bench`'s cost-model section fits them (least squares on the relative
+  // error, non-negative) to 60 quiet `render --time-limit` runs of the five referenced scenes at
+  // 128², S = 0.25 … 16, on these 2 cores: within 1.5× of every run (the earlier five terms, on
+  // the scene's triangles and without the edges, were off by up to 3.4×). c0: 30 ms for the
+  // context, the shaders' compilation and the read-back; c5: 0.7 ms a draw whatever it draws;
+  // c2: 0.17 µs a triangle each further draw (the teapot box's 21 000 triangles drawn 16 times
+  // at 4 × 4 samples: 60 ms).
+  static constexpr RenderCostTerms kCoefficients = {0.0296, 3.45e-7, 1.73e-7, 7.11e-8, 0.0, 7e-4};
   return kCoefficients;
 }
 
-double predicted_render_seconds(const Scene& scene, int ss, int width, int height) {
-  const RenderCostTerms terms =
-      render_cost_terms(static_cast<double>(triangle_count(scene)), ss, width, height);
+double drawn_triangles_estimate(const Scene& scene, const MeshingParams& meshing) {
+  return 2.0 * estimate_element_count(scene, meshing);
+}
+
+double predicted_render_seconds(double drawn_triangles, int ss, int width, int height) {
+  const RenderCostTerms terms = render_cost_terms(drawn_triangles, ss, width, height);
   const RenderCostTerms& c = render_cost_coefficients();
   double seconds = 0.0;
   for (int i = 0; i < kRenderCostTerms; ++i) seconds += c[i] * terms[i];
   return seconds;
 }
 
-double predicted_refine_seconds(const Scene& scene, int ss, long long pixels) {
-  // The render's model without its context and upload, for the rectangles' pixels: the scene's
-  // draws (16 for the shifted grids) and the samples.
-  const double triangles = static_cast<double>(triangle_count(scene));
+double predicted_refine_seconds(double drawn_triangles, int ss, long long pixels) {
+  // The render's model with and without the edges, at one sample a pixel on one pixel: the
+  // difference is theirs alone.
+  const RenderCostTerms with = render_cost_terms(drawn_triangles, 1, 1, 1, ss, pixels);
+  const RenderCostTerms without = render_cost_terms(drawn_triangles, 1, 1, 1);
   const RenderCostTerms& c = render_cost_coefficients();
-  return c[2] * scene_draws(ss) * triangles +
-         (c[3] + c[4] * triangles) * static_cast<double>(pixels) * ss * ss;
+  double seconds = 0.0;
+  for (int i = 0; i < kRenderCostTerms; ++i) seconds += c[i] * (with[i] - without[i]);
+  return seconds;
 }
 
-int light_edge_supersample_within(const Scene& scene, double seconds, long long pixels,
+int light_edge_supersample_within(double drawn_triangles, double seconds, long long pixels,
                                   int frame_ss) {
   // 32 × 32 samples: 128 distinct rows and columns a pixel, so that the coverage that turns an
   // edge pixel white (4 % on the Cornell box) is resolved; 16 × 16 (64) where that does not fit.
   if (pixels <= 0) return 0;  // nothing to draw again
   for (int ss : {32, 16}) {
     if (ss <= frame_ss) break;
-    if (predicted_refine_seconds(scene, ss, pixels) <= seconds) return ss;
+    if (predicted_refine_seconds(drawn_triangles, ss, pixels) <= seconds) return ss;
   }
   return 0;
 }
@@ -216,11 +232,11 @@ double predicted_setup_seconds(const Scene& scene) {
   return c[0] + c[1] * static_cast<double>(triangle_count(scene));
 }
 
-int supersample_within(const Scene& scene, double seconds, int width, int height, int at_most) {
+int supersample_within(double drawn_triangles, double seconds, int width, int height, int at_most) {
   const int largest = std::max(1, std::min({16, 8192 / std::max(width, height), at_most}));
   // The samples' cost varies with depth complexity the model does not see (the occluded box
   // draws its 8 × 8 samples twice as slowly as the Cornell box): half again as much in hand.
-  constexpr double kSafety = 1.5;
+  constexpr double kSafety = 1.15;
   // Above 3, only multiples of 4: the renderer draws those as shifted grids with 4N distinct
   // rows (gl/renderer.cpp), a plain grid's N rows quantise the coverage of a horizontal edge.
   // On the Cornell box's light that made `render --time-limit 1` swing from 2.4 % to 6.2 %
@@ -228,19 +244,21 @@ int supersample_within(const Scene& scene, double seconds, int width, int height
   auto drawable = [](int n) { return n < 4 || n % 4 == 0; };
   int ss = largest;
   while (ss > 1 &&
-         (!drawable(ss) || kSafety * predicted_render_seconds(scene, ss, width, height) > seconds))
+         (!drawable(ss) ||
+          kSafety * predicted_render_seconds(drawn_triangles, ss, width, height) > seconds))
     --ss;
   return ss;
 }
 
-int supersample_for_time_limit(const Scene& scene, double seconds, int width, int height) {
+int supersample_for_time_limit(double drawn_triangles, double seconds, int width, int height) {
   // A tenth of S for the samples, beyond what one sample a pixel takes anyway; what the gather
   // leaves over goes to more (render_command re-picks with supersample_within). A fifth gave
   // the Cornell box 12 × 12 samples at S = 0.5 and 4.0 % instead of 5.3 % (its error at fixed
   // settings: 6.3 % at 4 × 4 samples, 4.1 % at 8 × 8, 2.1 % at 12 × 12, from the light's edge),
   // but took from the furnished room's gather what its samples cost (14.9 -> 19.2 %).
   return supersample_within(
-      scene, predicted_render_seconds(scene, 1, width, height) + 0.1 * seconds, width, height, 16);
+      drawn_triangles, predicted_render_seconds(drawn_triangles, 1, width, height) + 0.1 * seconds,
+      width, height, 16);
 }
 
 double gather_overhead_seconds(const Scene& scene, std::size_t vertices) {
@@ -252,10 +270,10 @@ double gather_overhead_seconds(const Scene& scene, std::size_t vertices) {
 // The process's start before the clock (about 25 ms here), the file, the exit's teardown.
 double exit_margin_seconds(double seconds) { return 0.03 + 0.03 * seconds; }
 
-double gather_budget_for_time_limit(const Scene& scene, double seconds, double elapsed, int ss,
+double gather_budget_for_time_limit(double drawn_triangles, double seconds, double elapsed, int ss,
                                     int width, int height) {
   return seconds - elapsed - exit_margin_seconds(seconds) -
-         predicted_render_seconds(scene, ss, width, height);
+         predicted_render_seconds(drawn_triangles, ss, width, height);
 }
 
 }  // namespace radlab

@@ -25,24 +25,35 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
 
 // The Gouraud view's samples a pixel along each axis under `render --time-limit`: as the
 // references are antialiased (16 × 16, as large as GL allows) where a tenth of S pays for it.
-int supersample_for_time_limit(const Scene& scene, double seconds, int width, int height);
+// drawn_triangles: the display mesh's (drawn_triangles_estimate before the solve).
+int supersample_for_time_limit(double drawn_triangles, double seconds, int width, int height);
+
+// The triangles the Gouraud view will draw for the scene meshed so: its elements' (two a quad).
+// The render's cost follows these, not the scene's triangles: the Cornell box's 32 become 2 000
+// to 8 000 elements' triangles, the teapot box's 6 332 become 21 000.
+double drawn_triangles_estimate(const Scene& scene, const MeshingParams& meshing);
 
 // The Gouraud render's cost model, linear in its coefficients so that `radlab bench` can fit them
 // to what its `render --time-limit` runs measured (bench/bench_cost_model.cpp):
-//   seconds = c0 + c1·T + c2·(D − 1)·T + c3·N + c4·N·T
-// T triangles, D draws of the scene (16 for the shifted grids of ss a multiple of 4, else 1),
-// N samples (pixels × ss²). c0 is the headless context and one frame; c1 the mesh's upload and
-// first draw; c2 each further draw; c3 and c4 the samples, dearer with depth complexity.
-constexpr int kRenderCostTerms = 5;
+//   seconds = c0 + c1·T + c2·(D − 1)·T + c3·N + c4·N·T + c5·D
+// T triangles drawn (the display mesh's), D draws of the scene (16 for the shifted grids of ss a
+// multiple of 4, else 1), N samples (pixels × ss²). c0 is the headless context, the shaders'
+// compilation and reading the frame back; c1 the mesh's upload and first draw; c2 each further
+// draw's triangles; c3 and c4 the samples, dearer with depth complexity; c5 what each draw costs
+// whatever it draws (its clears, its box filter, llvmpipe's start and finish of a frame). The
+// emitters' edges drawn again (Renderer::refine, edge_ss × edge_ss samples on edge_pixels pixels)
+// add their draws and samples to D − 1, D and N.
+constexpr int kRenderCostTerms = 6;
 using RenderCostTerms = std::array<double, kRenderCostTerms>;
-RenderCostTerms render_cost_terms(double triangles, int ss, int width, int height);
+RenderCostTerms render_cost_terms(double triangles, int ss, int width, int height, int edge_ss = 0,
+                                  long long edge_pixels = 0);
 // The coefficients the chooser uses (fitted on the bench; see time_budget.cpp).
 const RenderCostTerms& render_cost_coefficients();
 
-// About what drawing the Gouraud view at ss × ss samples a pixel takes (a headless context, the
-// mesh, the samples, the box filter), on llvmpipe on these 2 cores, a little loaded: the model
-// above with render_cost_coefficients().
-double predicted_render_seconds(const Scene& scene, int ss, int width, int height);
+// About what drawing the Gouraud view (drawn_triangles triangles) at ss × ss samples a pixel
+// takes (a headless context, the mesh, the samples, the box filter), on llvmpipe on these 2
+// cores, a little loaded: the model above with render_cost_coefficients().
+double predicted_render_seconds(double drawn_triangles, int ss, int width, int height);
 
 // The same for what `render` does before the solve (the file's load, meshing, the ray queries'
 // BVH): seconds = c0 + c1·T.
@@ -51,14 +62,14 @@ const SetupCostTerms& setup_cost_coefficients();
 double predicted_setup_seconds(const Scene& scene);
 
 // What drawing `pixels` pixels again at ss × ss samples takes (Renderer::refine: the emitters'
-// edges), by the render's model less its context.
-double predicted_refine_seconds(const Scene& scene, int ss, long long pixels);
+// edges): what they add to the render's model.
+double predicted_refine_seconds(double drawn_triangles, int ss, long long pixels);
 // The samples a pixel along each axis for the emitters' rectangles (`pixels` in all) that fit
 // in `seconds` and are more than the frame's `frame_ss`: 32 or 16, else 0 (none).
-int light_edge_supersample_within(const Scene& scene, double seconds, long long pixels,
+int light_edge_supersample_within(double drawn_triangles, double seconds, long long pixels,
                                   int frame_ss);
 // The most samples a pixel (up to `at_most` along each axis) whose render fits in `seconds`.
-int supersample_within(const Scene& scene, double seconds, int width, int height, int at_most);
+int supersample_within(double drawn_triangles, double seconds, int width, int height, int at_most);
 
 // What a vertex gather costs before and after its rays (the ray scene's BVH, the points, the
 // noise filter), which no cut in rays saves: below this budget render skips the gather.
@@ -70,7 +81,7 @@ double exit_margin_seconds(double seconds);
 // `render --time-limit S`, the Gouraud view, once the solve has stopped `elapsed` seconds in:
 // what the vertex gather may take, leaving the render at ss × ss its time and a margin for the
 // file and the exit (≤ 0: no time for a gather).
-double gather_budget_for_time_limit(const Scene& scene, double seconds, double elapsed, int ss,
+double gather_budget_for_time_limit(double drawn_triangles, double seconds, double elapsed, int ss,
                                     int width, int height);
 
 }  // namespace radlab

@@ -332,7 +332,7 @@ Scene build_scene(const std::string& path, const GltfFileBytes& file,
   decode_meshopt_views(reader, &model);
   decode_draco_primitives(reader, &model);
 
-  SceneBuilder builder{reader, {}, -1, {}};
+  SceneBuilder builder{reader, {}, -1, {}, {}, 0, 0.0};
   builder.scene.source = path;
   builder.csg_meshes = csg_mesh_nodes(reader);
   builder.scene.materials = read_materials(reader);
