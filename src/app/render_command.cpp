@@ -35,9 +35,6 @@
 namespace radlab {
 namespace {
 
-// The most of what is left that the emitters' edges may take under --time-limit.
-constexpr double kRefineShare = 0.25;
-
 // The reference as the display sees it: PNGs are display values already; linear images go
 // through the same exposure and tone map as the render.
 Image8 load_reference(const std::string& path, const DisplaySettings& display) {
@@ -277,7 +274,8 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
       drawn = drawn_triangles_estimate(scene, options.radiosity.meshing);
     if (refinement.supersample == 0 && refine_pixels > 0)
       refinement.supersample = light_edge_supersample_within(
-          drawn, kRefineShare * (time_limit - seconds_since(started)), refine_pixels, supersample);
+          drawn, kEdgeShareOfWhatIsLeft * (time_limit - seconds_since(started)), refine_pixels,
+          supersample);
     if (refinement.supersample > 0)
       refine_reserve = predicted_refine_seconds(drawn, refinement.supersample, refine_pixels);
   }
@@ -309,48 +307,16 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
       }
     }
     if (limit > 0.0 && options.supersample_from_time_limit) {
-      // More samples only where three quarters of what is left pay for them: a render the
-      // deadline cuts short is far worse than a smaller one drawn whole (the Cornell box at
-      // S = 2: 16 x 16 samples cut to 8 of their 16 passes, 3.6 %; 12 x 12 drawn whole,
-      // 2.6-2.8 %; at fixed settings the two differ by 0.05 %). Half made the low budgets
-      // worse (the Cornell box at S = 0.25: 7.5 -> 10.8 %). Fewer only where the gather took
-      // the render's time.
       const double left = limit - seconds_since(started) - exit_margin_seconds(limit);
-      const int planned = supersample;
-      auto samples_within = [&](double seconds) {
-        return std::max(
-            supersample_within(drawn, 0.75 * seconds, options.width, options.height, 16),
-            supersample_within(drawn, seconds, options.width, options.height, planned));
-      };
-      const int without_edges = samples_within(left);
-      supersample = without_edges;
-      if (refine_pixels > 0 && options.emitter_edge_supersample == 0) {
-        // What was kept back for the edges before the gather stays theirs while it is left:
-        // they are worth more than the frame's samples, which the gather's overrun cuts first.
-        const double for_edges = std::max(kRefineShare * left, std::min(left, refine_reserve));
-        refinement.supersample = light_edge_supersample_within(drawn, for_edges, refine_pixels, 1);
-        if (refinement.supersample > 0) {
-          supersample = samples_within(
-              left - predicted_refine_seconds(drawn, refinement.supersample, refine_pixels));
-          // Not at the price of a frame below 3 × 3 that would have had 3 × 3 or more: its
-          // aliasing everywhere then costs more than the edges gain (the sphere box at S = 0.25:
-          // 3 × 3 samples, 4.9 %; 1 × 1 with the edges at 32 × 32, 7.5 %). Otherwise the edges
-          // win: a 2 × 2 frame's two rows of samples can put a light's edge at half coverage,
-          // white on display (the sphere box at S = 0.25: 2 × 2, 15.0 %; 1 × 1 with the edges
-          // at 16 × 16, 7.5 %), and 4 × 4 without them lost to 3 × 3 with them everywhere (the
-          // Cornell box at S = 0.25: 10.8 against 6.6 %, the teapot box at S = 1: 6.6 against
-          // 4.6 %, the sphere box at S = 2: 5.2 against 2.0 %).
-          if (without_edges >= 3 && supersample < 3) {
-            refinement.supersample = 0;
-            supersample = without_edges;
-          }
-        }
-      }
+      const bool edges_chosen = refine_pixels > 0 && options.emitter_edge_supersample == 0;
+      const FramePlan plan =
+          plan_frame_within(drawn, left, supersample, edges_chosen ? refine_pixels : 0,
+                            refine_reserve, options.width, options.height);
+      supersample = plan.supersample;
+      if (edges_chosen) refinement.supersample = plan.edge_supersample;
       if (supersample != options.supersample)
         std::printf("render: %dx%d samples a pixel (what the time limit left)\n", supersample,
                     supersample);
-      if (refinement.supersample <= supersample && options.emitter_edge_supersample == 0)
-        refinement.supersample = 0;
       if (refinement.supersample > 0) {
         refine_reserve = predicted_refine_seconds(drawn, refinement.supersample, refine_pixels);
         std::printf(

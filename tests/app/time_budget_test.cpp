@@ -1,6 +1,7 @@
 // time_budget's chooser looks at the scene: what it picks for a scene of a few large polygons
 // and for a model of thousands of small triangles at the same budget.
 
+#include <algorithm>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -35,6 +36,46 @@ TEST(TimeBudget, GivesAFewLargePolygonsCoarserElementsThanAModel) {
     EXPECT_EQ(a.meshing.elements_per_patch, b.meshing.elements_per_patch) << seconds;
     EXPECT_EQ(a.shadow_rays, b.shadow_rays) << seconds;
   }
+}
+
+// After the gather: the frame's samples and the emitters' edges, over budgets from 10 ms to 2 s
+// (the Cornell box's 2 000 triangles drawn, its light's 208 pixels). The edges always come
+// finer than the frame, never at the price of a frame of 3 × 3 or more taken below 3 × 3,
+// and always where they fit beside a frame that has 3 × 3 or more left (4 × 4 without them
+// lost to 3 × 3 with them on every scene) or that had fewer than 3 × 3 anyway (2 × 2 puts a
+// light's edge at half coverage).
+TEST(TimeBudget, PlansTheEdgesBeforeAFrameOfFourByFourButNotAtThePriceOfThreeByThree) {
+  const double drawn = 2000.0;
+  const long long pixels = 208;
+  int two_by_two_gave_way = 0, four_by_four_gave_way = 0, three_by_three_kept = 0;
+  for (double left = 0.01; left < 2.0; left *= 1.02) {
+    const FramePlan none = plan_frame_within(drawn, left, 1, 0, 0.0, 128, 128);
+    EXPECT_EQ(none.edge_supersample, 0);
+    EXPECT_EQ(none.supersample, std::max(supersample_within(drawn, 0.75 * left, 128, 128, 16),
+                                         supersample_within(drawn, left, 128, 128, 1)));
+    const FramePlan plan = plan_frame_within(drawn, left, 1, pixels, 0.0, 128, 128);
+    if (plan.edge_supersample == 0) {
+      EXPECT_EQ(plan.supersample, none.supersample) << left;
+      const bool fit =
+          light_edge_supersample_within(drawn, 0.25 * left, pixels, 1) > none.supersample;
+      if (fit && none.supersample >= 3) ++three_by_three_kept;
+      continue;
+    }
+    EXPECT_GT(plan.edge_supersample, plan.supersample) << left;
+    EXPECT_LE(plan.supersample, none.supersample) << left;
+    EXPECT_FALSE(none.supersample >= 3 && plan.supersample < 3) << left;
+    EXPECT_LE(predicted_refine_seconds(drawn, plan.edge_supersample, pixels), left) << left;
+    if (none.supersample == 2 && plan.supersample < 2) ++two_by_two_gave_way;
+    if (none.supersample == 4 && plan.supersample == 3) ++four_by_four_gave_way;
+  }
+  EXPECT_GT(two_by_two_gave_way, 0);
+  EXPECT_GT(four_by_four_gave_way, 0);
+  EXPECT_GT(three_by_three_kept, 0);
+  // Kept back before the gather, the reserve stays the edges' even where a quarter of what is
+  // left would not hold them.
+  const double s32 = predicted_refine_seconds(drawn, 32, pixels);
+  EXPECT_EQ(plan_frame_within(drawn, 1.5 * s32, 1, pixels, s32, 128, 128).edge_supersample, 32);
+  EXPECT_LT(plan_frame_within(drawn, 1.5 * s32, 1, pixels, 0.0, 128, 128).edge_supersample, 32);
 }
 
 }  // namespace

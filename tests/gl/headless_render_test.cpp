@@ -186,6 +186,29 @@ TEST_F(HeadlessRenderTest, ADeadlineCutsThePassesAndKeepsTheirMean) {
   EXPECT_FLOAT_EQ(whole.radiance.at(3, 6).x, 1.0f);
 }
 
+// Under a deadline the passes' shaders are compiled first by drawing one pixel of each
+// (Renderer::compile_passes); nothing of that may stay: the frame is the one no deadline draws,
+// bottom-left pixel (the one drawn) included, and the same twice over.
+TEST_F(HeadlessRenderTest, ADeadlineFarOffDrawsWhatNoDeadlineDraws) {
+  const float edge = 0.075f * 5.0f * std::tan(glm::radians(20.0f));
+  DisplayMesh mesh;
+  add_square(&mesh, 10.0f, 0.0f, glm::vec3(0.0f), glm::vec3(1.0f, 0.5f, 0.25f),
+             glm::vec2(edge - 10.0f, 0.0f));
+  add_square(&mesh, 10.0f, -1.0f, glm::vec3(0.0f), glm::vec3(0.2f, 0.4f, 0.8f));
+  const auto later = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  const RenderedFrame plain = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 8, 8,
+                                                ShadingSettings{}, DisplaySettings{}, 8);
+  for (int round = 0; round < 2; ++round) {
+    const RenderedFrame timed = renderer_->render(mesh, looking_down_minus_z(5.0f), kBounds, 8, 8,
+                                                  ShadingSettings{}, DisplaySettings{}, 8, later);
+    EXPECT_EQ(timed.samples, 64);
+    ASSERT_EQ(timed.radiance.pixels.size(), plain.radiance.pixels.size());
+    for (std::size_t i = 0; i < plain.radiance.pixels.size(); ++i)
+      EXPECT_EQ(timed.radiance.pixels[i], plain.radiance.pixels[i]) << "pixel " << i;
+    EXPECT_EQ(timed.display.rgb, plain.display.rgb);
+  }
+}
+
 // Renderer::refine draws a window of the frame through a narrowed projection; at the frame's own
 // samples that must give the window's pixels back (the same samples at the same places), and
 // leave every pixel outside it as it was.

@@ -235,7 +235,10 @@ double predicted_setup_seconds(const Scene& scene) {
 int supersample_within(double drawn_triangles, double seconds, int width, int height, int at_most) {
   const int largest = std::max(1, std::min({16, 8192 / std::max(width, height), at_most}));
   // The samples' cost varies with depth complexity the model does not see (the occluded box
-  // draws its 8 × 8 samples twice as slowly as the Cornell box): half again as much in hand.
+  // draws its 8 × 8 samples twice as slowly as the Cornell box), and the render's deadline cuts
+  // its passes where they run late: 15 % in hand. Half again as much had been for the earlier
+  // model's errors (up to 3.4×); on this one it left the Cornell box at S = 0.5 with 3 × 3
+  // samples and 4.6 % where 4 × 4 fitted (3.8 %).
   constexpr double kSafety = 1.15;
   // Above 3, only multiples of 4: the renderer draws those as shifted grids with 4N distinct
   // rows (gl/renderer.cpp), a plain grid's N rows quantise the coverage of a horizontal edge.
@@ -259,6 +262,43 @@ int supersample_for_time_limit(double drawn_triangles, double seconds, int width
   return supersample_within(
       drawn_triangles, predicted_render_seconds(drawn_triangles, 1, width, height) + 0.1 * seconds,
       width, height, 16);
+}
+
+FramePlan plan_frame_within(double drawn_triangles, double left, int planned, long long edge_pixels,
+                            double reserved, int width, int height) {
+  // More samples only where three quarters of what is left pay for them: a render the
+  // deadline cuts short is far worse than a smaller one drawn whole (the Cornell box at
+  // S = 2: 16 x 16 samples cut to 8 of their 16 passes, 3.6 %; 12 x 12 drawn whole,
+  // 2.6-2.8 %; at fixed settings the two differ by 0.05 %). Half made the low budgets
+  // worse (the Cornell box at S = 0.25: 7.5 -> 10.8 %). Fewer only where the gather took
+  // the render's time.
+  auto samples_within = [&](double seconds) {
+    return std::max(supersample_within(drawn_triangles, 0.75 * seconds, width, height, 16),
+                    supersample_within(drawn_triangles, seconds, width, height, planned));
+  };
+  FramePlan plan;
+  const int without_edges = samples_within(left);
+  plan.supersample = without_edges;
+  if (edge_pixels <= 0) return plan;
+  // What was kept back for the edges before the gather stays theirs while it is left: they
+  // are worth more than the frame's samples, which the gather's overrun cuts first.
+  const double for_edges = std::max(kEdgeShareOfWhatIsLeft * left, std::min(left, reserved));
+  const int edges = light_edge_supersample_within(drawn_triangles, for_edges, edge_pixels, 1);
+  if (edges == 0) return plan;
+  const int with_edges =
+      samples_within(left - predicted_refine_seconds(drawn_triangles, edges, edge_pixels));
+  // Not at the price of a frame below 3 × 3 that would have had 3 × 3 or more: its aliasing
+  // everywhere then costs more than the edges gain (the sphere box at S = 0.25: 3 × 3
+  // samples, 4.9 %; 1 × 1 with the edges at 32 × 32, 7.5 %). Otherwise the edges win: a
+  // 2 × 2 frame's two rows of samples can put a light's edge at half coverage, white on
+  // display (the sphere box at S = 0.25: 2 × 2, 15.0 %; 1 × 1 with the edges at 16 × 16,
+  // 7.5 %), and 4 × 4 without them lost to 3 × 3 with them everywhere (the Cornell box at
+  // S = 0.25: 10.8 against 6.6 %, the teapot box at S = 1: 6.6 against 4.6 %, the sphere
+  // box at S = 2: 5.2 against 2.0 %).
+  if (without_edges >= 3 && with_edges < 3) return plan;
+  // Edges no finer than the frame's own samples draw nothing new.
+  if (edges <= with_edges) return plan;
+  return {with_edges, edges};
 }
 
 double gather_overhead_seconds(const Scene& scene, std::size_t vertices) {

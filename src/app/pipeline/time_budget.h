@@ -71,6 +71,21 @@ int light_edge_supersample_within(double drawn_triangles, double seconds, long l
 // The most samples a pixel (up to `at_most` along each axis) whose render fits in `seconds`.
 int supersample_within(double drawn_triangles, double seconds, int width, int height, int at_most);
 
+// The most of what is left that the emitters' edges may take under `render --time-limit`.
+constexpr double kEdgeShareOfWhatIsLeft = 0.25;
+
+// The Gouraud view's samples a pixel and the emitters' edges' under `render --time-limit`, once
+// the gather is done and `left` seconds remain for the render: the frame's samples that fit
+// (more than `planned` only where three quarters of `left` pay for them), and with
+// edge_pixels > 0 the edges' 32 × 32 or 16 × 16 (0: none) within `reserved` (what was kept for
+// them before the gather) or a quarter of `left`, the frame taking what they leave.
+struct FramePlan {
+  int supersample = 1;
+  int edge_supersample = 0;
+};
+FramePlan plan_frame_within(double drawn_triangles, double left, int planned, long long edge_pixels,
+                            double reserved, int width, int height);
+
 // What a vertex gather costs before and after its rays (the ray scene's BVH, the points, the
 // noise filter), which no cut in rays saves: below this budget render skips the gather.
 double gather_overhead_seconds(const Scene& scene, std::size_t vertices);
