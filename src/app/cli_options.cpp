@@ -102,16 +102,21 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
   render_cmd->add_option("-o,--output", render.output, "Output image: .png, .exr or .pfm")
       ->required();
   add_common(render_cmd, &render_strings, &render.camera, true);
-  render_cmd->add_option("--mode", mode, "radiosity|raytrace|pathtrace|albedo");
-  render_cmd
-      ->add_option("--supersample", render.supersample,
-                   "radiosity, albedo: N x N samples a pixel, box-filtered (default 1)")
-      ->check(CLI::Range(1, 16));
-  render_cmd
-      ->add_option("--emitter-edge-samples", render.emitter_edge_supersample,
-                   "radiosity, albedo: draw the pixels round the emitters again at N x N samples "
-                   "a pixel, 2-32 (default: chosen by --time-limit, else none)")
-      ->check(CLI::Range(2, 32));
+  render_cmd->add_option("--mode", mode,
+                         "radiosity|raytrace|pathtrace|albedo (default radiosity; --time-limit "
+                         "with no quality option picks radiosity or raytrace)");
+  CLI::Option* supersample_option =
+      render_cmd
+          ->add_option("--supersample", render.supersample,
+                       "radiosity, albedo: N x N samples a pixel, box-filtered (default 1)")
+          ->check(CLI::Range(1, 16));
+  CLI::Option* edge_samples_option =
+      render_cmd
+          ->add_option(
+              "--emitter-edge-samples", render.emitter_edge_supersample,
+              "radiosity, albedo: draw the pixels round the emitters again at N x N samples "
+              "a pixel, 2-32 (default: chosen by --time-limit, else none)")
+          ->check(CLI::Range(2, 32));
   render_cmd->add_option("--compare", render.compare,
                          "Screenshot test: compare with REF.png|REF.exr; exit 3 and write "
                          "OUT-diff.png when over the threshold");
@@ -239,6 +244,11 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
                                      !r.shadow_rays && !r.vertex_gather && !r.gather_passes &&
                                      !r.split_across_geometry && !render_trace.spp;
     render.diffuse_from_time_limit = render.quality_from_time_limit && render_trace.diffuse.empty();
+    render.mode_from_time_limit =
+        render.quality_from_time_limit && mode.empty() && supersample_option->count() == 0 &&
+        edge_samples_option->count() == 0 && render_trace.diffuse.empty() &&
+        !render_trace.light_samples && !render_trace.gather_rays && !render_trace.max_depth &&
+        !render_trace.min_weight;
     if (!(render.compare_settings.threshold >= 0.0 && render.compare_settings.threshold <= 1.0)) {
       return usage_error("--compare-threshold must be a share between 0 and 1");
     }

@@ -116,6 +116,11 @@ struct RenderOptions {
   bool supersample_from_time_limit = false;
   // Not an option: no --diffuse given, so under --time-limit raytrace's chooser picks it.
   bool diffuse_from_time_limit = false;
+  // Not an option: quality_from_time_limit, and neither --mode nor an option only one view
+  // reads (--supersample, --emitter-edge-samples, --diffuse, --light-samples, --gather-rays,
+  // --max-depth, --min-weight) was given: the time-limit chooser picks the view too
+  // (view_for_time_limit in app/pipeline/time_budget.h).
+  bool mode_from_time_limit = false;
 };
 
 struct SolveOptions {

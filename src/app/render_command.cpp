@@ -165,7 +165,8 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
   Image image;
   const int spp = render_passes(*integrator, camera, options, params.spp, params.seed, deadline,
                                 &counts, &image);
-  if (spp < params.spp) {
+  // Under --time-limit alone the passes run until the time is up by design: no warning then.
+  if (spp < params.spp && !options.quality_from_time_limit) {
     std::fprintf(stderr, "warning: %s: --time-limit reached after %d of %d spp\n",
                  printable(options.scene).c_str(), spp, params.spp);
   }
@@ -183,8 +184,15 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
   return image;
 }
 
+// The frame's view-projection, as the renderer draws it.
+glm::mat4 frame_view_projection(const Scene& scene, const Camera& camera,
+                                const RenderOptions& options) {
+  const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+  return projection_matrix(camera, aspect, scene_bounds(scene)) * view_matrix(camera);
+}
+
 // drawn_estimate: drawn_triangles_estimate for options' meshing where already known, else < 0.
-int render_loaded(const Scene& scene, const RenderOptions& options,
+int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions& options,
                   std::chrono::steady_clock::time_point started, double drawn_estimate);
 
 }  // namespace
@@ -194,34 +202,48 @@ int run_render(const RenderOptions& options) {
   Scene scene = load_scene_for_command(options.scene, options.max_triangles);
   // The albedo view shows no light at all: no note for it.
   apply_sky_options(&scene, options.sky, options.mode == RenderMode::albedo);
+  const Camera camera = choose_camera(scene, options.camera);
   RenderOptions chosen = options;
   double drawn_estimate = -1.0;  // the meshing's estimate of the triangles drawn, once known
-  if (options.quality_from_time_limit && options.mode != RenderMode::albedo) {
+  const double limit = options.radiosity.stop.time_limit_s;
+  std::string view;  // the view the time limit chose, for the log
+  if (options.mode_from_time_limit) {
+    const bool light_in_view =
+        emitter_in_view(scene, frame_view_projection(scene, camera, options));
+    chosen.mode = view_for_time_limit(light_in_view, limit);
+    if (chosen.mode == RenderMode::raytrace) {
+      char why[64];
+      if (limit >= kTracedViewFromSeconds)
+        std::snprintf(why, sizeof why, "from %g s", kTracedViewFromSeconds);
+      else
+        std::snprintf(why, sizeof why, "no emitter in view");
+      view = std::string("the ray-traced view (") + why + "), ";
+    }
+  }
+  if (chosen.quality_from_time_limit && chosen.mode != RenderMode::albedo) {
     const std::string choice =
-        choose_for_time_limit(scene, options.mode, options.radiosity.stop.time_limit_s,
-                              &chosen.radiosity, &chosen.trace, options.diffuse_from_time_limit);
+        choose_for_time_limit(scene, chosen.mode, limit, &chosen.radiosity, &chosen.trace,
+                              options.diffuse_from_time_limit);
     // The Gouraud view antialiased as the references are (16 × 16 box-filtered samples, as
     // large as GL allows), which costs a little of the budget and is worth most of the error.
-    if (options.mode == RenderMode::radiosity && options.supersample == 1) {
+    if (chosen.mode == RenderMode::radiosity && options.supersample == 1) {
       drawn_estimate = drawn_triangles_estimate(scene, chosen.radiosity.meshing);
-      chosen.supersample = supersample_for_time_limit(
-          drawn_estimate, options.radiosity.stop.time_limit_s, options.width, options.height);
+      chosen.supersample =
+          supersample_for_time_limit(drawn_estimate, limit, options.width, options.height);
       chosen.supersample_from_time_limit = true;
     }
-    std::printf("time limit %.3g s: %s", options.radiosity.stop.time_limit_s, choice.c_str());
+    std::printf("time limit %.3g s: %s%s", limit, view.c_str(), choice.c_str());
     if (chosen.supersample > 1)
       std::printf(", %dx%d samples a pixel", chosen.supersample, chosen.supersample);
     std::printf("\n");
   }
-  return render_loaded(scene, chosen, started, drawn_estimate);
+  return render_loaded(scene, camera, chosen, started, drawn_estimate);
 }
 
 namespace {
 
-int render_loaded(const Scene& scene, const RenderOptions& options,
+int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions& options,
                   std::chrono::steady_clock::time_point started, double drawn_estimate) {
-  const Camera camera = choose_camera(scene, options.camera);
-
   ImageFormat format;
   image_format_from_path(options.output, &format);  // checked when parsing
   if (options.mode == RenderMode::raytrace || options.mode == RenderMode::pathtrace) {
@@ -260,12 +282,8 @@ int render_loaded(const Scene& scene, const RenderOptions& options,
   // pixel, 4.1 % at 8 × 8, 2.1 % at 12 × 12). Their cost is kept back from the gather.
   if ((time_limit > 0.0 && options.supersample_from_time_limit) ||
       options.emitter_edge_supersample > 0) {
-    const glm::mat4 view_projection =
-        projection_matrix(camera,
-                          static_cast<float>(options.width) / static_cast<float>(options.height),
-                          scene_bounds(scene)) *
-        view_matrix(camera);
-    refinement.rects = emitter_pixel_rects(scene, view_projection, options.width, options.height);
+    refinement.rects = emitter_pixel_rects(scene, frame_view_projection(scene, camera, options),
+                                           options.width, options.height);
     for (const PixelRect& r : refinement.rects) refine_pixels += r.area();
     // No emitter in view (or none the rectangles may hold): nothing to draw again, nor to keep
     // time back for.

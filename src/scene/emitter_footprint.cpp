@@ -21,7 +21,36 @@ PixelRect bounding(const PixelRect& a, const PixelRect& b) {
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
+// Whether `t` meets the image (NDC x, y in [−1, 1]) through view_projection: false when wholly
+// behind the camera or off the image, true when partly behind (no bound) or on it.
+bool triangle_on_image(const Surface& surface, const glm::uvec3& t,
+                       const glm::mat4& view_projection) {
+  float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  int behind = 0;
+  for (int k = 0; k < 3; ++k) {
+    const glm::vec4 clip = view_projection * glm::vec4(surface.positions[t[k]], 1.0f);
+    if (!(clip.w > 0.0f)) {
+      ++behind;
+      continue;
+    }
+    const float px = clip.x / clip.w, py = clip.y / clip.w;
+    x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
+  }
+  if (behind == 3) return false;
+  if (behind > 0) return true;
+  return x1 >= -1.0f && y1 >= -1.0f && x0 <= 1.0f && y0 <= 1.0f;
+}
+
 }  // namespace
+
+bool emitter_in_view(const Scene& scene, const glm::mat4& view_projection) {
+  for (const Surface& surface : scene.surfaces) {
+    if (!scene.materials[static_cast<std::size_t>(surface.material)].emits()) continue;
+    for (const glm::uvec3& t : surface.triangles)
+      if (triangle_on_image(surface, t, view_projection)) return true;
+  }
+  return false;
+}
 
 std::vector<PixelRect> emitter_pixel_rects(const Scene& scene, const glm::mat4& view_projection,
                                            int width, int height, int pad, double max_share) {

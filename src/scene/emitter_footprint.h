@@ -29,4 +29,11 @@ std::vector<PixelRect> emitter_pixel_rects(const Scene& scene, const glm::mat4& 
                                            int width, int height, int pad = 1,
                                            double max_share = 0.25);
 
+// Whether any emitting triangle may show on the image seen through `view_projection`: one
+// with a corner in front of the camera whose projected bounds meet the image, or one that
+// reaches behind the camera (its projection is unbounded: counted as in view). Occlusion is
+// not looked at. Where none is, the light's own edge is not in the picture, and the Gouraud
+// view's edge refinement has nothing to gain on a ray-traced view (render --time-limit).
+bool emitter_in_view(const Scene& scene, const glm::mat4& view_projection);
+
 }  // namespace radlab

@@ -56,10 +56,11 @@ TEST(EmitterEdges, RenderTimeLimitDrawsThemWhereTheyFit) {
     EXPECT_NE(run.output.find("the emitters' edges at 32x32 samples a pixel"), std::string::npos)
         << run.output;
   // Looking down at the floor from under the light: no emitter in view, no time kept for one
-  // (a reserve for nothing took the furnished room's whole gather at S = 0.5).
+  // (a reserve for nothing took the furnished room's whole gather at S = 0.5). The Gouraud
+  // view asked for: with no light in view --time-limit alone would trace.
   const CommandRun away = run_radlab("render " + kCornell +
                                      " --time-limit 1 --size 64x64 --eye 0.278,0.4,0.278"
-                                     " --target 0.28,0,0.27 -o " +
+                                     " --target 0.28,0,0.27 --mode radiosity -o " +
                                      (dir / "away.exr").string());
   ASSERT_EQ(away.exit_code, 0) << away.output;
   EXPECT_EQ(away.output.find("emitters' edges"), std::string::npos) << away.output;

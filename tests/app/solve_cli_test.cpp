@@ -337,6 +337,35 @@ TEST(RenderTimeLimit, ChoosesAConfigurationOnlyWhenTheQualityIsLeftAlone) {
   EXPECT_EQ(longer.output.find("time limit"), std::string::npos) << longer.output;
 }
 
+// With --time-limit alone the view is chosen too: the Gouraud view of the Cornell box's light,
+// the ray-traced one looking down from under it (no light in view), and neither where --mode
+// or an option of one view alone says which.
+TEST(RenderTimeLimit, ChoosesTheViewOnlyWhereNoneWasAskedFor) {
+  const auto dir = testing::fresh_output_dir();
+  const std::string out = (dir / "t.exr").string();
+  const std::string common = "render " + kCornell + " --time-limit 0.3 --size 16x16 -o " + out;
+  const std::string away = " --eye 0.278,0.4,0.278 --target 0.28,0,0.27";
+  auto mode_of = [&](const std::string& extra) {
+    const CommandRun run = run_radlab(common + extra);
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    for (const char* mode : {"radiosity", "raytrace"})
+      if (run.output.find(std::string(", ") + mode + ", camera") != std::string::npos) return mode;
+    return "none";
+  };
+  EXPECT_STREQ(mode_of(""), "radiosity");
+  EXPECT_STREQ(mode_of(away), "raytrace");
+  EXPECT_STREQ(mode_of(away + " --mode radiosity"), "radiosity");
+  EXPECT_STREQ(mode_of(away + " --supersample 2"), "radiosity");
+  EXPECT_STREQ(mode_of(away + " --emitter-edge-samples 8"), "radiosity");
+  EXPECT_STREQ(mode_of(" --mode raytrace"), "raytrace");
+  const CommandRun traced = run_radlab(common + away);
+  EXPECT_NE(traced.output.find("time limit 0.3 s: the ray-traced view (no emitter in view), "),
+            std::string::npos)
+      << traced.output;
+  // The passes run until the time is up by design: no warning that they were cut.
+  EXPECT_EQ(traced.errors.find("warning"), std::string::npos) << traced.errors;
+}
+
 // Final gathering at the vertices (--vertex-gather) replaces element averages by point values
 // with exact direct light: against Mitsuba's reference the Gouraud view's error falls a lot.
 TEST(RenderVertexGather, BringsTheGouraudViewCloserToTheReference) {

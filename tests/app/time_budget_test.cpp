@@ -78,5 +78,15 @@ TEST(TimeBudget, PlansTheEdgesBeforeAFrameOfFourByFourButNotAtThePriceOfThreeByT
   EXPECT_LT(plan_frame_within(drawn, 1.5 * s32, 1, pixels, 0.0, 128, 128).edge_supersample, 32);
 }
 
+// The view under --time-limit alone: the Gouraud view while a light shows and S is short
+// (its light's edge drawn again at 32 × 32 samples wins there), the ray-traced one from 8 s,
+// where the mesh's error is what is left, or wherever no light shows.
+TEST(TimeBudget, TracesFromEightSecondsOrWhereNoLightShows) {
+  for (double s : {0.25, 1.0, 4.0, 7.9})
+    EXPECT_EQ(view_for_time_limit(true, s), RenderMode::radiosity) << s;
+  for (double s : {8.0, 16.0, 60.0}) EXPECT_EQ(view_for_time_limit(true, s), RenderMode::raytrace);
+  for (double s : {0.25, 1.0, 16.0}) EXPECT_EQ(view_for_time_limit(false, s), RenderMode::raytrace);
+}
+
 }  // namespace
 }  // namespace radlab

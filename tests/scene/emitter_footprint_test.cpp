@@ -100,5 +100,27 @@ TEST(EmitterPixelRects, NoneWhenTheEmittersCoverMuchOfTheImage) {
   EXPECT_EQ(emitter_pixel_rects(scene, kIdentity, 100, 100, 1, 0.3).size(), 1u);
 }
 
+// Whether a light shows at all decides render --time-limit's view: any emitting triangle that
+// meets the image counts, one partly behind the camera too; one wholly behind or off the image,
+// or a wall that does not emit, does not.
+TEST(EmitterInView, IsAnyEmittingTriangleThatMeetsTheImage) {
+  glm::mat4 perspective(1.0f);  // w = −z: points at z < 0 are in front of the camera
+  perspective[3][3] = 0.0f;
+  perspective[2][3] = -1.0f;
+  Scene scene = two_materials();
+  add_quad(&scene, 0, -0.5f, -0.5f, 0.5f, 0.5f, -1.0f);  // a wall in the middle of the image
+  EXPECT_FALSE(emitter_in_view(scene, perspective));
+  add_quad(&scene, 1, 1.2f, 1.2f, 1.5f, 1.5f, -1.0f);   // a light off the image
+  add_quad(&scene, 1, -0.2f, -0.2f, 0.2f, 0.2f, 2.0f);  // and one behind the camera
+  EXPECT_FALSE(emitter_in_view(scene, perspective));
+  Scene corner = scene;
+  add_quad(&corner, 1, 0.9f, 0.9f, 1.5f, 1.5f, -1.0f);  // its corner on the image
+  EXPECT_TRUE(emitter_in_view(corner, perspective));
+  Scene crossing = scene;
+  add_quad(&crossing, 1, 3.0f, 3.0f, 4.0f, 4.0f, -1.0f);
+  crossing.surfaces.back().positions[2].z = 1.0f;  // off the image, but reaching behind the eye
+  EXPECT_TRUE(emitter_in_view(crossing, perspective));
+}
+
 }  // namespace
 }  // namespace radlab

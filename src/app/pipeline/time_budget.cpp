@@ -18,6 +18,26 @@ std::size_t emitting_surfaces(const Scene& scene) {
 
 }  // namespace
 
+RenderMode view_for_time_limit(bool emitter_in_view, double seconds) {
+  // `render --time-limit S` at 128², one run each, display relRMSE, Gouraud / ray-traced
+  // (--mode raytrace):
+  //   S = 4: the Cornell box 1.85 / 2.17 %, the sphere box 1.36 / 1.57 %, the teapot box
+  //          1.57 / 1.23 %, the occluded box 5.89 / 4.14 %;
+  //   S = 6: the Cornell box 1.70 / 1.98 %, the sphere box 1.29 / 1.37 %;
+  //   S = 8: 1.59 / 1.45, 1.58 / 1.18, 1.53 / 1.02, 4.19 / 3.35 %;
+  //   S = 16: 1.45 / 0.98, 1.52 / 0.98, 1.48 / 0.88, 3.74 / 2.85 %.
+  // The Gouraud view's error stops where its mesh does (the Cornell box's solve converges
+  // in 4–6 s, whatever S is); the tracer's keeps falling with its samples.
+  if (seconds >= kTracedViewFromSeconds) return RenderMode::raytrace;
+  // Below that the Gouraud view wins where a light is in the picture: its edge, white on
+  // display, is resolved at 32 × 32 samples (Renderer::refine) where the tracer has a few
+  // samples a pixel (the Cornell box at S = 0.5: 3.8 / 7.4 %). Where none is, the tracer's
+  // exact direct light, shadows of small things included, is what a mesh cannot give: the
+  // furnished room (its lights over the camera) at S = 0.5, 1, 2, 4: 20.5 / 13.2, 12.7 / 7.8,
+  // 9.2 / 6.0, 6.5 / 3.4 %; at 0.25, 39.8 / 29.2 %.
+  return emitter_in_view ? RenderMode::radiosity : RenderMode::raytrace;
+}
+
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
                                   RadiosityOptions* radiosity, TraceParams* trace,
                                   bool choose_diffuse) {

@@ -23,6 +23,14 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
                                   RadiosityOptions* radiosity, TraceParams* trace,
                                   bool choose_diffuse = false);
 
+// The view `render --time-limit S` draws where neither --mode nor an option only one view reads
+// was given: the ray-traced two-pass view (direct light by shadow rays a pixel, the radiosity
+// solution's indirect light; a final gather a sample from 3 s) from kTracedViewFromSeconds, or
+// wherever no emitter shows on the image (emitter_in_view); else the Gouraud view. Measured in
+// time_budget.cpp.
+constexpr double kTracedViewFromSeconds = 8.0;
+RenderMode view_for_time_limit(bool emitter_in_view, double seconds);
+
 // The Gouraud view's samples a pixel along each axis under `render --time-limit`: as the
 // references are antialiased (16 × 16, as large as GL allows) where a tenth of S pays for it.
 // drawn_triangles: the display mesh's (drawn_triangles_estimate before the solve).
