@@ -61,6 +61,7 @@ target_link_libraries(make_compressed_corpus PRIVATE radlab_scene GTest::gtest
                       nlohmann_json::nlohmann_json radlab_draco_codec meshoptimizer::meshoptimizer)
 
 radlab_test(gl_test gl
+  gl/gl_context_test.cpp
   gl/headless_render_test.cpp
   gl/hemicube_physical_bound_test.cpp
   gl/hemicube_test.cpp

@@ -199,6 +199,14 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
 
 int run_render(const RenderOptions& options) {
   const auto started = std::chrono::steady_clock::now();
+  // The GL views open the headless context's libraries while the scene loads and solves (30 ms
+  // off the critical path: a tenth of `--time-limit 0.25`); where the time limit picks the view,
+  // once it has.
+  auto draws_with_gl = [](RenderMode mode) {
+    return mode == RenderMode::radiosity || mode == RenderMode::albedo;
+  };
+  std::optional<HeadlessGlPreload> gl_preload;
+  if (!options.mode_from_time_limit && draws_with_gl(options.mode)) gl_preload.emplace();
   Scene scene = load_scene_for_command(options.scene, options.max_triangles);
   // The albedo view shows no light at all: no note for it.
   apply_sky_options(&scene, options.sky, options.mode == RenderMode::albedo);
@@ -211,6 +219,7 @@ int run_render(const RenderOptions& options) {
     const bool light_in_view =
         emitter_in_view(scene, frame_view_projection(scene, camera, options));
     chosen.mode = view_for_time_limit(light_in_view, limit);
+    if (draws_with_gl(chosen.mode)) gl_preload.emplace();
     if (chosen.mode == RenderMode::raytrace) {
       char why[64];
       if (limit >= kTracedViewFromSeconds)

@@ -44,6 +44,9 @@ add_library(radlab_gl
   ${RADLAB_EMBEDDED_SHADERS}
 )
 target_include_directories(radlab_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# OSMesa's header only: the library is opened at run time, on first use (gl_context.cpp), so
+# that processes which never make a headless context do not load Mesa and LLVM at start.
+target_include_directories(radlab_gl SYSTEM PRIVATE ${OSMesa_INCLUDE_DIRS})
 target_link_libraries(radlab_gl
   PUBLIC radlab_scene radlab_radiosity
-  PRIVATE radlab_glad glfw PkgConfig::OSMesa PkgConfig::imgui ${CMAKE_DL_LIBS})
+  PRIVATE radlab_glad glfw PkgConfig::imgui ${CMAKE_DL_LIBS} Threads::Threads)

@@ -7,8 +7,12 @@
 #include <GL/osmesa.h>
 // clang-format on
 
+#include <dlfcn.h>
+
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <type_traits>
 #include <vector>
 
 #define GLFW_INCLUDE_NONE
@@ -34,9 +38,63 @@ std::string GlContext::description() const {
 
 namespace {
 
+// OSMesa is opened on first use rather than linked: a linked libOSMesa makes every radlab
+// process map Mesa and LLVM and run their initialisers before main(), 30 ms here (radlab
+// --version took 32–41 ms, an empty program linked to it 31 ms, one not linked to it 1 ms),
+// which ray-traced renders, ray-cast solves and the window (GLFW opens libGL itself) never use.
+struct OsMesaApi {
+  decltype(&OSMesaCreateContextAttribs) create_context_attribs = nullptr;
+  decltype(&OSMesaDestroyContext) destroy_context = nullptr;
+  decltype(&OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&OSMesaGetProcAddress) get_proc_address = nullptr;
+  decltype(&OSMesaGetCurrentContext) get_current_context = nullptr;
+  std::string problem;  // why it could not be loaded; empty when it was
+};
+
+std::atomic<bool> osmesa_loaded{false};
+
+// The library, opened once: a second thread asking while the first opens it waits for it (a
+// function-local static's initialisation), so HeadlessGlPreload's thread and the main thread
+// can both ask.
+const OsMesaApi& osmesa() {
+  static const OsMesaApi api = [] {
+    OsMesaApi a;
+    void* library = nullptr;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+      library = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+      if (library) break;
+    }
+    if (!library) {
+      const char* why = dlerror();
+      a.problem = std::string("cannot load libOSMesa.so.8 (is libosmesa6 installed?): ") +
+                  (why ? why : "not found");
+      return a;
+    }
+    auto find = [&](auto* pointer, const char* symbol) {
+      *pointer = reinterpret_cast<std::remove_pointer_t<decltype(pointer)>>(dlsym(library, symbol));
+      if (!*pointer && a.problem.empty()) a.problem = std::string("libOSMesa has no ") + symbol;
+    };
+    find(&a.create_context_attribs, "OSMesaCreateContextAttribs");
+    find(&a.destroy_context, "OSMesaDestroyContext");
+    find(&a.make_current, "OSMesaMakeCurrent");
+    find(&a.get_proc_address, "OSMesaGetProcAddress");
+    find(&a.get_current_context, "OSMesaGetCurrentContext");
+    // The library stays open for the process's life: its contexts may outlive any one user.
+    if (a.problem.empty()) osmesa_loaded.store(true, std::memory_order_release);
+    return a;
+  }();
+  return api;
+}
+
+// glad's loader takes a plain function of the name; OSMesa's own is reached through the table.
+GLADapiproc osmesa_proc_address(const char* name) {
+  return reinterpret_cast<GLADapiproc>(osmesa().get_proc_address(name));
+}
+
 class OsMesaContext final : public GlContext {
  public:
-  OsMesaContext() {
+  OsMesaContext() : api_(osmesa()) {
+    if (!api_.problem.empty()) throw Error("OSMesa", api_.problem);
     const int attributes[] = {OSMESA_FORMAT,
                               OSMESA_RGBA,
                               OSMESA_DEPTH_BITS,
@@ -48,27 +106,28 @@ class OsMesaContext final : public GlContext {
                               OSMESA_CONTEXT_MINOR_VERSION,
                               5,
                               0};
-    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    context_ = api_.create_context_attribs(attributes, nullptr);
     if (!context_) {
       throw Error("OSMesa", "cannot create an OpenGL 4.5 core context (is libosmesa6 installed?)");
     }
     make_current();
-    const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(&OSMesaGetProcAddress));
+    const int version = gladLoadGL(&osmesa_proc_address);
     if (version == 0 || GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 45) {
-      OSMesaDestroyContext(context_);
+      api_.destroy_context(context_);
       throw Error("OSMesa", "the context does not provide OpenGL 4.5 core");
     }
   }
 
-  ~OsMesaContext() override { OSMesaDestroyContext(context_); }
+  ~OsMesaContext() override { api_.destroy_context(context_); }
 
   void make_current() override {
-    if (!OSMesaMakeCurrent(context_, pixel_, GL_UNSIGNED_BYTE, 1, 1)) {
+    if (!api_.make_current(context_, pixel_, GL_UNSIGNED_BYTE, 1, 1)) {
       throw Error("OSMesa", "cannot make the context current");
     }
   }
 
  private:
+  const OsMesaApi& api_;
   OSMesaContext context_ = nullptr;
   unsigned char pixel_[4] = {0, 0, 0, 0};
 };
@@ -77,8 +136,17 @@ class OsMesaContext final : public GlContext {
 
 std::unique_ptr<GlContext> create_headless_context() { return std::make_unique<OsMesaContext>(); }
 
+HeadlessGlPreload::HeadlessGlPreload() : thread_([] { osmesa(); }) {}
+
+HeadlessGlPreload::~HeadlessGlPreload() {
+  if (thread_.joinable()) thread_.join();
+}
+
 bool gl_context_is_current() {
-  return OSMesaGetCurrentContext() != nullptr || glfwGetCurrentContext() != nullptr;
+  // Not loaded yet: no headless context can exist (one is made only after the load).
+  const bool headless =
+      osmesa_loaded.load(std::memory_order_acquire) && osmesa().get_current_context() != nullptr;
+  return headless || glfwGetCurrentContext() != nullptr;
 }
 
 }  // namespace radlab

@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <string>
+#include <thread>
 
 namespace radlab {
 
@@ -20,6 +21,21 @@ class GlContext {
 // OSMesa. Renders go into framebuffer objects, so the context's own buffer is a token 1×1.
 // Throws Error("OSMesa", ...) when no 4.5 core context can be made.
 std::unique_ptr<GlContext> create_headless_context();
+
+// Opens the headless context's library (OSMesa, and with it Mesa's and LLVM's, 30 ms here) on
+// another thread, for a command that will want a headless context after work of its own (a
+// load, a solve): create_headless_context() then finds it open, or waits for the rest. Joins
+// on destruction. Without one the library is opened by the first create_headless_context().
+class HeadlessGlPreload {
+ public:
+  HeadlessGlPreload();
+  ~HeadlessGlPreload();
+  HeadlessGlPreload(const HeadlessGlPreload&) = delete;
+  HeadlessGlPreload& operator=(const HeadlessGlPreload&) = delete;
+
+ private:
+  std::thread thread_;
+};
 
 // Whether some OpenGL context is current on this thread (through glad's table, so after a
 // context of either kind was made).

@@ -1,0 +1,40 @@
+// The headless context's library is opened on demand, not at the process's start: a process
+// that never draws headless (a traced render, a ray-cast solve, the window) does not load Mesa
+// and LLVM (30 ms before main() when linked), and HeadlessGlPreload opens it ahead of use.
+
+#include <dlfcn.h>
+
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "gl/gl_context.h"
+
+namespace radlab {
+namespace {
+
+bool osmesa_is_loaded() {
+  for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"})
+    if (dlopen(name, RTLD_NOW | RTLD_NOLOAD) != nullptr) return true;  // a reference, never closed
+  return false;
+}
+
+// In a fresh process of the test binary (the death test's "threadsafe" style starts one), so
+// that no earlier test's context has loaded it.
+void load_on_demand() {
+  if (osmesa_is_loaded()) std::exit(2);       // linked, or loaded at start
+  if (gl_context_is_current()) std::exit(3);  // asking must not load it either
+  if (osmesa_is_loaded()) std::exit(4);
+  { HeadlessGlPreload preload; }
+  if (!osmesa_is_loaded()) std::exit(5);
+  const auto context = create_headless_context();
+  std::exit(gl_context_is_current() ? 0 : 6);
+}
+
+TEST(HeadlessGlContext, OpensItsLibraryOnlyWhenAskedTo) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(load_on_demand(), testing::ExitedWithCode(0), "");
+}
+
+}  // namespace
+}  // namespace radlab
