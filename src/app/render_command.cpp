@@ -18,6 +18,7 @@
 #include "core/image_error.h"
 #include "core/image_io.h"
 #include "core/stopwatch.h"
+#include "core/thread_pool.h"
 #include "gl/gl_context.h"
 #include "gl/headless_renderer.h"
 #include "radiosity/display_textures.h"
@@ -205,6 +206,8 @@ int run_render(const RenderOptions& options) {
   auto draws_with_gl = [](RenderMode mode) {
     return mode == RenderMode::radiosity || mode == RenderMode::albedo;
   };
+  // The thread pool first: its start opens libraries too, which would wait for the preload's.
+  start_thread_pool();
   std::optional<HeadlessGlPreload> gl_preload;
   if (!options.mode_from_time_limit && draws_with_gl(options.mode)) gl_preload.emplace();
   Scene scene = load_scene_for_command(options.scene, options.max_triangles);

@@ -5,8 +5,9 @@ add_library(radlab_core
   image_compare.cpp
   image_error.cpp
   image_io.cpp
+  thread_pool.cpp
 )
 target_include_directories(radlab_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(radlab_core
   PUBLIC glm::glm
-  PRIVATE PkgConfig::stb PNG::PNG OpenEXR::OpenEXR Threads::Threads)
+  PRIVATE PkgConfig::stb PNG::PNG OpenEXR::OpenEXR TBB::tbb Threads::Threads)
