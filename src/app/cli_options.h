@@ -54,6 +54,9 @@ struct RadiosityOptions {
   int vertex_gather_rays = 0;
   // ... and the stratified shadow samples an area light of its direct light at each vertex.
   int vertex_gather_light_samples = 64;
+  // Not an option: under render --time-limit, as many more rays a vertex as the time left
+  // allows, up to this many (VertexGatherParams::most_gather_rays; 0: none more).
+  int vertex_gather_most_rays = 0;
   bool vertex_gather_filter = true;  // --gather-filter (radiosity/gather_filter.h)
   // --gather-passes: the vertex gather's passes; each after the first gathers the indirect
   // light again over the last one's vertex values (app/pipeline/radiosity_field.h).

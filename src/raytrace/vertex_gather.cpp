@@ -104,7 +104,15 @@ VertexGatherParams fit_gather_to_budget(const TraceScene& scene,
   const double whole =
       spent * static_cast<double>(points.size()) / static_cast<double>(pilot.size());
   const double left = budget - spent;
-  if (whole <= left) return params;
+  if (whole <= left) {
+    // The time is about proportional to the rays (a light's samples a point are a fixed part
+    // besides, so this overestimates): rays for half of the time left over.
+    const double grown = grid_rays(params.gather_rays) * (whole + 0.5 * (left - whole)) / whole;
+    const int k =
+        static_cast<int>(std::floor(std::sqrt(std::min<double>(params.most_gather_rays, grown))));
+    if (k * k > params.gather_rays) params.gather_rays = k * k;
+    return params;
+  }
   const double f = std::max(left, 0.0) / whole;
   const int k =
       std::max(1, static_cast<int>(std::floor(std::sqrt(grid_rays(params.gather_rays) * f))));

@@ -26,6 +26,10 @@ struct VertexGatherParams {
   // > 0: the seconds the gather may take. Where the rays asked for would not fit, fewer rays and
   // light samples a point (fit_gather_to_budget), the same at every point.
   double budget_seconds = 0.0;
+  // > gather_rays: where the pilot finds that the rays asked for leave part of the budget, more
+  // rays a point up to this many, in half of what they leave (the rest stays for what follows
+  // the gather: under render --time-limit, the frame's samples).
+  int most_gather_rays = 0;
   // Where a gather ray lands, read the field's interpolated vertex values as its indirect
   // light (a field of an earlier gather's vertex values: a further gather over a first one)
   // instead of its element values (a solve's). The direct light there is a shadow ray's

@@ -166,6 +166,47 @@ TEST(VertexGather, ABudgetCutsTheRaysToWhatFits) {
   EXPECT_LT(fitted.light_samples, 16);
 }
 
+// Where the rays asked for leave most of the budget, most_gather_rays lets the pilot raise them
+// (a square count, in half of what is left), never past it; without it, or without a budget,
+// they stay as asked.
+TEST(VertexGather, ABudgetLeftOverRaisesTheRaysUpToTheMost) {
+  const Scene scene = unit_room(1.0f);
+  const TraceScene trace(scene, wall_field(scene, 0.2f));
+  std::vector<GatherPoint> floor;
+  for (int i = 0; i < 32; ++i) {
+    for (int j = 0; j < 32; ++j) {
+      GatherPoint g = floor_centre();
+      g.position = glm::vec3((i + 0.5f) / 32, (j + 0.5f) / 32, 0.0f);
+      floor.push_back(g);
+    }
+  }
+  VertexGatherParams asked{16, 4, 0};
+  asked.budget_seconds = 3600.0;
+  EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 16);  // no most: as asked
+  asked.most_gather_rays = 100;
+  VertexGatherParams fitted = fit_gather_to_budget(trace, floor, asked);
+  EXPECT_EQ(fitted.gather_rays, 100);  // an hour: all of them
+  EXPECT_EQ(fitted.light_samples, 4);
+  asked.most_gather_rays = 90;
+  EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 81);  // the square below 90
+  asked.budget_seconds = 0.0;
+  EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 16);  // no budget
+  // A budget about eight times what the 16 rays take: about four times the rays, far from both
+  // ends, so that timing noise cannot reach them.
+  gather_at_points(trace, floor, {16, 4, 0});  // the thread pool warmed up first
+  const auto start = std::chrono::steady_clock::now();
+  gather_at_points(trace, floor, {16, 4, 0});
+  const double whole =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  asked.budget_seconds = 8.0 * whole;
+  asked.most_gather_rays = 4096;
+  fitted = fit_gather_to_budget(trace, floor, asked);
+  const int k = static_cast<int>(std::lround(std::sqrt(fitted.gather_rays)));
+  EXPECT_EQ(k * k, fitted.gather_rays);
+  EXPECT_GT(fitted.gather_rays, 16);
+  EXPECT_LT(fitted.gather_rays, 4096);
+}
+
 // --diffuse gather looking straight down at the unlit room's floor centre (its walls 0.3):
 // 4 × 4 pixels, `passes` passes of one camera sample a pixel each.
 Image gathered_floor_centre(int gather_rays, int passes, std::uint32_t seed) {

@@ -269,6 +269,7 @@ GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& o
   params.gather_rays = options.vertex_gather_rays;
   params.light_samples = options.vertex_gather_light_samples;
   params.filter = options.vertex_gather_filter;
+  params.most_gather_rays = options.vertex_gather_most_rays;
   if (budget_seconds > 0.0) {
     // What the indirect part left; a millisecond at least, so that the budget stays on.
     params.budget_seconds = std::max(1e-3, budget_seconds - seconds_since(start));
@@ -280,6 +281,9 @@ GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& o
   if (g.gather_rays < params.gather_rays || g.light_samples < params.light_samples)
     std::printf(" (%d asked for; %d light samples: what the time limit left)", params.gather_rays,
                 g.light_samples);
+  else if (g.gather_rays > params.gather_rays)
+    std::printf(" (%d asked for, up to %d where they fit: the time limit left more)",
+                params.gather_rays, params.most_gather_rays);
   std::printf("\n");
   return g;
 }

@@ -68,16 +68,21 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   };
   // A second gather pass (its rays read the first's vertex values) pays once the mesh is 6x6:
   // at S = 4 it took every bench scene's error down (the Cornell box 1.99 -> 1.87 %, the
-  // sphere box 1.65 -> 1.32 %, the furnished room 7.7 -> 7.0 %); with 4x4 elements at S = 1
-  // half the rays a pass made more noise than it took bias away (3.0 -> 4.5 % on the Cornell
-  // box). From S = 1.2, 6x6 elements and two passes beat the 4x4 row the Cornell box's front
+  // sphere box 1.65 -> 1.32 %, the furnished room 7.7 -> 7.0 %). With 4x4 elements at S = 1 it
+  // pays too once the gather's pilot gives back the rays an early-converged solve leaves, and
+  // the solve stops at 5 % (render --time-limit S, one run each, 1 pass to 2 % -> 2 passes to
+  // 5 %): the Cornell box at S = 0.7 and 1, 3.15 -> 2.52 % and 2.99 -> 2.19 %; the teapot box
+  // 5.27 -> 5.26 %, 4.65 -> 4.71 %; the sphere box 2.57 -> 3.04 %, 2.25 -> 2.21 %; the occluded
+  // box 11.0 -> 10.8 %, 8.2 -> 9.4 %. (Two passes to 2 % were worse on all four.) Before the
+  // pilot could raise the rays, half the rays a pass had cost the Cornell box 3.0 -> 4.5 %.
+  // From S = 1.2, 6x6 elements and two passes beat the 4x4 row the Cornell box's front
   // had put there on every model scene (S = 2, two runs each: the teapot box 4.9 -> 1.9 %,
   // the furnished room 11.3 -> 8.5 %, the occluded box 19.8 -> 12.0 %; the Cornell box 2.56 ->
   // 2.44 %).
   static constexpr Row kRows[] = {
       {0.3, 2.0f, 4, 1, 0.05, 64, 1, "coarse patches, 4x4 elements, to 5 %, vertex gather 64 rays"},
       {0.6, 1.0f, 3, 1, 0.05, 128, 1, "3x3 elements, to 5 %, vertex gather 128 rays"},
-      {1.2, 1.0f, 4, 1, 0.02, 256, 1, "4x4 elements, to 2 %, vertex gather 256 rays"},
+      {1.2, 1.0f, 4, 1, 0.05, 256, 2, "4x4 elements, to 5 %, vertex gather 256 rays, 2 passes"},
       {2.5, 1.0f, 6, 4, 0.01, 512, 2,
        "6x6 elements, 4 shadow rays, to 1 %, vertex gather 512 rays, 2 passes"},
       {4.0, 1.0f, 6, 4, 0.01, 256, 2,
@@ -134,6 +139,10 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   radiosity->vertex_gather_rays =
       per_pass < 4.0 ? 0
                      : static_cast<int>(std::min(per_pass, static_cast<double>(row->gather_rays)));
+  // The estimate above is made before the solve, which may converge early (the Cornell box at
+  // S = 1: done in 0.26 s of its 0.55, the gather's 143 rays then left 0.29 s of S unused): the
+  // gather's pilot, timed, raises the rays back towards the row's where they fit.
+  radiosity->vertex_gather_most_rays = radiosity->vertex_gather_rays > 0 ? row->gather_rays : 0;
   std::string choice = row->what;
   if (radiosity->vertex_gather_rays == 0) {
     choice += " (for this scene: " + std::to_string(k) + "x" + std::to_string(k) +
