@@ -336,7 +336,8 @@ double gather_overhead_seconds(const Scene& scene, std::size_t vertices) {
   return 1.5e-6 * static_cast<double>(triangle_count(scene)) + 3.3e-6 * vertices;
 }
 
-// The process's start before the clock (about 25 ms here), the file, the exit's teardown.
+// The process's start before the clock (8–10 ms here since OSMesa is opened on demand; 30–40 ms
+// when it was linked), the file, the exit's teardown; kept at its old size, as a margin.
 double exit_margin_seconds(double seconds) { return 0.03 + 0.03 * seconds; }
 
 double gather_budget_for_time_limit(double drawn_triangles, double seconds, double elapsed, int ss,
