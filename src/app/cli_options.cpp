@@ -248,7 +248,7 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
         render.quality_from_time_limit && mode.empty() && supersample_option->count() == 0 &&
         edge_samples_option->count() == 0 && render_trace.diffuse.empty() &&
         !render_trace.light_samples && !render_trace.gather_rays && !render_trace.max_depth &&
-        !render_trace.min_weight;
+        !render_trace.min_weight && render.compare.empty();
     if (!(render.compare_settings.threshold >= 0.0 && render.compare_settings.threshold <= 1.0)) {
       return usage_error("--compare-threshold must be a share between 0 and 1");
     }

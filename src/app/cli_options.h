@@ -121,8 +121,9 @@ struct RenderOptions {
   bool diffuse_from_time_limit = false;
   // Not an option: quality_from_time_limit, and neither --mode nor an option only one view
   // reads (--supersample, --emitter-edge-samples, --diffuse, --light-samples, --gather-rays,
-  // --max-depth, --min-weight) was given: the time-limit chooser picks the view too
-  // (view_for_time_limit in app/pipeline/time_budget.h).
+  // --max-depth, --min-weight) was given, and no --compare (a screenshot test keeps the view its
+  // reference was made with): the time-limit chooser picks the view too (view_for_time_limit in
+  // app/pipeline/time_budget.h).
   bool mode_from_time_limit = false;
 };
 

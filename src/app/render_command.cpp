@@ -200,9 +200,11 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
 
 int run_render(const RenderOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  // The GL views open the headless context's libraries while the scene loads and solves (30 ms
-  // off the critical path: a tenth of `--time-limit 0.25`); where the time limit picks the view,
-  // once it has.
+  // The GL views open the headless context's libraries (Mesa's and LLVM's: 30 ms of work) on
+  // another thread, beside the load and the solve rather than before them; where the time limit
+  // picks the view, once it has. On 2 cores the solve's threads share the cores with it: the
+  // whole process at --time-limit 0.25, 6 runs each, median wall 0.258 -> 0.239 s on the teapot
+  // box, 0.177 -> 0.186 s on the Cornell box, the longest 0.286 -> 0.260 and 0.252 -> 0.230 s.
   auto draws_with_gl = [](RenderMode mode) {
     return mode == RenderMode::radiosity || mode == RenderMode::albedo;
   };

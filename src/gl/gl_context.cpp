@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <system_error>
 #include <type_traits>
 #include <vector>
 
@@ -60,14 +61,15 @@ const OsMesaApi& osmesa() {
   static const OsMesaApi api = [] {
     OsMesaApi a;
     void* library = nullptr;
+    std::string why;  // the first name's failure: the second (the -dev package's) is often absent
     for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
       library = dlopen(name, RTLD_NOW | RTLD_LOCAL);
       if (library) break;
+      const char* error = dlerror();
+      if (why.empty()) why = error ? error : "not found";
     }
     if (!library) {
-      const char* why = dlerror();
-      a.problem = std::string("cannot load libOSMesa.so.8 (is libosmesa6 installed?): ") +
-                  (why ? why : "not found");
+      a.problem = "cannot load libOSMesa.so.8 (is libosmesa6 installed?): " + why;
       return a;
     }
     auto find = [&](auto* pointer, const char* symbol) {
@@ -136,7 +138,13 @@ class OsMesaContext final : public GlContext {
 
 std::unique_ptr<GlContext> create_headless_context() { return std::make_unique<OsMesaContext>(); }
 
-HeadlessGlPreload::HeadlessGlPreload() : thread_([] { osmesa(); }) {}
+HeadlessGlPreload::HeadlessGlPreload() {
+  try {
+    thread_ = std::thread([] { osmesa(); });
+  } catch (const std::system_error&) {
+    // No thread to be had: the first create_headless_context() opens the library itself.
+  }
+}
 
 HeadlessGlPreload::~HeadlessGlPreload() {
   if (thread_.joinable()) thread_.join();

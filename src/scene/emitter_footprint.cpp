@@ -21,24 +21,37 @@ PixelRect bounding(const PixelRect& a, const PixelRect& b) {
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
-// Whether `t` meets the image (NDC x, y in [−1, 1]) through view_projection: false when wholly
-// behind the camera or off the image, true when partly behind (no bound) or on it.
-bool triangle_on_image(const Surface& surface, const glm::uvec3& t,
-                       const glm::mat4& view_projection) {
-  float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+// A triangle through view_projection: how many of its corners lie behind the camera (w ≤ 0),
+// and the others' bounds in NDC (y up).
+struct ProjectedTriangle {
   int behind = 0;
+  float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+};
+
+ProjectedTriangle project(const Surface& surface, const glm::uvec3& t,
+                          const glm::mat4& view_projection) {
+  ProjectedTriangle p;
   for (int k = 0; k < 3; ++k) {
     const glm::vec4 clip = view_projection * glm::vec4(surface.positions[t[k]], 1.0f);
     if (!(clip.w > 0.0f)) {
-      ++behind;
+      ++p.behind;
       continue;
     }
-    const float px = clip.x / clip.w, py = clip.y / clip.w;
-    x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
+    const float x = clip.x / clip.w, y = clip.y / clip.w;
+    p.x0 = std::min(p.x0, x), p.x1 = std::max(p.x1, x);
+    p.y0 = std::min(p.y0, y), p.y1 = std::max(p.y1, y);
   }
-  if (behind == 3) return false;
-  if (behind > 0) return true;
-  return x1 >= -1.0f && y1 >= -1.0f && x0 <= 1.0f && y0 <= 1.0f;
+  return p;
+}
+
+// Whether `t` meets the image (NDC x, y in [−1, 1]): not when wholly behind the camera or off
+// the image; when partly behind (no bound), or on it.
+bool triangle_on_image(const Surface& surface, const glm::uvec3& t,
+                       const glm::mat4& view_projection) {
+  const ProjectedTriangle p = project(surface, t, view_projection);
+  if (p.behind == 3) return false;
+  if (p.behind > 0) return true;
+  return p.x1 >= -1.0f && p.y1 >= -1.0f && p.x0 <= 1.0f && p.y0 <= 1.0f;
 }
 
 }  // namespace
@@ -59,24 +72,15 @@ std::vector<PixelRect> emitter_pixel_rects(const Scene& scene, const glm::mat4& 
   for (const Surface& surface : scene.surfaces) {
     if (!scene.materials[static_cast<std::size_t>(surface.material)].emits()) continue;
     for (const glm::uvec3& t : surface.triangles) {
-      // The triangle's bounds in pixels: x from the left, y from the top (NDC's y points up).
-      float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-      int behind = 0;
-      for (int k = 0; k < 3; ++k) {
-        const glm::vec4 clip = view_projection * glm::vec4(surface.positions[t[k]], 1.0f);
-        if (!(clip.w > 0.0f)) {
-          ++behind;
-          continue;
-        }
-        const float px = (clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(width);
-        const float py = (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(height);
-        x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
-      }
-      if (behind == 3) continue;  // wholly behind the camera: not in view
+      const ProjectedTriangle p = project(surface, t, view_projection);
+      if (p.behind == 3) continue;  // wholly behind the camera: not in view
       // Partly behind, a triangle's projection wraps round through infinity: no rectangle
       // holds it, and the frame's own samples must do.
-      if (behind > 0) return {};
+      if (p.behind > 0) return {};
+      // Its bounds in pixels: x from the left, y from the top (NDC's y points up).
       const float w = static_cast<float>(width), h = static_cast<float>(height);
+      const float x0 = (p.x0 * 0.5f + 0.5f) * w, x1 = (p.x1 * 0.5f + 0.5f) * w;
+      const float y0 = (0.5f - p.y1 * 0.5f) * h, y1 = (0.5f - p.y0 * 0.5f) * h;
       if (x1 < 0.0f || y1 < 0.0f || x0 > w || y0 > h) continue;  // off the image
       PixelRect r;
       r.x = std::max(0, static_cast<int>(std::floor(x0)) - pad);

@@ -338,8 +338,8 @@ TEST(RenderTimeLimit, ChoosesAConfigurationOnlyWhenTheQualityIsLeftAlone) {
 }
 
 // With --time-limit alone the view is chosen too: the Gouraud view of the Cornell box's light,
-// the ray-traced one looking down from under it (no light in view), and neither where --mode
-// or an option of one view alone says which.
+// the ray-traced one looking down from under it (no light in view), and neither where --mode,
+// an option of one view alone or --compare says which.
 TEST(RenderTimeLimit, ChoosesTheViewOnlyWhereNoneWasAskedFor) {
   const auto dir = testing::fresh_output_dir();
   const std::string out = (dir / "t.exr").string();
@@ -347,7 +347,7 @@ TEST(RenderTimeLimit, ChoosesTheViewOnlyWhereNoneWasAskedFor) {
   const std::string away = " --eye 0.278,0.4,0.278 --target 0.28,0,0.27";
   auto mode_of = [&](const std::string& extra) {
     const CommandRun run = run_radlab(common + extra);
-    EXPECT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 3) << run.output;  // 3: --compare differs
     for (const char* mode : {"radiosity", "raytrace"})
       if (run.output.find(std::string(", ") + mode + ", camera") != std::string::npos) return mode;
     return "none";
@@ -358,6 +358,10 @@ TEST(RenderTimeLimit, ChoosesTheViewOnlyWhereNoneWasAskedFor) {
   EXPECT_STREQ(mode_of(away + " --supersample 2"), "radiosity");
   EXPECT_STREQ(mode_of(away + " --emitter-edge-samples 8"), "radiosity");
   EXPECT_STREQ(mode_of(" --mode raytrace"), "raytrace");
+  // A screenshot test keeps the view its reference was made with.
+  const std::string reference = (dir / "reference.exr").string();
+  std::filesystem::copy_file(out, reference);
+  EXPECT_STREQ(mode_of(away + " --compare " + reference), "radiosity");
   const CommandRun traced = run_radlab(common + away);
   EXPECT_NE(traced.output.find("time limit 0.3 s: the ray-traced view (no emitter in view), "),
             std::string::npos)

@@ -5,6 +5,7 @@
 #include <dlfcn.h>
 
 #include <cstdlib>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -32,8 +33,10 @@ void load_on_demand() {
 }
 
 TEST(HeadlessGlContext, OpensItsLibraryOnlyWhenAskedTo) {
+  const std::string style = GTEST_FLAG_GET(death_test_style);
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_EXIT(load_on_demand(), testing::ExitedWithCode(0), "");
+  GTEST_FLAG_SET(death_test_style, style);  // the binary's other tests keep theirs
 }
 
 }  // namespace

@@ -122,11 +122,8 @@ TEST(VertexGather, AFurtherPassReadsTheFieldsVertexValuesWhereItsRaysLand) {
               0.5 * 0.3 * (1.0 - kOpposite), 1e-3);
 }
 
-// A time budget cuts rays and light samples together, to what the pilot says fits, and only
-// where the whole would not fit; without a budget, or with few points, nothing changes.
-TEST(VertexGather, ABudgetCutsTheRaysToWhatFits) {
-  const Scene scene = unit_room(1.0f);
-  const TraceScene trace(scene, wall_field(scene, 0.2f));
+// 32 × 32 points over the unit room's floor, facing up: enough for the budget's pilot to time.
+std::vector<GatherPoint> floor_grid() {
   std::vector<GatherPoint> floor;
   for (int i = 0; i < 32; ++i) {
     for (int j = 0; j < 32; ++j) {
@@ -135,6 +132,15 @@ TEST(VertexGather, ABudgetCutsTheRaysToWhatFits) {
       floor.push_back(g);
     }
   }
+  return floor;
+}
+
+// A time budget cuts rays and light samples together, to what the pilot says fits, and only
+// where the whole would not fit; without a budget, or with few points, nothing changes.
+TEST(VertexGather, ABudgetCutsTheRaysToWhatFits) {
+  const Scene scene = unit_room(1.0f);
+  const TraceScene trace(scene, wall_field(scene, 0.2f));
+  const std::vector<GatherPoint> floor = floor_grid();
   VertexGatherParams asked{400, 16, 0};
   // No budget: as asked (and the budget is spent: fitted params carry none).
   EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 400);
@@ -172,14 +178,7 @@ TEST(VertexGather, ABudgetCutsTheRaysToWhatFits) {
 TEST(VertexGather, ABudgetLeftOverRaisesTheRaysUpToTheMost) {
   const Scene scene = unit_room(1.0f);
   const TraceScene trace(scene, wall_field(scene, 0.2f));
-  std::vector<GatherPoint> floor;
-  for (int i = 0; i < 32; ++i) {
-    for (int j = 0; j < 32; ++j) {
-      GatherPoint g = floor_centre();
-      g.position = glm::vec3((i + 0.5f) / 32, (j + 0.5f) / 32, 0.0f);
-      floor.push_back(g);
-    }
-  }
+  const std::vector<GatherPoint> floor = floor_grid();
   VertexGatherParams asked{16, 4, 0};
   asked.budget_seconds = 3600.0;
   EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 16);  // no most: as asked
@@ -191,14 +190,19 @@ TEST(VertexGather, ABudgetLeftOverRaisesTheRaysUpToTheMost) {
   EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 81);  // the square below 90
   asked.budget_seconds = 0.0;
   EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 16);  // no budget
-  // A budget about eight times what the 16 rays take: about four times the rays, far from both
-  // ends, so that timing noise cannot reach them.
-  gather_at_points(trace, floor, {16, 4, 0});  // the thread pool warmed up first
+  // A budget about eight times what the pilot (every 32nd point, timed as fit_gather_to_budget
+  // times it) says the 16 rays take: about four times the rays, far from both ends, so that
+  // timing noise cannot reach them. The pilot's 32 points run on 2 threads at most, where the
+  // whole gather would run on every core: its own time, not the whole's, sets the budget.
+  std::vector<GatherPoint> pilot;
+  for (std::size_t i = 0; i < floor.size(); i += 32) pilot.push_back(floor[i]);
+  gather_at_points(trace, pilot, {16, 4, 0});  // the thread pool warmed up first
   const auto start = std::chrono::steady_clock::now();
-  gather_at_points(trace, floor, {16, 4, 0});
-  const double whole =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  asked.budget_seconds = 8.0 * whole;
+  gather_at_points(trace, pilot, {16, 4, 0});
+  const double estimate =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() *
+      static_cast<double>(floor.size() / pilot.size());
+  asked.budget_seconds = 8.0 * estimate;
   asked.most_gather_rays = 4096;
   fitted = fit_gather_to_budget(trace, floor, asked);
   const int k = static_cast<int>(std::lround(std::sqrt(fitted.gather_rays)));

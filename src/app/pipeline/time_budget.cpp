@@ -30,11 +30,14 @@ RenderMode view_for_time_limit(bool emitter_in_view, double seconds) {
   // in 4–6 s, whatever S is); the tracer's keeps falling with its samples.
   if (seconds >= kTracedViewFromSeconds) return RenderMode::raytrace;
   // Below that the Gouraud view wins where a light is in the picture: its edge, white on
-  // display, is resolved at 32 × 32 samples (Renderer::refine) where the tracer has a few
-  // samples a pixel (the Cornell box at S = 0.5: 3.8 / 7.4 %). Where none is, the tracer's
+  // display, is resolved at 16 × 16 samples and, where its rectangles allow
+  // (emitter_pixel_rects), 32 × 32 (Renderer::refine), where the tracer has a few samples a
+  // pixel (the Cornell box at S = 0.5: 3.8 / 7.4 %). Where none is, the tracer's
   // exact direct light, shadows of small things included, is what a mesh cannot give: the
   // furnished room (its lights over the camera) at S = 0.5, 1, 2, 4: 20.5 / 13.2, 12.7 / 7.8,
-  // 9.2 / 6.0, 6.5 / 3.4 %; at 0.25, 39.8 / 29.2 %.
+  // 9.2 / 6.0, 6.5 / 3.4 %; at 0.25, 39.8 / 29.2 %. A scene lit only by point lights, a sun or
+  // the sky has no emitter to show either: traced, its shadows are exact a pixel (not measured
+  // against a reference here).
   return emitter_in_view ? RenderMode::radiosity : RenderMode::raytrace;
 }
 
@@ -205,7 +208,8 @@ RenderCostTerms render_cost_terms(double triangles, int ss, int width, int heigh
 const RenderCostTerms& render_cost_coefficients() {
   // Fitted as `radlab bench`'s cost-model section fits them (least squares on the relative
   // error, non-negative) to 60 quiet `render --time-limit` runs of the five referenced scenes at
-  // 128², S = 0.25 … 16, on these 2 cores: within 1.5× of every run (the earlier five terms, on
+  // 128², S = 0.25 … 16, on these 2 cores, all Gouraud renders then (the view is chosen now:
+  // `--mode radiosity` repeats them): within 1.5× of every run (the earlier five terms, on
   // the scene's triangles and without the edges, were off by up to 3.4×). c0: 30 ms for the
   // context, the shaders' compilation and the read-back; c5: 0.7 ms a draw whatever it draws;
   // c2: 0.17 µs a triangle each further draw (the teapot box's 21 000 triangles drawn 16 times
