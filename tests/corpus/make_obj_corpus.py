@@ -53,6 +53,11 @@ def build():
     case("obj_face_too_many_corners.obj", lit("f" + " 1" * 300 + "\n"))
     # Skin weights, which radlab does not read: tinyobjloader would convert this joint to int.
     case("obj_skin_weight_huge_joint.obj", lit("vw 1 1e38 0.5 3e9 0.5\n"))
+    # Lines that a lone carriage return ends, as tinyobjloader's do (the fuzzer's find: this
+    # skin weight had passed the checks, which had split lines at "\n" only).
+    case("obj_skin_weight_after_carriage_return.obj", lit("g floor\rvw 1 1e38 0.5 3e9 0.5\n"))
+    case("obj_face_too_many_corners_after_carriage_return.obj",
+         lit("g floor\rf" + " 1" * 300 + "\n"))
 
     # Material libraries outside the scene's folder, missing or broken.
     case("obj_mtllib_dotdot.obj", lit("", "../secret.mtl"))

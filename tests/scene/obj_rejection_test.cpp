@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "scene/gltf_builder.h"
 #include "scene/obj/obj_loader.h"
+#include "scene/obj/obj_model.h"
 
 namespace radlab {
 namespace {
@@ -162,6 +163,14 @@ TEST_F(ObjRejectionTest, LimitsAreEnforced) {
   } catch (const Error& e) {
     EXPECT_CONTAINS(std::string(e.what()), "over the limit");
   }
+}
+
+// tinyobjloader ends a line at a lone carriage return too: the checks before it must see the
+// same lines (the fuzzer's find: a skin weight after "\r" reached its int conversion).
+TEST(ObjTextForParser, SeesTheLinesALoneCarriageReturnEnds) {
+  EXPECT_EQ(obj_text_for_parser("g a\rvw 1 1e38 0.5\r\n  vw 2 3 0.5\nv 0 0 0\n"),
+            "g a\r#w 1 1e38 0.5\r\n  #w 2 3 0.5\nv 0 0 0\n");
+  EXPECT_EQ(obj_text_for_parser("vwx 1\rv 1 2 3"), "vwx 1\rv 1 2 3");  // not a vw line
 }
 
 }  // namespace

@@ -58,15 +58,30 @@ bool has_overlong_exponent(std::string_view line) {
   return false;
 }
 
-// Calls visit(line, line_number) for each line, without its newline.
+// Where the line that starts at `start` ends, and where the next one begins. tinyobjloader ends
+// a line at "\n", "\r\n" or a lone "\r" (its safeGetline), and these checks must see the lines
+// it parses: a "vw" or a face of 300 corners after a lone "\r" had passed them unseen (the
+// fuzzer's find: a skin weight's joint of 1e38 converted to int).
+struct LineSpan {
+  std::size_t end, next;
+};
+
+LineSpan line_at(std::string_view text, std::size_t start) {
+  const std::size_t end = text.find_first_of("\r\n", start);
+  if (end == std::string_view::npos) return {text.size(), text.size()};
+  std::size_t next = end + 1;
+  if (text[end] == '\r' && next < text.size() && text[next] == '\n') ++next;
+  return {end, next};
+}
+
+// Calls visit(line, line_number) for each line, without its line ending.
 template <typename Visit>
 void for_each_line(const std::string& text, Visit visit) {
   std::size_t number = 0;
   for (std::size_t start = 0; start < text.size();) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    visit(std::string_view(text).substr(start, end - start), ++number);
-    start = end + 1;
+    const LineSpan span = line_at(text, start);
+    visit(std::string_view(text).substr(start, span.end - start), ++number);
+    start = span.next;
   }
 }
 
@@ -140,12 +155,12 @@ void check_mtl_text(const std::string& text, const std::string& what, const ObjR
 std::string obj_text_for_parser(const std::string& text) {
   std::string out = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
   for (std::size_t start = 0; start < out.size();) {
-    std::size_t end = out.find('\n', start);
-    if (end == std::string::npos) end = out.size();
+    const LineSpan span = line_at(out, start);
     std::size_t k = start;
-    while (k < end && is_space(out[k])) ++k;
-    if (k + 2 < end && out[k] == 'v' && out[k + 1] == 'w' && is_space(out[k + 2])) out[k] = '#';
-    start = end + 1;
+    while (k < span.end && is_space(out[k])) ++k;
+    if (k + 2 < span.end && out[k] == 'v' && out[k + 1] == 'w' && is_space(out[k + 2]))
+      out[k] = '#';
+    start = span.next;
   }
   return out;
 }
