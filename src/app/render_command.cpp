@@ -193,24 +193,26 @@ glm::mat4 frame_view_projection(const Scene& scene, const Camera& camera,
 }
 
 // drawn_estimate: drawn_triangles_estimate for options' meshing where already known, else < 0.
+// gl_preload: the Gouraud views' renderer, being made on another thread (or none).
 int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions& options,
-                  std::chrono::steady_clock::time_point started, double drawn_estimate);
+                  std::chrono::steady_clock::time_point started, double drawn_estimate,
+                  HeadlessRendererPreload* gl_preload);
 
 }  // namespace
 
 int run_render(const RenderOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  // The GL views open the headless context's libraries (Mesa's and LLVM's: 30 ms of work) on
-  // another thread, beside the load and the solve rather than before them; where the time limit
-  // picks the view, once it has. On 2 cores the solve's threads share the cores with it: the
-  // whole process at --time-limit 0.25, 6 runs each, median wall 0.258 -> 0.239 s on the teapot
-  // box, 0.177 -> 0.186 s on the Cornell box, the longest 0.286 -> 0.260 and 0.252 -> 0.230 s.
+  // The GL views' renderer is made on another thread (HeadlessRendererPreload): the context,
+  // which opens Mesa's and LLVM's libraries, and its shaders compiled for every pass, beside
+  // the load and the solve rather than after them; where the time limit picks the view, once it
+  // has. The whole process at --time-limit 0.25, 6 runs each, median wall: the Cornell box
+  // 0.181 -> 0.158 s, the teapot box 0.235 -> 0.200 s (the library alone opened there before).
   auto draws_with_gl = [](RenderMode mode) {
     return mode == RenderMode::radiosity || mode == RenderMode::albedo;
   };
   // The thread pool first: its start opens libraries too, which would wait for the preload's.
   start_thread_pool();
-  std::optional<HeadlessGlPreload> gl_preload;
+  std::optional<HeadlessRendererPreload> gl_preload;
   if (!options.mode_from_time_limit && draws_with_gl(options.mode)) gl_preload.emplace();
   Scene scene = load_scene_for_command(options.scene, options.max_triangles);
   // The albedo view shows no light at all: no note for it.
@@ -251,13 +253,15 @@ int run_render(const RenderOptions& options) {
       std::printf(", %dx%d samples a pixel", chosen.supersample, chosen.supersample);
     std::printf("\n");
   }
-  return render_loaded(scene, camera, chosen, started, drawn_estimate);
+  return render_loaded(scene, camera, chosen, started, drawn_estimate,
+                       gl_preload ? &*gl_preload : nullptr);
 }
 
 namespace {
 
 int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions& options,
-                  std::chrono::steady_clock::time_point started, double drawn_estimate) {
+                  std::chrono::steady_clock::time_point started, double drawn_estimate,
+                  HeadlessRendererPreload* gl_preload) {
   ImageFormat format;
   image_format_from_path(options.output, &format);  // checked when parsing
   if (options.mode == RenderMode::raytrace || options.mode == RenderMode::pathtrace) {
@@ -362,7 +366,8 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
   }
 
   const double render_start = seconds_since(started);  // the GL context's start included
-  HeadlessRenderer renderer;
+  const std::unique_ptr<HeadlessRenderer> renderer =
+      gl_preload ? gl_preload->take() : std::make_unique<HeadlessRenderer>();
   // n × n samples a pixel, box-filtered on the GPU: the pixel filter of path-traced references.
   // Under --time-limit the passes stop where 1.05 S less the file's and the exit's margin
   // begins: the render's cost varies with the scene's depth complexity (the occluded box draws
@@ -380,8 +385,8 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
   }
   if (refinement.supersample == 0) refinement.rects.clear();
   const RenderedFrame frame =
-      renderer.render(mesh, camera, scene_bounds(scene), options.width, options.height, shading,
-                      options.display, supersample, deadline, refinement);
+      renderer->render(mesh, camera, scene_bounds(scene), options.width, options.height, shading,
+                       options.display, supersample, deadline, refinement);
   const double render_seconds = seconds_since(started) - render_start;
   if (frame.samples < supersample * supersample)
     std::printf("render: %d samples a pixel of %d (the time limit cut the passes)\n", frame.samples,

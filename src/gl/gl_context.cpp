@@ -12,7 +12,6 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
-#include <system_error>
 #include <type_traits>
 #include <vector>
 
@@ -55,8 +54,8 @@ struct OsMesaApi {
 std::atomic<bool> osmesa_loaded{false};
 
 // The library, opened once: a second thread asking while the first opens it waits for it (a
-// function-local static's initialisation), so HeadlessGlPreload's thread and the main thread
-// can both ask.
+// function-local static's initialisation), so HeadlessRendererPreload's thread and the main
+// thread can both ask.
 const OsMesaApi& osmesa() {
   static const OsMesaApi api = [] {
     OsMesaApi a;
@@ -128,6 +127,9 @@ class OsMesaContext final : public GlContext {
     }
   }
 
+  // OSMesa's way to unbind: no context and no buffer.
+  void release() override { api_.make_current(nullptr, nullptr, 0, 0, 0); }
+
  private:
   const OsMesaApi& api_;
   OSMesaContext context_ = nullptr;
@@ -137,18 +139,6 @@ class OsMesaContext final : public GlContext {
 }  // namespace
 
 std::unique_ptr<GlContext> create_headless_context() { return std::make_unique<OsMesaContext>(); }
-
-HeadlessGlPreload::HeadlessGlPreload() {
-  try {
-    thread_ = std::thread([] { osmesa(); });
-  } catch (const std::system_error&) {
-    // No thread to be had: the first create_headless_context() opens the library itself.
-  }
-}
-
-HeadlessGlPreload::~HeadlessGlPreload() {
-  if (thread_.joinable()) thread_.join();
-}
 
 bool gl_context_is_current() {
   // Not loaded yet: no headless context can exist (one is made only after the load).

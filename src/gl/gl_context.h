@@ -2,7 +2,6 @@
 
 #include <memory>
 #include <string>
-#include <thread>
 
 namespace radlab {
 
@@ -13,6 +12,8 @@ class GlContext {
  public:
   virtual ~GlContext() = default;
   virtual void make_current() = 0;
+  // No longer current on the calling thread, so that another thread may make it current.
+  virtual void release() = 0;
   // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits)"
   std::string description() const;
 };
@@ -21,21 +22,6 @@ class GlContext {
 // OSMesa. Renders go into framebuffer objects, so the context's own buffer is a token 1×1.
 // Throws Error("OSMesa", ...) when no 4.5 core context can be made.
 std::unique_ptr<GlContext> create_headless_context();
-
-// Opens the headless context's library (OSMesa, and with it Mesa's and LLVM's, 30 ms here) on
-// another thread, for a command that will want a headless context after work of its own (a
-// load, a solve): create_headless_context() then finds it open, or waits for the rest. Joins
-// on destruction. Without one the library is opened by the first create_headless_context().
-class HeadlessGlPreload {
- public:
-  HeadlessGlPreload();
-  ~HeadlessGlPreload();
-  HeadlessGlPreload(const HeadlessGlPreload&) = delete;
-  HeadlessGlPreload& operator=(const HeadlessGlPreload&) = delete;
-
- private:
-  std::thread thread_;
-};
 
 // Whether some OpenGL context is current on this thread (through glad's table, so after a
 // context of either kind was made).

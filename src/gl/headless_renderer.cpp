@@ -1,5 +1,11 @@
 #include "gl/headless_renderer.h"
 
+#include <cassert>
+#include <system_error>
+#include <utility>
+
+#include "core/error.h"
+#include "gl/gl_api.h"
 #include "gl/gl_context.h"
 #include "gl/renderer.h"
 
@@ -8,8 +14,17 @@ namespace radlab {
 HeadlessRenderer::HeadlessRenderer()
     : context_(create_headless_context()), renderer_(std::make_unique<Renderer>()) {}
 
-// The renderer's GL objects go before the context that owns them.
-HeadlessRenderer::~HeadlessRenderer() { renderer_.reset(); }
+// The renderer's GL objects go before the context that owns them, which is made current
+// first: the renderer may have been made, and left, on another thread.
+HeadlessRenderer::~HeadlessRenderer() {
+  try {
+    context_->make_current();
+    renderer_.reset();
+  } catch (const Error&) {
+    // No context to delete them in: they go with it.
+    renderer_.release();
+  }
+}
 
 RenderedFrame HeadlessRenderer::render(
     const DisplayMesh& mesh, const Camera& camera, const Bounds& bounds, int width, int height,
@@ -34,5 +49,39 @@ RenderedFrame HeadlessRenderer::render_view(const Camera& camera, const Bounds& 
 }
 
 std::string HeadlessRenderer::context_description() const { return context_->description(); }
+
+HeadlessRendererPreload::HeadlessRendererPreload() {
+  try {
+    thread_ = std::thread([this] {
+      try {
+        auto renderer = std::make_unique<HeadlessRenderer>();
+        renderer->renderer_->warm_up();
+        glFinish();
+        renderer->context_->release();
+        renderer_ = std::move(renderer);
+      } catch (...) {
+        failure_ = std::current_exception();
+      }
+    });
+  } catch (const std::system_error&) {
+    // No thread to be had: take() makes the renderer itself.
+  }
+}
+
+HeadlessRendererPreload::~HeadlessRendererPreload() {
+  if (thread_.joinable()) thread_.join();
+}
+
+std::unique_ptr<HeadlessRenderer> HeadlessRendererPreload::take() {
+  if (thread_.joinable()) {
+    thread_.join();
+  } else if (!renderer_ && !failure_) {
+    renderer_ = std::make_unique<HeadlessRenderer>();
+  }
+  if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+  assert(renderer_ && "HeadlessRendererPreload::take() is called once");
+  renderer_->context_->make_current();
+  return std::move(renderer_);
+}
 
 }  // namespace radlab

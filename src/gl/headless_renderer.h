@@ -1,7 +1,9 @@
 #pragma once
 
+#include <exception>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "core/display_transform.h"
 #include "core/image.h"
@@ -41,8 +43,30 @@ class HeadlessRenderer {
   std::string context_description() const;
 
  private:
+  friend class HeadlessRendererPreload;
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<Renderer> renderer_;
+};
+
+// A HeadlessRenderer made on another thread, beside a command's own work before its frame (the
+// load, the solve, the gather): the context (opening Mesa's and LLVM's libraries, 15 ms here)
+// and the shaders compiled for every pass (Renderer::warm_up, 20 ms). Where no thread can be
+// had, take() makes it on the calling thread.
+class HeadlessRendererPreload {
+ public:
+  HeadlessRendererPreload();
+  ~HeadlessRendererPreload();  // joins; a renderer not taken is destroyed with it
+  HeadlessRendererPreload(const HeadlessRendererPreload&) = delete;
+  HeadlessRendererPreload& operator=(const HeadlessRendererPreload&) = delete;
+
+  // Waits for the renderer and makes its context current on the calling thread; once only.
+  // Throws what making it threw (Error("OSMesa", ...)).
+  std::unique_ptr<HeadlessRenderer> take();
+
+ private:
+  std::thread thread_;
+  std::unique_ptr<HeadlessRenderer> renderer_;
+  std::exception_ptr failure_;
 };
 
 }  // namespace radlab

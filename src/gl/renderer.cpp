@@ -164,6 +164,23 @@ void Renderer::set_mesh(const DisplayMesh& mesh) {
   RADLAB_CHECK_GL("Renderer::set_mesh");
 }
 
+void Renderer::warm_up() {
+  // One triangle over the whole clip square, so that the one pixel each pass draws is covered.
+  DisplayMesh one;
+  one.positions = {{-1.0f, -1.0f, 0.0f}, {3.0f, -1.0f, 0.0f}, {-1.0f, 3.0f, 0.0f}};
+  one.normals.assign(3, glm::vec3(0.0f, 0.0f, 1.0f));
+  one.colors.assign(3, glm::vec3(0.5f));
+  one.emission.assign(3, glm::vec3(0.0f));
+  one.triangles = {{0, 1, 2}};
+  set_mesh(one);
+  // A 2 × 2 grid's targets: the frame's and the filtered ones are those render() draws into.
+  targets_->resize(2, 2);
+  filtered_targets_->resize(1, 1);
+  shown_ = filtered_targets_.get();
+  compile_passes(glm::mat4(1.0f), Camera{}, ShadingSettings{}, 2, DisplaySettings{});
+  set_mesh(DisplayMesh{});
+}
+
 void Renderer::set_colors(const std::vector<glm::vec3>& colors) {
   assert(colors.size() == vertex_count_);
   glNamedBufferSubData(buffers_[kColors], 0,

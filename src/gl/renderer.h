@@ -41,6 +41,12 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  // Draws one triangle through every pass at one pixel, so that llvmpipe's compilation of the
+  // shaders for each pass's state (done at their first draw: 20 ms on these 2 cores, ten
+  // passes' worth at 128²) is over before any frame; leaves an empty mesh. For a renderer made
+  // ahead of its use, on another thread (HeadlessRendererPreload).
+  void warm_up();
+
   void set_mesh(const DisplayMesh& mesh);
   // Replaces only the per-vertex colours (same vertex count): how a converging solution
   // reaches the screen without re-uploading geometry.

@@ -116,6 +116,7 @@ Window::~Window() {
 void* Window::native_handle() const { return impl_->window; }
 
 void Window::make_current() { glfwMakeContextCurrent(impl_->window); }
+void Window::release() { glfwMakeContextCurrent(nullptr); }
 bool Window::should_close() const { return glfwWindowShouldClose(impl_->window); }
 void Window::request_close() { glfwSetWindowShouldClose(impl_->window, GLFW_TRUE); }
 

@@ -42,6 +42,7 @@ class Window final : public GlContext {
   ~Window() override;
 
   void make_current() override;
+  void release() override;
   bool should_close() const;
   void request_close();
   // Events since the last call.

@@ -39,38 +39,48 @@ TEST(TimeBudget, GivesAFewLargePolygonsCoarserElementsThanAModel) {
 }
 
 // After the gather: the frame's samples and the emitters' edges, over budgets from 10 ms to 2 s
-// (the Cornell box's 2 000 triangles drawn, its light's 208 pixels). The edges always come
-// finer than the frame, never at the price of a frame of 3 × 3 or more taken below 3 × 3,
-// and always where they fit beside a frame that has 3 × 3 or more left (4 × 4 without them
-// lost to 3 × 3 with them on every scene) or that had fewer than 3 × 3 anyway (2 × 2 puts a
+// (the Cornell box's 2 000 triangles drawn, and a model's 30 000; a light's 208 pixels). The
+// edges always come finer than the frame, never at the price of a frame of 3 × 3 or more taken
+// to one sample a pixel, and always where they fit beside a frame that has 2 × 2 or more left
+// (4 × 4 without them lost to 3 × 3 with them on every scene, 3 × 3 without them to 2 × 2 with
+// them on the Cornell box by 38 against 5 %) or that had fewer than 3 × 3 anyway (2 × 2 puts a
 // light's edge at half coverage).
-TEST(TimeBudget, PlansTheEdgesBeforeAFrameOfFourByFourButNotAtThePriceOfThreeByThree) {
-  const double drawn = 2000.0;
+TEST(TimeBudget, PlansTheEdgesBeforeAFrameOfThreeByThreeButNotAtThePriceOfOneSample) {
   const long long pixels = 208;
-  int two_by_two_gave_way = 0, four_by_four_gave_way = 0, three_by_three_kept = 0;
-  for (double left = 0.01; left < 2.0; left *= 1.02) {
-    const FramePlan none = plan_frame_within(drawn, left, 1, 0, 0.0, 128, 128);
-    EXPECT_EQ(none.edge_supersample, 0);
-    EXPECT_EQ(none.supersample, std::max(supersample_within(drawn, 0.75 * left, 128, 128, 16),
-                                         supersample_within(drawn, left, 128, 128, 1)));
-    const FramePlan plan = plan_frame_within(drawn, left, 1, pixels, 0.0, 128, 128);
-    if (plan.edge_supersample == 0) {
-      EXPECT_EQ(plan.supersample, none.supersample) << left;
-      const bool fit =
-          light_edge_supersample_within(drawn, 0.25 * left, pixels, 1) > none.supersample;
-      if (fit && none.supersample >= 3) ++three_by_three_kept;
-      continue;
+  int two_by_two_gave_way = 0, four_by_four_gave_way = 0, three_by_three_gave_way = 0,
+      three_by_three_kept = 0;
+  for (double drawn : {2000.0, 30000.0}) {
+    // Nothing kept for the edges before the gather, or their 32 × 32 kept.
+    for (double reserved : {0.0, predicted_refine_seconds(drawn, 32, pixels)}) {
+      for (double left = 0.01; left < 2.0; left *= 1.02) {
+        const FramePlan none = plan_frame_within(drawn, left, 1, 0, 0.0, 128, 128);
+        EXPECT_EQ(none.edge_supersample, 0);
+        EXPECT_EQ(none.supersample, std::max(supersample_within(drawn, 0.75 * left, 128, 128, 16),
+                                             supersample_within(drawn, left, 128, 128, 1)));
+        const FramePlan plan = plan_frame_within(drawn, left, 1, pixels, reserved, 128, 128);
+        if (plan.edge_supersample == 0) {
+          EXPECT_EQ(plan.supersample, none.supersample) << left;
+          const double for_edges = std::max(0.25 * left, std::min(left, reserved));
+          const bool fit =
+              light_edge_supersample_within(drawn, for_edges, pixels, 1) > none.supersample;
+          if (fit && none.supersample >= 3) ++three_by_three_kept;
+          continue;
+        }
+        EXPECT_GT(plan.edge_supersample, plan.supersample) << left;
+        EXPECT_LE(plan.supersample, none.supersample) << left;
+        EXPECT_FALSE(none.supersample >= 3 && plan.supersample < 2) << left;
+        EXPECT_LE(predicted_refine_seconds(drawn, plan.edge_supersample, pixels), left) << left;
+        if (none.supersample == 2 && plan.supersample < 2) ++two_by_two_gave_way;
+        if (none.supersample == 3 && plan.supersample == 2) ++three_by_three_gave_way;
+        if (none.supersample == 4 && plan.supersample == 3) ++four_by_four_gave_way;
+      }
     }
-    EXPECT_GT(plan.edge_supersample, plan.supersample) << left;
-    EXPECT_LE(plan.supersample, none.supersample) << left;
-    EXPECT_FALSE(none.supersample >= 3 && plan.supersample < 3) << left;
-    EXPECT_LE(predicted_refine_seconds(drawn, plan.edge_supersample, pixels), left) << left;
-    if (none.supersample == 2 && plan.supersample < 2) ++two_by_two_gave_way;
-    if (none.supersample == 4 && plan.supersample == 3) ++four_by_four_gave_way;
   }
   EXPECT_GT(two_by_two_gave_way, 0);
+  EXPECT_GT(three_by_three_gave_way, 0);
   EXPECT_GT(four_by_four_gave_way, 0);
   EXPECT_GT(three_by_three_kept, 0);
+  const double drawn = 2000.0;
   // Kept back before the gather, the reserve stays the edges' even where a quarter of what is
   // left would not hold them.
   const double s32 = predicted_refine_seconds(drawn, 32, pixels);

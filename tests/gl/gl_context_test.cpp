@@ -1,15 +1,17 @@
 // The headless context's library is opened on demand, not at the process's start: a process
 // that never draws headless (a traced render, a ray-cast solve, the window) does not load Mesa
-// and LLVM (30 ms before main() when linked), and HeadlessGlPreload opens it ahead of use.
+// and LLVM (30 ms before main() when linked), and HeadlessRendererPreload opens it ahead of use.
 
 #include <dlfcn.h>
 
 #include <cstdlib>
+#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "gl/gl_context.h"
+#include "gl/headless_renderer.h"
 
 namespace radlab {
 namespace {
@@ -26,10 +28,10 @@ void load_on_demand() {
   if (osmesa_is_loaded()) std::exit(2);       // linked, or loaded at start
   if (gl_context_is_current()) std::exit(3);  // asking must not load it either
   if (osmesa_is_loaded()) std::exit(4);
-  { HeadlessGlPreload preload; }
+  HeadlessRendererPreload preload;
+  const std::unique_ptr<HeadlessRenderer> renderer = preload.take();
   if (!osmesa_is_loaded()) std::exit(5);
-  const auto context = create_headless_context();
-  std::exit(gl_context_is_current() ? 0 : 6);
+  std::exit(gl_context_is_current() ? 0 : 6);  // made on the preload's thread, current on this
 }
 
 TEST(HeadlessGlContext, OpensItsLibraryOnlyWhenAskedTo) {

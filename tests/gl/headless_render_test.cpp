@@ -65,6 +65,39 @@ TEST_F(HeadlessRenderTest, ContextIsOpenGl45Core) {
       << renderer_->context_description();
 }
 
+// `radlab render` makes its renderer on another thread, its shaders compiled there, while it
+// loads and solves: on this thread it must draw exactly what one made here draws, supersampled
+// (the shifted grids' 16 passes, a deadline's timed passes) and refined alike.
+TEST_F(HeadlessRenderTest, OneMadeOnAnotherThreadDrawsTheSame) {
+  DisplayMesh mesh;
+  add_square(&mesh, 10.0f, -1.0f, glm::vec3(0.3f, 0.6f, 0.1f), glm::vec3(0.0f));
+  add_square(&mesh, 0.7f, 0.0f, glm::vec3(0.0f), glm::vec3(18.0f, 17.0f, 16.0f),
+             glm::vec2(0.3f, 0.2f));
+  const Camera camera = looking_down_minus_z(5.0f);
+  const auto far_future = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  Refinement refinement;
+  refinement.rects = {PixelRect{4, 4, 12, 12}};
+  refinement.supersample = 16;
+  auto draw = [&](HeadlessRenderer& renderer) {
+    return renderer.render(mesh, camera, kBounds, 24, 24, ShadingSettings{}, DisplaySettings{}, 4,
+                           far_future, refinement);
+  };
+  const RenderedFrame here = draw(*renderer_);
+  HeadlessRendererPreload preload;
+  const std::unique_ptr<HeadlessRenderer> made = preload.take();
+  ASSERT_NE(made, nullptr);
+  const RenderedFrame there = draw(*made);
+  EXPECT_EQ(there.samples, 16);
+  ASSERT_EQ(there.radiance.pixels.size(), here.radiance.pixels.size());
+  int lit = 0;
+  for (std::size_t i = 0; i < here.radiance.pixels.size(); ++i) {
+    ASSERT_EQ(there.radiance.pixels[i], here.radiance.pixels[i]) << "pixel " << i;
+    lit += here.radiance.pixels[i].x > 1.0f;
+  }
+  EXPECT_GT(lit, 4);  // the light shows, and its edge is in the refined rectangle
+  EXPECT_EQ(there.display.rgb, here.display.rgb);
+}
+
 TEST_F(HeadlessRenderTest, EmissionReachesTheLinearTargetExactly) {
   DisplayMesh mesh;
   const glm::vec3 emission(0.25f, 0.5f, 18.387f);

@@ -78,13 +78,19 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   // 5.27 -> 5.26 %, 4.65 -> 4.71 %; the sphere box 2.57 -> 3.04 %, 2.25 -> 2.21 %; the occluded
   // box 11.0 -> 10.8 %, 8.2 -> 9.4 %. (Two passes to 2 % were worse on all four.) Before the
   // pilot could raise the rays, half the rays a pass had cost the Cornell box 3.0 -> 4.5 %.
+  // The first two rows' rays were 64 and 128 while the render's context and shaders were made
+  // after the gather; made beside the solve now, they leave room for twice as many where the
+  // scene has few vertices (the Cornell box, render --time-limit S, 3 runs each, median:
+  // S = 0.2 7.06 -> 6.93 %, S = 0.25 6.59 -> 6.44 %, S = 0.4 4.69 -> 3.89 %); a model's gather
+  // is held to fewer rays by its vertices anyway.
   // From S = 1.2, 6x6 elements and two passes beat the 4x4 row the Cornell box's front
   // had put there on every model scene (S = 2, two runs each: the teapot box 4.9 -> 1.9 %,
   // the furnished room 11.3 -> 8.5 %, the occluded box 19.8 -> 12.0 %; the Cornell box 2.56 ->
   // 2.44 %).
   static constexpr Row kRows[] = {
-      {0.3, 2.0f, 4, 1, 0.05, 64, 1, "coarse patches, 4x4 elements, to 5 %, vertex gather 64 rays"},
-      {0.6, 1.0f, 3, 1, 0.05, 128, 1, "3x3 elements, to 5 %, vertex gather 128 rays"},
+      {0.3, 2.0f, 4, 1, 0.05, 128, 1,
+       "coarse patches, 4x4 elements, to 5 %, vertex gather 128 rays"},
+      {0.6, 1.0f, 3, 1, 0.05, 256, 1, "3x3 elements, to 5 %, vertex gather 256 rays"},
       {1.2, 1.0f, 4, 1, 0.05, 256, 2, "4x4 elements, to 5 %, vertex gather 256 rays, 2 passes"},
       {2.5, 1.0f, 6, 4, 0.01, 512, 2,
        "6x6 elements, 4 shadow rays, to 1 %, vertex gather 512 rays, 2 passes"},
@@ -210,11 +216,15 @@ const RenderCostTerms& render_cost_coefficients() {
   // error, non-negative) to 60 quiet `render --time-limit` runs of the five referenced scenes at
   // 128², S = 0.25 … 16, on these 2 cores, all Gouraud renders then (the view is chosen now:
   // `--mode radiosity` repeats them): within 1.5× of every run (the earlier five terms, on
-  // the scene's triangles and without the edges, were off by up to 3.4×). c0: 30 ms for the
-  // context, the shaders' compilation and the read-back; c5: 0.7 ms a draw whatever it draws;
-  // c2: 0.17 µs a triangle each further draw (the teapot box's 21 000 triangles drawn 16 times
-  // at 4 × 4 samples: 60 ms).
-  static constexpr RenderCostTerms kCoefficients = {0.0296, 3.45e-7, 1.73e-7, 7.11e-8, 0.0, 7e-4};
+  // the scene's triangles and without the edges, were off by up to 3.4×). c5: 0.7 ms a draw
+  // whatever it draws; c2: 0.17 µs a triangle each further draw (the teapot box's 21 000
+  // triangles drawn 16 times at 4 × 4 samples: 60 ms). c0 was 30 ms then, for the context
+  // and the shaders' compilation: both are made beside the solve now (HeadlessRendererPreload),
+  // and 10 ms is left for the upload, the read-back and the file. On 35 runs since (the same
+  // scenes and S, --mode radiosity) the fit gives 0 for it and is within 1.85× of every run;
+  // these coefficients over-predict the small renders by up to 2.1× and under-predict none by
+  // more than 1.41× (the Cornell box's 12 × 12 at S = 1, whose passes the deadline may cut).
+  static constexpr RenderCostTerms kCoefficients = {0.010, 3.45e-7, 1.73e-7, 7.11e-8, 0.0, 7e-4};
   return kCoefficients;
 }
 
@@ -320,15 +330,16 @@ FramePlan plan_frame_within(double drawn_triangles, double left, int planned, lo
   if (edges == 0) return plan;
   const int with_edges =
       samples_within(left - predicted_refine_seconds(drawn_triangles, edges, edge_pixels));
-  // Not at the price of a frame below 3 × 3 that would have had 3 × 3 or more: its aliasing
-  // everywhere then costs more than the edges gain (the sphere box at S = 0.25: 3 × 3
-  // samples, 4.9 %; 1 × 1 with the edges at 32 × 32, 7.5 %). Otherwise the edges win: a
-  // 2 × 2 frame's two rows of samples can put a light's edge at half coverage, white on
-  // display (the sphere box at S = 0.25: 2 × 2, 15.0 %; 1 × 1 with the edges at 16 × 16,
-  // 7.5 %), and 4 × 4 without them lost to 3 × 3 with them everywhere (the Cornell box at
-  // S = 0.25: 10.8 against 6.6 %, the teapot box at S = 1: 6.6 against 4.6 %, the sphere
-  // box at S = 2: 5.2 against 2.0 %).
-  if (without_edges >= 3 && with_edges < 3) return plan;
+  // Not at the price of a frame of one sample a pixel that would have had 3 × 3 or more: its
+  // aliasing everywhere then costs more than the edges gain (the sphere box at S = 0.25: 3 × 3
+  // samples, 4.9 %; 1 × 1 with the edges at 32 × 32, 7.5 %). Otherwise the edges win: a frame
+  // of a few rows of samples a pixel can put a light's edge at a third or half coverage, white
+  // on display. At fixed settings (3x3 elements, vertex gather 64 rays), 3 × 3 without them
+  // against 2 × 2 with them: the Cornell box 38.1 against 5.4 %, the sphere box 3.5 against
+  // 4.0 %, the teapot box 5.2 against 5.6 %. And 4 × 4 without them lost to 3 × 3 with them
+  // everywhere (the Cornell box at S = 0.25: 10.8 against 6.6 %, the teapot box at S = 1: 6.6
+  // against 4.6 %, the sphere box at S = 2: 5.2 against 2.0 %).
+  if (without_edges >= 3 && with_edges < 2) return plan;
   // Edges no finer than the frame's own samples draw nothing new.
   if (edges <= with_edges) return plan;
   return {with_edges, edges};
