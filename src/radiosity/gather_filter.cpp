@@ -4,6 +4,8 @@
 #include <cmath>
 #include <unordered_map>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
@@ -66,12 +68,14 @@ void filter_gathered_indirect(const RadiosityMesh& mesh, const std::vector<std::
     cells[cell_key(surface[k], cell_of(mesh.positions[k]))].push_back(k);
   }
 
-  // Step 3: each vertex takes the weighted mean residual of its neighbourhood.
+  // Step 3: each vertex takes the weighted mean residual of its neighbourhood; the vertices
+  // apart, on the thread pool (the teapot box's 3 700 vertices: 28 ms on one thread, what its
+  // gather's rays took under render --time-limit 0.25).
   std::vector<glm::vec3> out(vertices.size());
-  for (std::size_t v = 0; v < vertices.size(); ++v) {
+  auto filter_one = [&](std::size_t v) {
     const std::uint32_t k = vertices[v];
     out[v] = (*gathered)[k];
-    if (surface[k] < 0 || !(radius[k] > 0.0f)) continue;
+    if (surface[k] < 0 || !(radius[k] > 0.0f)) return;
     const glm::vec3 x = mesh.positions[k];
     const glm::ivec3 c = cell_of(x);
     const int m = std::min(8, static_cast<int>(std::ceil(radius[k] / reach)));
@@ -94,7 +98,10 @@ void filter_gathered_indirect(const RadiosityMesh& mesh, const std::vector<std::
     }
     // Never below zero: the guide and the residuals are radiances of light that arrived.
     if (weight > 0.0f) out[v] = glm::max(guide[k] + sum / weight, glm::vec3(0.0f));
-  }
+  };
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.size(), 64), [&](const auto& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) filter_one(v);
+  });
   for (std::size_t v = 0; v < vertices.size(); ++v) (*gathered)[vertices[v]] = out[v];
 }
 
