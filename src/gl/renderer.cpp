@@ -280,13 +280,9 @@ void Renderer::compile_passes(const glm::mat4& view_projection, const Camera& ca
   // all again in full, pass 0 without blending, so nothing of this stays.
   // The scene's first triangle is enough to compile its pass: a model's million would cost a
   // pass's vertex work.
-  const std::size_t counts[3] = {index_count_, recessed_index_count_, one_sided_index_count_};
-  index_count_ = std::min<std::size_t>(index_count_, 3);
-  recessed_index_count_ = one_sided_index_count_ = 0;
   glEnable(GL_SCISSOR_TEST);
   glScissor(0, 0, 1, 1);
-  scene_pass(view_projection, camera, shading, *targets_);
-  index_count_ = counts[0], recessed_index_count_ = counts[1], one_sided_index_count_ = counts[2];
+  scene_pass(view_projection, camera, shading, *targets_, 1);
   box_filter_pass(grid, 0, *targets_, *filtered_targets_);
   box_filter_pass(grid, 1, *targets_, *filtered_targets_);  // the blended passes' state
   display_pass(display);
@@ -295,7 +291,8 @@ void Renderer::compile_passes(const glm::mat4& view_projection, const Camera& ca
 }
 
 void Renderer::scene_pass(const glm::mat4& view_projection, const Camera& camera,
-                          const ShadingSettings& shading, const RenderTargets& into) {
+                          const ShadingSettings& shading, const RenderTargets& into,
+                          std::size_t most_triangles) {
   glViewport(0, 0, into.width(), into.height());
 
   // Pass 1: the scene's radiance. Both faces are drawn: radlab's scenes are often open boxes
@@ -316,14 +313,17 @@ void Renderer::scene_pass(const glm::mat4& view_projection, const Camera& camera
   scene_program_->set("u_flat", 0);
   scene_program_->set("u_textured", 0);
   glBindVertexArray(vertex_array_);
-  const std::size_t triangles = index_count_ / 3, recessed = recessed_index_count_ / 3;
+  // A limit draws the first triangles of the mesh plainly, neither recessed nor one-sided.
+  const bool limited = most_triangles < index_count_ / 3;
+  const std::size_t triangles = limited ? most_triangles : index_count_ / 3;
+  const std::size_t recessed = limited ? 0 : recessed_index_count_ / 3;
   if (recessed > 0) {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 2.0f);
     draw_triangles(0, recessed);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
-  const std::size_t one_sided = one_sided_index_count_ / 3;
+  const std::size_t one_sided = limited ? 0 : one_sided_index_count_ / 3;
   draw_triangles(recessed, triangles - recessed - one_sided);
   if (one_sided > 0) {
     glEnable(GL_CULL_FACE);

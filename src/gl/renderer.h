@@ -95,8 +95,10 @@ class Renderer {
   // are timed.
   void compile_passes(const glm::mat4& view_projection, const Camera& camera,
                       const ShadingSettings& shading, int grid, const DisplaySettings& display);
+  // most_triangles: the mesh's first triangles only, drawn plainly (compile_passes).
   void scene_pass(const glm::mat4& view_projection, const Camera& camera,
-                  const ShadingSettings& shading, const RenderTargets& into);
+                  const ShadingSettings& shading, const RenderTargets& into,
+                  std::size_t most_triangles = static_cast<std::size_t>(-1));
   void box_filter_pass(int grid, int pass, const RenderTargets& samples,
                        const RenderTargets& filtered);
   void draw_triangles(std::size_t first, std::size_t count);

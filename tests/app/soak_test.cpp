@@ -127,7 +127,9 @@ TEST(Soak, ALongProgressiveSolveKeepsMemoryFlat) {
   EXPECT_GT(session.steps(), 100);
   EXPECT_EQ(count_gl_objects(), warm);
   EXPECT_TRUE(std::isfinite(session.unshot_fraction()));
-  if (!kAddressSanitizer) EXPECT_LT(mib_end - mib_warm, 8.0) << "resident memory grew";
+  if (!kAddressSanitizer) {
+    EXPECT_LT(mib_end - mib_warm, 8.0) << "resident memory grew";
+  }
 }
 
 }  // namespace

@@ -38,7 +38,9 @@ TEST(SplitAcrossGeometry, SplitsTheCutElementsAndKeepsThePhysics) {
   // Nothing reaches the dark room's far part (its elements' samples see no lit surface).
   for (std::size_t k = 0; k < split.mesh.elements.size(); ++k) {
     const Element& e = split.mesh.elements[k];
-    if (e.center.x > 0.4f && !e.covered) EXPECT_LT(split.shown[k].x, 1e-6) << e.center.x;
+    if (e.center.x > 0.4f && !e.covered) {
+      EXPECT_LT(split.shown[k].x, 1e-6) << e.center.x;
+    }
   }
 }
 
