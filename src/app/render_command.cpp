@@ -365,7 +365,7 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
     }
   }
 
-  const double render_start = seconds_since(started);  // the GL context's start included
+  const double render_start = seconds_since(started);  // any wait for the preload included
   const std::unique_ptr<HeadlessRenderer> renderer =
       gl_preload ? gl_preload->take() : std::make_unique<HeadlessRenderer>();
   // n × n samples a pixel, box-filtered on the GPU: the pixel filter of path-traced references.
