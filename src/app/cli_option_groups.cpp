@@ -122,6 +122,10 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
   app->add_option("--gather-filter", s->gather_filter,
                   "on (default) or off: filter the vertex gather's indirect noise across "
                   "neighbouring vertices of a surface (against blotches on flat walls)");
+  app->add_option("--pixel-direct", s->pixel_direct,
+                  "on (default) or off: render with --vertex-gather works the area lights' "
+                  "exact unoccluded light out per pixel, times their visible share interpolated "
+                  "from the vertices (up to 16 lights of up to 8 corners; more: at the vertices)");
   app->add_option("--max-elements", s->max_elements,
                   "Refuse to mesh into more than N elements (default 4000000)");
   app->add_option(
@@ -248,6 +252,9 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
   }
   if (!s.gather_filter.empty() && !parse_on_off(s.gather_filter, &o->vertex_gather_filter)) {
     return "--gather-filter must be on or off";
+  }
+  if (!s.pixel_direct.empty() && !parse_on_off(s.pixel_direct, &o->vertex_gather_pixel_direct)) {
+    return "--pixel-direct must be on or off";
   }
   // Jacobi and Gauss–Seidel never finish by themselves: a zero tolerance needs another stop.
   const bool gathering =

@@ -58,6 +58,9 @@ struct RadiosityOptions {
   // allows, up to this many (VertexGatherParams::most_gather_rays; 0: none more).
   int vertex_gather_most_rays = 0;
   bool vertex_gather_filter = true;  // --gather-filter (radiosity/gather_filter.h)
+  // --pixel-direct: render's Gouraud view of a vertex gather works the area lights' direct
+  // light out per pixel, their visible share interpolated (DisplayMesh::light_weight).
+  bool vertex_gather_pixel_direct = true;
   // --gather-passes: the vertex gather's passes; each after the first gathers the indirect
   // light again over the last one's vertex values (app/pipeline/radiosity_field.h).
   int vertex_gather_passes = 2;

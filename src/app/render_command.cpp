@@ -338,7 +338,8 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
         std::printf("vertex gather: none (the time limit leaves no time for it)\n");
       else {
         const double gather_start = seconds_since(started);
-        mesh.colors = gathered_vertices(scene, options.radiosity, solved, budget).total;
+        show_gathered_vertices(gathered_vertices(scene, options.radiosity, solved, budget),
+                               options.radiosity.vertex_gather_pixel_direct, &mesh);
         gather_seconds = seconds_since(started) - gather_start;
       }
     }

@@ -37,6 +37,7 @@ add_library(radlab_gl
   gui_overlay.cpp
   headless_renderer.cpp
   hemicube_form_factors.cpp
+  pixel_lights.cpp
   render_targets.cpp
   renderer.cpp
   shader_program.cpp

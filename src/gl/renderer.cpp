@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gl/gl_api.h"
+#include "gl/pixel_lights.h"
 #include "gl/render_targets.h"
 #include "gl/shader_program.h"
 
@@ -52,6 +53,8 @@ Renderer::Renderer()
     glVertexArrayAttribFormat(vertex_array_, attribute, size, GL_FLOAT, GL_FALSE, 0);
     glVertexArrayAttribBinding(vertex_array_, attribute, attribute);
   }
+  pixel_lights_ = std::make_unique<PixelLights>(vertex_array_);
+  correction_targets_ = std::make_unique<RenderTargets>();
   // The edge overlays share the positions and differ in their index buffers.
   glCreateBuffers(2, edge_buffers_);
   glCreateVertexArrays(2, edge_vertex_arrays_);
@@ -67,6 +70,7 @@ Renderer::Renderer()
 }
 
 Renderer::~Renderer() {
+  pixel_lights_.reset();
   glDeleteVertexArrays(1, &vertex_array_);
   glDeleteVertexArrays(1, &empty_vertex_array_);
   glDeleteBuffers(5, buffers_);
@@ -161,6 +165,7 @@ void Renderer::set_mesh(const DisplayMesh& mesh) {
   recessed_index_count_ = mesh.recessed_triangles * 3;
   one_sided_index_count_ = mesh.one_sided_triangles * 3;
   upload_textures(mesh);
+  pixel_lights_->set_mesh(mesh);
   RADLAB_CHECK_GL("Renderer::set_mesh");
 }
 
@@ -172,6 +177,11 @@ void Renderer::warm_up() {
   one.colors.assign(3, glm::vec3(0.5f));
   one.emission.assign(3, glm::vec3(0.0f));
   one.triangles = {{0, 1, 2}};
+  // And a light, so that the per-pixel direct light's path is drawn too.
+  one.light_weight.assign(3, glm::vec3(0.1f));
+  one.lights.push_back({{{0.0f, 0.0f, 1.0f}, {1.0f, 0.0f, 1.0f}, {0.0f, 1.0f, 1.0f}},
+                        {0.0f, 0.0f, -1.0f},
+                        glm::vec3(1.0f)});
   set_mesh(one);
   // A 2 × 2 grid's targets: the frame's and the filtered ones are those render() draws into.
   targets_->resize(2, 2);
@@ -270,7 +280,45 @@ void Renderer::render(const Camera& camera, const Bounds& bounds, int output_wid
   plan.passes = drawn;
   samples_drawn_ = plan.grid * plan.grid * plan.passes;
   if (supersample > 1) shown_ = filtered_targets_.get();
+  draw_light_correction(view_projection, camera, shading);
+  add_light_correction(nullptr);
   display_pass(display);
+}
+
+void Renderer::draw_light_correction(const glm::mat4& view_projection, const Camera& camera,
+                                     const ShadingSettings& shading) {
+  if (pixel_lights_->count() == 0 || shading.headlight) return;
+  // Pass 1d: the correction at the pixel centres of the shown frame (its view_projection is
+  // the samples' own, which have the same aspect), with its own depth buffer.
+  correction_targets_->resize(shown_->width(), shown_->height());
+  scene_pass(view_projection, camera, shading, *correction_targets_, static_cast<std::size_t>(-1),
+             true);
+}
+
+void Renderer::add_light_correction(const PixelRect* rect) {
+  if (pixel_lights_->count() == 0 || correction_targets_->width() != shown_->width() ||
+      correction_targets_->height() != shown_->height())
+    return;
+  // Pass 1e: added into the shown radiance (the box filter at one sample a pixel, blended).
+  glViewport(0, 0, shown_->width(), shown_->height());
+  glBindFramebuffer(GL_FRAMEBUFFER, shown_->radiance_framebuffer());
+  glDisable(GL_DEPTH_TEST);
+  if (rect) {
+    // Image rows run top-down, GL's bottom-up (compile_passes' own scissor is left alone).
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(rect->x, shown_->height() - rect->y - rect->height, rect->width, rect->height);
+  }
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  box_filter_program_->use();
+  box_filter_program_->set("u_factor", 1);
+  box_filter_program_->set("u_scale", 1.0f);
+  glBindTextureUnit(0, correction_targets_->radiance_texture());
+  glBindVertexArray(empty_vertex_array_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDisable(GL_BLEND);
+  if (rect) glDisable(GL_SCISSOR_TEST);
+  RADLAB_CHECK_GL("light correction");
 }
 
 void Renderer::compile_passes(const glm::mat4& view_projection, const Camera& camera,
@@ -285,6 +333,12 @@ void Renderer::compile_passes(const glm::mat4& view_projection, const Camera& ca
   scene_pass(view_projection, camera, shading, *targets_, 1);
   box_filter_pass(grid, 0, *targets_, *filtered_targets_);
   box_filter_pass(grid, 1, *targets_, *filtered_targets_);  // the blended passes' state
+  if (pixel_lights_->count() > 0 && !shading.headlight) {
+    // The light correction's pass and its addition, at the same pixel.
+    correction_targets_->resize(shown_->width(), shown_->height());
+    scene_pass(view_projection, camera, shading, *correction_targets_, 1, true);
+    add_light_correction(nullptr);
+  }
   display_pass(display);
   glDisable(GL_SCISSOR_TEST);
   glFinish();
@@ -292,7 +346,7 @@ void Renderer::compile_passes(const glm::mat4& view_projection, const Camera& ca
 
 void Renderer::scene_pass(const glm::mat4& view_projection, const Camera& camera,
                           const ShadingSettings& shading, const RenderTargets& into,
-                          std::size_t most_triangles) {
+                          std::size_t most_triangles, bool light_correction) {
   glViewport(0, 0, into.width(), into.height());
 
   // Pass 1: the scene's radiance. Both faces are drawn: radlab's scenes are often open boxes
@@ -312,6 +366,8 @@ void Renderer::scene_pass(const glm::mat4& view_projection, const Camera& camera
   scene_program_->set("u_headlight", shading.headlight ? 1 : 0);
   scene_program_->set("u_flat", 0);
   scene_program_->set("u_textured", 0);
+  pixel_lights_->bind(*scene_program_);
+  scene_program_->set("u_light_pass", light_correction ? 1 : 0);
   glBindVertexArray(vertex_array_);
   // A limit draws the first triangles of the mesh plainly, neither recessed nor one-sided.
   const bool limited = most_triangles < index_count_ / 3;
@@ -335,7 +391,7 @@ void Renderer::scene_pass(const glm::mat4& view_projection, const Camera& camera
   RADLAB_CHECK_GL("scene pass");
 
   // Pass 1b: the edges, if asked for, in a colour that reads on dark and light walls alike.
-  if (shading.edges != EdgeOverlay::none) {
+  if (shading.edges != EdgeOverlay::none && !light_correction) {
     const int k = shading.edges == EdgeOverlay::elements ? 0 : 1;
     scene_program_->set("u_flat", 1);
     scene_program_->set("u_flat_color", glm::vec3(0.05f, 0.3f, 1.0f));
@@ -462,6 +518,7 @@ void Renderer::refine(const Camera& camera, const Bounds& bounds,
     glCopyImageSubData(window_filtered_->radiance_texture(), GL_TEXTURE_2D, 0, 0, 0, 0,
                        shown_->radiance_texture(), GL_TEXTURE_2D, 0, r.x, height - r.y - r.height,
                        0, r.width, r.height, 1);
+    add_light_correction(&r);  // render()'s, for these pixels too
     drawn = true;
   }
   RADLAB_CHECK_GL("Renderer::refine");

@@ -16,6 +16,7 @@
 
 namespace radlab {
 
+class PixelLights;
 class RenderTargets;
 class ShaderProgram;
 
@@ -96,9 +97,19 @@ class Renderer {
   void compile_passes(const glm::mat4& view_projection, const Camera& camera,
                       const ShadingSettings& shading, int grid, const DisplaySettings& display);
   // most_triangles: the mesh's first triangles only, drawn plainly (compile_passes).
+  // light_correction: scene.frag's correction pass of the per-pixel direct light instead of
+  // the colours (and no edges).
   void scene_pass(const glm::mat4& view_projection, const Camera& camera,
                   const ShadingSettings& shading, const RenderTargets& into,
-                  std::size_t most_triangles = static_cast<std::size_t>(-1));
+                  std::size_t most_triangles = static_cast<std::size_t>(-1),
+                  bool light_correction = false);
+  // The per-pixel direct light (DisplayMesh::light_weight), where the mesh has it: its
+  // correction drawn once a pixel, at the pixel centres of the shown frame, and added to it.
+  void draw_light_correction(const glm::mat4& view_projection, const Camera& camera,
+                             const ShadingSettings& shading);
+  // Adds the last drawn correction to the shown frame's radiance, within `rect` if given
+  // (refine()'s rectangles, drawn again without it).
+  void add_light_correction(const PixelRect* rect);
   void box_filter_pass(int grid, int pass, const RenderTargets& samples,
                        const RenderTargets& filtered);
   void draw_triangles(std::size_t first, std::size_t count);
@@ -129,6 +140,8 @@ class Renderer {
   std::vector<unsigned> textures_;
   std::vector<DisplayMesh::Material> materials_;
   std::vector<DisplayMesh::TexturedRange> textured_ranges_;
+  std::unique_ptr<PixelLights> pixel_lights_;          // DisplayMesh::lights and light_weight
+  std::unique_ptr<RenderTargets> correction_targets_;  // the shown frame's size
   int samples_drawn_ = 1;
 };
 

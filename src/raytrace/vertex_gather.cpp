@@ -57,7 +57,15 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
 
   // Step 1: the direct light, stratified over each area light.
   const DirectLight direct = whitted_direct_light(scene, p, lambert, params.light_samples, sampler);
-  out.direct = response.diffuse * direct.irradiance * std::numbers::inv_pi_v<float>;
+  const glm::vec3 rho_over_pi = response.diffuse * std::numbers::inv_pi_v<float>;
+  out.direct = rho_over_pi * direct.irradiance;
+  out.area_direct = rho_over_pi * direct.area_irradiance;
+  glm::vec3 share(1.0f);
+  for (int c = 0; c < 3; ++c) {
+    if (direct.area_unoccluded[c] > 0.0f)
+      share[c] = std::min(direct.area_irradiance[c] / direct.area_unoccluded[c], 1.0f);
+  }
+  out.area_weight = rho_over_pi * share;
 
   // Step 2: the gather, stratified over a k × k grid of the cosine-weighted hemisphere.
   const int k =

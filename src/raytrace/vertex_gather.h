@@ -41,6 +41,13 @@ struct VertexGatherParams {
 struct GatheredRadiance {
   glm::vec3 direct{0.0f};    // ρ/π × the irradiance from lights and emitters, shadows exact
   glm::vec3 indirect{0.0f};  // ρ/π × the irradiance from everything else
+  // The area lights' part of `direct`, and ρ/π × their visible share at the point (per
+  // channel): area_direct = area_weight × their exact unoccluded irradiance. Interpolated
+  // between points, the share times that irradiance recomputed exactly where it is shown
+  // keeps the light's smooth falloff exact however coarse the points (Renderer's per-pixel
+  // direct light). Where no area light faces the point, the share is taken as 1.
+  glm::vec3 area_direct{0.0f};
+  glm::vec3 area_weight{0.0f};
   // Most gather rays met back faces: the point lies under or inside other geometry (a floor
   // vertex beneath a box), where a point value means nothing to the surface around it.
   bool enclosed = false;

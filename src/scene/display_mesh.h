@@ -27,6 +27,24 @@ struct DisplayMesh {
   // The last this many triangles are drawn with back faces culled: the two coincident layers
   // of a translucent surface, each showing its own side's radiosity from that side.
   std::size_t one_sided_triangles = 0;
+  // Optional per-pixel direct light (empty: none). Each pixel gets, on top of the Gouraud
+  // colour, the correction
+  //   light_weight × Σ E(light) − light_direct,
+  // E being the light's exact unoccluded irradiance at the pixel (Lambert's formula over its
+  // polygon, clipped to the pixel's horizon), light_weight ρ/π × the lights' visible share and
+  // light_direct the lights' part of the colours, both interpolated from the vertices: where
+  // all of a light is seen its falloff is then exact at every pixel however coarse the mesh,
+  // and only the shadows' visibility is interpolated. The correction is small and smooth
+  // within a surface, so the renderer works it out once a pixel, at its centre, whatever the
+  // frame's samples.
+  struct Light {
+    std::vector<glm::vec3> polygon;  // convex or not, planar; emits on `normal`'s side only
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    glm::vec3 radiance{0.0f};  // W·sr⁻¹·m⁻²
+  };
+  std::vector<glm::vec3> light_weight;  // per vertex
+  std::vector<glm::vec3> light_direct;  // per vertex, part of `colors`
+  std::vector<Light> lights;
   // Optional wireframe overlays, as vertex index pairs: the radiosity mesh's element edges,
   // and the subset that bounds patches.
   std::vector<glm::uvec2> element_edges;

@@ -1,5 +1,6 @@
 #include "app/pipeline/radiosity_field.h"
 
+#include <array>
 #include <cstdio>
 #include <memory>
 #include <numbers>
@@ -12,6 +13,7 @@
 
 #include "core/stopwatch.h"
 #include "gl/gl_context.h"
+#include "gl/pixel_lights.h"
 #include "radiosity/gather_filter.h"
 #include "radiosity/indirect_radiosity.h"
 #include "radiosity/meshing/elements_across_geometry.h"
@@ -90,14 +92,19 @@ void fill_enclosed_vertices(const RadiosityMesh& mesh, std::vector<std::uint32_t
   constexpr int kRings = 3;
   for (int ring = 0; ring < kRings && !pending.empty(); ++ring) {
     std::vector<std::uint32_t> filled, still;
-    std::vector<glm::vec3> total, indirect;
+    // Each vertex's four values: total, indirect, area_direct, area_weight.
+    std::vector<std::array<glm::vec3, 4>> means;
+    auto values = [&](std::uint32_t j) {
+      return std::array<glm::vec3*, 4>{&out->total[j], &out->indirect[j], &out->area_direct[j],
+                                       &out->area_weight[j]};
+    };
     for (std::uint32_t i : pending) {
-      glm::vec3 t(0.0f), d(0.0f);
+      std::array<glm::vec3, 4> sum{};
       int count = 0;
       for (std::uint32_t j : neighbours[i]) {
         if (!(*known)[j]) continue;
-        t += out->total[j];
-        d += out->indirect[j];
+        const std::array<glm::vec3*, 4> v = values(j);
+        for (int k = 0; k < 4; ++k) sum[k] += *v[k];
         ++count;
       }
       if (count == 0) {
@@ -105,13 +112,13 @@ void fill_enclosed_vertices(const RadiosityMesh& mesh, std::vector<std::uint32_t
         continue;
       }
       filled.push_back(i);
-      total.push_back(t / static_cast<float>(count));
-      indirect.push_back(d / static_cast<float>(count));
+      for (glm::vec3& s : sum) s /= static_cast<float>(count);
+      means.push_back(sum);
     }
     // Set after the pass, so that each ring reads only the rings before it.
     for (std::size_t k = 0; k < filled.size(); ++k) {
-      out->total[filled[k]] = total[k];
-      out->indirect[filled[k]] = indirect[k];
+      const std::array<glm::vec3*, 4> v = values(filled[k]);
+      for (int c = 0; c < 4; ++c) *v[c] = means[k][c];
       (*known)[filled[k]] = 1;
     }
     pending = std::move(still);
@@ -120,6 +127,23 @@ void fill_enclosed_vertices(const RadiosityMesh& mesh, std::vector<std::uint32_t
 
 // Per mesh position, the emitted radiance E/π of its elements (their area-weighted mean, as
 // vertex_radiance averages the totals).
+// The tracer's area lights as the renderer's per-pixel lights: each by its outline, or, where it
+// has none (holes, pieces) or one longer than the renderer takes, triangle by triangle.
+std::vector<DisplayMesh::Light> display_lights(const TraceScene& scene) {
+  std::vector<DisplayMesh::Light> lights;
+  for (const AreaLight& a : scene.area_lights()) {
+    if (!a.outline.empty() && a.outline.size() <= PixelLights::kMostVertices) {
+      lights.push_back({a.outline, a.normal, a.radiance});
+      continue;
+    }
+    for (int t : a.triangles) {
+      const EmitterTriangle& e = scene.emitters()[t];
+      lights.push_back({{e.a, e.b, e.c}, e.normal, e.radiance});
+    }
+  }
+  return lights;
+}
+
 std::vector<glm::vec3> vertex_emission(const RadiosityMesh& mesh) {
   std::vector<glm::dvec3> emitted(mesh.elements.size());
   for (std::size_t e = 0; e < emitted.size(); ++e)
@@ -135,6 +159,23 @@ std::vector<glm::vec3> GatheredVertices::reflected() const {
   return out;
 }
 
+bool show_gathered_vertices(const GatheredVertices& gathered, bool pixel_direct,
+                            DisplayMesh* mesh) {
+  mesh->colors = gathered.total;
+  mesh->light_weight.clear();
+  mesh->light_direct.clear();
+  mesh->lights.clear();
+  if (!pixel_direct || gathered.lights.empty()) return false;
+  mesh->light_weight = gathered.area_weight;
+  mesh->light_direct = gathered.area_direct;
+  mesh->lights = gathered.lights;
+  if (PixelLights::fits(*mesh)) return true;
+  mesh->light_weight.clear();
+  mesh->light_direct.clear();
+  mesh->lights.clear();
+  return false;
+}
+
 GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
                                  const std::vector<glm::dvec3>& shown,
                                  const std::vector<glm::dvec3>& indirect,
@@ -143,6 +184,8 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   GatheredVertices out;
   out.total = vertex_radiance(mesh, shown);
   out.indirect = vertex_radiance(mesh, indirect);
+  out.area_direct.assign(out.total.size(), glm::vec3(0.0f));
+  out.area_weight.assign(out.total.size(), glm::vec3(0.0f));
 
   // Step 1: a gather point per vertex that has an uncovered element: the area-weighted
   // normal, and the position moved 1 % of the way towards the elements' centres.
@@ -183,6 +226,7 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   const std::optional<Scene> edited = scene_with_mesh_materials(scene, mesh);
   const Scene& shaded = edited ? *edited : scene;
   std::optional<TraceScene> trace_scene(std::in_place, shaded, radiosity_field(mesh, indirect));
+  out.lights = display_lights(*trace_scene);
   // A time budget is the whole call's: the rays get what the set-up left, less the filter's
   // share after them (about 3 µs a point on 2 cores, measured on the furnished room), split
   // evenly between the passes (a later pass reads the field where the first casts a shadow
@@ -215,6 +259,8 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
       if (first[k].enclosed) continue;
       const std::uint32_t i = vertex_of_point[k];
       out.total[i] = emission_of(k) + first[k].direct + out.indirect[i];
+      out.area_direct[i] = first[k].area_direct;
+      out.area_weight[i] = first[k].area_weight;
       known[i] = 1;
     }
     fill_enclosed_vertices(mesh, enclosed, &known, &out);

@@ -8,6 +8,7 @@
 #include "radiosity/meshing/radiosity_mesh.h"
 #include "raytrace/diffuse_field.h"
 #include "raytrace/vertex_gather.h"
+#include "scene/display_mesh.h"
 #include "scene/scene.h"
 
 namespace radlab {
@@ -32,9 +33,20 @@ struct GatheredVertices {
   int gather_rays = 0, light_samples = 0;  // what each point took (fit_gather_to_budget)
   int passes = 1;
   std::vector<glm::vec3> emission;  // per mesh position: E/π, part of total
+  // Per mesh position, as GatheredRadiance has them (zero where the vertex was not gathered):
+  // the area lights' part of total, and ρ/π × their visible share. With `lights`, what a
+  // per-pixel direct light needs (DisplayMesh::light_weight).
+  std::vector<glm::vec3> area_direct;
+  std::vector<glm::vec3> area_weight;
+  std::vector<DisplayMesh::Light> lights;  // the scene's area lights, as polygons
   // total less emission: what a final gather's ray brings back where it lands.
   std::vector<glm::vec3> reflected() const;
 };
+
+// The gathered vertex values as `mesh`'s colours (same vertices). With `pixel_direct` and
+// lights the renderer can integrate per pixel (PixelLights::fits), also what the area lights'
+// per-pixel correction needs (DisplayMesh::light_weight). Returns whether it has that.
+bool show_gathered_vertices(const GatheredVertices& gathered, bool pixel_direct, DisplayMesh* mesh);
 
 // `shown` and `indirect` are per element, as shown_radiosity and indirect_radiosity give them.
 // `passes` > 1: gather the indirect light again over the last pass's vertex totals, so many

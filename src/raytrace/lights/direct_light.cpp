@@ -167,7 +167,10 @@ DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& p,
       }
     }
     if (weight <= 0.0) continue;
-    out.irradiance += exact * static_cast<float>(visible / weight);
+    const glm::vec3 lit = exact * static_cast<float>(visible / weight);
+    out.irradiance += lit;
+    out.area_irradiance += lit;
+    out.area_unoccluded += exact;
     out.highlight += e.radiance * highlight * (e.area / static_cast<float>(k * k));
   }
   add_sky(scene, p, light_samples, sampler, &out);
@@ -271,7 +274,10 @@ void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* po
     }
     for (int i = 0; i < count; ++i) {
       if (!on[i] || weight[i] <= 0.0) continue;
-      out[i].irradiance += exact[i] * static_cast<float>(visible[i] / weight[i]);
+      const glm::vec3 lit = exact[i] * static_cast<float>(visible[i] / weight[i]);
+      out[i].irradiance += lit;
+      out[i].area_irradiance += lit;
+      out[i].area_unoccluded += exact[i];
       out[i].highlight += e.radiance * highlight[i] * (e.area / static_cast<float>(k * k));
     }
   }

@@ -51,6 +51,12 @@ struct DirectLight {
   glm::vec3 irradiance{0.0f};  // W/m² arriving from lights and emitters, shadows included
   glm::vec3 highlight{0.0f};   // reflected radiance of the Phong lobe
   int shadow_rays = 0;
+  // The area lights' share of `irradiance`, and what they would give unoccluded (Lambert's
+  // formula, summed over the lights a sample of which reached the point's front): their ratio
+  // is the point's visible share of them, which a renderer may carry where the exact
+  // unoccluded irradiance is cheap to recompute (the Gouraud view's per-pixel direct light).
+  glm::vec3 area_irradiance{0.0f};
+  glm::vec3 area_unoccluded{0.0f};
 };
 
 // Lambert's formula: the irradiance at `point` (normal `normal`) from a uniform Lambertian

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <vector>
+
+#include "scene/display_mesh.h"
+
+namespace radlab {
+
+class ShaderProgram;
+
+// The GL side of DisplayMesh's per-pixel direct light: the vertices' light weights and light
+// direct as vertex attributes 8 and 9 of the renderer's vertex array, and the lights' polygons
+// in a uniform block (binding 0) that scene.frag integrates per pixel in its correction pass
+// (Renderer::render). A mesh without them, or with more lights than scene.frag takes, leaves
+// the attributes off (they read as zero) and no light.
+class PixelLights {
+ public:
+  static constexpr int kWeightAttribute = 8, kDirectAttribute = 9;
+  // scene.frag's limits: lights, and vertices a light's polygon.
+  static constexpr std::size_t kMostLights = 16;
+  static constexpr std::size_t kMostVertices = 8;
+
+  // `vertex_array`: the renderer's, whose attributes 8 and 9 this sets up.
+  explicit PixelLights(unsigned vertex_array);
+  ~PixelLights();
+  PixelLights(const PixelLights&) = delete;
+  PixelLights& operator=(const PixelLights&) = delete;
+
+  // Whether the mesh's lights fit scene.frag's limits and its weights its vertices.
+  static bool fits(const DisplayMesh& mesh);
+  void set_mesh(const DisplayMesh& mesh);
+  // Before a draw with the scene program: its light count, and the buffer bound.
+  void bind(const ShaderProgram& program) const;
+  int count() const { return count_; }
+
+ private:
+  unsigned vertex_array_ = 0;
+  unsigned weights_ = 0;  // per vertex, vec3
+  unsigned direct_ = 0;   // per vertex, vec3
+  unsigned lights_ = 0;   // std140: {vec4 radiance, vertex count in w; vec4 normal; vec4[8]}
+  int count_ = 0;
+};
+
+}  // namespace radlab
