@@ -8,21 +8,23 @@
 in vec3 v_radiance;
 in vec2 v_uv0;
 in vec2 v_uv1;
+layout(location = 0) out vec4 o_radiance;
+
+#ifdef LIGHT_CORRECTION
+// The per-pixel direct light's correction pass (DisplayMesh::lights, gl/pixel_lights.h), in
+// Renderer's second program: each light's exact unoccluded irradiance here, times the
+// interpolated weight ρ/π × visible share, less the interpolated direct light the colour
+// carries. Added to the frame once a pixel.
 in vec3 v_position;
 in vec3 v_normal;
 in vec3 v_light_weight;
 in vec3 v_light_direct;
-layout(location = 0) out vec4 o_radiance;
-
-// The per-pixel direct light's correction pass (DisplayMesh::lights, gl/pixel_lights.h): each
-// light's exact unoccluded irradiance here, times the interpolated weight ρ/π × visible share,
-// less the interpolated direct light the colour carries. Added to the frame once a pixel.
 // Each light is 10 vec4: radiance (w: the polygon's vertex count, 3-8), normal (it emits on
 // this side only), then the 8 vertices. A uniform block: llvmpipe reads it far faster per pixel
 // than a storage buffer.
 layout(std140, binding = 0) uniform Lights { vec4 u_light_data[16 * 10]; };
 uniform int u_light_count;
-uniform bool u_light_pass;
+#endif
 
 uniform bool u_textured;
 uniform bool u_has_albedo_texture;
@@ -43,6 +45,7 @@ vec2 transformed(int set, vec3 row0, vec3 row1) {
   return vec2(dot(row0, uv), dot(row1, uv));
 }
 
+#ifdef LIGHT_CORRECTION
 // atan(y, x) for y ≥ 0, by a minimax polynomial in t = min/max (largest error about 1e-5 rad):
 // llvmpipe's own atan costs more than the rest of the per-pixel light together.
 float angle_of(float y, float x) {
@@ -67,43 +70,35 @@ float edge_term(vec3 a, vec3 b, vec3 n) {
 
 // Lambert's formula, as raytrace/lights/direct_light.cpp's triangle_irradiance: the polygon
 // clipped to the half-space in front of the point, E = L · ½ |Σ β_i (n · γ_i)|. The clipped
-// polygon's edges are summed as Sutherland–Hodgman would emit them, without building it (an
-// array indexed per pixel is slow on llvmpipe): an edge wholly in front as it is, a crossing
-// edge up to the horizon, and the horizon's stretch from where the outline leaves the
-// half-space to where it comes back.
+// polygon's edges are summed as Sutherland–Hodgman would emit them, without building it: an
+// edge wholly in front as it is, a crossing edge up to the horizon, and after them the
+// horizon's stretch from where the outline leaves the half-space to where it comes back. The
+// lights are convex (display_lights), so it leaves and comes back once at most. One edge term
+// an edge, chosen by selects rather than branches: llvmpipe runs every branch some pixel of a
+// block takes.
 vec3 light_irradiance(int l, vec3 p, vec3 n) {
-  if (dot(p - u_light_data[10 * l + 2].xyz, u_light_data[10 * l + 1].xyz) <= 0.0) return vec3(0.0);
-  int count = int(u_light_data[10 * l].w);
-  vec3 a = u_light_data[10 * l + 1 + count].xyz - p;
+  int base = 10 * l;
+  if (dot(p - u_light_data[base + 2].xyz, u_light_data[base + 1].xyz) <= 0.0) return vec3(0.0);
+  int count = int(u_light_data[base].w);
+  vec3 a = u_light_data[base + 1 + count].xyz - p;
   float da = dot(a, n);
   float sum = 0.0;
-  bool left = false, entered = false;
-  vec3 exit_point = vec3(0.0), first_entry = vec3(0.0);
+  bool crossed = false;
+  vec3 exit_point = vec3(0.0), entry_point = vec3(0.0);
   for (int i = 0; i < count; ++i) {
-    vec3 b = u_light_data[10 * l + 2 + i].xyz - p;
+    vec3 b = u_light_data[base + 2 + i].xyz - p;
     float db = dot(b, n);
-    if (da > 0.0 && db > 0.0) {
-      sum += edge_term(a, b, n);
-    } else if (da > 0.0) {
-      exit_point = a + (da / (da - db)) * (b - a);
-      sum += edge_term(a, exit_point, n);
-      left = true;
-    } else if (db > 0.0) {
-      vec3 entry = a + (da / (da - db)) * (b - a);
-      sum += edge_term(entry, b, n);
-      if (left) {
-        sum += edge_term(exit_point, entry, n);
-        left = false;
-      } else if (!entered) {
-        first_entry = entry;
-        entered = true;
-      }
-    }
+    bool front_a = da > 0.0, front_b = db > 0.0;
+    vec3 x = a + (da / (front_a != front_b ? da - db : 1.0)) * (b - a);
+    if (front_a || front_b) sum += edge_term(front_a ? a : x, front_b ? b : x, n);
+    if (front_a && !front_b) exit_point = x;
+    if (!front_a && front_b) entry_point = x;
+    crossed = crossed || front_a != front_b;
     a = b;
     da = db;
   }
-  if (left && entered) sum += edge_term(exit_point, first_entry, n);
-  return u_light_data[10 * l].rgb * (0.5 * abs(sum));
+  if (crossed) sum += edge_term(exit_point, entry_point, n);
+  return u_light_data[base].rgb * (0.5 * abs(sum));
 }
 
 vec3 light_correction() {
@@ -114,8 +109,14 @@ vec3 light_correction() {
   return v_light_weight * e - v_light_direct;
 }
 
+#endif
+
 void main() {
-  vec3 shown = u_light_pass ? light_correction() : v_radiance;
+#ifdef LIGHT_CORRECTION
+  vec3 shown = light_correction();
+#else
+  vec3 shown = v_radiance;
+#endif
   if (!u_textured) {
     o_radiance = vec4(shown, 1.0);
     return;
@@ -130,5 +131,9 @@ void main() {
     emission *= texture(u_emission_texture,
                         transformed(u_emission_set, u_emission_row0, u_emission_row1)).rgb;
   }
-  o_radiance = vec4(u_light_pass ? shown * rho : shown * rho + emission, 1.0);
+#ifdef LIGHT_CORRECTION
+  o_radiance = vec4(shown * rho, 1.0);  // the emission is the frame's
+#else
+  o_radiance = vec4(shown * rho + emission, 1.0);
+#endif
 }

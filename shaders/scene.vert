@@ -14,11 +14,14 @@ layout(location = 4) in vec2 a_uv0;
 layout(location = 5) in vec2 a_uv1;
 layout(location = 6) in vec3 a_albedo_mean;
 layout(location = 7) in vec3 a_emission_mean;
-// ρ/π × the area lights' visible share, and their part of a_color (DisplayMesh::light_weight,
-// light_direct): what the per-pixel light's correction pass reads; zero where the mesh has no
-// per-pixel direct light (the attributes are then off).
+#ifdef LIGHT_CORRECTION
+// The per-pixel direct light's correction pass (Renderer's second program, built with this
+// defined): ρ/π × the area lights' visible share, and their part of a_color
+// (DisplayMesh::light_weight, light_direct); zero where the mesh has none (the attributes are
+// then off). The frame's own passes leave them out: every varying costs them time a triangle.
 layout(location = 8) in vec3 a_light_weight;
 layout(location = 9) in vec3 a_light_direct;
+#endif
 
 uniform mat4 u_view_projection;
 uniform vec3 u_eye;
@@ -33,19 +36,27 @@ uniform float u_depth_pull;
 out vec3 v_radiance;
 out vec2 v_uv0;
 out vec2 v_uv1;
+#ifdef LIGHT_CORRECTION
 out vec3 v_position;
 out vec3 v_normal;
 out vec3 v_light_weight;
 out vec3 v_light_direct;
+#endif
 
 void main() {
   gl_Position = u_view_projection * vec4(a_position, 1.0);
   v_uv0 = a_uv0;
   v_uv1 = a_uv1;
+#ifdef LIGHT_CORRECTION
   v_position = a_position;
   v_normal = a_normal;
-  v_light_weight = vec3(0.0);
-  v_light_direct = vec3(0.0);
+  v_light_weight = a_light_weight;
+  v_light_direct = a_light_direct;
+  if (u_textured) {
+    v_light_weight /= max(a_albedo_mean, vec3(1e-6));
+    v_light_direct /= max(a_albedo_mean, vec3(1e-6));
+  }
+#endif
   if (u_flat) {
     gl_Position.z -= u_depth_pull * gl_Position.w;
     v_radiance = u_flat_color;
@@ -57,11 +68,7 @@ void main() {
   }
   if (u_textured) {
     v_radiance = max(a_color - a_emission_mean, vec3(0.0)) / max(a_albedo_mean, vec3(1e-6)) * shade;
-    v_light_weight = a_light_weight / max(a_albedo_mean, vec3(1e-6));
-    v_light_direct = a_light_direct / max(a_albedo_mean, vec3(1e-6));
   } else {
-    v_light_weight = a_light_weight;
-    v_light_direct = a_light_direct;
     v_radiance = a_emission + a_color * shade;
   }
 }

@@ -288,6 +288,7 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
   Refinement refinement;
   long long refine_pixels = 0;
   double refine_reserve = 0.0;  // seconds the refinement is predicted to take
+  double light_reserve = 0.0;   // and the per-pixel direct light's correction
   const double time_limit = options.quality_from_time_limit ? options.time_limit_s : 0.0;
   // The triangles the render will draw, which its cost follows: estimated from the meshing
   // until the solve has made them (the estimate walks every surface: the furnished room's
@@ -338,13 +339,30 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
         std::printf("vertex gather: none (the time limit leaves no time for it)\n");
       else {
         const double gather_start = seconds_since(started);
-        show_gathered_vertices(gathered_vertices(scene, options.radiosity, solved, budget),
-                               options.radiosity.vertex_gather_pixel_direct, &mesh);
+        const GatheredVertices gathered =
+            gathered_vertices(scene, options.radiosity, solved, budget);
+        // The area lights' direct light per pixel where the renderer can, and, under a time
+        // limit, where what it corrects is worth its pass.
+        const double correction_seconds = predicted_light_correction_seconds(drawn);
+        const bool pays = light_correction_pays(gathered.light_correction, correction_seconds,
+                                                options.quality_from_time_limit ? limit : 0.0);
+        if (show_gathered_vertices(gathered, options.radiosity.vertex_gather_pixel_direct && pays,
+                                   &mesh)) {
+          light_reserve = options.quality_from_time_limit ? correction_seconds : 0.0;
+          std::printf("render: the area lights' direct light per pixel (it corrects %.1f %%)\n",
+                      100.0 * gathered.light_correction);
+        } else if (!pays && options.radiosity.vertex_gather_pixel_direct) {
+          std::printf(
+              "render: the area lights' direct light at the vertices (a correction of %.1f %% "
+              "per pixel would not pay for its %.0f ms)\n",
+              100.0 * gathered.light_correction, 1e3 * correction_seconds);
+        }
         gather_seconds = seconds_since(started) - gather_start;
       }
     }
     if (limit > 0.0 && options.supersample_from_time_limit) {
-      const double left = limit - seconds_since(started) - exit_margin_seconds(limit);
+      const double left =
+          limit - seconds_since(started) - exit_margin_seconds(limit) - light_reserve;
       const bool edges_chosen = refine_pixels > 0 && options.emitter_edge_supersample == 0;
       const FramePlan plan =
           plan_frame_within(drawn, left, supersample, edges_chosen ? refine_pixels : 0,
@@ -379,10 +397,9 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
   std::optional<std::chrono::steady_clock::time_point> deadline;
   if (options.quality_from_time_limit && options.time_limit_s > 0.0) {
     const double s = options.time_limit_s;
-    deadline =
-        started +
-        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-            std::chrono::duration<double>(1.05 * s - exit_margin_seconds(s) - refine_reserve));
+    deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(1.05 * s - exit_margin_seconds(s) -
+                                                           refine_reserve - light_reserve));
   }
   if (refinement.supersample == 0) refinement.rects.clear();
   const RenderedFrame frame =
@@ -401,7 +418,8 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
   if (options.quality_from_time_limit) {
     // One line in a fixed form: `radlab bench` reads it (bench/bench_cost_model.cpp).
     // The render's time and prediction include the emitters' edges drawn again (0x0 on 0
-    // pixels where none were); the prediction counts the triangles drawn (the last field).
+    // pixels where none were) and the per-pixel direct light's correction; the prediction
+    // counts the triangles drawn (the last field).
     const int edge_ss = refinement.rects.empty() ? 0 : refinement.supersample;
     const long long edge_pixels = edge_ss > 0 ? refine_pixels : 0;
     std::printf(
@@ -410,7 +428,8 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
         "edges %dx%d on %lld pixels, %zu triangles drawn\n",
         loaded_at, mesh_seconds, solve_seconds, gather_seconds, render_seconds,
         predicted_render_seconds(drawn, supersample, options.width, options.height) +
-            (edge_ss > 0 ? predicted_refine_seconds(drawn, edge_ss, edge_pixels) : 0.0),
+            (edge_ss > 0 ? predicted_refine_seconds(drawn, edge_ss, edge_pixels) : 0.0) +
+            light_reserve,
         supersample, supersample, frame.samples, static_cast<int>(triangle_count(scene)),
         seconds_since(started), edge_ss, edge_ss, edge_pixels, mesh.triangles.size());
   }

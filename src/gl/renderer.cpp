@@ -26,6 +26,8 @@ void upload(GLuint buffer, const std::vector<T>& data) {
 Renderer::Renderer()
     : targets_(std::make_unique<RenderTargets>()),
       scene_program_(std::make_unique<ShaderProgram>("scene.vert", "scene.frag")),
+      light_program_(std::make_unique<ShaderProgram>("scene.vert", "scene.frag",
+                                                     "#define LIGHT_CORRECTION\n")),
       display_program_(std::make_unique<ShaderProgram>("fullscreen.vert", "display.frag")),
       filtered_targets_(std::make_unique<RenderTargets>()),
       shown_(targets_.get()),
@@ -179,6 +181,7 @@ void Renderer::warm_up() {
   one.triangles = {{0, 1, 2}};
   // And a light, so that the per-pixel direct light's path is drawn too.
   one.light_weight.assign(3, glm::vec3(0.1f));
+  one.light_direct.assign(3, glm::vec3(0.05f));
   one.lights.push_back({{{0.0f, 0.0f, 1.0f}, {1.0f, 0.0f, 1.0f}, {0.0f, 1.0f, 1.0f}},
                         {0.0f, 0.0f, -1.0f},
                         glm::vec3(1.0f)});
@@ -360,14 +363,14 @@ void Renderer::scene_pass(const glm::mat4& view_projection, const Camera& camera
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
-  scene_program_->use();
-  scene_program_->set("u_view_projection", view_projection);
-  scene_program_->set("u_eye", camera.eye);
-  scene_program_->set("u_headlight", shading.headlight ? 1 : 0);
-  scene_program_->set("u_flat", 0);
-  scene_program_->set("u_textured", 0);
-  pixel_lights_->bind(*scene_program_);
-  scene_program_->set("u_light_pass", light_correction ? 1 : 0);
+  const ShaderProgram& program = light_correction ? *light_program_ : *scene_program_;
+  program.use();
+  program.set("u_view_projection", view_projection);
+  program.set("u_eye", camera.eye);
+  program.set("u_headlight", shading.headlight ? 1 : 0);
+  program.set("u_flat", 0);
+  program.set("u_textured", 0);
+  if (light_correction) pixel_lights_->bind(program);
   glBindVertexArray(vertex_array_);
   // A limit draws the first triangles of the mesh plainly, neither recessed nor one-sided.
   const bool limited = most_triangles < index_count_ / 3;
@@ -376,16 +379,16 @@ void Renderer::scene_pass(const glm::mat4& view_projection, const Camera& camera
   if (recessed > 0) {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 2.0f);
-    draw_triangles(0, recessed);
+    draw_triangles(program, 0, recessed);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
   const std::size_t one_sided = limited ? 0 : one_sided_index_count_ / 3;
-  draw_triangles(recessed, triangles - recessed - one_sided);
+  draw_triangles(program, recessed, triangles - recessed - one_sided);
   if (one_sided > 0) {
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
-    draw_triangles(triangles - one_sided, one_sided);
+    draw_triangles(program, triangles - one_sided, one_sided);
     glDisable(GL_CULL_FACE);
   }
   RADLAB_CHECK_GL("scene pass");
@@ -417,7 +420,7 @@ void set_transform(const ShaderProgram& program, const char* row0, const char* r
 }  // namespace
 
 // Triangles [first, first + count), the textured ranges among them with their textures.
-void Renderer::draw_triangles(std::size_t first, std::size_t count) {
+void Renderer::draw_triangles(const ShaderProgram& program, std::size_t first, std::size_t count) {
   auto draw = [](std::size_t from, std::size_t n) {
     if (n == 0) return;
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(n * 3), GL_UNSIGNED_INT,
@@ -434,22 +437,22 @@ void Renderer::draw_triangles(std::size_t first, std::size_t count) {
     auto bind = [&](const TextureRef& ref, int unit, const char* has, const char* set,
                     const char* row0, const char* row1) {
       const bool used = ref.used() && static_cast<std::size_t>(ref.texture) < textures_.size();
-      scene_program_->set(has, used ? 1 : 0);
+      program.set(has, used ? 1 : 0);
       if (!used) return;
       glBindTextureUnit(static_cast<GLuint>(unit), textures_[ref.texture]);
-      scene_program_->set(set, ref.texcoord);
-      set_transform(*scene_program_, row0, row1, ref.transform);
+      program.set(set, ref.texcoord);
+      set_transform(program, row0, row1, ref.transform);
     };
-    scene_program_->set("u_textured", 1);
-    scene_program_->set("u_albedo_texture", 0);
-    scene_program_->set("u_emission_texture", 1);
+    program.set("u_textured", 1);
+    program.set("u_albedo_texture", 0);
+    program.set("u_emission_texture", 1);
     bind(m.albedo, 0, "u_has_albedo_texture", "u_albedo_set", "u_albedo_row0", "u_albedo_row1");
     bind(m.emission, 1, "u_has_emission_texture", "u_emission_set", "u_emission_row0",
          "u_emission_row1");
-    scene_program_->set("u_albedo_factor", m.albedo_factor);
-    scene_program_->set("u_emission_factor", m.emission_factor);
+    program.set("u_albedo_factor", m.albedo_factor);
+    program.set("u_emission_factor", m.emission_factor);
     draw(from, to - from);
-    scene_program_->set("u_textured", 0);
+    program.set("u_textured", 0);
     at = to;
   }
   draw(at, end - at);

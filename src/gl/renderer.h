@@ -112,12 +112,13 @@ class Renderer {
   void add_light_correction(const PixelRect* rect);
   void box_filter_pass(int grid, int pass, const RenderTargets& samples,
                        const RenderTargets& filtered);
-  void draw_triangles(std::size_t first, std::size_t count);
+  void draw_triangles(const ShaderProgram& program, std::size_t first, std::size_t count);
   void upload_textures(const DisplayMesh& mesh);
   void release_textures();
 
   std::unique_ptr<RenderTargets> targets_;
   std::unique_ptr<ShaderProgram> scene_program_;
+  std::unique_ptr<ShaderProgram> light_program_;  // scene.* with LIGHT_CORRECTION
   std::unique_ptr<ShaderProgram> display_program_;
   std::unique_ptr<RenderTargets> filtered_targets_;  // a supersampled frame, box-filtered
   RenderTargets* shown_ = nullptr;  // which of the two holds the frame: read, present

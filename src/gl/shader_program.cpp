@@ -1,5 +1,6 @@
 #include "gl/shader_program.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <initializer_list>
@@ -17,13 +18,20 @@ namespace {
   std::abort();
 }
 
-GLuint compile(GLenum stage, std::string_view file) {
+GLuint compile(GLenum stage, std::string_view file, std::string_view defines = {}) {
   const std::string_view source = embedded_shader(file);
   if (source.empty()) die("shader not embedded: " + std::string(file), "");
   const GLuint shader = glCreateShader(stage);
-  const char* text = source.data();
-  const GLint length = static_cast<GLint>(source.size());
-  glShaderSource(shader, 1, &text, &length);
+  // The #version line first, then the defines, then the rest.
+  const std::size_t line = std::min(source.find('\n'), source.size() - 1) + 1;
+  const std::string_view parts[3] = {source.substr(0, line), defines, source.substr(line)};
+  const char* texts[3];
+  GLint lengths[3];
+  for (int k = 0; k < 3; ++k) {
+    texts[k] = parts[k].empty() ? "" : parts[k].data();  // never null
+    lengths[k] = static_cast<GLint>(parts[k].size());
+  }
+  glShaderSource(shader, 3, texts, lengths);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -53,10 +61,11 @@ GLuint link(std::initializer_list<GLuint> shaders, const std::string& what) {
 
 }  // namespace
 
-ShaderProgram::ShaderProgram(std::string_view vertex_file, std::string_view fragment_file)
-    : program_(
-          link({compile(GL_VERTEX_SHADER, vertex_file), compile(GL_FRAGMENT_SHADER, fragment_file)},
-               std::string(vertex_file) + " + " + std::string(fragment_file))) {}
+ShaderProgram::ShaderProgram(std::string_view vertex_file, std::string_view fragment_file,
+                             std::string_view defines)
+    : program_(link({compile(GL_VERTEX_SHADER, vertex_file, defines),
+                     compile(GL_FRAGMENT_SHADER, fragment_file, defines)},
+                    std::string(vertex_file) + " + " + std::string(fragment_file))) {}
 
 ShaderProgram::ShaderProgram(std::string_view compute_file)
     : program_(link({compile(GL_COMPUTE_SHADER, compute_file)}, std::string(compute_file))) {}

@@ -16,7 +16,10 @@ std::string_view embedded_shader(std::string_view name);
 // errors (the shaders ship with the binary), so they abort with the driver's log.
 class ShaderProgram {
  public:
-  ShaderProgram(std::string_view vertex_file, std::string_view fragment_file);
+  // `defines` (lines such as "#define X\n") go after each stage's #version line: one source,
+  // several programs.
+  ShaderProgram(std::string_view vertex_file, std::string_view fragment_file,
+                std::string_view defines = {});
   // A compute program.
   explicit ShaderProgram(std::string_view compute_file);
   ~ShaderProgram();

@@ -1,6 +1,7 @@
 #include "app/pipeline/radiosity_field.h"
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <numbers>
@@ -127,12 +128,25 @@ void fill_enclosed_vertices(const RadiosityMesh& mesh, std::vector<std::uint32_t
 
 // Per mesh position, the emitted radiance E/π of its elements (their area-weighted mean, as
 // vertex_radiance averages the totals).
+// Whether the planar loop turns the same way at every corner about `normal`: scene.frag's
+// clipping assumes a convex light.
+bool convex(const std::vector<glm::vec3>& loop, const glm::vec3& normal) {
+  const std::size_t n = loop.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::vec3 e0 = loop[(i + 1) % n] - loop[i], e1 = loop[(i + 2) % n] - loop[(i + 1) % n];
+    if (glm::dot(glm::cross(e0, e1), normal) < 0.0f) return false;
+  }
+  return true;
+}
+
 // The tracer's area lights as the renderer's per-pixel lights: each by its outline, or, where it
-// has none (holes, pieces) or one longer than the renderer takes, triangle by triangle.
+// has none (holes, pieces), or one that is not convex or longer than the renderer takes,
+// triangle by triangle.
 std::vector<DisplayMesh::Light> display_lights(const TraceScene& scene) {
   std::vector<DisplayMesh::Light> lights;
   for (const AreaLight& a : scene.area_lights()) {
-    if (!a.outline.empty() && a.outline.size() <= PixelLights::kMostVertices) {
+    if (!a.outline.empty() && a.outline.size() <= PixelLights::kMostVertices &&
+        convex(a.outline, a.normal)) {
       lights.push_back({a.outline, a.normal, a.radiance});
       continue;
     }
@@ -142,6 +156,43 @@ std::vector<DisplayMesh::Light> display_lights(const TraceScene& scene) {
     }
   }
   return lights;
+}
+
+// GatheredVertices::light_correction, from the first pass's vertex values.
+double light_correction_share(const RadiosityMesh& mesh, const TraceScene& scene,
+                              const GatheredVertices& g) {
+  if (scene.area_lights().empty() || mesh.elements.empty()) return 0.0;
+  constexpr std::size_t kMostProbes = 4000;
+  const std::size_t stride = std::max<std::size_t>(1, mesh.elements.size() / kMostProbes);
+  double correction = 0.0, shown = 0.0;
+  for (std::size_t k = 0; k < mesh.elements.size(); k += stride) {
+    const Element& e = mesh.elements[k];
+    // Emitters show their emission, which the correction leaves alone (and would drown).
+    if (e.covered || max_component(mesh.emission(e)) > 0.0f) continue;
+    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+      glm::vec3 centre(0.0f), weight(0.0f), direct(0.0f), total(0.0f);
+      for (std::uint32_t i : v) {
+        centre += mesh.positions[i];
+        weight += g.area_weight[i];
+        direct += g.area_direct[i];
+        total += g.total[i] - g.emission[i];
+      }
+      const float n = static_cast<float>(v.size());
+      const glm::vec3 a = mesh.positions[v[1]] - mesh.positions[v[0]];
+      const glm::vec3 b = mesh.positions[v[v.size() - 1]] - mesh.positions[v[0]];
+      const glm::vec3 cross = glm::cross(a, b);
+      const float area = glm::length(cross);  // a quad's, or twice a triangle's: a weight
+      if (!(area > 0.0f)) return;
+      glm::vec3 e_exact(0.0f);
+      for (const AreaLight& l : scene.area_lights())
+        e_exact += area_light_irradiance(l, scene.emitters(), centre / n, cross / area);
+      const glm::vec3 c = weight / n * e_exact - direct / n;
+      const glm::vec3 t = total / n;
+      correction += area * glm::dot(c, c);
+      shown += area * glm::dot(t, t);
+    });
+  }
+  return shown > 0.0 ? std::sqrt(correction / shown) : 0.0;
 }
 
 std::vector<glm::vec3> vertex_emission(const RadiosityMesh& mesh) {
@@ -266,6 +317,7 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
     fill_enclosed_vertices(mesh, enclosed, &known, &out);
   };
   take(first);
+  out.light_correction = light_correction_share(mesh, *trace_scene, out);
 
   // Step 4: each further pass gathers the indirect light again, its rays reading the last
   // pass's indirect vertex values where they land (with the direct light there by a shadow

@@ -39,6 +39,10 @@ struct GatheredVertices {
   std::vector<glm::vec3> area_direct;
   std::vector<glm::vec3> area_weight;
   std::vector<DisplayMesh::Light> lights;  // the scene's area lights, as polygons
+  // What the per-pixel direct light would change, relative: the RMS of its correction at the
+  // elements' centres (where interpolation errs most) over that of the shown radiance there,
+  // weighted by area; probed at a few thousand elements at most.
+  double light_correction = 0.0;
   // total less emission: what a final gather's ray brings back where it lands.
   std::vector<glm::vec3> reflected() const;
 };

@@ -1,6 +1,7 @@
 #include "app/pipeline/time_budget.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "radiosity/meshing/radiosity_mesh.h"
 
@@ -249,6 +250,28 @@ double predicted_refine_seconds(double drawn_triangles, int ss, long long pixels
   double seconds = 0.0;
   for (int i = 0; i < kRenderCostTerms; ++i) seconds += c[i] * (with[i] - without[i]);
   return seconds;
+}
+
+double predicted_light_correction_seconds(double drawn_triangles) {
+  // Measured at 128² (glFinish around it, render --time-limit 0.25 and 0.5): the Cornell box's
+  // 2 100-4 600 triangles drawn 11-13 ms, the teapot box's 9 700 12-13 ms, the sphere box's
+  // 11 400 15-17 ms. A second draw of it takes 5-8 ms, a plain pass of the same draws 3-5:
+  // the correction's vertices carry four more varyings, and Lambert's formula is some 50
+  // operations an edge per pixel.
+  return 0.009 + 0.6e-6 * drawn_triangles;
+}
+
+bool light_correction_pays(double correction_share, double seconds, double time_limit) {
+  // A correction c of the radiance takes an error e to √(e² − c²), about c² / 2e less; the
+  // front's error falls about as t^-½ below a few seconds, so the share f = seconds / S that
+  // the pass takes from the rest costs about f·e / 2. It pays where c > e·√f, with e taken as
+  // 5 %, the front's error around S = 0.5 (measured: the Cornell box's correction at S = 0.25 is
+  // 1.1 % of its radiance, the teapot box's 2.3 %, the sphere box's 0.6-1.0 %; at fixed settings
+  // the Cornell box's error went 4.94 -> 4.58 %, the teapot box's 4.98 -> 3.99 %, the sphere box's
+  // 2.05 -> 2.00 %).
+  if (!(time_limit > 0.0)) return true;
+  constexpr double kFrontError = 0.05;
+  return correction_share > kFrontError * std::sqrt(std::max(seconds, 0.0) / time_limit);
 }
 
 int light_edge_supersample_within(double drawn_triangles, double seconds, long long pixels,

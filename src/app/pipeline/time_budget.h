@@ -72,6 +72,13 @@ double predicted_setup_seconds(const Scene& scene);
 // What drawing `pixels` pixels again at ss × ss samples takes (Renderer::refine: the emitters'
 // edges): what they add to the render's model.
 double predicted_refine_seconds(double drawn_triangles, int ss, long long pixels);
+
+// What the per-pixel direct light's correction pass adds to a render (DisplayMesh::lights):
+// one more draw of the scene, at one sample a pixel, with Lambert's formula in each pixel.
+double predicted_light_correction_seconds(double drawn_triangles);
+// Whether that pass pays under --time-limit S: where the share of the shown radiance it
+// changes (GatheredVertices::light_correction) is more than the error its time would cost.
+bool light_correction_pays(double correction_share, double seconds, double time_limit);
 // The samples a pixel along each axis for the emitters' rectangles (`pixels` in all) that fit
 // in `seconds` and are more than the frame's `frame_ss`: 32 or 16, else 0 (none).
 int light_edge_supersample_within(double drawn_triangles, double seconds, long long pixels,
