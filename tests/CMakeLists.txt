@@ -66,6 +66,7 @@ radlab_test(gl_test gl
   gl/hemicube_physical_bound_test.cpp
   gl/hemicube_test.cpp
   gl/hemicube_translucent_test.cpp
+  gl/pixel_light_test.cpp
   gl/screenshot_test.cpp
   gl/texture_render_test.cpp)
 target_link_libraries(gl_test PRIVATE radlab_gl radlab_raytrace)
@@ -84,6 +85,7 @@ radlab_test(app_test app
   app/plot_axis_test.cpp
   app/frame_clock_test.cpp
   app/gather_passes_test.cpp
+  app/pixel_direct_test.cpp
   app/split_across_geometry_test.cpp
   app/time_budget_test.cpp
   app/bench_cost_model_test.cpp)

@@ -1,0 +1,174 @@
+// The vertex gather's split for the per-pixel direct light (DisplayMesh::light_weight): at
+// every vertex the area lights' part of the total is ρ/π × their visible share × their exact
+// unoccluded irradiance, the share exact where a light is wholly seen or wholly hidden; the
+// correction it would make is probed where interpolation errs, and shrinks with the mesh.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "app/pipeline/radiosity_field.h"
+#include "app/pipeline/radiosity_pipeline.h"
+#include "app/pipeline/time_budget.h"
+#include "gl/pixel_lights.h"
+#include "radiosity/radiosity_result.h"
+#include "radiosity/radiosity_test_scenes.h"
+#include "raytrace/lights/direct_light.h"
+
+namespace radlab {
+namespace {
+
+using testing::add_material;
+using testing::add_quad;
+
+constexpr float kRho = 0.5f;
+constexpr float kRadiance = 10.0f;
+
+// A 2 m × 2 m floor at z = 0 (ρ = 1/2) under a 0.5 m square light at z = 0.5 facing down;
+// with `occluder`, a black 0.3 m plate at z = 0.25 under the light's centre.
+Scene lit_floor(bool occluder) {
+  Scene scene;
+  const int floor = add_material(&scene, glm::vec3(kRho));
+  const int light = add_material(&scene, glm::vec3(0.0f), glm::vec3(kRadiance));
+  add_quad(&scene, "floor", floor, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+  add_quad(&scene, "light", light, {-0.25f, -0.25f, 0.5f}, {-0.25f, 0.25f, 0.5f},
+           {0.25f, 0.25f, 0.5f}, {0.25f, -0.25f, 0.5f});
+  if (occluder) {
+    const int black = add_material(&scene, glm::vec3(0.0f));
+    // Facing down, seen from the floor; its top faces the light.
+    add_quad(&scene, "plate", black, {-0.15f, -0.15f, 0.25f}, {-0.15f, 0.15f, 0.25f},
+             {0.15f, 0.15f, 0.25f}, {0.15f, -0.15f, 0.25f});
+  }
+  return scene;
+}
+
+// The light's exact irradiance at a floor point, facing up.
+float exact_irradiance(glm::vec3 p) {
+  EmitterTriangle a, b;
+  a.a = {-0.25f, -0.25f, 0.5f}, a.b = {-0.25f, 0.25f, 0.5f}, a.c = {0.25f, 0.25f, 0.5f};
+  b.a = a.a, b.b = a.c, b.c = {0.25f, -0.25f, 0.5f};
+  for (EmitterTriangle* t : {&a, &b}) {
+    t->normal = {0.0f, 0.0f, -1.0f};
+    t->radiance = glm::vec3(kRadiance);
+  }
+  const glm::vec3 up(0.0f, 0.0f, 1.0f);
+  return (triangle_irradiance(a, p, up) + triangle_irradiance(b, p, up)).x;
+}
+
+struct Gathered {
+  RadiosityOutcome solved;
+  GatheredVertices vertices;
+};
+
+Gathered gather(const Scene& scene, float patch_size) {
+  RadiosityOptions options;
+  options.form_factors = FormFactorMethod::raycast;
+  options.meshing.patch_size = patch_size;
+  options.meshing.elements_per_patch = 1;
+  Gathered g{solve_radiosity(scene, options, std::chrono::steady_clock::now()), {}};
+  VertexGatherParams params;
+  params.gather_rays = 16;
+  params.light_samples = 16;
+  g.vertices = gather_vertices(scene, g.solved.mesh, g.solved.shown,
+                               element_indirect(scene, options, g.solved), params);
+  return g;
+}
+
+bool on_floor(const RadiosityMesh& mesh, std::size_t i) { return mesh.positions[i].z == 0.0f; }
+
+TEST(PixelDirect, AnUnoccludedFloorsVerticesCarryTheExactDirectLightAndAShareOfOne) {
+  const Gathered g = gather(lit_floor(false), 0.5f);
+  const GatheredVertices& v = g.vertices;
+  ASSERT_EQ(v.lights.size(), 1u);  // the light's outline, one convex quad
+  EXPECT_EQ(v.lights[0].polygon.size(), 4u);
+  EXPECT_FLOAT_EQ(v.lights[0].normal.z, -1.0f);
+  EXPECT_FLOAT_EQ(v.lights[0].radiance.x, kRadiance);
+  int floor_vertices = 0;
+  for (std::size_t i = 0; i < v.total.size(); ++i) {
+    if (!on_floor(g.solved.mesh, i)) continue;
+    ++floor_vertices;
+    // Wholly seen: the share is 1 exactly, and the direct part Lambert's formula at the gather
+    // point (1 % of the way into its elements: within 1 % of the vertex's value).
+    EXPECT_FLOAT_EQ(v.area_weight[i].x, kRho * std::numbers::inv_pi_v<float>);
+    const float expected =
+        kRho * std::numbers::inv_pi_v<float> * exact_irradiance(g.solved.mesh.positions[i]);
+    EXPECT_NEAR(v.area_direct[i].x, expected, 0.02f * expected + 1e-6f) << i;
+    // The total holds it, and the little the black light and floor send back besides.
+    EXPECT_GE(v.total[i].x + 1e-6f, v.area_direct[i].x);
+  }
+  EXPECT_EQ(floor_vertices, 25);  // a 5 × 5 grid of 0.5 m patches
+}
+
+TEST(PixelDirect, AShadowedVertexHasAShareOfZeroAndAPenumbraOneBetween) {
+  const Gathered g = gather(lit_floor(true), 0.25f);
+  const GatheredVertices& v = g.vertices;
+  const float full = kRho * std::numbers::inv_pi_v<float>;
+  bool umbra = false, penumbra = false;
+  for (std::size_t i = 0; i < v.total.size(); ++i) {
+    if (!on_floor(g.solved.mesh, i)) continue;
+    const glm::vec3 p = g.solved.mesh.positions[i];
+    const float share = v.area_weight[i].x / full;
+    EXPECT_GE(share, 0.0f);
+    EXPECT_LE(share, 1.0f);
+    // The floor's centre sees none of the light past the plate (the plate's 0.3 m at half
+    // the height hides the light's 0.5 m from a point under it up to 0.05 m off centre).
+    if (std::abs(p.x) < 1e-4f && std::abs(p.y) < 1e-4f) {
+      umbra = true;
+      EXPECT_EQ(share, 0.0f);
+      EXPECT_EQ(v.area_direct[i].x, 0.0f);
+    }
+    if (share > 0.05f && share < 0.95f) penumbra = true;
+    // Out past the plate's shadow the light is wholly seen again.
+    if (std::abs(p.x) >= 0.75f || std::abs(p.y) >= 0.75f) EXPECT_FLOAT_EQ(share, 1.0f) << i;
+  }
+  EXPECT_TRUE(umbra);
+  EXPECT_TRUE(penumbra);
+}
+
+TEST(PixelDirect, TheCorrectionProbedShrinksAsTheMeshResolvesTheFalloff) {
+  // On 1 m elements the light's falloff (10× from the centre to the corners) is far from
+  // linear across each; on 0.125 m elements nearly so.
+  const double coarse = gather(lit_floor(false), 1.0f).vertices.light_correction;
+  const double fine = gather(lit_floor(false), 0.125f).vertices.light_correction;
+  EXPECT_GT(coarse, 0.05) << "coarse " << coarse;
+  EXPECT_LT(fine, 0.25 * coarse) << "fine " << fine << ", coarse " << coarse;
+  EXPECT_GT(fine, 0.0);
+}
+
+TEST(PixelDirect, TheMeshCarriesTheSplitOnlyWhereAskedAndTheRendererCanDrawIt) {
+  const Gathered g = gather(lit_floor(false), 0.5f);
+  DisplayMesh mesh = radiosity_display_mesh(g.solved.mesh, g.solved.shown);
+  EXPECT_TRUE(show_gathered_vertices(g.vertices, true, &mesh));
+  EXPECT_EQ(mesh.colors, g.vertices.total);  // the colours keep the direct light
+  EXPECT_EQ(mesh.light_weight, g.vertices.area_weight);
+  EXPECT_EQ(mesh.light_direct, g.vertices.area_direct);
+  EXPECT_EQ(mesh.lights.size(), 1u);
+  EXPECT_TRUE(PixelLights::fits(mesh));
+
+  EXPECT_FALSE(show_gathered_vertices(g.vertices, false, &mesh));
+  EXPECT_EQ(mesh.colors, g.vertices.total);
+  EXPECT_TRUE(mesh.lights.empty() && mesh.light_weight.empty() && mesh.light_direct.empty());
+
+  // More lights than scene.frag takes: the direct light stays at the vertices.
+  GatheredVertices many = g.vertices;
+  many.lights.assign(PixelLights::kMostLights + 1, many.lights[0]);
+  EXPECT_FALSE(show_gathered_vertices(many, true, &mesh));
+  EXPECT_TRUE(mesh.lights.empty());
+}
+
+TEST(PixelDirect, ThePassPaysWhereItCorrectsMoreThanItsTimeCosts) {
+  // c > 5 % × √(seconds / S): at S = 0.25 a 10 ms pass needs 1 %, at S = 4 a quarter of that.
+  EXPECT_TRUE(light_correction_pays(0.011, 0.010, 0.25));
+  EXPECT_FALSE(light_correction_pays(0.009, 0.010, 0.25));
+  EXPECT_TRUE(light_correction_pays(0.003, 0.010, 4.0));
+  EXPECT_FALSE(light_correction_pays(0.002, 0.010, 4.0));
+  EXPECT_TRUE(light_correction_pays(0.0001, 0.010, 0.0));  // no time limit: always
+  EXPECT_FALSE(light_correction_pays(0.0, 0.010, 1.0));
+  // Its predicted time grows with the triangles drawn.
+  EXPECT_LT(predicted_light_correction_seconds(2000), predicted_light_correction_seconds(40000));
+}
+
+}  // namespace
+}  // namespace radlab
