@@ -38,6 +38,23 @@ TEST(TimeBudget, GivesAFewLargePolygonsCoarserElementsThanAModel) {
   }
 }
 
+// Two gather passes from the lowest budgets, but only where each keeps 16 rays a vertex: the
+// Cornell box's 1 300 vertices at S = 0.25 get two passes of about 70, the sphere box's 4 900
+// one pass of all its rays (two of 7-9 had lost to one of 14-17 by 5.8 against 15.5 %).
+TEST(TimeBudget, SplitsTheGatherInTwoPassesOnlyWhereEachKeepsSixteenRays) {
+  for (double seconds : {0.25, 0.5}) {
+    RadiosityOptions cornell, sphere;
+    choice_for("cornell_box.gltf", seconds, &cornell);
+    const std::string chosen = choice_for("sphere_box.glb", seconds, &sphere);
+    EXPECT_EQ(cornell.vertex_gather_passes, 2) << seconds;
+    EXPECT_GE(cornell.vertex_gather_rays, 16) << seconds;
+    EXPECT_EQ(sphere.vertex_gather_passes, 1) << seconds;
+    EXPECT_GE(sphere.vertex_gather_rays, 4) << seconds;
+    EXPECT_LT(sphere.vertex_gather_rays, 32) << seconds;  // two passes of 16 would not fit
+    EXPECT_NE(chosen.find("1 pass)"), std::string::npos) << chosen;
+  }
+}
+
 // After the gather: the frame's samples and the emitters' edges, over budgets from 10 ms to 2 s
 // (the Cornell box's 2 000 triangles drawn, and a model's 30 000; a light's 208 pixels). The
 // edges always come finer than the frame, never at the price of a frame of 3 × 3 or more taken

@@ -84,14 +84,19 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   // scene has few vertices (the Cornell box, render --time-limit S, 3 runs each, median:
   // S = 0.2 7.06 -> 6.93 %, S = 0.25 6.59 -> 6.44 %, S = 0.4 4.69 -> 3.89 %); a model's gather
   // is held to fewer rays by its vertices anyway.
+  // The first two rows' second pass came with the per-pixel direct light (the rows below 1.2
+  // had kept one pass): render --time-limit S, two runs each, one pass -> two: the Cornell box
+  // at S = 0.25 6.8 -> 5.3 %, at 0.5 3.75 -> 3.13 %; the occluded box 31.7 -> 26.6 %, 15.9 ->
+  // 14.3 %; the teapot box and the furnished room within their runs' spread; the sphere box
+  // keeps one pass (too few rays for two, below).
   // From S = 1.2, 6x6 elements and two passes beat the 4x4 row the Cornell box's front
   // had put there on every model scene (S = 2, two runs each: the teapot box 4.9 -> 1.9 %,
   // the furnished room 11.3 -> 8.5 %, the occluded box 19.8 -> 12.0 %; the Cornell box 2.56 ->
   // 2.44 %).
   static constexpr Row kRows[] = {
-      {0.3, 2.0f, 4, 1, 0.05, 128, 1,
-       "coarse patches, 4x4 elements, to 5 %, vertex gather 128 rays"},
-      {0.6, 1.0f, 3, 1, 0.05, 256, 1, "3x3 elements, to 5 %, vertex gather 256 rays"},
+      {0.3, 2.0f, 4, 1, 0.05, 128, 2,
+       "coarse patches, 4x4 elements, to 5 %, vertex gather 128 rays, 2 passes"},
+      {0.6, 1.0f, 3, 1, 0.05, 256, 2, "3x3 elements, to 5 %, vertex gather 256 rays, 2 passes"},
       {1.2, 1.0f, 4, 1, 0.05, 256, 2, "4x4 elements, to 5 %, vertex gather 256 rays, 2 passes"},
       {2.5, 1.0f, 6, 4, 0.01, 512, 2,
        "6x6 elements, 4 shadow rays, to 1 %, vertex gather 512 rays, 2 passes"},
@@ -143,7 +148,14 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   radiosity->vertex_gather_light_samples = light_samples;
   // Each gather ray casts a shadow ray where it lands: two rays a gather ray, in every pass.
   const double affordable = 0.5 * (per_vertex - lights * light_samples);
-  const int passes = row->gather_passes;
+  // A second pass only where each keeps 16 rays a vertex: with fewer, one pass of twice as
+  // many does better (render --time-limit S, one run each, one pass -> two at S = 0.2, 0.25,
+  // 0.3: the sphere box's 14 rays -> 7, 5.75 -> 15.5 %, the teapot box's 9 a pass, 6.5 -> 8.6 %
+  // at 0.25; but the occluded box's 18, 31.7 -> 26.6 %, the Cornell box's 72, 6.28 -> 4.81 %).
+  // The traced view keeps the row's passes.
+  constexpr double kFewestRaysAPass = 16.0;
+  int passes = row->gather_passes;
+  if (!traced && passes > 1 && affordable / passes < kFewestRaysAPass) passes = 1;
   radiosity->vertex_gather_passes = passes;
   const double per_pass = affordable / passes;
   radiosity->vertex_gather_rays =
