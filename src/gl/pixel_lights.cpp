@@ -27,32 +27,33 @@ PixelLights::~PixelLights() {
   glDeleteBuffers(1, &lights_);
 }
 
-bool PixelLights::fits(const DisplayMesh& mesh) {
-  if (mesh.lights.empty() || mesh.lights.size() > kMostLights) return false;
-  if (mesh.light_weight.size() != mesh.positions.size() ||
-      mesh.light_direct.size() != mesh.positions.size())
-    return false;
-  for (const DisplayMesh::Light& l : mesh.lights)
+bool PixelLights::fits(const std::vector<DisplayMesh::Light>& lights, std::size_t weights,
+                       std::size_t directs, std::size_t vertices) {
+  if (lights.empty() || lights.size() > kMostLights) return false;
+  if (weights != vertices || directs != vertices) return false;
+  for (const DisplayMesh::Light& l : lights)
     if (l.polygon.size() < 3 || l.polygon.size() > kMostVertices) return false;
   return true;
 }
 
-void PixelLights::set_mesh(const DisplayMesh& mesh) {
-  count_ = fits(mesh) ? static_cast<int>(mesh.lights.size()) : 0;
+void PixelLights::set(const std::vector<glm::vec3>& weight, const std::vector<glm::vec3>& direct,
+                      const std::vector<DisplayMesh::Light>& lights, std::size_t vertices) {
+  count_ =
+      fits(lights, weight.size(), direct.size(), vertices) ? static_cast<int>(lights.size()) : 0;
   if (count_ == 0) {
     // A disabled attribute reads as (0, 0, 0, 1): no weight, no light, whatever the shader.
     glDisableVertexArrayAttrib(vertex_array_, kWeightAttribute);
     glDisableVertexArrayAttrib(vertex_array_, kDirectAttribute);
     return;
   }
-  const GLsizeiptr bytes = static_cast<GLsizeiptr>(mesh.positions.size() * sizeof(glm::vec3));
-  glNamedBufferData(weights_, bytes, mesh.light_weight.data(), GL_STATIC_DRAW);
-  glNamedBufferData(direct_, bytes, mesh.light_direct.data(), GL_STATIC_DRAW);
+  const GLsizeiptr bytes = static_cast<GLsizeiptr>(vertices * sizeof(glm::vec3));
+  glNamedBufferData(weights_, bytes, weight.data(), GL_STATIC_DRAW);
+  glNamedBufferData(direct_, bytes, direct.data(), GL_STATIC_DRAW);
   glEnableVertexArrayAttrib(vertex_array_, kWeightAttribute);
   glEnableVertexArrayAttrib(vertex_array_, kDirectAttribute);
   std::vector<glm::vec4> packed;
-  packed.reserve(mesh.lights.size() * (2 + kMostVertices));
-  for (const DisplayMesh::Light& l : mesh.lights) {
+  packed.reserve(kMostLights * (2 + kMostVertices));
+  for (const DisplayMesh::Light& l : lights) {
     packed.emplace_back(l.radiance, static_cast<float>(l.polygon.size()));
     packed.emplace_back(l.normal, 0.0f);
     for (std::size_t v = 0; v < kMostVertices; ++v)

@@ -27,8 +27,19 @@ class PixelLights {
   PixelLights& operator=(const PixelLights&) = delete;
 
   // Whether the mesh's lights fit scene.frag's limits and its weights its vertices.
-  static bool fits(const DisplayMesh& mesh);
-  void set_mesh(const DisplayMesh& mesh);
+  static bool fits(const DisplayMesh& mesh) {
+    return fits(mesh.lights, mesh.light_weight.size(), mesh.light_direct.size(),
+                mesh.positions.size());
+  }
+  static bool fits(const std::vector<DisplayMesh::Light>& lights, std::size_t weights,
+                   std::size_t directs, std::size_t vertices);
+  void set_mesh(const DisplayMesh& mesh) {
+    set(mesh.light_weight, mesh.light_direct, mesh.lights, mesh.positions.size());
+  }
+  // The same from its parts, for a mesh of `vertices` already uploaded; none where they do not
+  // fit (empty lights: none).
+  void set(const std::vector<glm::vec3>& weight, const std::vector<glm::vec3>& direct,
+           const std::vector<DisplayMesh::Light>& lights, std::size_t vertices);
   // Before a draw with the scene program: its light count, and the buffer bound.
   void bind(const ShaderProgram& program) const;
   int count() const { return count_; }

@@ -194,6 +194,13 @@ void Renderer::warm_up() {
   set_mesh(DisplayMesh{});
 }
 
+void Renderer::set_light_correction(const std::vector<glm::vec3>& weight,
+                                    const std::vector<glm::vec3>& direct,
+                                    const std::vector<DisplayMesh::Light>& lights) {
+  pixel_lights_->set(weight, direct, lights, vertex_count_);
+  RADLAB_CHECK_GL("Renderer::set_light_correction");
+}
+
 void Renderer::set_colors(const std::vector<glm::vec3>& colors) {
   assert(colors.size() == vertex_count_);
   glNamedBufferSubData(buffers_[kColors], 0,

@@ -52,6 +52,11 @@ class Renderer {
   // Replaces only the per-vertex colours (same vertex count): how a converging solution
   // reaches the screen without re-uploading geometry.
   void set_colors(const std::vector<glm::vec3>& colors);
+  // Replaces only the per-pixel direct light's data (DisplayMesh::light_weight, light_direct,
+  // lights; same vertex count), as set_colors the colours; empty lights: none.
+  void set_light_correction(const std::vector<glm::vec3>& weight,
+                            const std::vector<glm::vec3>& direct,
+                            const std::vector<DisplayMesh::Light>& lights);
 
   // One frame into the targets, sized width × height. `bounds` sets the depth range.
   // `supersample` N > 1: N × N samples a pixel, box-filtered down on the GPU (the pixel

@@ -249,6 +249,25 @@ TEST(ProgressiveSessionGather, TracesTheShadowsOnceASolutionAndRedoesThemAfterAn
     }
   }
   EXPECT_GT(shadowed, 10);
+  // What the window's per-pixel direct light needs comes with it: the light's quad, and a
+  // visible share below 1 at the floor's shadowed vertices.
+  const GatheredVertices& whole = session.gathered(32);
+  EXPECT_EQ(&whole.total, first);
+  EXPECT_EQ(whole.lights.size(), 1u);
+  ASSERT_EQ(whole.area_weight.size(), gathered.size());
+  ASSERT_EQ(whole.area_direct.size(), gathered.size());
+  int partly_hidden = 0;
+  for (const Element& e : mesh.elements) {
+    if (e.surface != floor || e.covered) continue;
+    for (int v = 0; v < e.vertex_count; ++v) {
+      const std::uint32_t i = e.vertices[v];
+      if (whole.area_direct[i].x < 0.7f * averaged[i].x) {
+        const float rho_over_pi = mesh.surface_reflectance[floor].x / 3.14159265f;
+        partly_hidden += whole.area_weight[i].x < 0.99f * rho_over_pi;
+      }
+    }
+  }
+  EXPECT_GT(partly_hidden, 10);
 
   SurfaceEdit darker = session.surface_material(floor);
   darker.reflectance *= 0.5f;

@@ -152,10 +152,13 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   // many does better (render --time-limit S, one run each, one pass -> two at S = 0.2, 0.25,
   // 0.3: the sphere box's 14 rays -> 7, 5.75 -> 15.5 %, the teapot box's 9 a pass, 6.5 -> 8.6 %
   // at 0.25; but the occluded box's 18, 31.7 -> 26.6 %, the Cornell box's 72, 6.28 -> 4.81 %).
-  // The traced view keeps the row's passes.
-  constexpr double kFewestRaysAPass = 16.0;
+  // The traced view keeps the row's passes where each has the 4 rays that make a gather at all
+  // (else one: the furnished room at S = 1, whose 5 rays a vertex in one pass would have been
+  // none in two, 6.7-7.2 -> 9.0-9.8 %).
+  constexpr double kFewestRaysAPass = 16.0, kFewestRaysTraced = 4.0;
   int passes = row->gather_passes;
-  if (!traced && passes > 1 && affordable / passes < kFewestRaysAPass) passes = 1;
+  if (passes > 1 && affordable / passes < (traced ? kFewestRaysTraced : kFewestRaysAPass))
+    passes = 1;
   radiosity->vertex_gather_passes = passes;
   const double per_pass = affordable / passes;
   radiosity->vertex_gather_rays =

@@ -178,21 +178,19 @@ void ProgressiveSession::step_once() {
   record_sample();
 }
 
-const std::vector<glm::vec3>& ProgressiveSession::gathered_vertex_radiance(int rays) {
-  if (gathered_.version == version_ && gathered_.rays == rays) return gathered_.colors;
+const GatheredVertices& ProgressiveSession::gathered(int rays) {
+  if (gathered_.version == version_ && gathered_.rays == rays) return gathered_.vertices;
   const auto start = std::chrono::steady_clock::now();
   const std::vector<glm::dvec3> shown = shown_radiosity();
   VertexGatherParams params;
   params.gather_rays = rays;
-  gathered_.colors =
-      gather_vertices(scene_, *mesh_, shown,
-                      indirect_radiosity(*mesh_, solver_->state(), shown, *form_factors_), params,
-                      options_.vertex_gather_passes)
-          .total;
+  gathered_.vertices = gather_vertices(
+      scene_, *mesh_, shown, indirect_radiosity(*mesh_, solver_->state(), shown, *form_factors_),
+      params, options_.vertex_gather_passes);
   gathered_.version = version_;
   gathered_.rays = rays;
   gathered_.seconds = seconds_since(start);
-  return gathered_.colors;
+  return gathered_.vertices;
 }
 
 SolverParams ProgressiveSession::lighting() const {

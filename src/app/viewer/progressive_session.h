@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/cli_options.h"
+#include "app/pipeline/radiosity_field.h"
 #include "app/viewer/solve_invalidation.h"
 #include "gl/gl_context.h"
 #include "radiosity/form_factors/form_factors.h"
@@ -79,10 +80,13 @@ class ProgressiveSession {
   std::vector<SurfaceRadiosity> surface_table() const;
   // Per element, as shown: B, with the ambient term when it is on.
   std::vector<glm::dvec3> shown_radiosity() const;
-  // Final gathering at the vertices over the current solution (app/radiosity_field.h): the
+  // Final gathering at the vertices over the current solution (app/pipeline/radiosity_field.h): the
   // Gouraud view's colours with exact direct light, `rays` a vertex. Kept until the solution
   // changes; a fraction of a second on the default mesh.
-  const std::vector<glm::vec3>& gathered_vertex_radiance(int rays);
+  const std::vector<glm::vec3>& gathered_vertex_radiance(int rays) { return gathered(rays).total; }
+  // The same gather whole: with what the per-pixel direct light needs (GatheredVertices::lights,
+  // area_weight, area_direct), so that the window draws what `render --vertex-gather` draws.
+  const GatheredVertices& gathered(int rays);
   double gather_seconds() const { return gathered_.seconds; }
   const SolverState& state() const { return solver_->state(); }
   // What else a solver on this session's mesh needs to be lit as its own is: the scene's sky
@@ -120,7 +124,7 @@ class ProgressiveSession {
   struct {
     std::uint64_t version = ~std::uint64_t{0};
     int rays = 0;
-    std::vector<glm::vec3> colors;
+    GatheredVertices vertices;
     double seconds = 0.0;
   } gathered_;
 };

@@ -283,15 +283,25 @@ int run_view(const ViewOptions& options) {
                            std::chrono::duration<double>(now - colors_uploaded).count() >=
                                clock.picture_interval());
       if (colors_due) {
+        // Only the gathered picture has the per-pixel direct light (as `render` draws it).
+        bool pixel_direct = false;
         if (comparison && ui.selected_snapshot >= 0 &&
-            ui.selected_snapshot < static_cast<int>(comparison->snapshots().size()))
+            ui.selected_snapshot < static_cast<int>(comparison->snapshots().size())) {
           renderer->set_colors(comparison->snapshots()[ui.selected_snapshot].vertex_radiance);
-        else if (ui.false_color)
+        } else if (ui.false_color) {
           renderer->set_colors(session.unshot_false_color());
-        else if (ui.radiosity.vertex_gather_rays > 0 && (session.converged() || !session.running()))
-          renderer->set_colors(session.gathered_vertex_radiance(ui.radiosity.vertex_gather_rays));
-        else
+        } else if (ui.radiosity.vertex_gather_rays > 0 &&
+                   (session.converged() || !session.running())) {
+          const GatheredVertices& g = session.gathered(ui.radiosity.vertex_gather_rays);
+          renderer->set_colors(g.total);
+          if (ui.radiosity.vertex_gather_pixel_direct) {
+            renderer->set_light_correction(g.area_weight, g.area_direct, g.lights);
+            pixel_direct = true;
+          }
+        } else {
           renderer->set_colors(session.vertex_radiance());
+        }
+        if (!pixel_direct) renderer->set_light_correction({}, {}, {});
         colors_dirty = false;
         colors_uploaded = now;
       }
