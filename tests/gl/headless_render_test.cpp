@@ -12,6 +12,7 @@
 #include "core/display_transform.h"
 #include "core/error.h"
 #include "gl/headless_renderer.h"
+#include "gl/headless_renderer_fixture.h"
 
 namespace radlab {
 namespace {
@@ -40,25 +41,7 @@ Camera looking_down_minus_z(float distance) {
 
 const Bounds kBounds{glm::vec3(-10.0f, -10.0f, -1.0f), glm::vec3(10.0f, 10.0f, 1.0f)};
 
-class HeadlessRenderTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    try {
-      renderer_ = new HeadlessRenderer();
-    } catch (const Error& e) {
-      // Not a skip: the GL tests must run wherever radlab's tests run.
-      FAIL() << "cannot create an OSMesa OpenGL 4.5 core context: " << e.what();
-    }
-  }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    renderer_ = nullptr;
-  }
-  void SetUp() override { ASSERT_NE(renderer_, nullptr) << "no OSMesa context"; }
-
-  static HeadlessRenderer* renderer_;
-};
-HeadlessRenderer* HeadlessRenderTest::renderer_ = nullptr;
+class HeadlessRenderTest : public testing::HeadlessRendererTest {};
 
 TEST_F(HeadlessRenderTest, ContextIsOpenGl45Core) {
   EXPECT_NE(renderer_->context_description().find("4.5"), std::string::npos)

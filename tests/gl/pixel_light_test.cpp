@@ -14,6 +14,7 @@
 
 #include "core/error.h"
 #include "gl/headless_renderer.h"
+#include "gl/headless_renderer_fixture.h"
 #include "gl/pixel_lights.h"
 #include "raytrace/lights/direct_light.h"
 
@@ -114,28 +115,14 @@ float largest_deviation(const RenderedFrame& frame, glm::vec3 n, int* pixels) {
   return std::max(relative.x, std::max(relative.y, relative.z));
 }
 
-class PixelLightTest : public ::testing::Test {
+class PixelLightTest : public testing::HeadlessRendererTest {
  protected:
-  static void SetUpTestSuite() {
-    try {
-      renderer_ = new HeadlessRenderer();
-    } catch (const Error& e) {
-      FAIL() << "cannot create an OSMesa OpenGL 4.5 core context: " << e.what();
-    }
-  }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    renderer_ = nullptr;
-  }
-  void SetUp() override { ASSERT_NE(renderer_, nullptr) << "no OSMesa context"; }
   static RenderedFrame draw(const DisplayMesh& mesh, int supersample = 1,
                             const Refinement& refinement = {}) {
     return renderer_->render(mesh, above(), kBounds, kSize, kSize, ShadingSettings{},
                              DisplaySettings{}, supersample, std::nullopt, refinement);
   }
-  static HeadlessRenderer* renderer_;
 };
-HeadlessRenderer* PixelLightTest::renderer_ = nullptr;
 
 TEST_F(PixelLightTest, EveryPixelShowsLambertsFormulaWhereFourVerticesCannot) {
   const glm::vec3 up(0.0f, 0.0f, 1.0f);

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "gl/headless_renderer.h"
+#include "gl/headless_renderer_fixture.h"
 #include "radiosity/display_textures.h"
 #include "radiosity/form_factors/form_factors.h"
 #include "radiosity/radiosity_result.h"
@@ -34,22 +35,7 @@ Camera looking_down(glm::vec3 at, float distance) {
   return camera;
 }
 
-class TextureRenderTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    try {
-      renderer_ = new HeadlessRenderer();
-    } catch (const Error& e) {
-      FAIL() << "cannot create an OSMesa OpenGL 4.5 core context: " << e.what();
-    }
-  }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    renderer_ = nullptr;
-  }
-  void SetUp() override { ASSERT_NE(renderer_, nullptr); }
-  static inline HeadlessRenderer* renderer_ = nullptr;
-};
+class TextureRenderTest : public testing::HeadlessRendererTest {};
 
 TEST_F(TextureRenderTest, EachPixelIsTheTexelsAlbedoTimesTheIrradiance) {
   // A 4 × 4 texture on a square of side 8 seen from above: each texel covers 2 × 2 units.
