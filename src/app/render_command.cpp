@@ -418,8 +418,9 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
   if (options.quality_from_time_limit) {
     // One line in a fixed form: `radlab bench` reads it (bench/bench_cost_model.cpp).
     // The render's time and prediction include the emitters' edges drawn again (0x0 on 0
-    // pixels where none were) and the per-pixel direct light's correction; the prediction
-    // counts the triangles drawn (the last field).
+    // pixels where none were); the prediction counts the triangles drawn (the last field) and
+    // is the model's of the fields alone (bench_cost_model re-derives it): the per-pixel direct
+    // light's pass, where drawn, is in the time but not in the prediction.
     const int edge_ss = refinement.rects.empty() ? 0 : refinement.supersample;
     const long long edge_pixels = edge_ss > 0 ? refine_pixels : 0;
     std::printf(
@@ -428,8 +429,7 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
         "edges %dx%d on %lld pixels, %zu triangles drawn\n",
         loaded_at, mesh_seconds, solve_seconds, gather_seconds, render_seconds,
         predicted_render_seconds(drawn, supersample, options.width, options.height) +
-            (edge_ss > 0 ? predicted_refine_seconds(drawn, edge_ss, edge_pixels) : 0.0) +
-            light_reserve,
+            (edge_ss > 0 ? predicted_refine_seconds(drawn, edge_ss, edge_pixels) : 0.0),
         supersample, supersample, frame.samples, static_cast<int>(triangle_count(scene)),
         seconds_since(started), edge_ss, edge_ss, edge_pixels, mesh.triangles.size());
   }
