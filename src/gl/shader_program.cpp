@@ -22,16 +22,14 @@ GLuint compile(GLenum stage, std::string_view file, std::string_view defines = {
   const std::string_view source = embedded_shader(file);
   if (source.empty()) die("shader not embedded: " + std::string(file), "");
   const GLuint shader = glCreateShader(stage);
-  // The #version line first, then the defines, then the rest.
+  // The #version line first, then the defines, then the rest, as one string.
   const std::size_t line = std::min(source.find('\n'), source.size() - 1) + 1;
-  const std::string_view parts[3] = {source.substr(0, line), defines, source.substr(line)};
-  const char* texts[3];
-  GLint lengths[3];
-  for (int k = 0; k < 3; ++k) {
-    texts[k] = parts[k].empty() ? "" : parts[k].data();  // never null
-    lengths[k] = static_cast<GLint>(parts[k].size());
-  }
-  glShaderSource(shader, 3, texts, lengths);
+  std::string text(source.substr(0, line));
+  text.append(defines);
+  text.append(source.substr(line));
+  const char* chars = text.c_str();
+  const GLint length = static_cast<GLint>(text.size());
+  glShaderSource(shader, 1, &chars, &length);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
