@@ -40,6 +40,7 @@ add_library(radlab_gl
   pixel_lights.cpp
   render_targets.cpp
   renderer.cpp
+  renderer_textures.cpp
   shader_program.cpp
   window.cpp
   ${RADLAB_EMBEDDED_SHADERS}
