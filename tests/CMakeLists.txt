@@ -11,8 +11,15 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 # Under RADLAB_SANITIZE, Mesa's own allocations kept until exit are suppressed (lsan.supp);
 # the environment reaches the radlab processes that the CLI tests start, too.
+# intercept_tls_get_addr=0: GCC 12's LeakSanitizer guesses a dynamic TLS block's extent from
+# what it takes for glibc's header whenever the block's address is 16 past a page, and an ASan
+# heap chunk can be (a Mesa module's TLS, 0x603000021010 on a run): the "header" is then the
+# chunk's own, the range garbage, and the leak check crashes at exit ("Tracer caught signal
+# 11", a passing test failed). The blocks stay scanned through glibc's DTV, which static TLS
+# points to, so no leak goes unseen and none is invented.
+set(RADLAB_ASAN_OPTIONS "intercept_tls_get_addr=0")
 set(RADLAB_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
-    "UBSAN_OPTIONS=print_stacktrace=1")
+    "ASAN_OPTIONS=${RADLAB_ASAN_OPTIONS}" "UBSAN_OPTIONS=print_stacktrace=1")
 
 function(radlab_test name label)
   add_executable(${name} ${ARGN})
@@ -109,7 +116,7 @@ add_test(NAME window_under_xvfb
 # other core works beside it instead of idling at the end (a clean clone has no timings yet).
 set_tests_properties(window_under_xvfb PROPERTIES LABELS "app;window" SKIP_RETURN_CODE 77
                      TIMEOUT 120 COST 1000
-                     ENVIRONMENT "${RADLAB_TEST_ENVIRONMENT};ASAN_OPTIONS=detect_leaks=0")
+                     ENVIRONMENT "${RADLAB_TEST_ENVIRONMENT};ASAN_OPTIONS=${RADLAB_ASAN_OPTIONS}:detect_leaks=0")
 
 radlab_test(radiosity_test radiosity
   radiosity/adaptive_mesh_test.cpp
