@@ -19,11 +19,17 @@ in vec3 v_position;
 in vec3 v_normal;
 in vec3 v_light_weight;
 in vec3 v_light_direct;
+in vec3 v_light_albedo;
 // Each light is 10 vec4: radiance (w: the polygon's vertex count, 3-8), normal (it emits on
 // this side only), then the 8 vertices. A uniform block: llvmpipe reads it far faster per pixel
 // than a storage buffer.
 layout(std140, binding = 0) uniform Lights { vec4 u_light_data[16 * 10]; };
 uniform int u_light_count;
+// The lights' visible share per pixel (scene/pixel_shares.h), ray-traced at the pixel centres
+// this pass draws: rgb the share, a the eye's distance to the point it is of (< 0: none).
+uniform bool u_pixel_shares;
+uniform sampler2D u_share_texture;
+uniform vec3 u_eye;
 #endif
 
 uniform bool u_textured;
@@ -101,12 +107,23 @@ vec3 light_irradiance(int l, vec3 p, vec3 n) {
   return u_light_data[base].rgb * (0.5 * abs(sum));
 }
 
+// ρ/π × the lights' visible share here: the pixel's own, where its ray hit this surface (the
+// same distance, to a part in 500), else the vertices' interpolated.
+vec3 light_weight() {
+  if (!u_pixel_shares) return v_light_weight;
+  vec4 s = texelFetch(u_share_texture, ivec2(gl_FragCoord.xy), 0);
+  float d = distance(u_eye, v_position);
+  return s.a > 0.0 && abs(s.a - d) <= 2e-3 * d ? v_light_albedo * s.rgb : v_light_weight;
+}
+
 vec3 light_correction() {
-  if (!any(greaterThan(v_light_weight, vec3(0.0)))) return vec3(0.0);
+  vec3 weight = light_weight();
+  if (!any(greaterThan(weight, vec3(0.0))) && !any(greaterThan(v_light_direct, vec3(0.0))))
+    return vec3(0.0);
   vec3 n = normalize(v_normal);
   vec3 e = vec3(0.0);
   for (int l = 0; l < u_light_count; ++l) e += light_irradiance(l, v_position, n);
-  return v_light_weight * e - v_light_direct;
+  return weight * e - v_light_direct;
 }
 
 #endif

@@ -21,6 +21,7 @@ layout(location = 7) in vec3 a_emission_mean;
 // then off). The frame's own passes leave them out: every varying costs them time a triangle.
 layout(location = 8) in vec3 a_light_weight;
 layout(location = 9) in vec3 a_light_direct;
+layout(location = 10) in vec3 a_light_albedo;  // ρ/π alone, for the shares per pixel
 #endif
 
 uniform mat4 u_view_projection;
@@ -41,6 +42,7 @@ out vec3 v_position;
 out vec3 v_normal;
 out vec3 v_light_weight;
 out vec3 v_light_direct;
+out vec3 v_light_albedo;
 #endif
 
 void main() {
@@ -52,9 +54,11 @@ void main() {
   v_normal = a_normal;
   v_light_weight = a_light_weight;
   v_light_direct = a_light_direct;
+  v_light_albedo = a_light_albedo;
   if (u_textured) {
     v_light_weight /= max(a_albedo_mean, vec3(1e-6));
     v_light_direct /= max(a_albedo_mean, vec3(1e-6));
+    v_light_albedo /= max(a_albedo_mean, vec3(1e-6));
   }
 #endif
   if (u_flat) {

@@ -149,6 +149,7 @@ radlab_test(raytrace_test raytrace
   raytrace/path_tracer_test.cpp
   raytrace/sky_trace_test.cpp
   raytrace/texture_trace_test.cpp
+  raytrace/pixel_light_shares_test.cpp
   raytrace/trace_scene_test.cpp
   raytrace/vertex_gather_test.cpp
   raytrace/whitted_tracer_test.cpp)

@@ -126,6 +126,13 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
                   "on (default) or off: render with --vertex-gather works the area lights' "
                   "exact unoccluded light out per pixel, times their visible share interpolated "
                   "from the vertices (up to 16 lights of up to 8 corners; more: at the vertices)");
+  app->add_option("--pixel-shadows", s->pixel_shadows,
+                  "on (default) or off: with --pixel-direct, the area lights' visible share too "
+                  "per pixel, by shadow rays from each pixel's centre, where the vertices' "
+                  "interpolated share blurs a shadow's edge over an element");
+  app->add_option("--pixel-shadow-samples", s->pixel_shadow_samples,
+                  "Stratified shadow samples a light at each pixel for --pixel-shadows, 1-1024 "
+                  "(default 64; under --time-limit up to 256 where they fit)");
   app->add_option("--max-elements", s->max_elements,
                   "Refuse to mesh into more than N elements (default 4000000)");
   app->add_option(
@@ -255,6 +262,14 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
   }
   if (!s.pixel_direct.empty() && !parse_on_off(s.pixel_direct, &o->vertex_gather_pixel_direct)) {
     return "--pixel-direct must be on or off";
+  }
+  if (!s.pixel_shadows.empty() && !parse_on_off(s.pixel_shadows, &o->vertex_gather_pixel_shadows)) {
+    return "--pixel-shadows must be on or off";
+  }
+  if (s.pixel_shadow_samples) {
+    if (*s.pixel_shadow_samples < 1 || *s.pixel_shadow_samples > 1024)
+      return "--pixel-shadow-samples must be between 1 and 1024";
+    o->pixel_shadow_samples = *s.pixel_shadow_samples;
   }
   // Jacobi and Gauss–Seidel never finish by themselves: a zero tolerance needs another stop.
   const bool gathering =

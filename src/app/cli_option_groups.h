@@ -50,7 +50,8 @@ struct RadiosityStrings {
   bool adaptive = false, split_across_geometry = false;
   std::optional<float> adaptive_threshold;
   std::optional<int> vertex_gather, gather_passes;
-  std::string gather_filter, pixel_direct;
+  std::string gather_filter, pixel_direct, pixel_shadows;
+  std::optional<int> pixel_shadow_samples;
   std::optional<long long> max_elements;
   std::optional<double> max_matrix_gib;
   std::optional<double> hierarchical_threshold;

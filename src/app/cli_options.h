@@ -61,6 +61,10 @@ struct RadiosityOptions {
   // --pixel-direct: render's Gouraud view of a vertex gather works the area lights' direct
   // light out per pixel, their visible share interpolated (DisplayMesh::light_weight).
   bool vertex_gather_pixel_direct = true;
+  // --pixel-shadows: with it, their visible share too, ray-traced at each pixel's centre
+  // (raytrace/pixel_light_shares.h) from --pixel-shadow-samples stratified samples a light.
+  bool vertex_gather_pixel_shadows = true;
+  int pixel_shadow_samples = 64;
   // --gather-passes: the vertex gather's passes; each after the first gathers the indirect
   // light again over the last one's vertex values (app/pipeline/radiosity_field.h).
   int vertex_gather_passes = 2;

@@ -25,6 +25,7 @@
 #include "radiosity/indirect_radiosity.h"
 #include "radiosity/radiosity_result.h"
 #include "raytrace/embree_ray_queries.h"
+#include "raytrace/pixel_light_shares.h"
 #include "raytrace/trace_scene.h"
 #include "raytrace/tracers/path_tracer.h"
 #include "raytrace/tracers/tile_renderer.h"
@@ -289,6 +290,7 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
   long long refine_pixels = 0;
   double refine_reserve = 0.0;  // seconds the refinement is predicted to take
   double light_reserve = 0.0;   // and the per-pixel direct light's correction
+  PixelShares shares;           // the area lights' visible share per pixel, where traced
   const double time_limit = options.quality_from_time_limit ? options.time_limit_s : 0.0;
   // The triangles the render will draw, which its cost follows: estimated from the meshing
   // until the solve has made them (the estimate walks every surface: the furnished room's
@@ -342,20 +344,71 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
         const GatheredVertices gathered =
             gathered_vertices(scene, options.radiosity, solved, budget);
         // The area lights' direct light per pixel where the renderer can, and, under a time
-        // limit, where what it corrects is worth its pass.
+        // limit, where what it corrects is worth its pass; their shadows per pixel too where
+        // those gain more than they cost besides.
+        const double timed = options.quality_from_time_limit ? limit : 0.0;
         const double correction_seconds = predicted_light_correction_seconds(drawn);
-        const bool pays = light_correction_pays(gathered.light_correction, correction_seconds,
-                                                options.quality_from_time_limit ? limit : 0.0);
+        auto shadow_seconds_at = [&](int samples) {
+          return predicted_pixel_shadow_seconds(
+              static_cast<double>(triangle_count(scene)),
+              static_cast<long long>(options.width) * options.height,
+              static_cast<int>(gathered.lights.size()), samples);
+        };
+        const int shadow_samples =
+            pixel_shadow_samples_within(options.radiosity.pixel_shadow_samples, timed,
+                                        shadow_seconds_at(kMostPixelShadowSamples));
+        const double shadow_seconds = shadow_seconds_at(shadow_samples);
+        // Nor where their time would cost the frame samples a pixel (the Cornell box at
+        // S = 0.5: 4 × 4 became 3 × 3, 3.1 -> 3.9 %).
+        auto frame_samples_with = [&](double reserve) {
+          const double left = limit - seconds_since(started) - exit_margin_seconds(limit) - reserve;
+          const bool edges_chosen = refine_pixels > 0 && options.emitter_edge_supersample == 0;
+          return plan_frame_within(drawn, left, supersample, edges_chosen ? refine_pixels : 0,
+                                   refine_reserve, options.width, options.height)
+              .supersample;
+        };
+        bool shadows = options.radiosity.vertex_gather_pixel_shadows;
+        if (shadows && timed > 0.0)
+          shadows = pixel_shadows_pay(shadow_seconds, timed) &&
+                    (!options.supersample_from_time_limit ||
+                     frame_samples_with(correction_seconds + shadow_seconds) ==
+                         frame_samples_with(correction_seconds)) &&
+                    light_correction_gain(gathered.light_correction_shadows,
+                                          correction_seconds + shadow_seconds, timed) >
+                        light_correction_gain(gathered.light_correction, correction_seconds, timed);
+        const bool pays =
+            shadows ? light_correction_pays(gathered.light_correction_shadows,
+                                            correction_seconds + shadow_seconds, timed)
+                    : light_correction_pays(gathered.light_correction, correction_seconds, timed);
         if (show_gathered_vertices(gathered, options.radiosity.vertex_gather_pixel_direct && pays,
                                    &mesh)) {
-          light_reserve = options.quality_from_time_limit ? correction_seconds : 0.0;
-          std::printf("render: the area lights' direct light per pixel (it corrects %.1f %%)\n",
-                      100.0 * gathered.light_correction);
+          light_reserve = timed > 0.0 ? correction_seconds : 0.0;
+          std::printf(
+              "render: the area lights' direct light per pixel (it corrects %.1f %%, %.1f %% "
+              "with their shadows per pixel)\n",
+              100.0 * gathered.light_correction, 100.0 * gathered.light_correction_shadows);
+          if (shadows) {
+            // The visible share at each pixel's centre, traced.
+            const double shares_start = seconds_since(started);
+            const TraceScene rays(scene);
+            PixelShareParams params;
+            params.light_samples = shadow_samples;
+            shares = pixel_light_shares(rays, PinholeCamera(camera, options.width, options.height),
+                                        params);
+            std::printf(
+                "render: the area lights' shadows per pixel (%d samples a light, %.1f ms, "
+                "%.1f predicted)\n",
+                shadow_samples, 1e3 * (seconds_since(started) - shares_start),
+                1e3 * shadow_seconds);
+          }
         } else if (!pays && options.radiosity.vertex_gather_pixel_direct) {
           std::printf(
               "render: the area lights' direct light at the vertices (a correction of %.1f %% "
-              "per pixel would not pay for its %.0f ms)\n",
-              100.0 * gathered.light_correction, 1e3 * correction_seconds);
+              "per pixel would not pay for its %.0f ms, nor %.1f %% with their shadows for "
+              "%.0f ms)\n",
+              100.0 * gathered.light_correction, 1e3 * correction_seconds,
+              100.0 * gathered.light_correction_shadows,
+              1e3 * (correction_seconds + shadow_seconds));
         }
         gather_seconds = seconds_since(started) - gather_start;
       }
@@ -404,7 +457,7 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
   if (refinement.supersample == 0) refinement.rects.clear();
   const RenderedFrame frame =
       renderer->render(mesh, camera, scene_bounds(scene), options.width, options.height, shading,
-                       options.display, supersample, deadline, refinement);
+                       options.display, supersample, deadline, refinement, &shares);
   const double render_seconds = seconds_since(started) - render_start;
   if (frame.samples < supersample * supersample)
     std::printf("render: %d samples a pixel of %d (the time limit cut the passes)\n", frame.samples,

@@ -29,9 +29,11 @@ HeadlessRenderer::~HeadlessRenderer() {
 RenderedFrame HeadlessRenderer::render(
     const DisplayMesh& mesh, const Camera& camera, const Bounds& bounds, int width, int height,
     const ShadingSettings& shading, const DisplaySettings& display, int supersample,
-    std::optional<std::chrono::steady_clock::time_point> deadline, const Refinement& refinement) {
+    std::optional<std::chrono::steady_clock::time_point> deadline, const Refinement& refinement,
+    const PixelShares* shares) {
   context_->make_current();
   renderer_->set_mesh(mesh);
+  renderer_->set_pixel_shares(shares);
   renderer_->render(camera, bounds, width, height, shading, display, supersample, deadline);
   if (refinement.supersample > 0 && !refinement.rects.empty())
     renderer_->refine(camera, bounds, refinement.rects, refinement.supersample, shading, display);
@@ -43,6 +45,7 @@ RenderedFrame HeadlessRenderer::render_view(const Camera& camera, const Bounds& 
                                             int height, const ShadingSettings& shading,
                                             const DisplaySettings& display, int supersample) {
   context_->make_current();
+  renderer_->set_pixel_shares(nullptr);  // the last render()'s were of its own view
   renderer_->render(camera, bounds, width, height, shading, display, supersample);
   return RenderedFrame{renderer_->read_radiance(), renderer_->read_display(),
                        renderer_->samples_drawn()};

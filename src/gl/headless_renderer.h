@@ -30,11 +30,13 @@ class HeadlessRenderer {
 
   // `deadline`: Renderer::render's (the shifted grids' passes cut to what fits before it).
   // `refinement`: pixels drawn again at more samples after the frame (Renderer::refine).
+  // `shares`: the area lights' visible share per pixel, for this frame (its size) only
+  // (Renderer::set_pixel_shares).
   RenderedFrame render(const DisplayMesh& mesh, const Camera& camera, const Bounds& bounds,
                        int width, int height, const ShadingSettings& shading,
                        const DisplaySettings& display, int supersample = 1,
                        std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt,
-                       const Refinement& refinement = {});
+                       const Refinement& refinement = {}, const PixelShares* shares = nullptr);
   // Another view of the mesh the last render() drew, which stays on the GPU: what each view
   // after the first costs in a fly-through.
   RenderedFrame render_view(const Camera& camera, const Bounds& bounds, int width, int height,

@@ -134,6 +134,8 @@ void Renderer::set_light_correction(const std::vector<glm::vec3>& weight,
   RADLAB_CHECK_GL("Renderer::set_light_correction");
 }
 
+void Renderer::set_pixel_shares(const PixelShares* shares) { pixel_lights_->set_shares(shares); }
+
 void Renderer::set_colors(const std::vector<glm::vec3>& colors) {
   assert(colors.size() == vertex_count_);
   glNamedBufferSubData(buffers_[kColors], 0,
@@ -310,7 +312,7 @@ void Renderer::scene_pass(const glm::mat4& view_projection, const Camera& camera
   program.set("u_headlight", shading.headlight ? 1 : 0);
   program.set("u_flat", 0);
   program.set("u_textured", 0);
-  if (light_correction) pixel_lights_->bind(program);
+  if (light_correction) pixel_lights_->bind(program, into.width(), into.height());
   glBindVertexArray(vertex_array_);
   // A limit draws the first triangles of the mesh plainly, neither recessed nor one-sided.
   const bool limited = most_triangles < index_count_ / 3;

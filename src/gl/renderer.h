@@ -12,6 +12,7 @@
 #include "scene/camera.h"
 #include "scene/display_mesh.h"
 #include "scene/emitter_footprint.h"
+#include "scene/pixel_shares.h"
 #include "scene/scene.h"
 
 namespace radlab {
@@ -57,6 +58,10 @@ class Renderer {
   void set_light_correction(const std::vector<glm::vec3>& weight,
                             const std::vector<glm::vec3>& direct,
                             const std::vector<DisplayMesh::Light>& lights);
+
+  // The area lights' visible share per pixel for the frames that follow at its size (null:
+  // none, the vertices' shares), where the mesh has DisplayMesh::light_albedo.
+  void set_pixel_shares(const PixelShares* shares);
 
   // One frame into the targets, sized width × height. `bounds` sets the depth range.
   // `supersample` N > 1: N × N samples a pixel, box-filtered down on the GPU (the pixel

@@ -6,6 +6,7 @@ add_library(radlab_raytrace
   lights/area_lights.cpp
   csg_intersect.cpp
   lights/direct_light.cpp
+  pixel_light_shares.cpp
   embree_ray_queries.cpp
   tracers/path_tracer.cpp
   tracers/progressive_trace.cpp

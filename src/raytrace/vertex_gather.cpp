@@ -66,6 +66,7 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
       share[c] = std::min(direct.area_irradiance[c] / direct.area_unoccluded[c], 1.0f);
   }
   out.area_weight = rho_over_pi * share;
+  out.albedo = rho_over_pi;
 
   // Step 2: the gather, stratified over a k × k grid of the cosine-weighted hemisphere.
   const int k =

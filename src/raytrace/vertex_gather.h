@@ -48,6 +48,7 @@ struct GatheredRadiance {
   // direct light). Where no area light faces the point, the share is taken as 1.
   glm::vec3 area_direct{0.0f};
   glm::vec3 area_weight{0.0f};
+  glm::vec3 albedo{0.0f};  // ρ/π alone, which a share found elsewhere multiplies (per pixel)
   // Most gather rays met back faces: the point lies under or inside other geometry (a floor
   // vertex beneath a box), where a point value means nothing to the surface around it.
   bool enclosed = false;

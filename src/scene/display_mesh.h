@@ -44,6 +44,9 @@ struct DisplayMesh {
   };
   std::vector<glm::vec3> light_weight;  // per vertex
   std::vector<glm::vec3> light_direct;  // per vertex, part of `colors`
+  // Optional with them, per vertex: ρ/π alone, by which a frame's shares per pixel
+  // (scene/pixel_shares.h) take the vertices' place: then the shadows are per pixel too.
+  std::vector<glm::vec3> light_albedo;
   std::vector<Light> lights;
   // Optional wireframe overlays, as vertex index pairs: the radiosity mesh's element edges,
   // and the subset that bounds patches.

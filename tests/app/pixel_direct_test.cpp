@@ -137,6 +137,71 @@ TEST(PixelDirect, TheCorrectionProbedShrinksAsTheMeshResolvesTheFalloff) {
   EXPECT_GT(fine, 0.0);
 }
 
+TEST(PixelDirect, WithNothingInTheWayTracedSharesChangeNothingInTheProbe) {
+  // Every share is 1 at the vertices and at the centres alike: the same correction.
+  const Gathered g = gather(lit_floor(false), 0.5f);
+  for (std::size_t i = 0; i < g.vertices.total.size(); ++i) {
+    if (on_floor(g.solved.mesh, i))
+      EXPECT_EQ(g.vertices.area_albedo[i].x, kRho * std::numbers::inv_pi_v<float>);
+  }
+  EXPECT_GT(g.vertices.light_correction, 0.0);
+  EXPECT_EQ(g.vertices.light_correction_shadows, g.vertices.light_correction);
+}
+
+TEST(PixelDirect, TheProbeTracesTheShadowThatTheVerticesMiss) {
+  // One 2 m element: its four corners see all of the light, its centre none of it (under the
+  // plate). With the share traced there the correction takes away all of the corners'
+  // interpolated direct light: |mean direct| / |mean shown|, the floor being the only element
+  // with light (the plate is black, the light's own left out).
+  const Gathered g = gather(lit_floor(true), 2.0f);
+  const GatheredVertices& v = g.vertices;
+  glm::vec3 direct(0.0f), shown(0.0f);
+  int corners = 0;
+  for (std::size_t i = 0; i < v.total.size(); ++i) {
+    if (!on_floor(g.solved.mesh, i)) continue;
+    EXPECT_EQ(v.area_weight[i].x, kRho * std::numbers::inv_pi_v<float>);  // wholly seen
+    direct += v.area_direct[i];
+    shown += v.total[i] - v.emission[i];
+    ++corners;
+  }
+  ASSERT_EQ(corners, 4);
+  EXPECT_NEAR(v.light_correction_shadows, glm::length(direct) / glm::length(shown),
+              1e-5 * v.light_correction_shadows);
+  // Without the traced share the centre keeps the corners' share of 1: the correction is the
+  // falloff's alone, the light's exact irradiance under its centre against the corners' mean.
+  const float centre = kRho * std::numbers::inv_pi_v<float> * exact_irradiance(glm::vec3(0.0f));
+  EXPECT_NEAR(v.light_correction,
+              glm::length(glm::vec3(centre) - direct / 4.0f) / glm::length(shown / 4.0f),
+              1e-5 * v.light_correction);
+}
+
+TEST(PixelDirect, ShadowsPerPixelTakeTheirSamplesAndTimeOnlyWhereTheyFit) {
+  // Without a time limit the samples asked for; with one, 256 where those take 5 % of S.
+  EXPECT_EQ(pixel_shadow_samples_within(64, 0.0, 10.0), 64);
+  EXPECT_EQ(pixel_shadow_samples_within(64, 4.0, 0.2), 256);
+  EXPECT_EQ(pixel_shadow_samples_within(64, 1.0, 0.2), 64);
+  EXPECT_EQ(pixel_shadow_samples_within(512, 4.0, 0.2), 512);
+  // Their time: 15 % of S at most.
+  EXPECT_TRUE(pixel_shadows_pay(0.15, 1.0));
+  EXPECT_FALSE(pixel_shadows_pay(0.16, 1.0));
+  EXPECT_TRUE(pixel_shadows_pay(10.0, 0.0));
+  // Their predicted time grows with the triangles (the BVH), the pixels, lights and samples.
+  const double base = predicted_pixel_shadow_seconds(36, 128 * 128, 1, 64);
+  EXPECT_LT(base, predicted_pixel_shadow_seconds(1e6, 128 * 128, 1, 64));
+  EXPECT_LT(base, predicted_pixel_shadow_seconds(36, 256 * 256, 1, 64));
+  EXPECT_LT(base, predicted_pixel_shadow_seconds(36, 128 * 128, 2, 64));
+  EXPECT_LT(base, predicted_pixel_shadow_seconds(36, 128 * 128, 1, 256));
+  // The gain: what a correction takes away less what its time costs; with no limit, all of it.
+  EXPECT_GT(light_correction_gain(0.02, 0.01, 1.0), light_correction_gain(0.01, 0.01, 1.0));
+  EXPECT_GT(light_correction_gain(0.02, 0.01, 1.0), light_correction_gain(0.02, 0.05, 1.0));
+  EXPECT_DOUBLE_EQ(light_correction_gain(0.02, 10.0, 0.0), 0.02 * 0.02 / (2 * 0.05));
+  // Its sign is light_correction_pays'.
+  EXPECT_EQ(light_correction_gain(0.011, 0.010, 0.25) > 0.0,
+            light_correction_pays(0.011, 0.010, 0.25));
+  EXPECT_EQ(light_correction_gain(0.009, 0.010, 0.25) > 0.0,
+            light_correction_pays(0.009, 0.010, 0.25));
+}
+
 TEST(PixelDirect, TheMeshCarriesTheSplitOnlyWhereAskedAndTheRendererCanDrawIt) {
   const Gathered g = gather(lit_floor(false), 0.5f);
   DisplayMesh mesh = radiosity_display_mesh(g.solved.mesh, g.solved.shown);
@@ -144,12 +209,14 @@ TEST(PixelDirect, TheMeshCarriesTheSplitOnlyWhereAskedAndTheRendererCanDrawIt) {
   EXPECT_EQ(mesh.colors, g.vertices.total);  // the colours keep the direct light
   EXPECT_EQ(mesh.light_weight, g.vertices.area_weight);
   EXPECT_EQ(mesh.light_direct, g.vertices.area_direct);
+  EXPECT_EQ(mesh.light_albedo, g.vertices.area_albedo);  // what shares per pixel multiply
   EXPECT_EQ(mesh.lights.size(), 1u);
   EXPECT_TRUE(PixelLights::fits(mesh));
 
   EXPECT_FALSE(show_gathered_vertices(g.vertices, false, &mesh));
   EXPECT_EQ(mesh.colors, g.vertices.total);
-  EXPECT_TRUE(mesh.lights.empty() && mesh.light_weight.empty() && mesh.light_direct.empty());
+  EXPECT_TRUE(mesh.lights.empty() && mesh.light_weight.empty() && mesh.light_direct.empty() &&
+              mesh.light_albedo.empty());
 
   // More lights than scene.frag takes: the direct light stays at the vertices.
   GatheredVertices many = g.vertices;

@@ -67,11 +67,13 @@ grep -q "^error: .*buffer_view_overrun.gltf: " "$out/bad-drop.err" \
 # converged the window shows what `render --vertex-gather` shows, which is not the plain view;
 # the area lights' per-pixel direct light included: within 1e-4 on average (without it the two
 # differ by 4e-4 on average, which --compare's per-pixel threshold of 0.05 would let through).
+# The viewer's picture keeps the vertices' shadows (a moving camera has no shares per pixel),
+# so render's are off here.
 xvfb-run -a -s "-screen 0 800x600x24" "$radlab" view $solve --size 320x240 --frames 3 --until-converged \
   --vertex-gather 64 --screenshot "$out/gathered.png" >/dev/null \
   || { echo "FAILED: the viewer exited with $?"; exit 1; }
-compared=$("$radlab" render $solve --size 320x240 --vertex-gather 64 -o "$out/headless.png" \
-  --compare "$out/gathered.png") \
+compared=$("$radlab" render $solve --size 320x240 --vertex-gather 64 --pixel-shadows off \
+  -o "$out/headless.png" --compare "$out/gathered.png") \
   || { echo "FAILED: the gathered window differs from render --vertex-gather"; exit 1; }
 echo "$compared" | grep -q "mean |difference| 0\.0000[0-9]" \
   || { echo "FAILED: the gathered window is not render --vertex-gather: $compared"; exit 1; }

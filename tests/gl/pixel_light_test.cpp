@@ -166,6 +166,58 @@ TEST_F(PixelLightTest, SupersampledAndRefinedPixelsKeepTheirCorrection) {
   }
 }
 
+// Shares per pixel (scene/pixel_shares.h): the light hidden from the left half of the pixels
+// (share 0) and wholly seen from the rest, as if ray-traced at each pixel's centre, while the
+// vertices say it is wholly seen everywhere. A share is taken only where its distance is the
+// pixel's own surface's: a pixel whose distance is off keeps the vertices' share.
+TEST_F(PixelLightTest, PixelSharesTakeTheVerticesPlaceWhereTheyAreOfThePixelsOwnSurface) {
+  const glm::vec3 up(0.0f, 0.0f, 1.0f);
+  DisplayMesh mesh = lit_floor(up, true);
+  mesh.light_albedo.assign(mesh.positions.size(), glm::vec3(kRho * std::numbers::inv_pi_v<float>));
+  const Camera camera = above();
+  PixelShares shares;
+  shares.width = shares.height = kSize;
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      shares.share.push_back(glm::vec3(x < kSize / 2 ? 0.0f : 1.0f));
+      const float d = glm::length(floor_point(camera, x, y) - camera.eye);
+      // Row 3's distances are half their surface's: those pixels keep the vertices' share.
+      shares.distance.push_back(y == 3 ? 0.5f * d : d);
+    }
+  }
+  const RenderedFrame frame =
+      renderer_->render(mesh, camera, kBounds, kSize, kSize, ShadingSettings{}, DisplaySettings{},
+                        1, std::nullopt, Refinement{}, &shares);
+  int compared = 0;
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      const glm::vec3 p = floor_point(camera, x, y);
+      if (std::abs(p.x) > kHalf - 0.2f || std::abs(p.y) > kHalf - 0.2f) continue;
+      const bool hidden = x < kSize / 2 && y != 3;
+      const float expected =
+          hidden ? 0.0f
+                 : kRho * std::numbers::inv_pi_v<float> * exact_irradiance(p, up) * kRadiance.x;
+      EXPECT_NEAR(frame.radiance.at(x, y).x, expected, 2e-3f * kRadiance.x) << x << ", " << y;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, kSize * kSize / 4);
+  // Another view of the same mesh has no shares of its own: the vertices' again, lit throughout.
+  const RenderedFrame again =
+      renderer_->render_view(camera, kBounds, kSize, kSize, ShadingSettings{}, DisplaySettings{});
+  const glm::vec3 p = floor_point(camera, kSize / 4, kSize / 2);
+  EXPECT_NEAR(again.radiance.at(kSize / 4, kSize / 2).x,
+              kRho * std::numbers::inv_pi_v<float> * exact_irradiance(p, up) * kRadiance.x,
+              2e-3f * kRadiance.x);
+  // Without the vertices' ρ/π the shares cannot be used: the vertices' share again.
+  mesh.light_albedo.clear();
+  const RenderedFrame without =
+      renderer_->render(mesh, camera, kBounds, kSize, kSize, ShadingSettings{}, DisplaySettings{},
+                        1, std::nullopt, Refinement{}, &shares);
+  EXPECT_NEAR(without.radiance.at(kSize / 4, kSize / 2).x,
+              again.radiance.at(kSize / 4, kSize / 2).x, 1e-5f);
+}
+
 }  // namespace
 }  // namespace pixel_light
 }  // namespace radlab

@@ -1,5 +1,7 @@
 #include "app/pipeline/radiosity_field.h"
 
+#include "app/pipeline/pixel_light_probe.h"
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -93,19 +95,19 @@ void fill_enclosed_vertices(const RadiosityMesh& mesh, std::vector<std::uint32_t
   constexpr int kRings = 3;
   for (int ring = 0; ring < kRings && !pending.empty(); ++ring) {
     std::vector<std::uint32_t> filled, still;
-    // Each vertex's four values: total, indirect, area_direct, area_weight.
-    std::vector<std::array<glm::vec3, 4>> means;
+    // Each vertex's five values: total, indirect, area_direct, area_weight, area_albedo.
+    std::vector<std::array<glm::vec3, 5>> means;
     auto values = [&](std::uint32_t j) {
-      return std::array<glm::vec3*, 4>{&out->total[j], &out->indirect[j], &out->area_direct[j],
-                                       &out->area_weight[j]};
+      return std::array<glm::vec3*, 5>{&out->total[j], &out->indirect[j], &out->area_direct[j],
+                                       &out->area_weight[j], &out->area_albedo[j]};
     };
     for (std::uint32_t i : pending) {
-      std::array<glm::vec3, 4> sum{};
+      std::array<glm::vec3, 5> sum{};
       int count = 0;
       for (std::uint32_t j : neighbours[i]) {
         if (!(*known)[j]) continue;
-        const std::array<glm::vec3*, 4> v = values(j);
-        for (int k = 0; k < 4; ++k) sum[k] += *v[k];
+        const std::array<glm::vec3*, 5> v = values(j);
+        for (int k = 0; k < 5; ++k) sum[k] += *v[k];
         ++count;
       }
       if (count == 0) {
@@ -118,8 +120,8 @@ void fill_enclosed_vertices(const RadiosityMesh& mesh, std::vector<std::uint32_t
     }
     // Set after the pass, so that each ring reads only the rings before it.
     for (std::size_t k = 0; k < filled.size(); ++k) {
-      const std::array<glm::vec3*, 4> v = values(filled[k]);
-      for (int c = 0; c < 4; ++c) *v[c] = means[k][c];
+      const std::array<glm::vec3*, 5> v = values(filled[k]);
+      for (int c = 0; c < 5; ++c) *v[c] = means[k][c];
       (*known)[filled[k]] = 1;
     }
     pending = std::move(still);
@@ -128,73 +130,6 @@ void fill_enclosed_vertices(const RadiosityMesh& mesh, std::vector<std::uint32_t
 
 // Per mesh position, the emitted radiance E/π of its elements (their area-weighted mean, as
 // vertex_radiance averages the totals).
-// Whether the planar loop turns the same way at every corner about `normal`: scene.frag's
-// clipping assumes a convex light.
-bool convex(const std::vector<glm::vec3>& loop, const glm::vec3& normal) {
-  const std::size_t n = loop.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::vec3 e0 = loop[(i + 1) % n] - loop[i], e1 = loop[(i + 2) % n] - loop[(i + 1) % n];
-    if (glm::dot(glm::cross(e0, e1), normal) < 0.0f) return false;
-  }
-  return true;
-}
-
-// The tracer's area lights as the renderer's per-pixel lights: each by its outline, or, where it
-// has none (holes, pieces), or one that is not convex or longer than the renderer takes,
-// triangle by triangle.
-std::vector<DisplayMesh::Light> display_lights(const TraceScene& scene) {
-  std::vector<DisplayMesh::Light> lights;
-  for (const AreaLight& a : scene.area_lights()) {
-    if (!a.outline.empty() && a.outline.size() <= PixelLights::kMostVertices &&
-        convex(a.outline, a.normal)) {
-      lights.push_back({a.outline, a.normal, a.radiance});
-      continue;
-    }
-    for (int t : a.triangles) {
-      const EmitterTriangle& e = scene.emitters()[t];
-      lights.push_back({{e.a, e.b, e.c}, e.normal, e.radiance});
-    }
-  }
-  return lights;
-}
-
-// GatheredVertices::light_correction, from the first pass's vertex values.
-double light_correction_share(const RadiosityMesh& mesh, const TraceScene& scene,
-                              const GatheredVertices& g) {
-  if (scene.area_lights().empty() || mesh.elements.empty()) return 0.0;
-  constexpr std::size_t kMostProbes = 4000;
-  const std::size_t stride = std::max<std::size_t>(1, mesh.elements.size() / kMostProbes);
-  double correction = 0.0, shown = 0.0;
-  for (std::size_t k = 0; k < mesh.elements.size(); k += stride) {
-    const Element& e = mesh.elements[k];
-    // Emitters show their emission, which the correction leaves alone (and would drown).
-    if (e.covered || max_component(mesh.emission(e)) > 0.0f) continue;
-    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
-      glm::vec3 centre(0.0f), weight(0.0f), direct(0.0f), total(0.0f);
-      for (std::uint32_t i : v) {
-        centre += mesh.positions[i];
-        weight += g.area_weight[i];
-        direct += g.area_direct[i];
-        total += g.total[i] - g.emission[i];
-      }
-      const float n = static_cast<float>(v.size());
-      const glm::vec3 a = mesh.positions[v[1]] - mesh.positions[v[0]];
-      const glm::vec3 b = mesh.positions[v[v.size() - 1]] - mesh.positions[v[0]];
-      const glm::vec3 cross = glm::cross(a, b);
-      const float area = glm::length(cross);  // a quad's, or twice a triangle's: a weight
-      if (!(area > 0.0f)) return;
-      glm::vec3 e_exact(0.0f);
-      for (const AreaLight& l : scene.area_lights())
-        e_exact += area_light_irradiance(l, scene.emitters(), centre / n, cross / area);
-      const glm::vec3 c = weight / n * e_exact - direct / n;
-      const glm::vec3 t = total / n;
-      correction += area * glm::dot(c, c);
-      shown += area * glm::dot(t, t);
-    });
-  }
-  return shown > 0.0 ? std::sqrt(correction / shown) : 0.0;
-}
-
 std::vector<glm::vec3> vertex_emission(const RadiosityMesh& mesh) {
   std::vector<glm::dvec3> emitted(mesh.elements.size());
   for (std::size_t e = 0; e < emitted.size(); ++e)
@@ -215,14 +150,17 @@ bool show_gathered_vertices(const GatheredVertices& gathered, bool pixel_direct,
   mesh->colors = gathered.total;
   mesh->light_weight.clear();
   mesh->light_direct.clear();
+  mesh->light_albedo.clear();
   mesh->lights.clear();
   if (!pixel_direct || gathered.lights.empty()) return false;
   mesh->light_weight = gathered.area_weight;
   mesh->light_direct = gathered.area_direct;
+  mesh->light_albedo = gathered.area_albedo;
   mesh->lights = gathered.lights;
   if (PixelLights::fits(*mesh)) return true;
   mesh->light_weight.clear();
   mesh->light_direct.clear();
+  mesh->light_albedo.clear();
   mesh->lights.clear();
   return false;
 }
@@ -237,6 +175,7 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   out.indirect = vertex_radiance(mesh, indirect);
   out.area_direct.assign(out.total.size(), glm::vec3(0.0f));
   out.area_weight.assign(out.total.size(), glm::vec3(0.0f));
+  out.area_albedo.assign(out.total.size(), glm::vec3(0.0f));
 
   // Step 1: a gather point per vertex that has an uncovered element: the area-weighted
   // normal, and the position moved 1 % of the way towards the elements' centres.
@@ -312,12 +251,19 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
       out.total[i] = emission_of(k) + first[k].direct + out.indirect[i];
       out.area_direct[i] = first[k].area_direct;
       out.area_weight[i] = first[k].area_weight;
+      out.area_albedo[i] = first[k].albedo;
       known[i] = 1;
     }
     fill_enclosed_vertices(mesh, enclosed, &known, &out);
   };
   take(first);
-  out.light_correction = light_correction_share(mesh, *trace_scene, out);
+  constexpr int kProbeLightSamples = 16;  // a probe: a few thousand points
+  const LightCorrectionProbe probe = probe_light_correction(
+      mesh, *trace_scene,
+      {&out.total, &out.emission, &out.area_direct, &out.area_weight, &out.area_albedo},
+      kProbeLightSamples);
+  out.light_correction = probe.falloff;
+  out.light_correction_shadows = probe.with_shadows;
 
   // Step 4: each further pass gathers the indirect light again, its rays reading the last
   // pass's indirect vertex values where they land (with the direct light there by a shadow

@@ -38,11 +38,15 @@ struct GatheredVertices {
   // per-pixel direct light needs (DisplayMesh::light_weight).
   std::vector<glm::vec3> area_direct;
   std::vector<glm::vec3> area_weight;
+  std::vector<glm::vec3> area_albedo;      // ρ/π alone (DisplayMesh::light_albedo)
   std::vector<DisplayMesh::Light> lights;  // the scene's area lights, as polygons
   // What the per-pixel direct light would change, relative: the RMS of its correction at the
   // elements' centres (where interpolation errs most) over that of the shown radiance there,
   // weighted by area; probed at a few thousand elements at most.
   double light_correction = 0.0;
+  // The same with the lights' visible share traced at the centres, as the shadows per pixel
+  // take it (DisplayMesh::light_albedo).
+  double light_correction_shadows = 0.0;
   // total less emission: what a final gather's ray brings back where it lands.
   std::vector<glm::vec3> reflected() const;
 };

@@ -276,6 +276,32 @@ double predicted_light_correction_seconds(double drawn_triangles) {
   return 0.009 + 0.6e-6 * drawn_triangles;
 }
 
+double predicted_pixel_shadow_seconds(double scene_triangles, long long pixels, int lights,
+                                      int samples) {
+  // Measured at 128² with 4, 16 and 64 samples (render --vertex-gather 64): 0.3-1.1 ms a
+  // sample (the Cornell box 0.47, the teapot box 0.52, the sphere box 0.76, the furnished
+  // room's 2 lights 1.1: about 30 ns a shadow ray, fewer where lights lie behind), and 2.4 ms
+  // (36 triangles) to 13 ms (35 700) besides.
+  return 0.003 + 0.3e-6 * scene_triangles +
+         35e-9 * static_cast<double>(pixels) * std::max(lights, 1) * std::max(samples, 1);
+}
+
+int pixel_shadow_samples_within(int asked, double time_limit, double most_seconds) {
+  if (!(time_limit > 0.0)) return asked;
+  return most_seconds <= 0.05 * time_limit ? std::max(asked, kMostPixelShadowSamples) : asked;
+}
+
+bool pixel_shadows_pay(double seconds, double time_limit) {
+  return !(time_limit > 0.0) || seconds <= 0.15 * time_limit;
+}
+
+double light_correction_gain(double correction_share, double seconds, double time_limit) {
+  constexpr double kFrontError = 0.05;  // as light_correction_pays
+  const double taken = correction_share * correction_share / (2.0 * kFrontError);
+  if (!(time_limit > 0.0)) return taken;
+  return taken - 0.5 * kFrontError * std::max(seconds, 0.0) / time_limit;
+}
+
 bool light_correction_pays(double correction_share, double seconds, double time_limit) {
   // A correction c of the radiance takes an error e to √(e² − c²), about c² / 2e less; the
   // front's error falls about as t^-½ below a few seconds, so the share f = seconds / S that

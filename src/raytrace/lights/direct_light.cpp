@@ -177,50 +177,55 @@ DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& p,
   return out;
 }
 
-void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* points,
-                                 const SurfaceResponse* const* responses, const bool* active,
-                                 int count, int light_samples, Sampler* samplers,
-                                 DirectLight* out) {
-  constexpr int kN = TraceScene::kPacketSize;
-  assert(count >= 1 && count <= kN);
-  // One packet of shadow rays at a time, one ray a point at most.
+namespace {
+
+constexpr int kN = TraceScene::kPacketSize;
+
+// One packet of shadow rays at a time, one ray a point at most.
+struct ShadowPacket {
   std::array<glm::vec3, kN> origins, directions;
   std::array<float, kN> t_max;
   std::array<bool, kN> traced, occluded;
-  for (int i = 0; i < count; ++i) {
-    out[i] = DirectLight{};
-    if (active[i]) origins[i] = spawn_origin(points[i], scene);
-  }
+};
 
-  // Step 1: each punctual light, its constants shared by the packet; in the lights' order, as
-  // add_punctual_lights() sums them.
+// whitted_direct_light_packet's step 1: each punctual light, its constants shared by the
+// packet; in the lights' order, as add_punctual_lights() sums them.
+void punctual_lights_packet(const TraceScene& scene, const ShadingPoint* points,
+                            const SurfaceResponse* const* responses, const bool* active, int count,
+                            ShadowPacket& rays, DirectLight* out) {
   std::array<float, kN> strength;
   for (const PunctualLight& light : scene.punctual_lights()) {
     bool any = false;
     for (int i = 0; i < count; ++i) {
       const ShadingPoint& p = points[i];
       float distance = 0.0f;
-      traced[i] = active[i] && punctual_shadow_ray(light, p.position, p.normal, p.offset_normal,
-                                                   &directions[i], &distance, &strength[i]);
-      if (!traced[i]) continue;
-      t_max[i] = distance * (1.0f - 1e-4f);
+      rays.traced[i] =
+          active[i] && punctual_shadow_ray(light, p.position, p.normal, p.offset_normal,
+                                           &rays.directions[i], &distance, &strength[i]);
+      if (!rays.traced[i]) continue;
+      rays.t_max[i] = distance * (1.0f - 1e-4f);
       ++out[i].shadow_rays;
       any = true;
     }
     if (!any) continue;
-    scene.occluded_packet(origins.data(), directions.data(), t_max.data(), traced.data(), count,
-                          occluded.data());
+    scene.occluded_packet(rays.origins.data(), rays.directions.data(), rays.t_max.data(),
+                          rays.traced.data(), count, rays.occluded.data());
     for (int i = 0; i < count; ++i) {
-      if (!traced[i] || occluded[i]) continue;
+      if (!rays.traced[i] || rays.occluded[i]) continue;
       const glm::vec3 e = light.color * strength[i];
       out[i].irradiance += e;
       if (responses[i]->phong_exponent > 0.0f)
-        out[i].highlight += phong_brdf(*responses[i], points[i], directions[i]) * e;
+        out[i].highlight += phong_brdf(*responses[i], points[i], rays.directions[i]) * e;
     }
   }
+}
 
-  // Step 2: each area light, one packet per cell of the stratified grid; every point draws
-  // its jitter from its own sampler in the order whitted_direct_light() does.
+// Step 2: each area light, one packet per cell of the stratified grid; every point draws its
+// jitter from its own sampler in the order whitted_direct_light() does.
+void area_lights_packet(const TraceScene& scene, const ShadingPoint* points,
+                        const SurfaceResponse* const* responses, const bool* active, int count,
+                        int light_samples, Sampler* samplers, ShadowPacket& rays,
+                        DirectLight* out) {
   const int k = area_light_grid(light_samples);
   std::array<glm::vec3, kN> exact, highlight;
   std::array<double, kN> weight, visible;
@@ -242,13 +247,13 @@ void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* po
       for (int b = 0; b < k; ++b) {
         bool any = false;
         for (int i = 0; i < count; ++i) {
-          traced[i] = false;
+          rays.traced[i] = false;
           if (!on[i]) continue;
           const ShadingPoint& p = points[i];
           const float u1 = (a + samplers[i].uniform()) / k;  // named: argument order is unspecified
           const float u2 = (b + samplers[i].uniform()) / k;
           const glm::vec3 q = area_light_point(e, scene.emitters(), u1, u2);
-          const glm::vec3 d = q - origins[i];
+          const glm::vec3 d = q - rays.origins[i];
           const float r2 = glm::dot(d, d);
           if (!(r2 > 0.0f)) continue;
           const glm::vec3 w = d / std::sqrt(r2);
@@ -257,18 +262,18 @@ void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* po
           f[i] = cos_r * cos_e / r2;
           weight[i] += f[i];
           ++out[i].shadow_rays;
-          directions[i] = w;
-          t_max[i] = std::sqrt(r2) * (1.0f - 1e-4f);
-          traced[i] = any = true;
+          rays.directions[i] = w;
+          rays.t_max[i] = std::sqrt(r2) * (1.0f - 1e-4f);
+          rays.traced[i] = any = true;
         }
         if (!any) continue;
-        scene.occluded_packet(origins.data(), directions.data(), t_max.data(), traced.data(), count,
-                              occluded.data());
+        scene.occluded_packet(rays.origins.data(), rays.directions.data(), rays.t_max.data(),
+                              rays.traced.data(), count, rays.occluded.data());
         for (int i = 0; i < count; ++i) {
-          if (!traced[i] || occluded[i]) continue;
+          if (!rays.traced[i] || rays.occluded[i]) continue;
           visible[i] += f[i];
           if (responses[i]->phong_exponent > 0.0f)
-            highlight[i] += phong_brdf(*responses[i], points[i], directions[i]) * f[i];
+            highlight[i] += phong_brdf(*responses[i], points[i], rays.directions[i]) * f[i];
         }
       }
     }
@@ -281,11 +286,16 @@ void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* po
       out[i].highlight += e.radiance * highlight[i] * (e.area / static_cast<float>(k * k));
     }
   }
+}
 
-  // Step 3: the sky, one packet per cell of its grid, as add_sky() draws and sums it.
+// Step 3: the sky, one packet per cell of its grid, as add_sky() draws and sums it.
+void sky_packet(const TraceScene& scene, const ShadingPoint* points, const bool* active, int count,
+                int light_samples, Sampler* samplers, ShadowPacket& rays, DirectLight* out) {
   if (!scene.sky().has_sky()) return;
-  std::array<double, kN> sky_exact;
+  const int k = area_light_grid(light_samples);
+  std::array<double, kN> sky_exact, weight, visible;
   std::array<float, kN> radiance;
+  std::array<bool, kN> on;
   bool any_sky = false;
   for (int i = 0; i < count; ++i) {
     on[i] = active[i] && sky_lights(scene, points[i], &sky_exact[i]);
@@ -297,19 +307,19 @@ void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* po
     for (int b = 0; b < k; ++b) {
       bool any = false;
       for (int i = 0; i < count; ++i) {
-        traced[i] = on[i] && sky_direction(scene, points[i], a, b, k, samplers[i], &directions[i],
-                                           &radiance[i]);
-        if (!traced[i]) continue;
+        rays.traced[i] = on[i] && sky_direction(scene, points[i], a, b, k, samplers[i],
+                                                &rays.directions[i], &radiance[i]);
+        if (!rays.traced[i]) continue;
         weight[i] += radiance[i];
         ++out[i].shadow_rays;
-        t_max[i] = std::numeric_limits<float>::infinity();
+        rays.t_max[i] = std::numeric_limits<float>::infinity();
         any = true;
       }
       if (!any) continue;
-      scene.occluded_packet(origins.data(), directions.data(), t_max.data(), traced.data(), count,
-                            occluded.data());
+      scene.occluded_packet(rays.origins.data(), rays.directions.data(), rays.t_max.data(),
+                            rays.traced.data(), count, rays.occluded.data());
       for (int i = 0; i < count; ++i) {
-        if (traced[i] && !occluded[i]) visible[i] += radiance[i];
+        if (rays.traced[i] && !rays.occluded[i]) visible[i] += radiance[i];
       }
     }
   }
@@ -317,6 +327,38 @@ void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* po
     if (on[i] && weight[i] > 0.0)
       out[i].irradiance += glm::vec3(static_cast<float>(sky_exact[i] * visible[i] / weight[i]));
   }
+}
+
+// The packet's direct light, zeroed first, with or without the punctual lights and the sky.
+void direct_light_packet(const TraceScene& scene, const ShadingPoint* points,
+                         const SurfaceResponse* const* responses, const bool* active, int count,
+                         int light_samples, Sampler* samplers, bool area_lights_only,
+                         DirectLight* out) {
+  assert(count >= 1 && count <= kN);
+  ShadowPacket rays;
+  for (int i = 0; i < count; ++i) {
+    out[i] = DirectLight{};
+    if (active[i]) rays.origins[i] = spawn_origin(points[i], scene);
+  }
+  if (!area_lights_only) punctual_lights_packet(scene, points, responses, active, count, rays, out);
+  area_lights_packet(scene, points, responses, active, count, light_samples, samplers, rays, out);
+  if (!area_lights_only)
+    sky_packet(scene, points, active, count, light_samples, samplers, rays, out);
+}
+
+}  // namespace
+
+void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* points,
+                                 const SurfaceResponse* const* responses, const bool* active,
+                                 int count, int light_samples, Sampler* samplers,
+                                 DirectLight* out) {
+  direct_light_packet(scene, points, responses, active, count, light_samples, samplers, false, out);
+}
+
+void area_light_packet(const TraceScene& scene, const ShadingPoint* points,
+                       const SurfaceResponse* const* responses, const bool* active, int count,
+                       int light_samples, Sampler* samplers, DirectLight* out) {
+  direct_light_packet(scene, points, responses, active, count, light_samples, samplers, true, out);
 }
 
 glm::vec3 sampled_irradiance(const TraceScene& scene, const ShadingPoint& p, Sampler& sampler,

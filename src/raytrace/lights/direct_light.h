@@ -86,6 +86,14 @@ void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* po
                                  const SurfaceResponse* const* responses, const bool* active,
                                  int count, int light_samples, Sampler* samplers, DirectLight* out);
 
+// The area lights' part of whitted_direct_light_packet alone (no punctual light, no sky):
+// irradiance, area_irradiance and area_unoccluded of the emissive triangles, each sampler
+// drawing what whitted_direct_light_packet would draw for them. Where only their visible share
+// is wanted (the Gouraud view's shadows per pixel, raytrace/pixel_light_shares.h).
+void area_light_packet(const TraceScene& scene, const ShadingPoint* points,
+                       const SurfaceResponse* const* responses, const bool* active, int count,
+                       int light_samples, Sampler* samplers, DirectLight* out);
+
 // The power heuristic (Veach 1997, β = 2) for a sample drawn with density `a` where the other
 // strategy would have had density `b`.
 inline float power_heuristic(float a, float b) { return a * a / (a * a + b * b); }
