@@ -9,6 +9,7 @@ add_library(radlab_app_lib
   render_command.cpp
   solve_command.cpp
   # The scene -> solve -> field -> image pipeline that commands, viewer and bench share.
+  pipeline/pixel_light_choice.cpp
   pipeline/pixel_light_probe.cpp
   pipeline/radiosity_field.cpp
   pipeline/radiosity_pipeline.cpp

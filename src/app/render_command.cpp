@@ -8,6 +8,7 @@
 #include <numbers>
 #include <optional>
 
+#include "app/pipeline/pixel_light_choice.h"
 #include "app/pipeline/radiosity_field.h"
 #include "app/pipeline/radiosity_pipeline.h"
 #include "app/pipeline/scene_setup.h"
@@ -345,70 +346,58 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
             gathered_vertices(scene, options.radiosity, solved, budget);
         // The area lights' direct light per pixel where the renderer can, and, under a time
         // limit, where what it corrects is worth its pass; their shadows per pixel too where
-        // those gain more than they cost besides.
-        const double timed = options.quality_from_time_limit ? limit : 0.0;
-        const double correction_seconds = predicted_light_correction_seconds(drawn);
-        auto shadow_seconds_at = [&](int samples) {
+        // those gain more than they cost besides (app/pipeline/pixel_light_choice.h).
+        PixelLightInputs in;
+        in.falloff = gathered.light_correction;
+        in.with_shadows = gathered.light_correction_shadows;
+        in.direct = options.radiosity.vertex_gather_pixel_direct;
+        in.shadows = options.radiosity.vertex_gather_pixel_shadows;
+        in.asked_samples = options.radiosity.pixel_shadow_samples;
+        in.time_limit = options.quality_from_time_limit ? limit : 0.0;
+        in.correction_seconds = predicted_light_correction_seconds(drawn);
+        in.shadow_seconds = [&](int samples) {
           return predicted_pixel_shadow_seconds(
               static_cast<double>(triangle_count(scene)),
               static_cast<long long>(options.width) * options.height,
               static_cast<int>(gathered.lights.size()), samples);
         };
-        const int shadow_samples =
-            pixel_shadow_samples_within(options.radiosity.pixel_shadow_samples, timed,
-                                        shadow_seconds_at(kMostPixelShadowSamples));
-        const double shadow_seconds = shadow_seconds_at(shadow_samples);
-        // Nor where their time would cost the frame samples a pixel (the Cornell box at
-        // S = 0.5: 4 × 4 became 3 × 3, 3.1 -> 3.9 %).
-        auto frame_samples_with = [&](double reserve) {
-          const double left = limit - seconds_since(started) - exit_margin_seconds(limit) - reserve;
-          const bool edges_chosen = refine_pixels > 0 && options.emitter_edge_supersample == 0;
-          return plan_frame_within(drawn, left, supersample, edges_chosen ? refine_pixels : 0,
-                                   refine_reserve, options.width, options.height)
-              .supersample;
-        };
-        bool shadows = options.radiosity.vertex_gather_pixel_shadows;
-        if (shadows && timed > 0.0)
-          shadows = pixel_shadows_pay(shadow_seconds, timed) &&
-                    (!options.supersample_from_time_limit ||
-                     frame_samples_with(correction_seconds + shadow_seconds) ==
-                         frame_samples_with(correction_seconds)) &&
-                    light_correction_gain(gathered.light_correction_shadows,
-                                          correction_seconds + shadow_seconds, timed) >
-                        light_correction_gain(gathered.light_correction, correction_seconds, timed);
-        const bool pays =
-            shadows ? light_correction_pays(gathered.light_correction_shadows,
-                                            correction_seconds + shadow_seconds, timed)
-                    : light_correction_pays(gathered.light_correction, correction_seconds, timed);
-        if (show_gathered_vertices(gathered, options.radiosity.vertex_gather_pixel_direct && pays,
-                                   &mesh)) {
-          light_reserve = timed > 0.0 ? correction_seconds : 0.0;
+        if (options.supersample_from_time_limit) {
+          in.frame_samples = [&](double reserve) {
+            const double left =
+                limit - seconds_since(started) - exit_margin_seconds(limit) - reserve;
+            const bool edges_chosen = refine_pixels > 0 && options.emitter_edge_supersample == 0;
+            return plan_frame_within(drawn, left, supersample, edges_chosen ? refine_pixels : 0,
+                                     refine_reserve, options.width, options.height)
+                .supersample;
+          };
+        }
+        const PixelLightChoice chosen = choose_pixel_light(in);
+        if (show_gathered_vertices(gathered, chosen.direct, &mesh)) {
+          light_reserve = in.time_limit > 0.0 ? chosen.correction_seconds : 0.0;
           std::printf(
               "render: the area lights' direct light per pixel (it corrects %.1f %%, %.1f %% "
               "with their shadows per pixel)\n",
               100.0 * gathered.light_correction, 100.0 * gathered.light_correction_shadows);
-          if (shadows) {
+          if (chosen.shadows) {
             // The visible share at each pixel's centre, traced.
             const double shares_start = seconds_since(started);
             const TraceScene rays(scene);
             PixelShareParams params;
-            params.light_samples = shadow_samples;
+            params.light_samples = chosen.shadow_samples;
             shares = pixel_light_shares(rays, PinholeCamera(camera, options.width, options.height),
                                         params);
             std::printf(
                 "render: the area lights' shadows per pixel (%d samples a light, %.1f ms, "
                 "%.1f predicted)\n",
-                shadow_samples, 1e3 * (seconds_since(started) - shares_start),
-                1e3 * shadow_seconds);
+                chosen.shadow_samples, 1e3 * (seconds_since(started) - shares_start),
+                1e3 * chosen.shadow_seconds);
           }
-        } else if (!pays && options.radiosity.vertex_gather_pixel_direct) {
+        } else if (in.direct && !chosen.direct) {
           std::printf(
               "render: the area lights' direct light at the vertices (a correction of %.1f %% "
-              "per pixel would not pay for its %.0f ms, nor %.1f %% with their shadows for "
-              "%.0f ms)\n",
-              100.0 * gathered.light_correction, 1e3 * correction_seconds,
-              100.0 * gathered.light_correction_shadows,
-              1e3 * (correction_seconds + shadow_seconds));
+              "per pixel would not pay for its %.0f ms, nor %.1f %% with their shadows)\n",
+              100.0 * gathered.light_correction, 1e3 * chosen.correction_seconds,
+              100.0 * gathered.light_correction_shadows);
         }
         gather_seconds = seconds_since(started) - gather_start;
       }

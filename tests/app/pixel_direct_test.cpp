@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/pipeline/pixel_light_choice.h"
 #include "app/pipeline/radiosity_field.h"
 #include "app/pipeline/radiosity_pipeline.h"
 #include "app/pipeline/time_budget.h"
@@ -200,6 +201,57 @@ TEST(PixelDirect, ShadowsPerPixelTakeTheirSamplesAndTimeOnlyWhereTheyFit) {
             light_correction_pays(0.011, 0.010, 0.25));
   EXPECT_EQ(light_correction_gain(0.009, 0.010, 0.25) > 0.0,
             light_correction_pays(0.009, 0.010, 0.25));
+}
+
+PixelLightInputs choice_inputs(double time_limit) {
+  PixelLightInputs in;
+  in.falloff = 0.01;
+  in.with_shadows = 0.03;
+  in.time_limit = time_limit;
+  in.correction_seconds = 0.010;
+  in.shadow_seconds = [](int samples) { return 0.002 + 0.0005 * samples; };  // 34 ms at 64
+  return in;
+}
+
+TEST(PixelDirect, TheChoiceTakesTheShadowsOnlyWhereTheyGainAndLeaveTheFrameItsSamples) {
+  // No time limit: what was asked for.
+  PixelLightChoice c = choose_pixel_light(choice_inputs(0.0));
+  EXPECT_TRUE(c.direct && c.shadows);
+  EXPECT_EQ(c.shadow_samples, 64);
+  PixelLightInputs in = choice_inputs(0.0);
+  in.shadows = false;
+  c = choose_pixel_light(in);
+  EXPECT_TRUE(c.direct && !c.shadows);
+  in.direct = false;
+  EXPECT_FALSE(choose_pixel_light(in).direct);
+  // S = 1: 34 ms of shadows gain more than they cost (3 % corrected against 1 %).
+  c = choose_pixel_light(choice_inputs(1.0));
+  EXPECT_TRUE(c.direct && c.shadows);
+  EXPECT_EQ(c.shadow_samples, 64);  // 256 would take 13 % of S
+  EXPECT_DOUBLE_EQ(c.shadow_seconds, 0.034);
+  // S = 4: 256 samples take 3 % of it.
+  EXPECT_EQ(choose_pixel_light(choice_inputs(4.0)).shadow_samples, 256);
+  // S = 0.2: 34 ms is 17 % of it, over 15 %: the falloff's correction alone, which pays.
+  in = choice_inputs(0.2);
+  in.falloff = 0.02;
+  c = choose_pixel_light(in);
+  EXPECT_TRUE(c.direct && !c.shadows);
+  EXPECT_EQ(c.shadow_samples, 0);
+  // Where the shadows correct no more than the falloff alone, they are left out.
+  in = choice_inputs(1.0);
+  in.with_shadows = in.falloff;
+  EXPECT_FALSE(choose_pixel_light(in).shadows);
+  // Where their time would cost the frame its samples a pixel: left out.
+  in = choice_inputs(1.0);
+  in.frame_samples = [](double reserve) { return reserve > 0.02 ? 3 : 4; };
+  c = choose_pixel_light(in);
+  EXPECT_TRUE(c.direct && !c.shadows);
+  in.frame_samples = [](double) { return 4; };
+  EXPECT_TRUE(choose_pixel_light(in).shadows);
+  // Where neither pays, no pass at all.
+  in = choice_inputs(0.25);
+  in.falloff = in.with_shadows = 0.001;
+  EXPECT_FALSE(choose_pixel_light(in).direct);
 }
 
 TEST(PixelDirect, TheMeshCarriesTheSplitOnlyWhereAskedAndTheRendererCanDrawIt) {

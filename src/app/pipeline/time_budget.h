@@ -73,27 +73,6 @@ double predicted_setup_seconds(const Scene& scene);
 // edges): what they add to the render's model.
 double predicted_refine_seconds(double drawn_triangles, int ss, long long pixels);
 
-// What the per-pixel direct light's correction pass adds to a render (DisplayMesh::lights):
-// one more draw of the scene, at one sample a pixel, with Lambert's formula in each pixel.
-double predicted_light_correction_seconds(double drawn_triangles);
-// Whether that pass pays under --time-limit S: where the share of the shown radiance it
-// changes (GatheredVertices::light_correction) is more than the error its time would cost.
-bool light_correction_pays(double correction_share, double seconds, double time_limit);
-// What it gains, in that model: the error it takes away less what its time costs the rest,
-// both as shares of the radiance (> 0 where it pays; with no time limit, the first alone).
-double light_correction_gain(double correction_share, double seconds, double time_limit);
-// The shadow samples a light at each pixel under --time-limit S (0: none): `asked`, or
-// kMostPixelShadowSamples where those take (`most_seconds`) 5 % of S at most.
-constexpr int kMostPixelShadowSamples = 256;
-int pixel_shadow_samples_within(int asked, double time_limit, double most_seconds);
-// Whether the shadows per pixel may take `seconds` of S: 15 % at most. Below 64 samples their
-// noise costs more than they correct (the Cornell box at fixed settings: 2.05 % without them,
-// 2.43 % at 16 samples, 1.93 % at 64, 1.85 % at 256), and 64 take 20-50 ms at 128².
-bool pixel_shadows_pay(double seconds, double time_limit);
-// What tracing the area lights' visible share at every pixel takes (render --pixel-shadows:
-// the scene's ray tracing BVH, a camera ray a pixel, a shadow ray a light and sample).
-double predicted_pixel_shadow_seconds(double scene_triangles, long long pixels, int lights,
-                                      int samples);
 // The samples a pixel along each axis for the emitters' rectangles (`pixels` in all) that fit
 // in `seconds` and are more than the frame's `frame_ss`: 32 or 16, else 0 (none).
 int light_edge_supersample_within(double drawn_triangles, double seconds, long long pixels,

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <functional>
+
+namespace radlab {
+
+// What `render --vertex-gather` draws of the area lights per pixel (DisplayMesh::lights): the
+// correction pass of their exact falloff, and with it their shadows traced per pixel
+// (scene/pixel_shares.h), each where under --time-limit it gains more than its time costs.
+
+// What the per-pixel direct light's correction pass adds to a render (DisplayMesh::lights):
+// one more draw of the scene, at one sample a pixel, with Lambert's formula in each pixel.
+double predicted_light_correction_seconds(double drawn_triangles);
+// Whether that pass pays under --time-limit S: where the share of the shown radiance it
+// changes (GatheredVertices::light_correction) is more than the error its time would cost.
+bool light_correction_pays(double correction_share, double seconds, double time_limit);
+// What it gains, in that model: the error it takes away less what its time costs the rest,
+// both as shares of the radiance (> 0 where it pays; with no time limit, the first alone).
+double light_correction_gain(double correction_share, double seconds, double time_limit);
+// The shadow samples a light at each pixel under --time-limit S (0: none): `asked`, or
+// kMostPixelShadowSamples where those take (`most_seconds`) 5 % of S at most.
+constexpr int kMostPixelShadowSamples = 256;
+int pixel_shadow_samples_within(int asked, double time_limit, double most_seconds);
+// Whether the shadows per pixel may take `seconds` of S: 15 % at most. Below 64 samples their
+// noise costs more than they correct (the Cornell box at fixed settings: 2.05 % without them,
+// 2.43 % at 16 samples, 1.93 % at 64, 1.85 % at 256), and 64 take 20-50 ms at 128².
+bool pixel_shadows_pay(double seconds, double time_limit);
+// What tracing the area lights' visible share at every pixel takes (render --pixel-shadows:
+// the scene's ray tracing BVH, a camera ray a pixel, a shadow ray a light and sample).
+double predicted_pixel_shadow_seconds(double scene_triangles, long long pixels, int lights,
+                                      int samples);
+// The probe's two answers (GatheredVertices::light_correction, light_correction_shadows), what
+// was asked for, and what the passes would cost.
+struct PixelLightInputs {
+  double falloff = 0.0, with_shadows = 0.0;           // the shares of the radiance each corrects
+  bool direct = true, shadows = true;                 // --pixel-direct, --pixel-shadows
+  int asked_samples = 64;                             // --pixel-shadow-samples
+  double time_limit = 0.0;                            // S, or 0: none
+  double correction_seconds = 0.0;                    // predicted_light_correction_seconds
+  std::function<double(int samples)> shadow_seconds;  // predicted_pixel_shadow_seconds
+  // The frame's samples a pixel (plan_frame_within) were `reserve` seconds more kept back;
+  // empty: the samples are not the time limit's to choose.
+  std::function<int(double reserve)> frame_samples;
+};
+struct PixelLightChoice {
+  bool direct = false;   // the correction pass
+  bool shadows = false;  // with the shares traced per pixel
+  int shadow_samples = 0;
+  double correction_seconds = 0.0, shadow_seconds = 0.0;  // predicted, of what is chosen
+};
+// Without a time limit, what was asked for. With one: the shadows where they take 15 % of S at
+// most, leave the frame its samples a pixel and gain more than the falloff's correction alone
+// (light_correction_gain), at kMostPixelShadowSamples where those fit; then the pass where
+// what it corrects (with the shadows or without) pays.
+PixelLightChoice choose_pixel_light(const PixelLightInputs& in);
+
+}  // namespace radlab
