@@ -366,9 +366,10 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
             const double left =
                 limit - seconds_since(started) - exit_margin_seconds(limit) - reserve;
             const bool edges_chosen = refine_pixels > 0 && options.emitter_edge_supersample == 0;
-            return plan_frame_within(drawn, left, supersample, edges_chosen ? refine_pixels : 0,
-                                     refine_reserve, options.width, options.height)
-                .supersample;
+            const FramePlan plan =
+                plan_frame_within(drawn, left, supersample, edges_chosen ? refine_pixels : 0,
+                                  refine_reserve, options.width, options.height);
+            return std::pair<int, int>(plan.supersample, plan.edge_supersample);
           };
         }
         const PixelLightChoice chosen = choose_pixel_light(in);

@@ -231,9 +231,15 @@ TEST(PixelDirect, TheChoiceTakesTheShadowsOnlyWhereTheyGainAndLeaveTheFrameItsSa
   EXPECT_DOUBLE_EQ(c.shadow_seconds, 0.034);
   // S = 4: 256 samples take 3 % of it.
   EXPECT_EQ(choose_pixel_light(choice_inputs(4.0)).shadow_samples, 256);
-  // S = 0.2: 34 ms is 17 % of it, over 15 %: the falloff's correction alone, which pays.
+  // S = 0.2: 34 ms is 17 % of it, over 15 %; 32 samples take 18 ms, 9 %.
   in = choice_inputs(0.2);
   in.falloff = 0.02;
+  c = choose_pixel_light(in);
+  EXPECT_TRUE(c.direct && c.shadows);
+  EXPECT_EQ(c.shadow_samples, 32);
+  // S = 0.1: 18 % even so: the falloff's correction alone, which pays.
+  in.time_limit = 0.1;
+  in.falloff = 0.03;
   c = choose_pixel_light(in);
   EXPECT_TRUE(c.direct && !c.shadows);
   EXPECT_EQ(c.shadow_samples, 0);
@@ -243,10 +249,13 @@ TEST(PixelDirect, TheChoiceTakesTheShadowsOnlyWhereTheyGainAndLeaveTheFrameItsSa
   EXPECT_FALSE(choose_pixel_light(in).shadows);
   // Where their time would cost the frame its samples a pixel: left out.
   in = choice_inputs(1.0);
-  in.frame_samples = [](double reserve) { return reserve > 0.02 ? 3 : 4; };
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 3 : 4, 32); };
   c = choose_pixel_light(in);
   EXPECT_TRUE(c.direct && !c.shadows);
-  in.frame_samples = [](double) { return 4; };
+  // ... or the emitters' edges theirs.
+  in.frame_samples = [](double reserve) { return std::pair(4, reserve > 0.02 ? 0 : 32); };
+  EXPECT_FALSE(choose_pixel_light(in).shadows);
+  in.frame_samples = [](double) { return std::pair(4, 32); };
   EXPECT_TRUE(choose_pixel_light(in).shadows);
   // Where neither pays, no pass at all.
   in = choice_inputs(0.25);

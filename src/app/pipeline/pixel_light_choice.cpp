@@ -68,13 +68,25 @@ PixelLightChoice choose_pixel_light(const PixelLightInputs& in) {
   }
   if (shadows && s > 0.0) {
     // Nor where their time would cost the frame samples a pixel (the Cornell box at S = 0.5:
-    // 4 × 4 became 3 × 3, 3.1 -> 3.9 %).
-    const bool keeps_samples =
-        !in.frame_samples || in.frame_samples(in.correction_seconds + shadow_seconds) ==
-                                 in.frame_samples(in.correction_seconds);
-    shadows = pixel_shadows_pay(shadow_seconds, s) && keeps_samples &&
-              light_correction_gain(in.with_shadows, in.correction_seconds + shadow_seconds, s) >
-                  light_correction_gain(in.falloff, in.correction_seconds, s);
+    // 4 × 4 became 3 × 3, 3.1 -> 3.9 %), or its emitters' edges theirs (the teapot box at
+    // S = 0.25 lost its 32 × 32: 9.6 -> 18.7 %).
+    auto fit = [&](double seconds) {
+      const bool keeps_samples =
+          !in.frame_samples || in.frame_samples(in.correction_seconds + seconds) ==
+                                   in.frame_samples(in.correction_seconds);
+      return pixel_shadows_pay(seconds, s) && keeps_samples &&
+             light_correction_gain(in.with_shadows, in.correction_seconds + seconds, s) >
+                 light_correction_gain(in.falloff, in.correction_seconds, s);
+    };
+    shadows = fit(shadow_seconds);
+    // Where those do not fit, fewer: on the coarse rows of the lowest S the vertices' shares
+    // err the most, and 32 samples still pay there.
+    if (!shadows && samples > kFewestPixelShadowSamples &&
+        fit(in.shadow_seconds(kFewestPixelShadowSamples))) {
+      shadows = true;
+      samples = kFewestPixelShadowSamples;
+      shadow_seconds = in.shadow_seconds(samples);
+    }
   }
   out.direct =
       shadows ? light_correction_pays(in.with_shadows, in.correction_seconds + shadow_seconds, s)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <utility>
 
 namespace radlab {
 
@@ -20,6 +21,10 @@ double light_correction_gain(double correction_share, double seconds, double tim
 // The shadow samples a light at each pixel under --time-limit S (0: none): `asked`, or
 // kMostPixelShadowSamples where those take (`most_seconds`) 5 % of S at most.
 constexpr int kMostPixelShadowSamples = 256;
+// And where the samples asked for do not fit, as few as this (choose_pixel_light): the Cornell
+// box at the fixed settings of S = 0.25's row (coarse elements, two gather passes), without the
+// shadows 4.58 %, with 32 samples 4.00 %, with 64 3.94 %.
+constexpr int kFewestPixelShadowSamples = 32;
 int pixel_shadow_samples_within(int asked, double time_limit, double most_seconds);
 // Whether the shadows per pixel may take `seconds` of S: 15 % at most. Below 64 samples their
 // noise costs more than they correct (the Cornell box at fixed settings: 2.05 % without them,
@@ -38,9 +43,10 @@ struct PixelLightInputs {
   double time_limit = 0.0;                            // S, or 0: none
   double correction_seconds = 0.0;                    // predicted_light_correction_seconds
   std::function<double(int samples)> shadow_seconds;  // predicted_pixel_shadow_seconds
-  // The frame's samples a pixel (plan_frame_within) were `reserve` seconds more kept back;
-  // empty: the samples are not the time limit's to choose.
-  std::function<int(double reserve)> frame_samples;
+  // The frame's samples a pixel and its emitters' edges' (plan_frame_within's supersample and
+  // edge_supersample) were `reserve` seconds more kept back; empty: the samples are not the
+  // time limit's to choose.
+  std::function<std::pair<int, int>(double reserve)> frame_samples;
 };
 struct PixelLightChoice {
   bool direct = false;   // the correction pass
@@ -50,8 +56,9 @@ struct PixelLightChoice {
 };
 // Without a time limit, what was asked for. With one: the shadows where they take 15 % of S at
 // most, leave the frame its samples a pixel and gain more than the falloff's correction alone
-// (light_correction_gain), at kMostPixelShadowSamples where those fit; then the pass where
-// what it corrects (with the shadows or without) pays.
+// (light_correction_gain), at kMostPixelShadowSamples where those fit, else at the samples
+// asked for, else at kFewestPixelShadowSamples; then the pass where what it corrects (with the
+// shadows or without) pays.
 PixelLightChoice choose_pixel_light(const PixelLightInputs& in);
 
 }  // namespace radlab
