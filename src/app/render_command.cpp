@@ -333,6 +333,14 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
     // the gather leaves in turn goes to the antialiasing (time_budget.h), so that neither
     // overruns S whatever the scene.
     const double limit = options.quality_from_time_limit ? options.time_limit_s : 0.0;
+    // The frame's samples a pixel, and its emitters' edges' where the time limit chooses them,
+    // in what the limit leaves now less `reserve`.
+    auto frame_plan = [&](double reserve) {
+      const double left = limit - seconds_since(started) - exit_margin_seconds(limit) - reserve;
+      const bool edges_chosen = refine_pixels > 0 && options.emitter_edge_supersample == 0;
+      return plan_frame_within(drawn, left, supersample, edges_chosen ? refine_pixels : 0,
+                               refine_reserve, options.width, options.height);
+    };
     if (options.radiosity.vertex_gather_rays > 0) {
       const double budget = limit > 0.0 ? gather_budget_for_time_limit(
                                               drawn, limit, seconds_since(started) + refine_reserve,
@@ -363,12 +371,7 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
         };
         if (options.supersample_from_time_limit) {
           in.frame_samples = [&](double reserve) {
-            const double left =
-                limit - seconds_since(started) - exit_margin_seconds(limit) - reserve;
-            const bool edges_chosen = refine_pixels > 0 && options.emitter_edge_supersample == 0;
-            const FramePlan plan =
-                plan_frame_within(drawn, left, supersample, edges_chosen ? refine_pixels : 0,
-                                  refine_reserve, options.width, options.height);
+            const FramePlan plan = frame_plan(reserve);
             return std::pair<int, int>(plan.supersample, plan.edge_supersample);
           };
         }
@@ -404,12 +407,8 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
       }
     }
     if (limit > 0.0 && options.supersample_from_time_limit) {
-      const double left =
-          limit - seconds_since(started) - exit_margin_seconds(limit) - light_reserve;
       const bool edges_chosen = refine_pixels > 0 && options.emitter_edge_supersample == 0;
-      const FramePlan plan =
-          plan_frame_within(drawn, left, supersample, edges_chosen ? refine_pixels : 0,
-                            refine_reserve, options.width, options.height);
+      const FramePlan plan = frame_plan(light_reserve);
       supersample = plan.supersample;
       if (edges_chosen) refinement.supersample = plan.edge_supersample;
       if (supersample != options.supersample)
