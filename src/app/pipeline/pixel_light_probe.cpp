@@ -57,7 +57,7 @@ std::vector<DisplayMesh::Light> display_lights(const TraceScene& scene) {
 }
 
 LightCorrectionProbe probe_light_correction(const RadiosityMesh& mesh, const TraceScene& scene,
-                                            const ProbedVertices& v, int light_samples) {
+                                            const GatheredVertices& v, int light_samples) {
   LightCorrectionProbe out;
   if (scene.area_lights().empty() || mesh.elements.empty()) return out;
   // Step 1: the probes, one element in `stride`; emitters show their emission, which the
@@ -72,10 +72,10 @@ LightCorrectionProbe probe_light_correction(const RadiosityMesh& mesh, const Tra
       Probe p;
       for (std::uint32_t i : corners) {
         p.centre += mesh.positions[i];
-        p.weight += (*v.area_weight)[i];
-        p.direct += (*v.area_direct)[i];
-        p.albedo += (*v.area_albedo)[i];
-        p.shown += (*v.total)[i] - (*v.emission)[i];
+        p.weight += v.area_weight[i];
+        p.direct += v.area_direct[i];
+        p.albedo += v.area_albedo[i];
+        p.shown += v.total[i] - v.emission[i];
       }
       const glm::vec3 a = mesh.positions[corners[1]] - mesh.positions[corners[0]];
       const glm::vec3 b = mesh.positions[corners[corners.size() - 1]] - mesh.positions[corners[0]];

@@ -4,6 +4,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "app/pipeline/radiosity_field.h"
 #include "radiosity/meshing/radiosity_mesh.h"
 #include "raytrace/trace_scene.h"
 #include "scene/display_mesh.h"
@@ -14,15 +15,6 @@ namespace radlab {
 // its outline, or, where it has none (holes, pieces), or one that is not convex or longer than
 // the renderer takes, triangle by triangle.
 std::vector<DisplayMesh::Light> display_lights(const TraceScene& scene);
-
-// The vertex values a probe reads: per mesh position, as GatheredVertices holds them.
-struct ProbedVertices {
-  const std::vector<glm::vec3>* total;        // shown, emission included
-  const std::vector<glm::vec3>* emission;     // E/π
-  const std::vector<glm::vec3>* area_direct;  // the area lights' part of total
-  const std::vector<glm::vec3>* area_weight;  // ρ/π × their visible share
-  const std::vector<glm::vec3>* area_albedo;  // ρ/π
-};
 
 // What the per-pixel direct light would change, relative: the RMS of its correction at the
 // elements' centres (where interpolation errs most) over that of the shown radiance there,
@@ -35,7 +27,8 @@ struct LightCorrectionProbe {
   // light): what the shadows per pixel add (GatheredVertices::light_correction_shadows).
   double with_shadows = 0.0;
 };
+// `vertices`: its per-vertex values (total, emission, area_direct, area_weight, area_albedo).
 LightCorrectionProbe probe_light_correction(const RadiosityMesh& mesh, const TraceScene& scene,
-                                            const ProbedVertices& vertices, int light_samples);
+                                            const GatheredVertices& vertices, int light_samples);
 
 }  // namespace radlab

@@ -258,10 +258,8 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   };
   take(first);
   constexpr int kProbeLightSamples = 16;  // a probe: a few thousand points
-  const LightCorrectionProbe probe = probe_light_correction(
-      mesh, *trace_scene,
-      {&out.total, &out.emission, &out.area_direct, &out.area_weight, &out.area_albedo},
-      kProbeLightSamples);
+  const LightCorrectionProbe probe =
+      probe_light_correction(mesh, *trace_scene, out, kProbeLightSamples);
   out.light_correction = probe.falloff;
   out.light_correction_shadows = probe.with_shadows;
 
