@@ -21,21 +21,37 @@ set(RADLAB_ASAN_OPTIONS "intercept_tls_get_addr=0")
 set(RADLAB_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
     "ASAN_OPTIONS=${RADLAB_ASAN_OPTIONS}" "UBSAN_OPTIONS=print_stacktrace=1")
 
+# The environment goes on in a CTest script of its own, after the discovered tests' script,
+# through their TEST_LIST: gtest_discover_tests flattens PROPERTIES into one list, so a list
+# value there keeps only its first entry as ENVIRONMENT and takes the others for property
+# names (until session 13 the GoogleTest tests ran without ASAN_OPTIONS, and the CI crashed as
+# above). core/test_environment_test checks that every entry arrives.
 function(radlab_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ${RADLAB_TEST_DEFINITIONS})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${RADLAB_TEST_ENVIRONMENT}"
-                       DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
+                       TEST_LIST ${name}_TESTS)
+  set(environment_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_environment.cmake")
+  file(WRITE "${environment_script}"
+       "if(${name}_TESTS)\n"
+       "  set_tests_properties(\${${name}_TESTS}\n"
+       "                       PROPERTIES ENVIRONMENT [==[${RADLAB_TEST_ENVIRONMENT}]==])\n"
+       "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${environment_script}")
 endfunction()
 
 radlab_test(core_test core
   core/display_transform_test.cpp
+  core/test_environment_test.cpp
   core/image_compare_test.cpp
   core/image_error_test.cpp
   core/image_io_test.cpp)
 target_link_libraries(core_test PRIVATE radlab_core)
+string(REPLACE ";" "|" RADLAB_TEST_ENVIRONMENT_ENTRIES "${RADLAB_TEST_ENVIRONMENT}")
+target_compile_definitions(core_test
+                           PRIVATE RADLAB_TEST_ENVIRONMENT_ENTRIES="${RADLAB_TEST_ENVIRONMENT_ENTRIES}")
 
 radlab_test(scene_test scene
   scene/camera_test.cpp
