@@ -501,6 +501,19 @@ void TraceScene::occluded_packet(const glm::vec3* origins, const glm::vec3* dire
 
 bool TraceScene::has_field() const { return !embree_->field.empty(); }
 
+void TraceScene::set_field_values(DiffuseField field) {
+  DiffuseField& f = embree_->field;
+  // The BVHs and the primitive-to-triangle maps were made from these.
+  assert(field.positions.size() == f.positions.size());
+  assert(field.triangles == f.triangles);
+  assert(field.triangle_surface == f.triangle_surface);
+  assert(field.triangle_back == f.triangle_back);
+  assert(field.vertex_radiance.size() == f.positions.size());
+  f.vertex_radiance = std::move(field.vertex_radiance);
+  f.triangle_radiance = std::move(field.triangle_radiance);
+  f.triangle_flat = std::move(field.triangle_flat);
+}
+
 glm::vec3 TraceScene::field_radiance(const TraceHit& hit, bool constant, bool back) const {
   const Embree& e = *embree_;
   if (hit.surface < 0) return glm::vec3(0.0f);

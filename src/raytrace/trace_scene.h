@@ -74,6 +74,10 @@ class TraceScene {
                        const bool* active, int count, bool* occluded) const;
 
   bool has_field() const;
+  // The field's values anew, on the same triangles (another gather pass's vertex values, say):
+  // `field` must have the field's positions, triangles and sides; its BVHs stay as built.
+  // Not while any query runs.
+  void set_field_values(DiffuseField field);
   // The field's radiance at a hit, on the hit's own surface; 0 without a field or off it.
   // `constant`: the field triangle's own value (DiffuseField::triangle_radiance, where the
   // field has it) instead of the interpolation.

@@ -87,6 +87,36 @@ TEST(TraceScene, DiffuseFieldIsInterpolatedOnTheHitsOwnSurface) {
   EXPECT_EQ(trace.field_radiance(hit), glm::vec3(0.0f));  // the wall has no field
 }
 
+// New values on the same field triangles (a further gather pass): the look-ups read them, as a
+// ray scene built with them does, and a flat triangle its own value.
+TEST(TraceScene, FieldValuesSetAnewAreWhatTheLookUpsRead) {
+  Scene scene;
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  add_quad(&scene, "floor", grey, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+  DiffuseField field;
+  field.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  field.triangles = {{0, 1, 2}, {0, 2, 3}};
+  field.triangle_surface = {0, 0};
+  field.vertex_radiance.assign(4, glm::vec3(1.0f));
+  field.triangle_radiance = {glm::vec3(5.0f), glm::vec3(7.0f)};
+  TraceScene trace(scene, field);
+  // Radiance 3x + y now (linear, so interpolated exactly), and the second triangle flat.
+  DiffuseField again = field;
+  again.vertex_radiance.clear();
+  for (const glm::vec3& p : again.positions) again.vertex_radiance.emplace_back(3 * p.x + p.y);
+  again.triangle_flat = {0, 1};
+  trace.set_field_values(again);
+  const TraceScene fresh(scene, again);
+  TraceHit hit;
+  ASSERT_TRUE(trace.intersect({0.7f, 0.2f, 1.0f}, {0, 0, -1}, 10.0f, &hit));  // triangle 0
+  EXPECT_NEAR(trace.field_radiance(hit).x, 2.1f + 0.2f, 1e-5f);
+  EXPECT_EQ(trace.field_radiance(hit), fresh.field_radiance(hit));
+  EXPECT_EQ(trace.field_radiance(hit, true), glm::vec3(5.0f));
+  ASSERT_TRUE(trace.intersect({0.2f, 0.7f, 1.0f}, {0, 0, -1}, 10.0f, &hit));  // triangle 1
+  EXPECT_EQ(trace.field_radiance(hit), glm::vec3(7.0f));
+  EXPECT_EQ(fresh.field_radiance(hit), glm::vec3(7.0f));
+}
+
 // Shadow rays 16 at a time, some lanes off: each answer is occluded()'s for the same ray, and
 // the lanes that are off say false.
 TEST(TraceScene, OccludedPacketAnswersAsOneRayAtATime) {

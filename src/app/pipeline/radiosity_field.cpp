@@ -215,8 +215,8 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   // materials (edits included).
   const std::optional<Scene> edited = scene_with_mesh_materials(scene, mesh);
   const Scene& shaded = edited ? *edited : scene;
-  std::optional<TraceScene> trace_scene(std::in_place, shaded, radiosity_field(mesh, indirect));
-  out.lights = display_lights(*trace_scene);
+  TraceScene trace_scene(shaded, radiosity_field(mesh, indirect));
+  out.lights = display_lights(trace_scene);
   // A time budget is the whole call's: the rays get what the set-up left, less the filter's
   // share after them (about 3 µs a point on 2 cores, measured on the furnished room), split
   // evenly between the passes (a later pass reads the field where the first casts a shadow
@@ -227,10 +227,10 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
     for_rays.budget_seconds =
         std::max(1e-3, (params.budget_seconds - seconds_since(start) - filter) / passes);
   }
-  const VertexGatherParams fitted = fit_gather_to_budget(*trace_scene, points, for_rays);
+  const VertexGatherParams fitted = fit_gather_to_budget(trace_scene, points, for_rays);
   out.gather_rays = fitted.gather_rays;
   out.light_samples = fitted.light_samples;
-  const std::vector<GatheredRadiance> first = gather_at_points(*trace_scene, points, fitted);
+  const std::vector<GatheredRadiance> first = gather_at_points(trace_scene, points, fitted);
   std::vector<std::uint32_t> taken, enclosed;
   for (std::size_t k = 0; k < points.size(); ++k)
     (first[k].enclosed ? enclosed : taken).push_back(vertex_of_point[k]);
@@ -259,7 +259,7 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   take(first);
   constexpr int kProbeLightSamples = 16;  // a probe: a few thousand points
   const LightCorrectionProbe probe =
-      probe_light_correction(mesh, *trace_scene, out, kProbeLightSamples);
+      probe_light_correction(mesh, trace_scene, out, kProbeLightSamples);
   out.light_correction = probe.falloff;
   out.light_correction_shadows = probe.with_shadows;
 
@@ -280,13 +280,12 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
     for (int pass = 1; pass < passes; ++pass) {
       DiffuseField field = further;
       field.vertex_radiance = out.indirect;
-      trace_scene.reset();  // one ray scene at a time
-      trace_scene.emplace(shaded, std::move(field));
+      trace_scene.set_field_values(std::move(field));  // the same triangles: BVHs kept
       VertexGatherParams again = fitted;
       again.hits_read_vertices = true;
       again.seed = fitted.seed + static_cast<std::uint32_t>(pass);
       guide = out.indirect;
-      take(gather_at_points(*trace_scene, points, again));
+      take(gather_at_points(trace_scene, points, again));
     }
   }
   out.passes = passes;
