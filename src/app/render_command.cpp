@@ -342,33 +342,10 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
                                refine_reserve, options.width, options.height);
     };
     if (options.radiosity.vertex_gather_rays > 0) {
-      // What the area lights' passes per pixel take (app/pipeline/pixel_light_choice.h), with
-      // the lights counted by their surfaces until the gather has grouped them.
-      int lights = emitting_surface_count(scene);
-      PixelLightInputs in;
-      in.direct = options.radiosity.vertex_gather_pixel_direct;
-      in.shadows = options.radiosity.vertex_gather_pixel_shadows;
-      in.asked_samples = options.radiosity.pixel_shadow_samples;
-      in.time_limit = options.quality_from_time_limit ? limit : 0.0;
-      in.correction_seconds = predicted_light_correction_seconds(drawn);
-      in.shadow_seconds = [&](int samples) {
-        return predicted_pixel_shadow_seconds(
-            static_cast<double>(triangle_count(scene)),
-            static_cast<long long>(options.width) * options.height, lights, samples);
-      };
-      if (options.supersample_from_time_limit) {
-        in.frame_samples = [&](double reserve) {
-          const FramePlan plan = frame_plan(reserve);
-          return std::pair<int, int>(plan.supersample, plan.edge_supersample);
-        };
-      }
-      in.reserved_seconds = pixel_light_reserve_seconds(in);
-      const double budget =
-          limit > 0.0
-              ? gather_budget_for_time_limit(
-                    drawn, limit, seconds_since(started) + refine_reserve + in.reserved_seconds,
-                    supersample, options.width, options.height)
-              : 0.0;
+      const double budget = limit > 0.0 ? gather_budget_for_time_limit(
+                                              drawn, limit, seconds_since(started) + refine_reserve,
+                                              supersample, options.width, options.height)
+                                        : 0.0;
       if (limit > 0.0 && budget <= gather_overhead_seconds(scene, solved.mesh.positions.size()))
         std::printf("vertex gather: none (the time limit leaves no time for it)\n");
       else {
@@ -377,10 +354,27 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
             gathered_vertices(scene, options.radiosity, solved, budget);
         // The area lights' direct light per pixel where the renderer can, and, under a time
         // limit, where what it corrects is worth its pass; their shadows per pixel too where
-        // those gain more than they cost besides.
-        lights = static_cast<int>(gathered.lights.size());
+        // those gain more than they cost besides (app/pipeline/pixel_light_choice.h).
+        PixelLightInputs in;
         in.falloff = gathered.light_correction;
         in.with_shadows = gathered.light_correction_shadows;
+        in.direct = options.radiosity.vertex_gather_pixel_direct;
+        in.shadows = options.radiosity.vertex_gather_pixel_shadows;
+        in.asked_samples = options.radiosity.pixel_shadow_samples;
+        in.time_limit = options.quality_from_time_limit ? limit : 0.0;
+        in.correction_seconds = predicted_light_correction_seconds(drawn);
+        in.shadow_seconds = [&](int samples) {
+          return predicted_pixel_shadow_seconds(
+              static_cast<double>(triangle_count(scene)),
+              static_cast<long long>(options.width) * options.height,
+              static_cast<int>(gathered.lights.size()), samples);
+        };
+        if (options.supersample_from_time_limit) {
+          in.frame_samples = [&](double reserve) {
+            const FramePlan plan = frame_plan(reserve);
+            return std::pair<int, int>(plan.supersample, plan.edge_supersample);
+          };
+        }
         const PixelLightChoice chosen = choose_pixel_light(in);
         if (show_gathered_vertices(gathered, chosen.direct, &mesh)) {
           light_reserve = in.time_limit > 0.0 ? chosen.correction_seconds : 0.0;

@@ -29,13 +29,6 @@ size_t triangle_count(const Scene& scene) {
   return n;
 }
 
-int emitting_surface_count(const Scene& scene) {
-  int n = 0;
-  for (const Surface& s : scene.surfaces)
-    if (!s.triangles.empty() && scene.materials[s.material].emits()) ++n;
-  return n;
-}
-
 double surface_area(const Surface& surface) {
   double area = 0.0;
   for (const glm::uvec3& t : surface.triangles) {

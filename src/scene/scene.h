@@ -77,8 +77,6 @@ struct Scene {
 
 Bounds scene_bounds(const Scene& scene);
 size_t triangle_count(const Scene& scene);
-// The surfaces whose material emits: about the area lights the tracers group (before they do).
-int emitting_surface_count(const Scene& scene);
 // Area-weighted sum over a surface's triangles.
 double surface_area(const Surface& surface);
 

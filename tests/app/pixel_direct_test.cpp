@@ -263,42 +263,6 @@ TEST(PixelDirect, TheChoiceTakesTheShadowsOnlyWhereTheyGainAndLeaveTheFrameItsSa
   EXPECT_FALSE(choose_pixel_light(in).direct);
 }
 
-TEST(PixelDirect, TheGatherLeavesThePassesTheirTimeAndTheFrameKeepsWhatItHadWithinIt) {
-  // No time limit, or no correction: nothing kept back.
-  EXPECT_EQ(pixel_light_reserve_seconds(choice_inputs(0.0)), 0.0);
-  PixelLightInputs in = choice_inputs(1.0);
-  in.direct = false;
-  EXPECT_EQ(pixel_light_reserve_seconds(in), 0.0);
-  // S = 1: the correction's 10 ms and the 64 samples' 34 ms.
-  EXPECT_DOUBLE_EQ(pixel_light_reserve_seconds(choice_inputs(1.0)), 0.010 + 0.034);
-  // S = 0.2: 64 samples would be 17 % of it; 32 take 18 ms.
-  EXPECT_DOUBLE_EQ(pixel_light_reserve_seconds(choice_inputs(0.2)), 0.010 + 0.018);
-  // S = 0.1: not even those; the correction alone. Without shadows asked, the same.
-  EXPECT_DOUBLE_EQ(pixel_light_reserve_seconds(choice_inputs(0.1)), 0.010);
-  in = choice_inputs(1.0);
-  in.shadows = false;
-  EXPECT_DOUBLE_EQ(pixel_light_reserve_seconds(in), 0.010);
-  // The frame keeps 4 x 4 samples up to 30 ms kept back, 8 x 8 below 20 ms: with the passes'
-  // 44 ms kept from the gather it has 3 x 3 either way, so the shadows cost it nothing...
-  in = choice_inputs(1.0);
-  in.frame_samples = [](double reserve) {
-    return std::pair(reserve > 0.03 ? 3 : reserve > 0.02 ? 4 : 8, 32);
-  };
-  in.reserved_seconds = pixel_light_reserve_seconds(in);
-  PixelLightChoice c = choose_pixel_light(in);
-  EXPECT_TRUE(c.direct && c.shadows);
-  EXPECT_EQ(c.shadow_samples, 64);
-  // ... whereas with nothing kept back their 34 ms would take its 8 x 8 to 3 x 3.
-  in.reserved_seconds = 0.0;
-  EXPECT_FALSE(choose_pixel_light(in).shadows);
-  // Kept back for 32 samples (18 ms) only: 64 would cost the frame samples, 32 do not.
-  in.reserved_seconds = 0.010 + 0.018;
-  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.03 ? 3 : 4, 32); };
-  c = choose_pixel_light(in);
-  EXPECT_TRUE(c.shadows);
-  EXPECT_EQ(c.shadow_samples, 32);
-}
-
 TEST(PixelDirect, TheMeshCarriesTheSplitOnlyWhereAskedAndTheRendererCanDrawIt) {
   const Gathered g = gather(lit_floor(false), 0.5f);
   DisplayMesh mesh = radiosity_display_mesh(g.solved.mesh, g.solved.shown);

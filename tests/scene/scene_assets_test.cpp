@@ -78,7 +78,6 @@ TEST(CornellBoxAsset, HasTheMeasuredSurfacesAndCamera) {
   // The target sits at the depth of the box's centre (z = 0.2796 m).
   EXPECT_NEAR(c.target.z, 0.2796f, 1e-4f);
   EXPECT_TRUE(scene.lights.empty());
-  EXPECT_EQ(emitting_surface_count(scene), 1);  // the light
 }
 
 TEST(CornellBoxAsset, MaterialsMatchTheReference) {
@@ -130,7 +129,6 @@ TEST(CornellBoxAsset, GeometryMatchesTheReference) {
 TEST(FurnaceAsset, IsAClosedInwardFacingGreyEmitter) {
   const Scene scene = load_clean(asset("furnace.gltf"));
   ASSERT_EQ(scene.surfaces.size(), 6u);
-  EXPECT_EQ(emitting_surface_count(scene), 6);
   // Closed: every directed edge is matched by its reverse in some other (or the same) surface.
   std::map<std::tuple<float, float, float, float, float, float>, int> edges;
   for (const Surface& s : scene.surfaces) {

@@ -53,22 +53,6 @@ bool light_correction_pays(double correction_share, double seconds, double time_
   return correction_share > kFrontError * std::sqrt(std::max(seconds, 0.0) / time_limit);
 }
 
-double pixel_light_reserve_seconds(const PixelLightInputs& in) {
-  const double s = in.time_limit;
-  if (!(s > 0.0) || !in.direct) return 0.0;
-  double shadows = 0.0;
-  if (in.shadows) {
-    for (int samples : {in.asked_samples, kFewestPixelShadowSamples}) {
-      const double seconds = in.shadow_seconds(samples);
-      if (pixel_shadows_pay(seconds, s)) {
-        shadows = seconds;
-        break;
-      }
-    }
-  }
-  return in.correction_seconds + shadows;
-}
-
 PixelLightChoice choose_pixel_light(const PixelLightInputs& in) {
   PixelLightChoice out;
   const double s = in.time_limit;
@@ -87,12 +71,9 @@ PixelLightChoice choose_pixel_light(const PixelLightInputs& in) {
     // 4 × 4 became 3 × 3, 3.1 -> 3.9 %), or its emitters' edges theirs (the teapot box at
     // S = 0.25 lost its 32 × 32: 9.6 -> 18.7 %).
     auto fit = [&](double seconds) {
-      bool keeps_samples = true;
-      if (in.frame_samples) {
-        const auto with = in.frame_samples(in.correction_seconds + seconds);
-        const auto without = in.frame_samples(std::max(in.correction_seconds, in.reserved_seconds));
-        keeps_samples = with.first >= without.first && with.second >= without.second;
-      }
+      const bool keeps_samples =
+          !in.frame_samples || in.frame_samples(in.correction_seconds + seconds) ==
+                                   in.frame_samples(in.correction_seconds);
       return pixel_shadows_pay(seconds, s) && keeps_samples &&
              light_correction_gain(in.with_shadows, in.correction_seconds + seconds, s) >
                  light_correction_gain(in.falloff, in.correction_seconds, s);

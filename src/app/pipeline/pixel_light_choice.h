@@ -47,9 +47,6 @@ struct PixelLightInputs {
   // edge_supersample) were `reserve` seconds more kept back; empty: the samples are not the
   // time limit's to choose.
   std::function<std::pair<int, int>(double reserve)> frame_samples;
-  // What was kept back from the gather for the passes (pixel_light_reserve_seconds): the
-  // frame's samples within it are the ones the shadows must leave it.
-  double reserved_seconds = 0.0;
 };
 struct PixelLightChoice {
   bool direct = false;   // the correction pass
@@ -57,14 +54,6 @@ struct PixelLightChoice {
   int shadow_samples = 0;
   double correction_seconds = 0.0, shadow_seconds = 0.0;  // predicted, of what is chosen
 };
-// What the passes would take under --time-limit S, kept back from the gather before it runs
-// (its probe decides them after it): the correction's time, and the shadows' at the samples
-// asked for where those may take it (pixel_shadows_pay), else at kFewestPixelShadowSamples;
-// 0 without a time limit or the correction. Where the passes are not chosen, the time goes to
-// the frame's samples. The gather's last rays gain less: the teapot box at S = 4's settings,
-// 144 rays a vertex 1.54 %, 2 304 rays 1.47 %; at S = 0.5's, 32 shadow samples a pixel 4.53 ->
-// 3.99 % for 18 ms, which the frame could not spare once the gather had taken its time.
-double pixel_light_reserve_seconds(const PixelLightInputs& in);
 // Without a time limit, what was asked for. With one: the shadows where they take 15 % of S at
 // most, leave the frame its samples a pixel and gain more than the falloff's correction alone
 // (light_correction_gain), at kMostPixelShadowSamples where those fit, else at the samples
