@@ -168,7 +168,8 @@ bool show_gathered_vertices(const GatheredVertices& gathered, bool pixel_direct,
 GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
                                  const std::vector<glm::dvec3>& shown,
                                  const std::vector<glm::dvec3>& indirect,
-                                 const VertexGatherParams& params, int passes) {
+                                 const VertexGatherParams& params, int passes,
+                                 const RayQueries* rays) {
   const Clock::time_point start = Clock::now();
   GatheredVertices out;
   out.total = vertex_radiance(mesh, shown);
@@ -274,8 +275,10 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   // instead of 9.7 % from light carried under its partition).
   if (passes > 1) {
     // One field for the further passes; each swaps in the last pass's vertex values.
-    const std::vector<bool> crossed =
-        elements_across_geometry(mesh, *build_embree_ray_queries(shaded));
+    // The ray queries see geometry only, which the mesh's material edits leave alone.
+    std::unique_ptr<RayQueries> built;
+    if (!rays) rays = (built = build_embree_ray_queries(scene)).get();
+    const std::vector<bool> crossed = elements_across_geometry(mesh, *rays);
     DiffuseField further = radiosity_field(mesh, indirect, &crossed);
     for (int pass = 1; pass < passes; ++pass) {
       DiffuseField field = further;
@@ -294,8 +297,9 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
 
 // The solution's indirect part per element (the two-pass split), with form factors of its own.
 std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOptions& options,
-                                         const RadiosityOutcome& solved) {
-  const std::unique_ptr<RayQueries> rays = build_embree_ray_queries(scene);
+                                         const RadiosityOutcome& solved, const RayQueries* rays) {
+  std::unique_ptr<RayQueries> built;
+  if (!rays) rays = (built = build_embree_ray_queries(scene)).get();
   const std::unique_ptr<GlContext> context = context_for_form_factors(options);
   const std::unique_ptr<FormFactors> form_factors =
       make_form_factors(solved.mesh, *rays, options, scene_bounds(scene).radius());
@@ -305,7 +309,9 @@ std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOpti
 GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& options,
                                    const RadiosityOutcome& solved, double budget_seconds) {
   const Clock::time_point start = Clock::now();
-  const std::vector<glm::dvec3> indirect = element_indirect(scene, options, solved);
+  // One set of ray queries for the indirect part's form factors and the further passes.
+  const std::unique_ptr<RayQueries> rays = build_embree_ray_queries(scene);
+  const std::vector<glm::dvec3> indirect = element_indirect(scene, options, solved, rays.get());
   VertexGatherParams params;
   params.gather_rays = options.vertex_gather_rays;
   params.light_samples = options.vertex_gather_light_samples;
@@ -316,7 +322,7 @@ GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& o
     params.budget_seconds = std::max(1e-3, budget_seconds - seconds_since(start));
   }
   GatheredVertices g = gather_vertices(scene, solved.mesh, solved.shown, indirect, params,
-                                       options.vertex_gather_passes);
+                                       options.vertex_gather_passes, rays.get());
   std::printf("vertex gather: %zu of %zu vertices, %d rays each", g.gathered,
               solved.mesh.positions.size(), g.gather_rays);
   if (g.gather_rays < params.gather_rays || g.light_samples < params.light_samples)

@@ -58,15 +58,19 @@ bool show_gathered_vertices(const GatheredVertices& gathered, bool pixel_direct,
 
 // `shown` and `indirect` are per element, as shown_radiosity and indirect_radiosity give them.
 // `passes` > 1: gather the indirect light again over the last pass's vertex totals, so many
-// times (step 4 in radiosity_field.cpp).
+// times (step 4 in radiosity_field.cpp). `rays`: the scene's ray queries where the caller has
+// them (else built here, where a further pass needs them).
 GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
                                  const std::vector<glm::dvec3>& shown,
                                  const std::vector<glm::dvec3>& indirect,
-                                 const VertexGatherParams& params, int passes = 1);
+                                 const VertexGatherParams& params, int passes = 1,
+                                 const RayQueries* rays = nullptr);
 
-// The solution's indirect part per element (the two-pass split), with form factors of its own.
+// The solution's indirect part per element (the two-pass split), with form factors of its own
+// over `rays` (the scene's ray queries; built here where null).
 std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOptions& options,
-                                         const RadiosityOutcome& solved);
+                                         const RadiosityOutcome& solved,
+                                         const RayQueries* rays = nullptr);
 
 // --vertex-gather for `render` and `solve --export`: gather_vertices with options'
 // vertex_gather_rays, over the solution's own indirect part; says how many vertices took it.
