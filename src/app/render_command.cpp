@@ -228,8 +228,16 @@ int run_render(const RenderOptions& options) {
     const bool light_in_view =
         emitter_in_view(scene, frame_view_projection(scene, camera, options));
     chosen.mode = view_for_time_limit(light_in_view, limit);
+    const bool radiosity_fits = radiosity_fits_time_limit(scene, limit);
+    if (!radiosity_fits) chosen.mode = RenderMode::pathtrace;
     if (draws_with_gl(chosen.mode)) gl_preload.emplace();
-    if (chosen.mode == RenderMode::raytrace) {
+    if (!radiosity_fits) {
+      char why[128];
+      std::snprintf(why, sizeof why,
+                    "the path tracer's view (the radiosity mesh alone would take about %.2g s), ",
+                    predicted_coarsest_mesh_seconds(scene));
+      view = why;
+    } else if (chosen.mode == RenderMode::raytrace) {
       char why[64];
       if (limit >= kTracedViewFromSeconds)
         std::snprintf(why, sizeof why, "from %g s", kTracedViewFromSeconds);
@@ -237,6 +245,13 @@ int run_render(const RenderOptions& options) {
         std::snprintf(why, sizeof why, "no emitter in view");
       view = std::string("the ray-traced view (") + why + "), ";
     }
+  }
+  if (!options.mode_from_time_limit && options.quality_from_time_limit &&
+      chosen.mode == RenderMode::radiosity && !radiosity_fits_time_limit(scene, limit)) {
+    std::fprintf(stderr,
+                 "warning: %s: the radiosity mesh alone would take about %.2g s of --time-limit "
+                 "%g (--mode pathtrace keeps to it)\n",
+                 scene.source.c_str(), predicted_coarsest_mesh_seconds(scene), limit);
   }
   if (chosen.quality_from_time_limit && chosen.mode != RenderMode::albedo) {
     const std::string choice =

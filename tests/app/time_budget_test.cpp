@@ -2,6 +2,7 @@
 // and for a model of thousands of small triangles at the same budget.
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -113,6 +114,61 @@ TEST(TimeBudget, TracesFromEightSecondsOrWhereNoLightShows) {
     EXPECT_EQ(view_for_time_limit(true, s), RenderMode::radiosity) << s;
   for (double s : {8.0, 16.0, 60.0}) EXPECT_EQ(view_for_time_limit(true, s), RenderMode::raytrace);
   for (double s : {0.25, 1.0, 16.0}) EXPECT_EQ(view_for_time_limit(false, s), RenderMode::raytrace);
+}
+
+// A model of `n` small triangles scattered over a room-sized square, each its own patch.
+Scene many_small_triangles(int n) {
+  Scene scene;
+  scene.materials.push_back(Material{});
+  Surface s;
+  s.name = "grid";
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  for (int i = 0; i < n; ++i) {
+    const float x = static_cast<float>(i % side) / side, y = static_cast<float>(i / side) / side;
+    const auto v = static_cast<unsigned>(s.positions.size());
+    s.positions.insert(s.positions.end(),
+                       {{x, y, 0.0f}, {x + 0.2f / side, y, 0.0f}, {x, y + 0.2f / side, 0.0f}});
+    s.triangles.emplace_back(v, v + 1, v + 2);
+  }
+  s.normals.assign(s.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));
+  scene.surfaces.push_back(s);
+  return scene;
+}
+
+// Meshing a model of a million small triangles took longer than S itself (an object grid at
+// S = 1: 1.13 s of a 2.6 s run): where even the coarsest mesh takes over a third of S, no
+// radiosity is chosen; a model a tenth as large keeps it from a third of the time.
+TEST(TimeBudget, LeavesOutTheRadiosityWhereEvenItsCoarsestMeshTakesOverAThirdOfS) {
+  const Scene model = many_small_triangles(100000);
+  const double mesh = predicted_coarsest_mesh_seconds(model);
+  EXPECT_GT(mesh, 0.1);  // at least a µs an element, one element a triangle
+  EXPECT_FALSE(radiosity_fits_time_limit(model, 0.25));
+  EXPECT_FALSE(radiosity_fits_time_limit(model, 2.9 * mesh));
+  EXPECT_TRUE(radiosity_fits_time_limit(model, 3.1 * mesh));
+  const Scene smaller = many_small_triangles(10000);
+  EXPECT_NEAR(predicted_coarsest_mesh_seconds(smaller), mesh / 10.0, 0.01 * mesh);
+  EXPECT_TRUE(radiosity_fits_time_limit(smaller, 0.25));
+  const Scene cornell = load_scene(std::string(RADLAB_ASSETS_DIR) + "/cornell_box.gltf", nullptr);
+  EXPECT_TRUE(radiosity_fits_time_limit(cornell, 0.05));
+  // --mode raytrace under that S: the exact direct light and an ambient term, no field; with
+  // --diffuse given, what it asked for.
+  RadiosityOptions radiosity;
+  TraceParams trace;
+  const std::string choice =
+      choose_for_time_limit(model, RenderMode::raytrace, 0.25, &radiosity, &trace, true);
+  EXPECT_EQ(choice.rfind("direct light and an ambient term", 0), 0u) << choice;
+  EXPECT_EQ(trace.diffuse, DiffuseMode::direct);
+  EXPECT_EQ(radiosity.vertex_gather_rays, 0);
+  TraceParams asked;
+  asked.diffuse = DiffuseMode::radiosity;
+  choose_for_time_limit(model, RenderMode::raytrace, 0.25, &radiosity, &asked, false);
+  EXPECT_EQ(asked.diffuse, DiffuseMode::radiosity);
+  // With time for the mesh, the field again.
+  TraceParams later;
+  choose_for_time_limit(model, RenderMode::raytrace, 4.0 * mesh, &radiosity, &later, true);
+  EXPECT_NE(later.diffuse, DiffuseMode::direct);
+  EXPECT_GT(
+      radiosity.vertex_gather_rays + static_cast<int>(later.diffuse == DiffuseMode::radiosity), 0);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "radiosity/meshing/radiosity_mesh.h"
 
@@ -9,6 +10,13 @@ namespace radlab {
 namespace {
 
 constexpr double kGatherRaysPerSecond = 4.5e6;
+// The first row's patches, this many times the scene's default patch size (kRows below).
+constexpr float kCoarsestPatchScale = 2.0f;
+
+double coarsest_element_estimate(const Scene& scene) {
+  return estimate_element_count(scene,
+                                MeshingParams{kCoarsestPatchScale * default_patch_size(scene), 1});
+}
 
 std::size_t emitting_surfaces(const Scene& scene) {
   std::size_t n = 0;
@@ -42,6 +50,18 @@ RenderMode view_for_time_limit(bool emitter_in_view, double seconds) {
   return emitter_in_view ? RenderMode::radiosity : RenderMode::raytrace;
 }
 
+double predicted_coarsest_mesh_seconds(const Scene& scene) {
+  // Measured (render --mode radiosity --time-limit 1, the `mesh` stage, with the elements'
+  // estimate): an object grid of 1 000 000 triangles, 530 000 elements estimated at the coarse
+  // patches, 1.13 s to mesh.
+  constexpr double kSecondsAnElement = 2.2e-6;
+  return kSecondsAnElement * coarsest_element_estimate(scene);
+}
+
+bool radiosity_fits_time_limit(const Scene& scene, double seconds) {
+  return predicted_coarsest_mesh_seconds(scene) <= seconds / 3.0;
+}
+
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
                                   RadiosityOptions* radiosity, TraceParams* trace,
                                   bool choose_diffuse) {
@@ -49,6 +69,18 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   // The passes of a traced mode take the time the solve leaves, so as many as fit.
   if (traced) trace->spp = 1 << 20;
   if (mode == RenderMode::pathtrace) return "path tracing until the time is up";
+  if (mode == RenderMode::raytrace && choose_diffuse &&
+      !radiosity_fits_time_limit(scene, seconds)) {
+    // No diffuse field fits: the exact direct light a pixel, the rest as an ambient term.
+    trace->diffuse = DiffuseMode::direct;
+    radiosity->vertex_gather_rays = 0;
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "direct light and an ambient term (the radiosity mesh alone would take about "
+                  "%.2g s), then tracing until the time is up",
+                  predicted_coarsest_mesh_seconds(scene));
+    return why;
+  }
   const double solve = mode == RenderMode::raytrace ? seconds / 3.0 : seconds;
   const float patch = default_patch_size(scene);
   radiosity->form_factors = FormFactorMethod::raycast;
@@ -94,7 +126,7 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   // the furnished room 11.3 -> 8.5 %, the occluded box 19.8 -> 12.0 %; the Cornell box 2.56 ->
   // 2.44 %).
   static constexpr Row kRows[] = {
-      {0.3, 2.0f, 4, 1, 0.05, 128, 2,
+      {0.3, kCoarsestPatchScale, 4, 1, 0.05, 128, 2,
        "coarse patches, 4x4 elements, to 5 %, vertex gather 128 rays, 2 passes"},
       {0.6, 1.0f, 3, 1, 0.05, 256, 2, "3x3 elements, to 5 %, vertex gather 256 rays, 2 passes"},
       {1.2, 1.0f, 4, 1, 0.05, 256, 2, "4x4 elements, to 5 %, vertex gather 256 rays, 2 passes"},

@@ -31,6 +31,15 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
 constexpr double kTracedViewFromSeconds = 8.0;
 RenderMode view_for_time_limit(bool emitter_in_view, double seconds);
 
+// What meshing the scene for radiosity takes at the coarsest setting the chooser has (its first
+// row's coarse patches, one element each), and whether that fits `render --time-limit S` at
+// all: within a third of S, what a traced view gives its solve. Where it does not (a model of a
+// million small triangles, each its own patch), no radiosity view or diffuse field can keep S:
+// `render` draws the path tracer's view instead, and `--mode raytrace` direct light with an
+// ambient term (choose_for_time_limit).
+double predicted_coarsest_mesh_seconds(const Scene& scene);
+bool radiosity_fits_time_limit(const Scene& scene, double seconds);
+
 // The Gouraud view's samples a pixel along each axis under `render --time-limit`: as the
 // references are antialiased (16 × 16, as large as GL allows) where a tenth of S pays for it.
 // drawn_triangles: the display mesh's (drawn_triangles_estimate before the solve).
