@@ -7,6 +7,7 @@ add_library(radlab_app_lib
   sky_options.cpp
   generate_command.cpp
   render_command.cpp
+  render_traced.cpp
   solve_command.cpp
   # The scene -> solve -> field -> image pipeline that commands, viewer and bench share.
   pipeline/pixel_light_choice.cpp
