@@ -19,8 +19,9 @@ void put_u32(std::vector<unsigned char>* out, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) out->push_back(static_cast<unsigned char>(v >> (8 * i)));
 }
 
-bool mentions(const std::vector<unsigned char>& bytes, const std::string& name) {
-  return std::search(bytes.begin(), bytes.end(), name.begin(), name.end()) != bytes.end();
+bool mentions(std::vector<unsigned char>::const_iterator begin,
+              std::vector<unsigned char>::const_iterator end, const std::string& name) {
+  return std::search(begin, end, name.begin(), name.end()) != end;
 }
 
 const json* object_member(const json& j, const char* key) {
@@ -85,10 +86,6 @@ bool point_draco_indices_at_their_buffer_view(json* doc) {
 }  // namespace
 
 std::optional<GltfFileBytes> prepared_for_tinygltf(const GltfFileBytes& file) {
-  if (!mentions(file.bytes, "EXT_meshopt_compression") &&
-      !mentions(file.bytes, "KHR_draco_mesh_compression")) {
-    return std::nullopt;
-  }
   // The container and the JSON passed the preflight checks, so both parse.
   std::size_t json_start = 0, json_length = file.bytes.size();
   if (file.binary) {
@@ -96,6 +93,13 @@ std::optional<GltfFileBytes> prepared_for_tinygltf(const GltfFileBytes& file) {
     json_length = read_u32(&file.bytes[12]);
   }
   const auto begin = file.bytes.begin() + static_cast<std::ptrdiff_t>(json_start);
+  // Extensions are named in the JSON only: a .glb's binary chunk is not searched (an 18 MB
+  // model's took 17 ms, twice).
+  const auto json_end = begin + static_cast<std::ptrdiff_t>(json_length);
+  if (!mentions(begin, json_end, "EXT_meshopt_compression") &&
+      !mentions(begin, json_end, "KHR_draco_mesh_compression")) {
+    return std::nullopt;
+  }
   json doc = json::parse(begin, begin + static_cast<std::ptrdiff_t>(json_length), nullptr,
                          /*allow_exceptions=*/false);
   if (!doc.is_object()) return std::nullopt;
