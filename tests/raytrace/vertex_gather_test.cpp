@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -190,19 +192,24 @@ TEST(VertexGather, ABudgetLeftOverRaisesTheRaysUpToTheMost) {
   EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 81);  // the square below 90
   asked.budget_seconds = 0.0;
   EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 16);  // no budget
-  // A budget about eight times what the pilot (every 32nd point, timed as fit_gather_to_budget
-  // times it) says the 16 rays take: about four times the rays, far from both ends, so that
-  // timing noise cannot reach them. The pilot's 32 points run on 2 threads at most, where the
-  // whole gather would run on every core: its own time, not the whole's, sets the budget.
+  // A budget 64 times what the pilot (every 32nd point, timed as fit_gather_to_budget times
+  // it) says the 16 rays take: many more rays, far from both ends, so that timing noise cannot
+  // reach them. The pilot's 32 points run on 2 threads at most, where the whole gather would
+  // run on every core: its own time, not the whole's, sets the budget. The fastest of three
+  // timings, so that a stall cannot inflate it; 64 times, because the fit's own pilot may stall
+  // (8 times was too little once, in the sanitized build beside another test: 16 rays).
   std::vector<GatherPoint> pilot;
   for (std::size_t i = 0; i < floor.size(); i += 32) pilot.push_back(floor[i]);
   gather_at_points(trace, pilot, {16, 4, 0});  // the thread pool warmed up first
-  const auto start = std::chrono::steady_clock::now();
-  gather_at_points(trace, pilot, {16, 4, 0});
-  const double estimate =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() *
-      static_cast<double>(floor.size() / pilot.size());
-  asked.budget_seconds = 8.0 * estimate;
+  double fastest = 1e30;
+  for (int run = 0; run < 3; ++run) {
+    const auto start = std::chrono::steady_clock::now();
+    gather_at_points(trace, pilot, {16, 4, 0});
+    fastest = std::min(
+        fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  const double estimate = fastest * static_cast<double>(floor.size() / pilot.size());
+  asked.budget_seconds = 64.0 * estimate;
   asked.most_gather_rays = 4096;
   fitted = fit_gather_to_budget(trace, floor, asked);
   const int k = static_cast<int>(std::lround(std::sqrt(fitted.gather_rays)));
