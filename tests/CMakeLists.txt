@@ -137,6 +137,7 @@ set_tests_properties(window_under_xvfb PROPERTIES LABELS "app;window" SKIP_RETUR
 radlab_test(radiosity_test radiosity
   radiosity/adaptive_mesh_test.cpp
   radiosity/analytic_solutions_test.cpp
+  radiosity/closed_room_energy_test.cpp
   radiosity/covered_elements_test.cpp
   radiosity/diffuse_transmission_test.cpp
   radiosity/elements_across_geometry_test.cpp

@@ -5,6 +5,7 @@
 #include "radiosity_test_scenes.h"
 #include "raytrace/embree_ray_queries.h"
 #include "scene/gltf/gltf_loader.h"
+#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {
@@ -76,6 +77,70 @@ TEST(CoveredElements, NothingIsCoveredInsideAnEmptyBox) {
   RadiosityMesh mesh = build_radiosity_mesh(scene, {0.25f, 1});
   const auto rays = build_embree_ray_queries(scene);
   EXPECT_EQ(mark_covered_elements(&mesh, *rays, scene_bounds(scene).radius()), 0u);
+}
+
+// The closed unit box with a sofa's base standing on its floor (a box with no bottom face,
+// x, z in [0.3, 0.7], 0.2 high) and a cushion resting exactly on the base's top. A probe from
+// the floor under the cushion leaves the base through its top face where the cushion's bottom
+// face lies: the nearest hit may be either, and the cushion's is a front face.
+Scene base_with_a_cushion() {
+  Scene scene;
+  const int m = testing::add_material(&scene, glm::vec3(0.5f));
+  testing::add_closed_box(&scene, m, 1.0f);
+  scene.surfaces.push_back(make_box("base", m, {0.3f, 0.0f, 0.3f}, {0.7f, 0.2f, 0.7f}, false));
+  scene.surfaces.push_back(make_box("cushion", m, {0.32f, 0.2f, 0.32f}, {0.68f, 0.3f, 0.68f}));
+  return scene;
+}
+
+TEST(CoveredElements, TheFloorUnderABoxIsCoveredWhereAnotherRestsOnTheBox) {
+  const Scene scene = base_with_a_cushion();
+  RadiosityMesh mesh = build_radiosity_mesh(scene, {0.05f, 1});
+  const auto rays = build_embree_ray_queries(scene);
+  mark_covered_elements(&mesh, *rays, scene_bounds(scene).radius());
+  const int floor = surface_index(scene, "floor");
+  int under = 0, covered = 0;
+  for (const Element& e : mesh.elements) {
+    if (e.surface != floor) continue;
+    const bool inside =
+        e.center.x > 0.3f && e.center.x < 0.7f && e.center.z > 0.3f && e.center.z < 0.7f;
+    const bool outside =
+        e.center.x < 0.3f || e.center.x > 0.7f || e.center.z < 0.3f || e.center.z > 0.7f;
+    if (inside) {
+      ++under;
+      covered += e.covered;
+      EXPECT_TRUE(e.covered) << e.center.x << " " << e.center.z;
+    } else if (outside) {
+      EXPECT_FALSE(e.covered) << e.center.x << " " << e.center.z;
+    }
+  }
+  EXPECT_EQ(under, 64);  // 8 × 8 elements of 0.05 m under the base
+  EXPECT_EQ(covered, under);
+}
+
+TEST(CoveredElements, NothingIsCoveredInARoomWhoseWallsAreModelledTwiceBackToBack) {
+  // Each face of the room twice: facing in, and the same quad again facing out. From inside,
+  // every probe meets a front face with a back face coincident, which is also what leaving a
+  // box through a face another object rests on looks like; only a clean back face says the
+  // element is shut in.
+  Scene scene;
+  const int m = testing::add_material(&scene, glm::vec3(0.5f));
+  testing::add_closed_box(&scene, m, 1.0f);
+  const std::size_t faces = scene.surfaces.size();
+  for (std::size_t i = 0; i < faces; ++i) {
+    Surface back = scene.surfaces[i];
+    back.name += "_outside";
+    for (glm::uvec3& t : back.triangles) std::swap(t.y, t.z);
+    for (glm::vec3& n : back.normals) n = -n;
+    scene.surfaces.push_back(back);
+  }
+  RadiosityMesh mesh = build_radiosity_mesh(scene, {0.25f, 1});
+  const auto rays = build_embree_ray_queries(scene);
+  mark_covered_elements(&mesh, *rays, scene_bounds(scene).radius());
+  for (const Element& e : mesh.elements) {
+    if (e.surface < static_cast<int>(faces)) {
+      EXPECT_FALSE(e.covered) << e.surface;
+    }
+  }
 }
 
 }  // namespace

@@ -68,5 +68,44 @@ TEST(RaycastFormFactors, AnOccluderInFrontStillCastsItsShadow) {
   EXPECT_LT(cast[wall], 0.1f * exact[wall]);
 }
 
+TEST(RaycastFormFactors, OneShadowRayKeepsTheFactorOfAPatchTheElementsPlaneCuts) {
+  // A floor of receivers facing up at z = 0 and one wall patch facing them at x = 1,
+  // from z = −0.5 to 1.5, with nothing between: every factor should be the analytic one. With
+  // one point drawn evenly over the wall, a quarter of them fell behind the receivers' plane
+  // and dropped their whole factor.
+  Scene scene;
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  add_quad(&scene, "floor", grey, {-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0},
+           {-0.5f, 0.5f, 0});
+  add_quad(&scene, "wall", grey, {1, -1, -0.5f}, {1, -1, 1.5f}, {1, 1, 1.5f}, {1, 1, -0.5f});
+  const RadiosityMesh mesh = build_radiosity_mesh(scene, {2.0f, 8});
+  const auto rays = build_embree_ray_queries(scene);
+  auto analytic = make_analytic_form_factors(mesh);
+  auto raycast = make_raycast_form_factors(mesh, *rays, {1, 2.0f});
+  int wall = -1;
+  for (std::size_t p = 0; p < mesh.patches.size(); ++p)
+    if (mesh.patches[p].surface == 1) wall = static_cast<int>(p);
+  ASSERT_GE(wall, 0);
+  std::vector<float> exact(mesh.patches.size()), cast(mesh.patches.size());
+  double sum_exact = 0.0, sum_cast = 0.0;
+  int receivers = 0;
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+    if (mesh.elements[i].surface != 0) continue;
+    ++receivers;
+    analytic->to_patches(static_cast<int>(i), exact);
+    raycast->to_patches(static_cast<int>(i), cast);
+    ASSERT_GT(exact[wall], 0.0f);
+    // A factor is the whole analytic one or (all its candidate points behind the plane) none.
+    if (cast[wall] != 0.0f) {
+      EXPECT_NEAR(cast[wall], exact[wall], 1e-6f);
+    }
+    sum_exact += exact[wall];
+    sum_cast += cast[wall];
+  }
+  EXPECT_GE(receivers, 16);
+  // Four candidates, each behind the plane with odds of a quarter: all four for 1/256.
+  EXPECT_GT(sum_cast, 0.95 * sum_exact);
+}
+
 }  // namespace
 }  // namespace radlab

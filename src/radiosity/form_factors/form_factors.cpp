@@ -1,6 +1,7 @@
 #include "radiosity/form_factors/form_factors.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <numbers>
@@ -128,6 +129,7 @@ class RaycastFormFactors final : public AnalyticFormFactors {
   bool columns_include_covered_parts() const override { return false; }
 
  private:
+  static constexpr int kCandidates = 4;
   // One shadow ray: a point source casts hard shadows.
   float point_visibility(const Element& e, const glm::vec3& position) const override {
     const glm::vec3 origin = e.center + params_.scene_radius * 1e-5f * e.normal;
@@ -154,27 +156,51 @@ class RaycastFormFactors final : public AnalyticFormFactors {
     double weight = 0.0, visible = 0.0;
     const int n = side_ * side_;
     for (int s = 0; s < n; ++s) {
-      const float u = (s % side_ + rng.next()) / side_;
-      const float v = (s / side_ + rng.next()) / side_;
-      glm::vec3 target;
-      glm::vec3 target_normal = p.normal;
-      if (p.is_grouped()) {
-        // The stratum picks an element by area (u), and a point in it (v and a fresh number).
-        const Element& m = member_at(p, u);
-        target_normal = m.normal;
-        target = point_in(m, rng.next(), v);
-      } else {
-        target = point_in_polygon(p.corners, p.corner_count, u, v);
+      // One shadow ray a pair: a few candidate points, and the ray to one of them picked in
+      // proportion to its integrand (resampled importance sampling, Talbot et al. 2005); the
+      // stratum counts with its candidates' mean integrand. Drawn evenly, a patch's near part
+      // (large integrand, seldom shadowed) counted no more than its far part, and a sample
+      // behind the element's plane dropped the whole factor: 1.7 % of each bounce's light was
+      // lost in the furnished room at one shadow ray (0.9 % now), 0.5 % at sixteen. With more
+      // rays (where the candidates cost half the solve again for no light found) a sample
+      // behind the plane is only drawn again.
+      const bool resample = n == 1;
+      std::array<glm::vec3, kCandidates> target, target_normal;
+      std::array<float, kCandidates> f{};
+      float sum = 0.0f;
+      int drawn = 0;
+      while (drawn < kCandidates && (resample || !(sum > 0.0f))) {
+        const int c = drawn++;
+        const float u = (s % side_ + rng.next()) / side_;
+        const float v = (s / side_ + rng.next()) / side_;
+        target_normal[c] = p.normal;
+        if (p.is_grouped()) {
+          // The stratum picks an element by area (u), and a point in it (v and a fresh number).
+          const Element& m = member_at(p, u);
+          target_normal[c] = m.normal;
+          target[c] = point_in(m, rng.next(), v);
+        } else {
+          target[c] = point_in_polygon(p.corners, p.corner_count, u, v);
+        }
+        const glm::vec3 d = target[c] - e.center;
+        const float r2 = glm::dot(d, d);
+        f[c] = std::max(0.0f, glm::dot(d, e.normal)) *
+               std::max(0.0f, -glm::dot(d, target_normal[c])) / (r2 * r2);
+        if (!(f[c] > 0.0f)) f[c] = 0.0f;  // behind the plane, or a NaN from a degenerate point
+        sum += f[c];
       }
-      const glm::vec3 d = target - e.center;
-      const float r2 = glm::dot(d, d);
-      const float f = std::max(0.0f, glm::dot(d, e.normal)) *
-                      std::max(0.0f, -glm::dot(d, target_normal)) / (r2 * r2);
-      if (!(f > 0.0f)) continue;
-      weight += f;
-      target += offset * target_normal;
+      if (!(sum > 0.0f) || !std::isfinite(sum)) continue;
+      int pick = drawn - 1;
+      if (resample) {
+        pick = 0;
+        for (float x = rng.next() * sum; pick < drawn - 1 && x >= f[pick]; ++pick) x -= f[pick];
+        while (pick > 0 && f[pick] == 0.0f) --pick;  // rounding past the last one in front
+      }
+      const double stratum = resample ? static_cast<double>(sum) / kCandidates : f[pick];
+      weight += stratum;
+      const glm::vec3 end = target[pick] + offset * target_normal[pick];
       // Stop just short of the target: the patch's own surface is not an occluder.
-      if (!rays_.occluded(origin, target - origin, 0.0f, 0.9999f)) visible += f;
+      if (!rays_.occluded(origin, end - origin, 0.0f, 0.9999f)) visible += stratum;
     }
     // No sample in front (a sliver the grid missed): no evidence of a way through, and light
     // leaking into closed boxes is worse than a sliver's worth of light lost.

@@ -1,5 +1,6 @@
 #include "radiosity/meshing/covered_elements.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -47,6 +48,28 @@ bool lies_on(const Element& e, const RadiosityMesh& mesh, const RayQueries& rays
   return false;
 }
 
+// What lies where a probe meets its nearest face at t: whether a back face lies just before
+// it (within `contact`) or at it, and whether a front face lies at it (within `coincident`).
+// A back face just before a front one is the probe leaving a solid through a face another
+// object rests on (a cushion on a sofa's base): the front face is that object's outside, not
+// the room's. A thin object's own far side lies after its front face, not before.
+struct ProbeHit {
+  bool back_face = false, front_face = false;
+};
+
+ProbeHit faces_at(const RayQueries& rays, const glm::vec3& origin, const glm::vec3& dir, float t,
+                  float contact, float coincident, std::vector<RayHit>* hits) {
+  rays.all_hits(origin, dir, std::max(0.0f, t - contact), t + coincident, hits);
+  ProbeHit out;
+  for (const RayHit& h : *hits) {
+    if (glm::dot(h.geometric_normal, dir) >= 0.0f)
+      out.back_face = true;
+    else if (h.t >= t - coincident)
+      out.front_face = true;
+  }
+  return out;
+}
+
 bool covered(const Element& e, const RadiosityMesh& mesh, const RayQueries& rays, float offset,
              float contact, std::vector<RayHit>* hits) {
   if (lies_on(e, mesh, rays, offset, contact, hits)) return true;
@@ -56,6 +79,7 @@ bool covered(const Element& e, const RadiosityMesh& mesh, const RayQueries& rays
   basis(e.normal, &t, &b);
   // Eight directions 60° off the normal, plus the normal itself.
   constexpr int kProbes = 8;
+  int clean_back_faces = 0;
   const float sin60 = 0.8660254f, cos60 = 0.5f;
   for (int i = 0; i <= kProbes; ++i) {
     glm::vec3 dir = e.normal;
@@ -65,11 +89,16 @@ bool covered(const Element& e, const RadiosityMesh& mesh, const RayQueries& rays
     }
     RayHit hit;
     if (!rays.intersect(origin, dir, 0.0f, 1e30f, &hit)) return false;  // sees the sky
-    if (glm::dot(hit.geometric_normal, dir) < 0.0f) return false;       // sees a front face
     if (translucent_surface(mesh, hit.surface))
       return false;  // a translucent surface has two fronts
+    const bool front = glm::dot(hit.geometric_normal, dir) < 0.0f;
+    const ProbeHit at = faces_at(rays, origin, dir, hit.t, contact, offset, hits);
+    if (front && !at.back_face) return false;  // sees a front face
+    if (!at.front_face && !front) ++clean_back_faces;
   }
-  return true;
+  // A back face with a front one at it, or just after, is also what a wall modelled twice,
+  // back to back, looks like from the room: at least one probe must meet a back face alone.
+  return clean_back_faces > 0;
 }
 
 }  // namespace

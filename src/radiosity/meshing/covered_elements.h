@@ -12,7 +12,11 @@ namespace radlab {
 //    radius), as a light fitted into a ceiling is, or exactly in its plane facing the same way
 //    (the official Cornell data), where the emitter is taken to be on top, or
 //  - every probe ray into its hemisphere hits a back face: it is shut inside a solid, as the
-//    floor under a box standing on it is.
+//    floor under a box standing on it is. A probe that leaves the solid through a face another
+//    object rests on (a cushion on a sofa's base) meets that object's front face with the back
+//    face just before it, and counts as shut in too, as long as one probe meets a back face
+//    with no front face at it (a wall modelled twice, back to back, shows front and back faces
+//    together from the room).
 // Returns the number of covered elements.
 std::size_t mark_covered_elements(RadiosityMesh* mesh, const RayQueries& rays, float scene_radius);
 
