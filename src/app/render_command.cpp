@@ -113,7 +113,8 @@ int run_render(const RenderOptions& options) {
   if (options.mode_from_time_limit) {
     const bool light_in_view =
         emitter_in_view(scene, frame_view_projection(scene, camera, options));
-    chosen.mode = view_for_time_limit(light_in_view, limit);
+    const bool model = is_model(scene);
+    chosen.mode = view_for_time_limit(light_in_view, limit, model);
     const bool radiosity_fits = radiosity_fits_time_limit(scene, limit);
     if (!radiosity_fits) chosen.mode = RenderMode::pathtrace;
     if (draws_with_gl(chosen.mode)) gl_preload.emplace();
@@ -127,6 +128,8 @@ int run_render(const RenderOptions& options) {
       char why[64];
       if (limit >= kTracedViewFromSeconds)
         std::snprintf(why, sizeof why, "from %g s", kTracedViewFromSeconds);
+      else if (model && light_in_view)
+        std::snprintf(why, sizeof why, "from %g s on a model", kModelTracedViewFromSeconds);
       else
         std::snprintf(why, sizeof why, "no emitter in view");
       view = std::string("the ray-traced view (") + why + "), ";

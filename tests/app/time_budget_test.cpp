@@ -116,6 +116,40 @@ TEST(TimeBudget, TracesFromEightSecondsOrWhereNoLightShows) {
   for (double s : {0.25, 1.0, 16.0}) EXPECT_EQ(view_for_time_limit(false, s), RenderMode::raytrace);
 }
 
+// A model (over 1 000 triangles) traces from 1.5 s, where its mesh's elements, each over many
+// small triangles, blur more than a few samples a pixel do; and its traced view gathers a ray
+// a sample at every S, where the Cornell box's (32 triangles) waits for 3 s.
+TEST(TimeBudget, AModelTracesFromOneAndAHalfSecondsWithAFinalGatherASample) {
+  for (double s : {0.25, 1.0, 1.4})
+    EXPECT_EQ(view_for_time_limit(true, s, true), RenderMode::radiosity) << s;
+  for (double s : {1.5, 4.0, 16.0})
+    EXPECT_EQ(view_for_time_limit(true, s, true), RenderMode::raytrace) << s;
+  EXPECT_EQ(view_for_time_limit(true, 4.0, false), RenderMode::radiosity);
+  const Scene cornell = load_scene(std::string(RADLAB_ASSETS_DIR) + "/cornell_box.gltf", nullptr);
+  const Scene teapot = load_scene(std::string(RADLAB_ASSETS_DIR) + "/teapot_box.glb", nullptr);
+  EXPECT_FALSE(is_model(cornell));
+  EXPECT_TRUE(is_model(teapot));
+  for (double s : {0.5, 2.0}) {
+    RadiosityOptions radiosity;
+    TraceParams few, model;
+    choose_for_time_limit(cornell, RenderMode::raytrace, s, &radiosity, &few, true);
+    const std::string choice =
+        choose_for_time_limit(teapot, RenderMode::raytrace, s, &radiosity, &model, true);
+    EXPECT_EQ(few.diffuse, DiffuseMode::radiosity) << s;
+    EXPECT_EQ(model.diffuse, DiffuseMode::gather) << s;
+    EXPECT_NE(choice.find("with a final gather a sample"), std::string::npos) << choice;
+    // --diffuse given: what it asked for.
+    TraceParams asked;
+    asked.diffuse = DiffuseMode::radiosity;
+    choose_for_time_limit(teapot, RenderMode::raytrace, s, &radiosity, &asked, false);
+    EXPECT_EQ(asked.diffuse, DiffuseMode::radiosity) << s;
+  }
+  RadiosityOptions radiosity;
+  TraceParams later;
+  choose_for_time_limit(cornell, RenderMode::raytrace, 3.0, &radiosity, &later, true);
+  EXPECT_EQ(later.diffuse, DiffuseMode::gather);
+}
+
 // A model of `n` small triangles scattered over a room-sized square, each its own patch.
 Scene many_small_triangles(int n) {
   Scene scene;
@@ -166,9 +200,8 @@ TEST(TimeBudget, LeavesOutTheRadiosityWhereEvenItsCoarsestMeshTakesOverAThirdOfS
   // With time for the mesh, the field again.
   TraceParams later;
   choose_for_time_limit(model, RenderMode::raytrace, 4.0 * mesh, &radiosity, &later, true);
-  EXPECT_NE(later.diffuse, DiffuseMode::direct);
-  EXPECT_GT(
-      radiosity.vertex_gather_rays + static_cast<int>(later.diffuse == DiffuseMode::radiosity), 0);
+  // (a model's traced view gathers a ray a sample over it, or reads it where the rays land)
+  EXPECT_TRUE(later.diffuse == DiffuseMode::gather || later.diffuse == DiffuseMode::radiosity);
 }
 
 }  // namespace

@@ -27,7 +27,9 @@ std::size_t emitting_surfaces(const Scene& scene) {
 
 }  // namespace
 
-RenderMode view_for_time_limit(bool emitter_in_view, double seconds) {
+bool is_model(const Scene& scene) { return triangle_count(scene) > kFewPolygonsTriangles; }
+
+RenderMode view_for_time_limit(bool emitter_in_view, double seconds, bool model) {
   // `render --time-limit S` at 128², one run each, display relRMSE, Gouraud / ray-traced
   // (--mode raytrace):
   //   S = 4: the Cornell box 1.85 / 2.17 %, the sphere box 1.36 / 1.57 %, the teapot box
@@ -38,6 +40,13 @@ RenderMode view_for_time_limit(bool emitter_in_view, double seconds) {
   // The Gouraud view's error stops where its mesh does (the Cornell box's solve converges
   // in 4–6 s, whatever S is); the tracer's keeps falling with its samples.
   if (seconds >= kTracedViewFromSeconds) return RenderMode::raytrace;
+  // A model traces better from 1.5 s, with a final gather a sample over the gathered vertices
+  // (session 14, one run each, Gouraud / traced: the teapot box at S = 1.5, 2, 4: 2.22 / 1.84,
+  // 1.79 / 1.59, 1.54 / 1.24 %; the occluded box 11.9 / 9.1, 11.5 / 6.4, 5.5 / 4.0 %; the
+  // sphere box 2.34 / 2.01, 1.92 / 1.69, but 1.27 / 1.55 % at 4). Its mesh's elements, each
+  // over many small triangles, blur what its light does; at S = 1 the sphere box still lost
+  // (2.47 / 3.07 %) and the occluded box (11.3 / 11.9 %), where the teapot box won (4.0 / 2.3).
+  if (model && seconds >= kModelTracedViewFromSeconds) return RenderMode::raytrace;
   // Below that the Gouraud view wins where a light is in the picture: its edge, white on
   // display, is resolved at 16 × 16 samples and, where its rectangles allow
   // (emitter_pixel_rects), 32 × 32 (Renderer::refine), where the tracer has a few samples a
@@ -150,7 +159,6 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   static constexpr Row kFewPolygons = {
       2.5,  1.0f, 4, 4,
       0.01, 256,  2, "4x4 elements, 4 shadow rays, to 1 %, vertex gather 256 rays, 2 passes"};
-  constexpr std::size_t kFewPolygonsTriangles = 1000;
   // The rows were measured on the Cornell box. A scene of many small triangles (each its own
   // patch) would make millions of elements on the finer rows: step down while the mesh is
   // large, and give the gather (which runs after the solve, at about 7 M rays a second on 2
@@ -221,7 +229,12 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
     // Cornell box 3.17 -> 2.40 %, the furnished room 4.68 -> 2.82 %, the teapot box 2.00 ->
     // 1.23 %, the occluded box 9.97 -> 7.33 %; at S = 16 the Cornell box 1.02 -> 0.89 %. At
     // S = 2 the Cornell box's 3.17 % became 3.87 %: too few passes.
-    if (choose_diffuse && mode == RenderMode::raytrace && seconds >= 3.0) {
+    // On a model the gather wins at every S (session 14, --mode raytrace, one run each,
+    // --diffuse radiosity -> gather): the furnished room at S = 0.25, 0.5, 1, 2 28.9 -> 16.5,
+    // 10.7 -> 8.6, 7.4 -> 6.4, 5.45 -> 3.39 %; its field's elements, over many small triangles
+    // and their contacts, miss light the gather's rays find. The Cornell box lost at every S
+    // below 8 (S = 1: 2.25 -> 5.36 %; S = 4: 1.54 -> 2.36 %).
+    if (choose_diffuse && mode == RenderMode::raytrace && (seconds >= 3.0 || is_model(scene))) {
       trace->diffuse = DiffuseMode::gather;
       choice += ", then tracing with a final gather a sample until the time is up";
     } else {

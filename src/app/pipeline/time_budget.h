@@ -18,18 +18,26 @@ namespace radlab {
 //   0.15 s ~ 7 %, 0.27 s ~ 4.5 %, 0.6 s ~ 3.2 %, 1.1 s ~ 2.6 %, 1.8 s ~ 2.4 %, 3.1 s ~ 2.0 %,
 //   5.3 s ~ 1.9 %.
 // Traced modes give the solve a third of S (raytrace's diffuse field) and the passes the rest.
-// choose_diffuse (no --diffuse given): raytrace's diffuse term too (--diffuse gather from 3 s).
+// choose_diffuse (no --diffuse given): raytrace's diffuse term too (--diffuse gather from 3 s,
+// and on a model at every S).
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
                                   RadiosityOptions* radiosity, TraceParams* trace,
                                   bool choose_diffuse = false);
 
+// A scene of more triangles than this is a model (tessellated curved objects, a furnished
+// room), whose radiosity mesh is coarse beside its geometry; fewer are a few large polygons
+// (the Cornell box's 32), which the mesh follows.
+constexpr std::size_t kFewPolygonsTriangles = 1000;
+bool is_model(const Scene& scene);
+
 // The view `render --time-limit S` draws where neither --mode nor an option only one view reads
 // was given: the ray-traced two-pass view (direct light by shadow rays a pixel, the radiosity
-// solution's indirect light; a final gather a sample from 3 s) from kTracedViewFromSeconds, or
-// wherever no emitter shows on the image (emitter_in_view); else the Gouraud view. Measured in
-// time_budget.cpp.
+// solution's indirect light; a final gather a sample from 3 s, on a model at every S) from
+// kTracedViewFromSeconds (kModelTracedViewFromSeconds on a model), or wherever no emitter shows
+// on the image (emitter_in_view); else the Gouraud view. Measured in time_budget.cpp.
 constexpr double kTracedViewFromSeconds = 8.0;
-RenderMode view_for_time_limit(bool emitter_in_view, double seconds);
+constexpr double kModelTracedViewFromSeconds = 1.5;
+RenderMode view_for_time_limit(bool emitter_in_view, double seconds, bool model = false);
 
 // What meshing the scene for radiosity takes at the coarsest setting the chooser has (its first
 // row's coarse patches, one element each), and whether that fits `render --time-limit S` at
