@@ -116,13 +116,13 @@ TEST(TimeBudget, TracesFromEightSecondsOrWhereNoLightShows) {
   for (double s : {0.25, 1.0, 16.0}) EXPECT_EQ(view_for_time_limit(false, s), RenderMode::raytrace);
 }
 
-// A model (over 1 000 triangles) traces from 1.5 s, where its mesh's elements, each over many
+// A model (over 1 000 triangles) traces from 1.2 s, where its mesh's elements, each over many
 // small triangles, blur more than a few samples a pixel do; and its traced view gathers a ray
 // a sample at every S, where the Cornell box's (32 triangles) waits for 3 s.
-TEST(TimeBudget, AModelTracesFromOneAndAHalfSecondsWithAFinalGatherASample) {
-  for (double s : {0.25, 1.0, 1.4})
+TEST(TimeBudget, AModelTracesFromOnePointTwoSecondsWithAFinalGatherASample) {
+  for (double s : {0.25, 1.0, 1.1})
     EXPECT_EQ(view_for_time_limit(true, s, true), RenderMode::radiosity) << s;
-  for (double s : {1.5, 4.0, 16.0})
+  for (double s : {1.2, 4.0, 16.0})
     EXPECT_EQ(view_for_time_limit(true, s, true), RenderMode::raytrace) << s;
   EXPECT_EQ(view_for_time_limit(true, 4.0, false), RenderMode::radiosity);
   const Scene cornell = load_scene(std::string(RADLAB_ASSETS_DIR) + "/cornell_box.gltf", nullptr);

@@ -40,12 +40,14 @@ RenderMode view_for_time_limit(bool emitter_in_view, double seconds, bool model)
   // The Gouraud view's error stops where its mesh does (the Cornell box's solve converges
   // in 4–6 s, whatever S is); the tracer's keeps falling with its samples.
   if (seconds >= kTracedViewFromSeconds) return RenderMode::raytrace;
-  // A model traces better from 1.5 s, with a final gather a sample over the gathered vertices
-  // (session 14, one run each, Gouraud / traced: the teapot box at S = 1.5, 2, 4: 2.22 / 1.84,
-  // 1.79 / 1.59, 1.54 / 1.24 %; the occluded box 11.9 / 9.1, 11.5 / 6.4, 5.5 / 4.0 %; the
-  // sphere box 2.34 / 2.01, 1.92 / 1.69, but 1.27 / 1.55 % at 4). Its mesh's elements, each
-  // over many small triangles, blur what its light does; at S = 1 the sphere box still lost
-  // (2.47 / 3.07 %) and the occluded box (11.3 / 11.9 %), where the teapot box won (4.0 / 2.3).
+  // A model traces better from 1.2 s, with a final gather a sample over the gathered vertices
+  // (session 14, one or two runs each, Gouraud / traced: the teapot box at S = 1.2, 1.5, 2, 4:
+  // 2.76 / 2.70, 2.22 / 1.84, 1.79 / 1.59, 1.54 / 1.24 %; the occluded box 17.8 / 10.0, 11.9 /
+  // 9.1, 11.5 / 6.4, 5.5 / 4.0 %; the sphere box 3.07 / 2.84, 2.34 / 2.01, 1.92 / 1.69 %, but
+  // 1.27 / 1.55 % at 4). Its mesh's elements, each over many small triangles, blur what its
+  // light does, and from 1.2 s its Gouraud rows (6x6 elements) are cut short. At S = 1 the
+  // sphere box still lost (2.28 / 2.96 %) and the occluded box drew (10.0 / 10.0 %), where
+  // the teapot box won (4.0 / 2.3-2.7 %).
   if (model && seconds >= kModelTracedViewFromSeconds) return RenderMode::raytrace;
   // Below that the Gouraud view wins where a light is in the picture: its edge, white on
   // display, is resolved at 16 × 16 samples and, where its rectangles allow
