@@ -139,6 +139,7 @@ radlab_test(radiosity_test radiosity
   radiosity/analytic_solutions_test.cpp
   radiosity/closed_room_energy_test.cpp
   radiosity/covered_elements_test.cpp
+  radiosity/solve_run_test.cpp
   radiosity/diffuse_transmission_test.cpp
   radiosity/elements_across_geometry_test.cpp
   radiosity/element_textures_test.cpp

@@ -174,6 +174,13 @@ RadiosityOutcome solve_radiosity(const Scene& scene, const RadiosityOptions& opt
   }
   out.method = method_for(out.mesh, options.solver.method);
   out.run = run_solver(*solver, out.mesh, options.stop, started);
+  if (out.run.stopped_by == "diverged")
+    std::fprintf(stderr,
+                 "warning: %s: the solve diverged after %d steps (unshot light %.3g times what "
+                 "was emitted): the %s form factors sum past 1 (analytic ones ignore what casts "
+                 "a shadow); use --form-factors raycast or hemicube\n",
+                 scene.source.c_str(), out.run.iterations, out.run.unshot_fraction,
+                 form_factor_method_name(options.form_factors));
   out.solve_seconds = seconds_since(solve_start);
   out.state = solver->state();
   out.power = power_balance(out.mesh, out.state);

@@ -15,6 +15,14 @@ SolveRun run_solver(Solver& solver, const RadiosityMesh& mesh, const StopCriteri
       run.converged = true;
       break;
     }
+    // More light unshot than twice all that was ever emitted: with factors that sum to at
+    // most 1 and ρ < 1 the unshot power only falls, so the factors overlap (the analytic back
+    // end ignores occlusion: a furnished room's grew to 14 times its light after 56 000 shots,
+    // and ran on for ever without a time limit). Nothing more to gain by going on.
+    if (run.unshot_fraction > kDivergedUnshotFraction) {
+      run.stopped_by = "diverged";
+      break;
+    }
     if (run.unshot_fraction <= stop.tolerance) {
       run.stopped_by = "tolerance";
       run.converged = true;

@@ -27,10 +27,15 @@ struct SolveRun {
   int iterations = 0;
   bool converged = false;  // reached the tolerance (or solved exactly)
   double unshot_fraction = 0.0;
-  std::string stopped_by;  // "tolerance", "steps", "time" or "finished"
+  // "tolerance", "steps", "time", "finished" or "diverged" (kDivergedUnshotFraction)
+  std::string stopped_by;
   // Thinned to at most a few hundred entries, geometrically spaced, first and last kept.
   std::vector<HistoryEntry> history;
 };
+
+// A solve whose unshot (or residual) power passes this share of the emitted power diverges:
+// its form factors sum past 1 (unoccluded analytic factors in a scene with shadows).
+constexpr double kDivergedUnshotFraction = 2.0;
 
 SolveRun run_solver(Solver& solver, const RadiosityMesh& mesh, const StopCriteria& stop,
                     std::chrono::steady_clock::time_point started);
