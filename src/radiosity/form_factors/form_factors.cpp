@@ -156,15 +156,16 @@ class RaycastFormFactors final : public AnalyticFormFactors {
     double weight = 0.0, visible = 0.0;
     const int n = side_ * side_;
     for (int s = 0; s < n; ++s) {
-      // One shadow ray a pair: a few candidate points, and the ray to one of them picked in
-      // proportion to its integrand (resampled importance sampling, Talbot et al. 2005); the
-      // stratum counts with its candidates' mean integrand. Drawn evenly, a patch's near part
-      // (large integrand, seldom shadowed) counted no more than its far part, and a sample
-      // behind the element's plane dropped the whole factor: 1.7 % of each bounce's light was
-      // lost in the furnished room at one shadow ray (0.9 % now), 0.5 % at sixteen. With more
-      // rays (where the candidates cost half the solve again for no light found) a sample
-      // behind the plane is only drawn again.
-      const bool resample = n == 1;
+      // One shadow ray a pair, where the integrand varies much over the patch (cut_or_near): a
+      // few candidate points, and the ray to one of them picked in proportion to its integrand
+      // (resampled importance sampling, Talbot et al. 2005); the stratum counts with its
+      // candidates' mean integrand. Drawn evenly, a patch's near part (large integrand, seldom
+      // shadowed) counted no more than its far part, and a sample behind the element's plane
+      // dropped the whole factor: 1.7 % of each bounce's light was lost in the furnished room
+      // at one shadow ray (about 1 % now), 0.5 % at sixteen. Elsewhere, and with more rays
+      // (where the candidates cost half the solve again for no light found), a sample behind
+      // the plane is only drawn again.
+      const bool resample = n == 1 && !p.is_grouped() && cut_or_near(e, p);
       std::array<glm::vec3, kCandidates> target, target_normal;
       std::array<float, kCandidates> f{};
       float sum = 0.0f;
@@ -205,6 +206,27 @@ class RaycastFormFactors final : public AnalyticFormFactors {
     // No sample in front (a sliver the grid missed): no evidence of a way through, and light
     // leaking into closed boxes is worse than a sliver's worth of light lost.
     return weight > 0.0 ? visible / weight : 0.0;
+  }
+
+  // Whether the element's plane cuts the patch, or the patch lies within three of its radii of
+  // the element: where its integrand varies across it by more than about a third. A far patch
+  // wholly in front takes its one point evenly, and so does a grouped patch (a curved model's
+  // triangles, whose points cost a search each): with candidates everywhere, the furnished
+  // room's one-ray solve took 60 % longer, the Cornell box's 10-20 %.
+  static bool cut_or_near(const Element& e, const Patch& p) {
+    glm::vec3 centre(0.0f);
+    for (int k = 0; k < p.corner_count; ++k) {
+      if (glm::dot(p.corners[k] - e.center, e.normal) <= 0.0f) return true;
+      centre += p.corners[k];
+    }
+    centre /= static_cast<float>(p.corner_count);
+    float radius2 = 0.0f;
+    for (int k = 0; k < p.corner_count; ++k) {
+      const glm::vec3 d = p.corners[k] - centre;
+      radius2 = std::max(radius2, glm::dot(d, d));
+    }
+    const glm::vec3 to = centre - e.center;
+    return glm::dot(to, to) < 9.0f * radius2;
   }
 
   static glm::vec3 point_in_polygon(const std::array<glm::vec3, 4>& c, int count, float u,
