@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "radiosity/radiosity_test_scenes.h"
+#include "radiosity/solvers/solve_run.h"
 #include "scene/gltf/gltf_loader.h"
 
 namespace radlab {
@@ -55,6 +56,28 @@ TEST_F(ProgressiveSessionTest, PauseStepAndReset) {
 }
 
 // The viewer's Sky and sun panel: the scene's sky changes, and the restarted solve is lit by it.
+// Unoccluded analytic factors sum past 1 among stacked shelves: the unshot light grows at
+// every shot. The session stops stepping once it has passed twice the emitted (and a headless
+// `view --until-converged` stops waiting), where it used to run for ever.
+TEST(ProgressiveSessionDiverging, StopsSteppingOnceTheUnshotLightPassesTwiceTheEmitted) {
+  RadiosityOptions options;
+  options.form_factors = FormFactorMethod::analytic;
+  options.meshing.patch_size = 0.25f;
+  options.meshing.elements_per_patch = 1;
+  ProgressiveSession session(testing::stacked_shelves(), options);
+  int frames = 0;
+  while (!session.diverged() && frames < 1000) {
+    session.advance(0.01);
+    ++frames;
+  }
+  EXPECT_TRUE(session.diverged());
+  EXPECT_FALSE(session.converged());
+  EXPECT_GT(session.unshot_fraction(), kDivergedUnshotFraction);
+  const int steps = session.steps();
+  EXPECT_EQ(session.advance(1.0), 0);
+  EXPECT_EQ(session.steps(), steps);
+}
+
 TEST(ProgressiveSessionSky, AResetSolvesUnderTheSceneSkyAsItIsNow) {
   Scene scene;
   const int grey = testing::add_material(&scene, glm::vec3(0.5f));

@@ -76,6 +76,23 @@ inline void add_closed_box(Scene* scene, int material, float size, int emitting_
   add_quad(scene, "z1", material, p001, p011, p111, p101);  // normal −z
 }
 
+// The closed unit box, its ceiling emitting, with four shelves stacked in it (x, z in
+// [0.1, 0.9], both sides): unoccluded, the floor sees all four shelves and the ceiling at once.
+inline Scene stacked_shelves() {
+  Scene scene;
+  const int white = add_material(&scene, glm::vec3(0.9f));
+  const int light = add_material(&scene, glm::vec3(0.9f), glm::vec3(1.0f));
+  testing::add_closed_box(&scene, white, 1.0f, light);
+  for (int k = 1; k <= 4; ++k) {
+    const float y = 0.2f * k;
+    add_quad(&scene, "shelf_top_" + std::to_string(k), white, {0.1f, y, 0.1f}, {0.1f, y, 0.9f},
+             {0.9f, y, 0.9f}, {0.9f, y, 0.1f});
+    add_quad(&scene, "shelf_bottom_" + std::to_string(k), white, {0.1f, y, 0.1f}, {0.9f, y, 0.1f},
+             {0.9f, y, 0.9f}, {0.1f, y, 0.9f});
+  }
+  return scene;
+}
+
 // Two rooms: the closed unit box, its wall x = 0 emitting L_e = 1, cut by a partition 2 cm
 // thick at x = 0.26 … 0.28 that closes the lit room off from the dark one. On 0.25 m
 // elements, those of the floor, the ceiling and the walls z = 0 and z = 1 between x = 0.25

@@ -13,28 +13,8 @@
 namespace radlab {
 namespace {
 
-using testing::add_material;
-using testing::add_quad;
-
-// The closed unit box, its ceiling emitting, with four shelves stacked in it (x, z in
-// [0.1, 0.9], both sides): unoccluded, the floor sees all four shelves and the ceiling at once.
-Scene stacked_shelves() {
-  Scene scene;
-  const int white = add_material(&scene, glm::vec3(0.9f));
-  const int light = add_material(&scene, glm::vec3(0.9f), glm::vec3(1.0f));
-  testing::add_closed_box(&scene, white, 1.0f, light);
-  for (int k = 1; k <= 4; ++k) {
-    const float y = 0.2f * k;
-    add_quad(&scene, "shelf_top_" + std::to_string(k), white, {0.1f, y, 0.1f}, {0.1f, y, 0.9f},
-             {0.9f, y, 0.9f}, {0.9f, y, 0.1f});
-    add_quad(&scene, "shelf_bottom_" + std::to_string(k), white, {0.1f, y, 0.1f}, {0.9f, y, 0.1f},
-             {0.9f, y, 0.9f}, {0.1f, y, 0.9f});
-  }
-  return scene;
-}
-
 TEST(SolveRun, StopsASolveWhoseUnshotLightGrowsPastTwiceTheEmitted) {
-  const Scene scene = stacked_shelves();
+  const Scene scene = testing::stacked_shelves();
   const RadiosityMesh mesh = build_radiosity_mesh(scene, {0.25f, 1});
   auto form_factors = make_analytic_form_factors(mesh);
   SolverParams params;

@@ -11,6 +11,7 @@
 #include "core/stopwatch.h"
 #include "radiosity/display_textures.h"
 #include "radiosity/indirect_radiosity.h"
+#include "radiosity/solvers/solve_run.h"
 
 namespace radlab {
 namespace {
@@ -129,6 +130,8 @@ bool ProgressiveSession::converged() const {
          (options_.stop.max_steps > 0 && steps() >= options_.stop.max_steps);
 }
 
+bool ProgressiveSession::diverged() const { return unshot_fraction() > kDivergedUnshotFraction; }
+
 int ProgressiveSession::steps() const { return solver_->state().iterations; }
 
 double ProgressiveSession::unshot_fraction() const {
@@ -151,7 +154,7 @@ int ProgressiveSession::advance(double budget_seconds, int max_steps) {
   const auto start = std::chrono::steady_clock::now();
   int taken = 0;
   double spent = 0.0;
-  while (!converged() && (max_steps == 0 || taken < max_steps)) {
+  while (!converged() && !diverged() && (max_steps == 0 || taken < max_steps)) {
     const double before = spent;
     solver_->step();
     ++taken;

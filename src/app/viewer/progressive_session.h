@@ -64,6 +64,9 @@ class ProgressiveSession {
   bool running() const { return running_; }
   void set_running(bool running) { running_ = running; }
   bool converged() const;
+  // The unshot (or residual) power passed kDivergedUnshotFraction of the emitted: the form
+  // factors sum past 1 (analytic ones in a scene with shadows), and advance() stops stepping.
+  bool diverged() const;
   int steps() const;
   double unshot_fraction() const;
   bool shooting() const;  // Southwell (its value is unshot power) or a gathering solver

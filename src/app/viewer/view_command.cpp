@@ -340,7 +340,7 @@ int run_view(const ViewOptions& options) {
     colors_dirty |= ui.false_color != false_color_before ||
                     ui.selected_snapshot != selected_before ||
                     ui.radiosity.vertex_gather_rays != gather_before;
-    const bool waiting = options.until_converged && !session.converged();
+    const bool waiting = options.until_converged && !session.converged() && !session.diverged();
     const bool last_frame = options.frames > 0 && clock.frames() + 1 >= options.frames && !waiting;
     if (last_frame && !options.window_screenshot.empty()) {
       write_png(options.window_screenshot, read_window_pixels(window_width, height));

@@ -223,7 +223,10 @@ void stats_panel(const ProgressiveSession& session, const FrameStats& stats) {
               session.shooting() ? "shots" : "sweeps");
   ImGui::Text("frame %.1f ms (%.0f fps): solve %.1f, drawing %.1f%s", stats.frame_ms, stats.fps,
               stats.solve_ms, stats.other_ms,
-              session.converged() ? "   converged" : (session.running() ? "" : "   paused"));
+              session.converged()  ? "   converged"
+              : session.diverged() ? "   diverged: the form factors sum past 1"
+              : session.running()  ? ""
+                                   : "   paused");
   ImGui::TextUnformatted(session.shooting() ? "log10 unshot fraction, against steps"
                                             : "log10 residual, against sweeps");
   convergence_plot("##plot_steps", session.history(), false);
