@@ -98,6 +98,7 @@ radlab_test(app_test app
   app/cli_test.cpp
   app/csg_agreement_test.cpp
   app/emitter_edges_test.cpp
+  app/frame_renderer_test.cpp
   app/limits_cli_test.cpp
   app/progressive_session_test.cpp
   app/sky_agreement_test.cpp
@@ -161,6 +162,7 @@ radlab_test(raytrace_test raytrace
   raytrace/achromatic_trace_test.cpp
   raytrace/area_lights_test.cpp
   raytrace/csg_trace_test.cpp
+  raytrace/gouraud_frame_test.cpp
   raytrace/diffuse_transmission_trace_test.cpp
   raytrace/dispersion_test.cpp
   raytrace/optics_test.cpp

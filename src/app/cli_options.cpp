@@ -117,6 +117,13 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
               "radiosity, albedo: draw the pixels round the emitters again at N x N samples "
               "a pixel, 2-32 (default: chosen by --time-limit, else none)")
           ->check(CLI::Range(2, 32));
+  std::string frame_renderer;
+  render_cmd
+      ->add_option("--frame-renderer", frame_renderer,
+                   "radiosity: opengl (OSMesa) or embree (camera rays on the CPU, the same picture "
+                   "without a GL context; not for textured scenes) draws the view (default "
+                   "opengl; --time-limit: embree where it can)")
+      ->check(CLI::IsMember({"opengl", "embree"}));
   render_cmd->add_option("--compare", render.compare,
                          "Screenshot test: compare with REF.png|REF.exr; exit 3 and write "
                          "OUT-diff.png when over the threshold");
@@ -249,6 +256,9 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
         edge_samples_option->count() == 0 && render_trace.diffuse.empty() &&
         !render_trace.light_samples && !render_trace.gather_rays && !render_trace.max_depth &&
         !render_trace.min_weight && render.compare.empty();
+    if (!frame_renderer.empty())
+      render.frame_renderer =
+          frame_renderer == "embree" ? FrameRenderer::embree : FrameRenderer::opengl;
     if (!(render.compare_settings.threshold >= 0.0 && render.compare_settings.threshold <= 1.0)) {
       return usage_error("--compare-threshold must be a share between 0 and 1");
     }

@@ -15,6 +15,7 @@
 #include "radiosity/solvers/solve_run.h"
 #include "radiosity/solvers/solver.h"
 #include "raytrace/trace_params.h"
+#include "raytrace/tracers/gouraud_frame.h"
 #include "scene/gltf/gltf_loader.h"
 
 namespace radlab {
@@ -121,6 +122,9 @@ struct RenderOptions {
   // --emitter-edge-samples: the pixels round the emitters drawn again at n × n samples
   // (radiosity, albedo; 0: not, unless --time-limit chooses them).
   int emitter_edge_supersample = 0;
+  // --frame-renderer: what draws the radiosity view, OpenGL or camera rays (Embree); empty: GL,
+  // or under --time-limit the rays wherever they draw the scene (no textures).
+  std::optional<FrameRenderer> frame_renderer;
   // Not an option: render's time-limit chooser picked `supersample` (no --supersample given), so
   // it may pick again from what the gather leaves.
   bool supersample_from_time_limit = false;

@@ -27,6 +27,8 @@
 #include "radiosity/radiosity_result.h"
 #include "raytrace/pixel_light_shares.h"
 #include "raytrace/trace_scene.h"
+#include "raytrace/tracers/gouraud_frame.h"
+#include "raytrace/tracers/tile_renderer.h"
 #include "scene/albedo_mesh.h"
 #include "scene/camera.h"
 #include "scene/emitter_footprint.h"
@@ -80,6 +82,20 @@ glm::mat4 frame_view_projection(const Scene& scene, const Camera& camera,
   return projection_matrix(camera, aspect, scene_bounds(scene)) * view_matrix(camera);
 }
 
+// Whether the radiosity view's frame is drawn by camera rays (render_gouraud_frame) rather than
+// GL: where --frame-renderer says so, and under --time-limit (its own choice of the quality)
+// wherever the rays draw the scene, which is all but a textured one. No GL context is made
+// then: its making (Mesa's and LLVM's libraries opened, every pass's shaders compiled) takes
+// 70-110 ms of one of these 2 cores, beside the solve and the gather that want both, and its
+// teardown another few ms at the exit. `scene` null: before the load, what the options ask.
+bool frame_by_rays(const RenderOptions& options, RenderMode mode, const Scene* scene) {
+  if (mode != RenderMode::radiosity) return false;
+  const bool asked = options.frame_renderer
+                         ? *options.frame_renderer == FrameRenderer::embree
+                         : options.quality_from_time_limit && options.time_limit_s > 0.0;
+  return asked && (!scene || scene->textures.empty());
+}
+
 // drawn_estimate: drawn_triangles_estimate for options' meshing where already known, else < 0.
 // gl_preload: the Gouraud views' renderer, being made on another thread (or none).
 int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions& options,
@@ -101,8 +117,14 @@ int run_render(const RenderOptions& options) {
   // The thread pool first: its start opens libraries too, which would wait for the preload's.
   start_thread_pool();
   std::optional<HeadlessRendererPreload> gl_preload;
-  if (!options.mode_from_time_limit && draws_with_gl(options.mode)) gl_preload.emplace();
+  if (!options.mode_from_time_limit && draws_with_gl(options.mode) &&
+      !frame_by_rays(options, options.mode, nullptr))
+    gl_preload.emplace();
   Scene scene = load_scene_for_command(options.scene, options.max_triangles);
+  // A textured scene the rays were asked for: GL draws it after all.
+  if (!options.mode_from_time_limit && draws_with_gl(options.mode) && !gl_preload &&
+      !frame_by_rays(options, options.mode, &scene))
+    gl_preload.emplace();
   // The albedo view shows no light at all: no note for it.
   apply_sky_options(&scene, options.sky, options.mode == RenderMode::albedo);
   const Camera camera = choose_camera(scene, options.camera);
@@ -117,7 +139,8 @@ int run_render(const RenderOptions& options) {
     chosen.mode = view_for_time_limit(light_in_view, limit, model);
     const bool radiosity_fits = radiosity_fits_time_limit(scene, limit);
     if (!radiosity_fits) chosen.mode = RenderMode::pathtrace;
-    if (draws_with_gl(chosen.mode)) gl_preload.emplace();
+    if (draws_with_gl(chosen.mode) && !frame_by_rays(chosen, chosen.mode, &scene))
+      gl_preload.emplace();
     if (!radiosity_fits) {
       char why[128];
       std::snprintf(why, sizeof why,
@@ -150,8 +173,10 @@ int run_render(const RenderOptions& options) {
     // large as GL allows), which costs a little of the budget and is worth most of the error.
     if (chosen.mode == RenderMode::radiosity && options.supersample == 1) {
       drawn_estimate = drawn_triangles_estimate(scene, chosen.radiosity.meshing);
-      chosen.supersample =
-          supersample_for_time_limit(drawn_estimate, limit, options.width, options.height);
+      chosen.supersample = supersample_for_time_limit(
+          drawn_estimate, limit, options.width, options.height,
+          frame_by_rays(chosen, chosen.mode, &scene) ? FrameRenderer::embree
+                                                     : FrameRenderer::opengl);
       chosen.supersample_from_time_limit = true;
     }
     std::printf("time limit %.3g s: %s%s", limit, view.c_str(), choice.c_str());
@@ -187,6 +212,10 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
 
   DisplayMesh mesh;
   ShadingSettings shading;
+  // What the time limit's plan prices the frame at (the mesh decides at the end: a textured
+  // one is GL's whatever was asked).
+  const FrameRenderer frame_renderer =
+      frame_by_rays(options, options.mode, &scene) ? FrameRenderer::embree : FrameRenderer::opengl;
   int supersample = options.supersample;
   // Where the time went, for `--time-limit` (the bench fits time_budget's cost model to it).
   const double loaded_at = seconds_since(started);
@@ -219,9 +248,10 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
     if (refinement.supersample == 0 && refine_pixels > 0)
       refinement.supersample = light_edge_supersample_within(
           drawn, kEdgeShareOfWhatIsLeft * (time_limit - seconds_since(started)), refine_pixels,
-          supersample);
+          supersample, frame_renderer);
     if (refinement.supersample > 0)
-      refine_reserve = predicted_refine_seconds(drawn, refinement.supersample, refine_pixels);
+      refine_reserve =
+          predicted_refine_seconds(drawn, refinement.supersample, refine_pixels, frame_renderer);
   }
   if (options.mode == RenderMode::albedo) {
     mesh = albedo_mesh(scene);
@@ -240,16 +270,18 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
     // The frame's samples a pixel, and its emitters' edges' where the time limit chooses them,
     // in what the limit leaves now less `reserve`.
     auto frame_plan = [&](double reserve) {
-      const double left = limit - seconds_since(started) - exit_margin_seconds(limit) - reserve;
+      const double left =
+          limit - seconds_since(started) - exit_margin_seconds(limit, frame_renderer) - reserve;
       const bool edges_chosen = refine_pixels > 0 && options.emitter_edge_supersample == 0;
       return plan_frame_within(drawn, left, supersample, edges_chosen ? refine_pixels : 0,
-                               refine_reserve, options.width, options.height);
+                               refine_reserve, options.width, options.height, frame_renderer);
     };
     if (options.radiosity.vertex_gather_rays > 0) {
-      const double budget = limit > 0.0 ? gather_budget_for_time_limit(
-                                              drawn, limit, seconds_since(started) + refine_reserve,
-                                              supersample, options.width, options.height)
-                                        : 0.0;
+      const double budget = limit > 0.0
+                                ? gather_budget_for_time_limit(
+                                      drawn, limit, seconds_since(started) + refine_reserve,
+                                      supersample, options.width, options.height, frame_renderer)
+                                : 0.0;
       if (limit > 0.0 && budget <= gather_overhead_seconds(scene, solved.mesh.positions.size()))
         std::printf("vertex gather: none (the time limit leaves no time for it)\n");
       else {
@@ -266,7 +298,11 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
         in.shadows = options.radiosity.vertex_gather_pixel_shadows;
         in.asked_samples = options.radiosity.pixel_shadow_samples;
         in.time_limit = options.quality_from_time_limit ? limit : 0.0;
-        in.correction_seconds = predicted_light_correction_seconds(drawn);
+        in.correction_seconds = frame_renderer == FrameRenderer::embree
+                                    ? predicted_ray_light_correction_seconds(
+                                          static_cast<long long>(options.width) * options.height,
+                                          static_cast<int>(gathered.lights.size()))
+                                    : predicted_light_correction_seconds(drawn);
         in.shadow_seconds = [&](int samples) {
           return predicted_pixel_shadow_seconds(
               static_cast<double>(triangle_count(scene)),
@@ -319,7 +355,8 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
         std::printf("render: %dx%d samples a pixel (what the time limit left)\n", supersample,
                     supersample);
       if (refinement.supersample > 0) {
-        refine_reserve = predicted_refine_seconds(drawn, refinement.supersample, refine_pixels);
+        refine_reserve =
+            predicted_refine_seconds(drawn, refinement.supersample, refine_pixels, frame_renderer);
         std::printf(
             "render: the emitters' edges at %dx%d samples a pixel (%lld pixels in %zu "
             "rectangles)\n",
@@ -331,26 +368,41 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
   }
 
   const double render_start = seconds_since(started);  // any wait for the preload included
-  const std::unique_ptr<HeadlessRenderer> renderer =
-      gl_preload ? gl_preload->take() : std::make_unique<HeadlessRenderer>();
-  // n × n samples a pixel, box-filtered on the GPU: the pixel filter of path-traced references.
-  // Under --time-limit the passes stop where 1.05 S less the file's and the exit's margin
-  // begins: the render's cost varies with the scene's depth complexity (the occluded box draws
-  // its samples twice as slowly as the Cornell box), which predicted_render_seconds does not
-  // see. Not at S itself: a cut costs far more than its time (the Cornell box's light edge,
-  // white on display, wants all 16 passes' rows: 4.4 % at 8 × 8 samples, 10 % when 8 of the
-  // 16 passes are drawn, 38 % with 4), and S may be overrun by 10 %.
-  std::optional<std::chrono::steady_clock::time_point> deadline;
-  if (options.quality_from_time_limit && options.time_limit_s > 0.0) {
-    const double s = options.time_limit_s;
-    deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                             std::chrono::duration<double>(1.05 * s - exit_margin_seconds(s) -
-                                                           refine_reserve - light_reserve));
-  }
   if (refinement.supersample == 0) refinement.rects.clear();
-  const RenderedFrame frame =
-      renderer->render(mesh, camera, scene_bounds(scene), options.width, options.height, shading,
-                       options.display, supersample, deadline, refinement, &shares);
+  const bool rays = frame_by_rays(options, options.mode, &scene) && gouraud_frame_draws(mesh);
+  RenderedFrame frame;
+  if (rays) {
+    GouraudFrameParams params;
+    params.supersample = supersample;
+    params.refine_rects = refinement.rects;
+    params.refine_supersample = refinement.supersample;
+    params.shares = &shares;
+    frame.radiance =
+        render_gouraud_frame(mesh, PinholeCamera(camera, options.width, options.height), params);
+    frame.samples = supersample * supersample;
+    if (format == ImageFormat::png || !options.compare.empty())
+      frame.display = to_display(frame.radiance, options.display);
+  } else {
+    const std::unique_ptr<HeadlessRenderer> renderer =
+        gl_preload ? gl_preload->take() : std::make_unique<HeadlessRenderer>();
+    // n × n samples a pixel, box-filtered on the GPU: the pixel filter of path-traced
+    // references. Under --time-limit the passes stop where 1.05 S less the file's and the
+    // exit's margin begins: the render's cost varies with the scene's depth complexity (the
+    // occluded box draws its samples twice as slowly as the Cornell box), which
+    // predicted_render_seconds does not see. Not at S itself: a cut costs far more than its
+    // time (the Cornell box's light edge, white on display, wants all 16 passes' rows: 4.4 % at
+    // 8 × 8 samples, 10 % when 8 of the 16 passes are drawn, 38 % with 4), and S may be
+    // overrun by 10 %.
+    std::optional<std::chrono::steady_clock::time_point> deadline;
+    if (options.quality_from_time_limit && options.time_limit_s > 0.0) {
+      const double s = options.time_limit_s;
+      deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                               std::chrono::duration<double>(1.05 * s - exit_margin_seconds(s) -
+                                                             refine_reserve - light_reserve));
+    }
+    frame = renderer->render(mesh, camera, scene_bounds(scene), options.width, options.height,
+                             shading, options.display, supersample, deadline, refinement, &shares);
+  }
   const double render_seconds = seconds_since(started) - render_start;
   if (frame.samples < supersample * supersample)
     std::printf("render: %d samples a pixel of %d (the time limit cut the passes)\n", frame.samples,
@@ -372,12 +424,15 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
     std::printf(
         "stages: load %.4f s, mesh %.4f s, solve %.4f s, gather %.4f s, render %.4f s "
         "(predicted %.4f s, %dx%d samples, %d drawn, %d triangles), total %.4f s, "
-        "edges %dx%d on %lld pixels, %zu triangles drawn\n",
+        "edges %dx%d on %lld pixels, %zu triangles drawn, frame %s\n",
         loaded_at, mesh_seconds, solve_seconds, gather_seconds, render_seconds,
-        predicted_render_seconds(drawn, supersample, options.width, options.height) +
-            (edge_ss > 0 ? predicted_refine_seconds(drawn, edge_ss, edge_pixels) : 0.0),
+        predicted_render_seconds(drawn, supersample, options.width, options.height,
+                                 frame_renderer) +
+            (edge_ss > 0 ? predicted_refine_seconds(drawn, edge_ss, edge_pixels, frame_renderer)
+                         : 0.0),
         supersample, supersample, frame.samples, static_cast<int>(triangle_count(scene)),
-        seconds_since(started), edge_ss, edge_ss, edge_pixels, mesh.triangles.size());
+        seconds_since(started), edge_ss, edge_ss, edge_pixels, mesh.triangles.size(),
+        rays ? "embree" : "opengl");
   }
 
   if (!options.compare.empty()) return compare_with_reference(options, frame.display);

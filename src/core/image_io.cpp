@@ -40,8 +40,11 @@ void write_exr(const std::string& path, const Image& image) {
   try {
     Imf::Header header(image.width, image.height);
     // ZIP (the default) on one thread took 1.2 s for a 2048² frame; PIZ over the cores, 0.55 s
-    // and a 20 % smaller file. Both are lossless.
-    header.compression() = Imf::PIZ_COMPRESSION;
+    // and a 20 % smaller file. Both are lossless. A small frame is written as it is: PIZ took
+    // 5-9 ms for a 128² one (its Huffman tables a block whatever the block's size), ZIP 2-3,
+    // none 1 ms, a short render's file being a few per cent of its time.
+    const bool small = static_cast<long long>(image.width) * image.height <= 256 * 256;
+    header.compression() = small ? Imf::NO_COMPRESSION : Imf::PIZ_COMPRESSION;
     for (const char* name : {"R", "G", "B"}) {
       header.channels().insert(name, Imf::Channel(Imf::FLOAT));
     }

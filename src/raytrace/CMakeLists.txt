@@ -9,6 +9,7 @@ add_library(radlab_raytrace
   pixel_light_shares.cpp
   embree_ray_queries.cpp
   tracers/path_tracer.cpp
+  tracers/gouraud_frame.cpp
   tracers/progressive_trace.cpp
   spectrum.cpp
   tracers/tile_renderer.cpp

@@ -99,11 +99,35 @@ TEST(ParseRenderStages, ReadsWhatRenderTimeLimitPrints) {
   EXPECT_GT(s.render, 0.0);
   EXPECT_LE(s.load + s.mesh + s.solve + s.gather + s.render, s.total + 1e-3);
   EXPECT_GT(s.drawn_triangles, s.triangles);  // the elements' triangles
-  const RenderCostTerms terms = render_cost_terms(s.drawn_triangles, s.supersample, 32, 32,
-                                                  s.edge_supersample, s.edge_pixels);
+  // The time limit draws an untextured scene's frame by camera rays, and says so.
+  EXPECT_EQ(s.frame_renderer, FrameRenderer::embree) << run.output;
+  const RenderCostTerms terms =
+      render_cost_terms(s.drawn_triangles, s.supersample, 32, 32, s.edge_supersample, s.edge_pixels,
+                        FrameRenderer::embree);
   double predicted = 0.0;
-  for (int i = 0; i < kRenderCostTerms; ++i) predicted += render_cost_coefficients()[i] * terms[i];
+  for (int i = 0; i < kRenderCostTerms; ++i)
+    predicted += render_cost_coefficients(FrameRenderer::embree)[i] * terms[i];
   EXPECT_NEAR(s.predicted_render, predicted, 1e-4);
+}
+
+TEST(ParseRenderStages, ALineWithoutItsFrameFieldWasDrawnByGl) {
+  const char* gl =
+      "stages: load 0.0020 s, mesh 0.0030 s, solve 0.0300 s, gather 0.0600 s, render 0.0400 s "
+      "(predicted 0.0330 s, 3x3 samples, 9 drawn, 32 triangles), total 0.1500 s, edges 32x32 on "
+      "208 pixels, 2082 triangles drawn\n";
+  const RenderStages a = parse_render_stages(gl);
+  ASSERT_TRUE(a.parsed);
+  EXPECT_EQ(a.frame_renderer, FrameRenderer::opengl);
+  EXPECT_EQ(a.drawn_triangles, 2082.0);
+  const std::string rays =
+      std::string(gl).replace(std::string(gl).find(" drawn\n"), 7, " drawn, frame embree\n");
+  const RenderStages b = parse_render_stages(rays);
+  ASSERT_TRUE(b.parsed);
+  EXPECT_EQ(b.frame_renderer, FrameRenderer::embree);
+  EXPECT_EQ(b.edge_pixels, 208);
+  // The field of a later line does not count for this one.
+  const RenderStages c = parse_render_stages(std::string(gl) + "next, frame embree\n");
+  EXPECT_EQ(c.frame_renderer, FrameRenderer::opengl);
 }
 
 }  // namespace

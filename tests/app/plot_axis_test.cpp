@@ -44,7 +44,7 @@ TEST(PlotAxis, TwoDecadesLabelBoth) {
 TEST(PlotAxis, ManyDecadesNeverOverlap) {
   for (int y_min = -9; y_min <= 0; ++y_min) {
     for (int y_max = y_min + 1; y_max <= 3; ++y_max) {
-      SCOPED_TRACE(testing::Message() << y_min << ".." << y_max);
+      SCOPED_TRACE(::testing::Message() << y_min << ".." << y_max);
       const auto labels = decade_labels(y_min, y_max, kHeight, kPad, kText);
       expect_well_laid_out(labels, y_min, y_max);
       // At most one line of text per label, so about height / text rows; at least a third.

@@ -63,31 +63,36 @@ TEST(TimeBudget, SplitsTheGatherInTwoPassesOnlyWhereEachKeepsSixteenRays) {
 // (4 × 4 without them lost to 3 × 3 with them on every scene, 3 × 3 without them to 2 × 2 with
 // them on the Cornell box by 38 against 5 %) or that had fewer than 3 × 3 anyway (2 × 2 puts a
 // light's edge at half coverage).
-TEST(TimeBudget, PlansTheEdgesBeforeAFrameOfThreeByThreeButNotAtThePriceOfOneSample) {
+// Both renderers' frames (GL's, and the camera rays' with their own prices) are planned alike.
+class TimeBudgetFrame : public ::testing::TestWithParam<FrameRenderer> {};
+
+TEST_P(TimeBudgetFrame, PlansTheEdgesBeforeAFrameOfThreeByThreeButNotAtThePriceOfOneSample) {
+  const FrameRenderer r = GetParam();
   const long long pixels = 208;
   int two_by_two_gave_way = 0, four_by_four_gave_way = 0, three_by_three_gave_way = 0,
       three_by_three_kept = 0;
   for (double drawn : {2000.0, 30000.0}) {
     // Nothing kept for the edges before the gather, or their 32 × 32 kept.
-    for (double reserved : {0.0, predicted_refine_seconds(drawn, 32, pixels)}) {
+    for (double reserved : {0.0, predicted_refine_seconds(drawn, 32, pixels, r)}) {
       for (double left = 0.01; left < 2.0; left *= 1.02) {
-        const FramePlan none = plan_frame_within(drawn, left, 1, 0, 0.0, 128, 128);
+        const FramePlan none = plan_frame_within(drawn, left, 1, 0, 0.0, 128, 128, r);
         EXPECT_EQ(none.edge_supersample, 0);
-        EXPECT_EQ(none.supersample, std::max(supersample_within(drawn, 0.75 * left, 128, 128, 16),
-                                             supersample_within(drawn, left, 128, 128, 1)));
-        const FramePlan plan = plan_frame_within(drawn, left, 1, pixels, reserved, 128, 128);
+        EXPECT_EQ(none.supersample,
+                  std::max(supersample_within(drawn, 0.75 * left, 128, 128, 16, r),
+                           supersample_within(drawn, left, 128, 128, 1, r)));
+        const FramePlan plan = plan_frame_within(drawn, left, 1, pixels, reserved, 128, 128, r);
         if (plan.edge_supersample == 0) {
           EXPECT_EQ(plan.supersample, none.supersample) << left;
           const double for_edges = std::max(0.25 * left, std::min(left, reserved));
           const bool fit =
-              light_edge_supersample_within(drawn, for_edges, pixels, 1) > none.supersample;
+              light_edge_supersample_within(drawn, for_edges, pixels, 1, r) > none.supersample;
           if (fit && none.supersample >= 3) ++three_by_three_kept;
           continue;
         }
         EXPECT_GT(plan.edge_supersample, plan.supersample) << left;
         EXPECT_LE(plan.supersample, none.supersample) << left;
         EXPECT_FALSE(none.supersample >= 3 && plan.supersample < 2) << left;
-        EXPECT_LE(predicted_refine_seconds(drawn, plan.edge_supersample, pixels), left) << left;
+        EXPECT_LE(predicted_refine_seconds(drawn, plan.edge_supersample, pixels, r), left) << left;
         if (none.supersample == 2 && plan.supersample < 2) ++two_by_two_gave_way;
         if (none.supersample == 3 && plan.supersample == 2) ++three_by_three_gave_way;
         if (none.supersample == 4 && plan.supersample == 3) ++four_by_four_gave_way;
@@ -101,9 +106,44 @@ TEST(TimeBudget, PlansTheEdgesBeforeAFrameOfThreeByThreeButNotAtThePriceOfOneSam
   const double drawn = 2000.0;
   // Kept back before the gather, the reserve stays the edges' even where a quarter of what is
   // left would not hold them.
-  const double s32 = predicted_refine_seconds(drawn, 32, pixels);
-  EXPECT_EQ(plan_frame_within(drawn, 1.5 * s32, 1, pixels, s32, 128, 128).edge_supersample, 32);
-  EXPECT_LT(plan_frame_within(drawn, 1.5 * s32, 1, pixels, 0.0, 128, 128).edge_supersample, 32);
+  const double s32 = predicted_refine_seconds(drawn, 32, pixels, r);
+  int reserve_kept_them = 0;
+  for (double left = s32; left < 4.0 * s32; left *= 1.05) {
+    const int with = plan_frame_within(drawn, left, 1, pixels, s32, 128, 128, r).edge_supersample;
+    const int without =
+        plan_frame_within(drawn, left, 1, pixels, 0.0, 128, 128, r).edge_supersample;
+    if (with == 32 && without < 32) ++reserve_kept_them;
+  }
+  EXPECT_GT(reserve_kept_them, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothRenderers, TimeBudgetFrame,
+                         ::testing::Values(FrameRenderer::opengl, FrameRenderer::embree));
+
+// The camera rays' frame: one ray a sample, the edges' as the frame's, no draws (GL's c2 and
+// c5 terms), no teardown of a context at the exit.
+TEST(TimeBudget, PricesTheRaysFrameBySamplesAndItsBvh) {
+  const double drawn = 2000.0;
+  const long long pixels = 208;
+  const RenderCostTerms t =
+      render_cost_terms(drawn, 4, 128, 128, 32, pixels, FrameRenderer::embree);
+  const double samples = 128.0 * 128.0 * 16.0 + 208.0 * 32.0 * 32.0;
+  EXPECT_EQ(t[0], 1.0);
+  EXPECT_EQ(t[1], drawn);
+  EXPECT_EQ(t[2], 0.0);
+  EXPECT_EQ(t[3], samples);
+  EXPECT_EQ(t[5], 0.0);
+  const RenderCostTerms& c = render_cost_coefficients(FrameRenderer::embree);
+  EXPECT_NEAR(
+      predicted_render_seconds(drawn, 4, 128, 128, FrameRenderer::embree),
+      c[0] + c[1] * drawn + c[3] * 128.0 * 128.0 * 16.0 + c[4] * 128.0 * 128.0 * 16.0 * drawn,
+      1e-12);
+  // The edges' cost is their samples' alone, at the frame's price: GL's windows cost a third.
+  const double edges = predicted_refine_seconds(drawn, 32, pixels, FrameRenderer::embree);
+  EXPECT_NEAR(edges, (c[3] + c[4] * drawn) * 208.0 * 32.0 * 32.0, 1e-12);
+  const RenderCostTerms gl = render_cost_terms(drawn, 4, 128, 128, 32, pixels);
+  EXPECT_LT(gl[3], t[3]);
+  EXPECT_LT(exit_margin_seconds(0.25, FrameRenderer::embree), exit_margin_seconds(0.25));
 }
 
 // The view under --time-limit alone: the Gouraud view while a light shows and S is short

@@ -37,17 +37,17 @@ struct ModelData {
   int columns = 0;
 };
 
-ModelData render_data(const std::vector<CostSample>& samples) {
+ModelData render_data(const std::vector<CostSample>& samples, FrameRenderer renderer) {
   ModelData d;
   d.columns = kRenderCostTerms;
   for (const CostSample& s : samples) {
     // A render the deadline cut short drew fewer passes than the model counts.
-    if (!s.stages.parsed || !(s.stages.render > 0.0) ||
+    if (!s.stages.parsed || !(s.stages.render > 0.0) || s.stages.frame_renderer != renderer ||
         s.stages.samples_drawn < s.stages.supersample * s.stages.supersample)
       continue;
     const RenderCostTerms t =
         render_cost_terms(s.stages.drawn_triangles, s.stages.supersample, s.width, s.height,
-                          s.stages.edge_supersample, s.stages.edge_pixels);
+                          s.stages.edge_supersample, s.stages.edge_pixels, renderer);
     d.terms.insert(d.terms.end(), t.begin(), t.end());
     d.measured.push_back(s.stages.render);
     d.scene.push_back(s.scene);
@@ -153,6 +153,9 @@ RenderStages parse_render_stages(const std::string& log) {
       if (fields == 4 && drawn > 0.0) s.drawn_triangles = drawn;
     }
   }
+  const std::size_t frame = log.find(", frame embree", at);
+  if (s.parsed && frame != std::string::npos && frame < line_end)
+    s.frame_renderer = FrameRenderer::embree;
   return s;
 }
 
@@ -201,12 +204,19 @@ std::string cost_model_report(const std::vector<CostSample>& samples) {
       "the fitted ones of a quiet run. Only the runs that drew the Gouraud view report their "
       "stages: those the time limit traced (from 8 s, from 1.2 s on a model, or with no emitter "
       "in view) are not in the fit.\n\n";
-  const RenderCostTerms& render = render_cost_coefficients();
+  const RenderCostTerms& rays = render_cost_coefficients(FrameRenderer::embree);
   md += model_section(
-      "Gouraud render",
+      "Gouraud render by camera rays (`frame embree`, what `--time-limit` draws with)",
+      "seconds = c0 + c1·T + c3·N + c4·N·T (T triangles drawn, N samples, the emitters' edges' "
+      "included; c2 and c5 are GL's draws)",
+      render_data(samples, FrameRenderer::embree), std::vector<double>(rays.begin(), rays.end()));
+  const RenderCostTerms& render = render_cost_coefficients(FrameRenderer::opengl);
+  md += model_section(
+      "Gouraud render by OpenGL (`frame opengl`: a textured scene, or --frame-renderer opengl)",
       "seconds = c0 + c1·T + c2·(D − 1)·T + c3·N + c4·N·T + c5·D (T triangles drawn, D draws, "
       "N samples; the emitters' edges' draws and samples included)",
-      render_data(samples), std::vector<double>(render.begin(), render.end()));
+      render_data(samples, FrameRenderer::opengl),
+      std::vector<double>(render.begin(), render.end()));
   const SetupCostTerms& setup = setup_cost_coefficients();
   md += model_section("Set-up before the solve (load and meshing)", "seconds = c0 + c1·T",
                       setup_data(samples), std::vector<double>(setup.begin(), setup.end()));

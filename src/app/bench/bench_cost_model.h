@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "raytrace/tracers/gouraud_frame.h"
+
 namespace radlab {
 
 // Where one `render --time-limit` run's time went, as its `stages:` line says.
@@ -16,6 +18,8 @@ struct RenderStages {
   int edge_supersample = 0;      // the emitters' edges drawn again at this × this (0: not)
   long long edge_pixels = 0;     // on this many pixels
   double drawn_triangles = 0.0;  // the display mesh's (the scene's where the line lacks it)
+  // What drew the frame ("frame embree" at the line's end; GL where the line lacks it).
+  FrameRenderer frame_renderer = FrameRenderer::opengl;
 };
 
 // Reads the `stages:` line out of a render's stdout; parsed stays false without one.

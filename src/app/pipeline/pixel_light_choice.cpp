@@ -14,6 +14,12 @@ double predicted_light_correction_seconds(double drawn_triangles) {
   return 0.009 + 0.6e-6 * drawn_triangles;
 }
 
+double predicted_ray_light_correction_seconds(long long pixels, int lights) {
+  // Measured (render --frame-renderer embree at 128², with --pixel-direct on and off): the
+  // Cornell box's one light 3 ms, on the two cores.
+  return static_cast<double>(pixels) * (6e-8 + 1.2e-7 * lights);
+}
+
 double predicted_pixel_shadow_seconds(double scene_triangles, long long pixels, int lights,
                                       int samples) {
   // Measured at 128² with 4, 16 and 64 samples (render --vertex-gather 64): 0.3-1.1 ms a

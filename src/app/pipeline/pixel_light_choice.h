@@ -10,8 +10,10 @@ namespace radlab {
 // (scene/pixel_shares.h), each where under --time-limit it gains more than its time costs.
 
 // What the per-pixel direct light's correction pass adds to a render (DisplayMesh::lights):
-// one more draw of the scene, at one sample a pixel, with Lambert's formula in each pixel.
+// one more draw of the scene, at one sample a pixel, with Lambert's formula in each pixel; by
+// camera rays (the frame's FrameRenderer::embree), a ray a pixel and the formula a light.
 double predicted_light_correction_seconds(double drawn_triangles);
+double predicted_ray_light_correction_seconds(long long pixels, int lights);
 // Whether that pass pays under --time-limit S: where the share of the shown radiance it
 // changes (GatheredVertices::light_correction) is more than the error its time would cost.
 bool light_correction_pays(double correction_share, double seconds, double time_limit);

@@ -259,13 +259,19 @@ double scene_draws(int ss) { return ss >= 4 && ss % 4 == 0 ? 16.0 : 1.0; }
 }  // namespace
 
 RenderCostTerms render_cost_terms(double triangles, int ss, int width, int height, int edge_ss,
-                                  long long edge_pixels) {
+                                  long long edge_pixels, FrameRenderer renderer) {
+  const bool edges = edge_ss > 0 && edge_pixels > 0;
+  if (renderer == FrameRenderer::embree) {
+    // Every sample one camera ray, the edges' as the frame's; one pass.
+    const double samples = static_cast<double>(width) * height * ss * ss +
+                           (edges ? static_cast<double>(edge_pixels) * edge_ss * edge_ss : 0.0);
+    return {1.0, triangles, 0.0, samples, samples * triangles, 0.0};
+  }
   // The edges' draws and samples count a third of the frame's: their windows are small, so
   // most triangles are clipped before they are set up, and the targets are a few tiles (the
   // Cornell box, the teapot box at 2 000–21 000 triangles drawn: 13–27 ms measured for 32 × 32
   // samples, 0.33–0.34 of what the frame's terms said).
   constexpr double kEdgeShare = 0.34;
-  const bool edges = edge_ss > 0 && edge_pixels > 0;
   const double edge_draws = edges ? kEdgeShare * scene_draws(edge_ss) : 0.0;
   const double samples =
       static_cast<double>(width) * height * ss * ss +
@@ -274,7 +280,15 @@ RenderCostTerms render_cost_terms(double triangles, int ss, int width, int heigh
   return {1.0, triangles, (draws - 1.0) * triangles, samples, samples * triangles, draws};
 }
 
-const RenderCostTerms& render_cost_coefficients() {
+const RenderCostTerms& render_cost_coefficients(FrameRenderer renderer) {
+  if (renderer == FrameRenderer::embree) {
+    // Measured (render --frame-renderer embree at 128², the frame alone, quiet): the Cornell box
+    // (8 000 triangles drawn) 2 ms for the device and the BVH, 8 ms at 3 × 3 samples, 55 ms at
+    // 8 × 8, the edges' 32 × 32 on 208 pixels 9–14 ms: 55 ns a sample on the two cores, 10 %
+    // added; the teapot box's 12 000 triangles 2.4 ms for the BVH.
+    static constexpr RenderCostTerms kRays = {0.0015, 1.5e-7, 0.0, 6e-8, 0.0, 0.0};
+    return kRays;
+  }
   // Fitted as `radlab bench`'s cost-model section fits them (least squares on the relative
   // error, non-negative) to 60 quiet `render --time-limit` runs of the five referenced scenes at
   // 128², S = 0.25 … 16, on these 2 cores, all Gouraud renders then (the view is chosen now:
@@ -295,33 +309,36 @@ double drawn_triangles_estimate(const Scene& scene, const MeshingParams& meshing
   return 2.0 * estimate_element_count(scene, meshing);
 }
 
-double predicted_render_seconds(double drawn_triangles, int ss, int width, int height) {
-  const RenderCostTerms terms = render_cost_terms(drawn_triangles, ss, width, height);
-  const RenderCostTerms& c = render_cost_coefficients();
+double predicted_render_seconds(double drawn_triangles, int ss, int width, int height,
+                                FrameRenderer renderer) {
+  const RenderCostTerms terms =
+      render_cost_terms(drawn_triangles, ss, width, height, 0, 0, renderer);
+  const RenderCostTerms& c = render_cost_coefficients(renderer);
   double seconds = 0.0;
   for (int i = 0; i < kRenderCostTerms; ++i) seconds += c[i] * terms[i];
   return seconds;
 }
 
-double predicted_refine_seconds(double drawn_triangles, int ss, long long pixels) {
+double predicted_refine_seconds(double drawn_triangles, int ss, long long pixels,
+                                FrameRenderer renderer) {
   // The render's model with and without the edges, at one sample a pixel on one pixel: the
   // difference is theirs alone.
-  const RenderCostTerms with = render_cost_terms(drawn_triangles, 1, 1, 1, ss, pixels);
-  const RenderCostTerms without = render_cost_terms(drawn_triangles, 1, 1, 1);
-  const RenderCostTerms& c = render_cost_coefficients();
+  const RenderCostTerms with = render_cost_terms(drawn_triangles, 1, 1, 1, ss, pixels, renderer);
+  const RenderCostTerms without = render_cost_terms(drawn_triangles, 1, 1, 1, 0, 0, renderer);
+  const RenderCostTerms& c = render_cost_coefficients(renderer);
   double seconds = 0.0;
   for (int i = 0; i < kRenderCostTerms; ++i) seconds += c[i] * (with[i] - without[i]);
   return seconds;
 }
 
 int light_edge_supersample_within(double drawn_triangles, double seconds, long long pixels,
-                                  int frame_ss) {
+                                  int frame_ss, FrameRenderer renderer) {
   // 32 × 32 samples: 128 distinct rows and columns a pixel, so that the coverage that turns an
   // edge pixel white (4 % on the Cornell box) is resolved; 16 × 16 (64) where that does not fit.
   if (pixels <= 0) return 0;  // nothing to draw again
   for (int ss : {32, 16}) {
     if (ss <= frame_ss) break;
-    if (predicted_refine_seconds(drawn_triangles, ss, pixels) <= seconds) return ss;
+    if (predicted_refine_seconds(drawn_triangles, ss, pixels, renderer) <= seconds) return ss;
   }
   return 0;
 }
@@ -338,7 +355,8 @@ double predicted_setup_seconds(const Scene& scene) {
   return c[0] + c[1] * static_cast<double>(triangle_count(scene));
 }
 
-int supersample_within(double drawn_triangles, double seconds, int width, int height, int at_most) {
+int supersample_within(double drawn_triangles, double seconds, int width, int height, int at_most,
+                       FrameRenderer renderer) {
   const int largest = std::max(1, std::min({16, 8192 / std::max(width, height), at_most}));
   // The samples' cost varies with depth complexity the model does not see (the occluded box
   // draws its 8 × 8 samples twice as slowly as the Cornell box), and the render's deadline cuts
@@ -352,26 +370,28 @@ int supersample_within(double drawn_triangles, double seconds, int width, int he
   // between runs as the time left gave 16, 13 or 12 samples.
   auto drawable = [](int n) { return n < 4 || n % 4 == 0; };
   int ss = largest;
-  while (ss > 1 &&
-         (!drawable(ss) ||
-          kSafety * predicted_render_seconds(drawn_triangles, ss, width, height) > seconds))
+  while (ss > 1 && (!drawable(ss) || kSafety * predicted_render_seconds(drawn_triangles, ss, width,
+                                                                        height, renderer) >
+                                         seconds))
     --ss;
   return ss;
 }
 
-int supersample_for_time_limit(double drawn_triangles, double seconds, int width, int height) {
+int supersample_for_time_limit(double drawn_triangles, double seconds, int width, int height,
+                               FrameRenderer renderer) {
   // A tenth of S for the samples, beyond what one sample a pixel takes anyway; what the gather
   // leaves over goes to more (render_command re-picks with supersample_within). A fifth gave
   // the Cornell box 12 × 12 samples at S = 0.5 and 4.0 % instead of 5.3 % (its error at fixed
   // settings: 6.3 % at 4 × 4 samples, 4.1 % at 8 × 8, 2.1 % at 12 × 12, from the light's edge),
   // but took from the furnished room's gather what its samples cost (14.9 -> 19.2 %).
   return supersample_within(
-      drawn_triangles, predicted_render_seconds(drawn_triangles, 1, width, height) + 0.1 * seconds,
-      width, height, 16);
+      drawn_triangles,
+      predicted_render_seconds(drawn_triangles, 1, width, height, renderer) + 0.1 * seconds, width,
+      height, 16, renderer);
 }
 
 FramePlan plan_frame_within(double drawn_triangles, double left, int planned, long long edge_pixels,
-                            double reserved, int width, int height) {
+                            double reserved, int width, int height, FrameRenderer renderer) {
   // More samples only where three quarters of what is left pay for them: a render the
   // deadline cuts short is far worse than a smaller one drawn whole (the Cornell box at
   // S = 2: 16 x 16 samples cut to 8 of their 16 passes, 3.6 %; 12 x 12 drawn whole,
@@ -379,8 +399,9 @@ FramePlan plan_frame_within(double drawn_triangles, double left, int planned, lo
   // worse (the Cornell box at S = 0.25: 7.5 -> 10.8 %). Fewer only where the gather took
   // the render's time.
   auto samples_within = [&](double seconds) {
-    return std::max(supersample_within(drawn_triangles, 0.75 * seconds, width, height, 16),
-                    supersample_within(drawn_triangles, seconds, width, height, planned));
+    return std::max(
+        supersample_within(drawn_triangles, 0.75 * seconds, width, height, 16, renderer),
+        supersample_within(drawn_triangles, seconds, width, height, planned, renderer));
   };
   FramePlan plan;
   const int without_edges = samples_within(left);
@@ -389,10 +410,11 @@ FramePlan plan_frame_within(double drawn_triangles, double left, int planned, lo
   // What was kept back for the edges before the gather stays theirs while it is left: they
   // are worth more than the frame's samples, which the gather's overrun cuts first.
   const double for_edges = std::max(kEdgeShareOfWhatIsLeft * left, std::min(left, reserved));
-  const int edges = light_edge_supersample_within(drawn_triangles, for_edges, edge_pixels, 1);
+  const int edges =
+      light_edge_supersample_within(drawn_triangles, for_edges, edge_pixels, 1, renderer);
   if (edges == 0) return plan;
-  const int with_edges =
-      samples_within(left - predicted_refine_seconds(drawn_triangles, edges, edge_pixels));
+  const int with_edges = samples_within(
+      left - predicted_refine_seconds(drawn_triangles, edges, edge_pixels, renderer));
   // Not at the price of a frame of one sample a pixel that would have had 3 × 3 or more: its
   // aliasing everywhere then costs more than the edges gain (the sphere box at S = 0.25: 3 × 3
   // samples, 4.9 %; 1 × 1 with the edges at 32 × 32, 7.5 %). Otherwise the edges win: a frame
@@ -416,12 +438,18 @@ double gather_overhead_seconds(const Scene& scene, std::size_t vertices) {
 
 // The process's start before the clock (8–10 ms here since OSMesa is opened on demand; 30–40 ms
 // when it was linked), the file, the exit's teardown; kept at its old size, as a margin.
-double exit_margin_seconds(double seconds) { return 0.03 + 0.03 * seconds; }
+// With the frame by camera rays there is no GL context to tear down: the process's start (6-7 ms
+// for its 27 libraries; `radlab --help` takes 7 ms) and the exit (3 ms) are 9-10 ms outside the
+// clock (render --time-limit 0.15-0.25 on the Cornell box), the file inside it.
+double exit_margin_seconds(double seconds, FrameRenderer renderer) {
+  if (renderer == FrameRenderer::embree) return 0.015 + 0.03 * seconds;
+  return 0.03 + 0.03 * seconds;
+}
 
 double gather_budget_for_time_limit(double drawn_triangles, double seconds, double elapsed, int ss,
-                                    int width, int height) {
-  return seconds - elapsed - exit_margin_seconds(seconds) -
-         predicted_render_seconds(drawn_triangles, ss, width, height);
+                                    int width, int height, FrameRenderer renderer) {
+  return seconds - elapsed - exit_margin_seconds(seconds, renderer) -
+         predicted_render_seconds(drawn_triangles, ss, width, height, renderer);
 }
 
 }  // namespace radlab

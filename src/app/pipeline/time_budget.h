@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/cli_options.h"
+#include "raytrace/tracers/gouraud_frame.h"
 #include "scene/scene.h"
 
 namespace radlab {
@@ -51,7 +52,8 @@ bool radiosity_fits_time_limit(const Scene& scene, double seconds);
 // The Gouraud view's samples a pixel along each axis under `render --time-limit`: as the
 // references are antialiased (16 × 16, as large as GL allows) where a tenth of S pays for it.
 // drawn_triangles: the display mesh's (drawn_triangles_estimate before the solve).
-int supersample_for_time_limit(double drawn_triangles, double seconds, int width, int height);
+int supersample_for_time_limit(double drawn_triangles, double seconds, int width, int height,
+                               FrameRenderer renderer = FrameRenderer::opengl);
 
 // The triangles the Gouraud view will draw for the scene meshed so: its elements' (two a quad).
 // The render's cost follows these, not the scene's triangles: the Cornell box's 32 become 2 000
@@ -70,15 +72,21 @@ double drawn_triangles_estimate(const Scene& scene, const MeshingParams& meshing
 // add their draws and samples to D − 1, D and N.
 constexpr int kRenderCostTerms = 6;
 using RenderCostTerms = std::array<double, kRenderCostTerms>;
+//
+// The camera rays' frame (FrameRenderer::embree, render_gouraud_frame) has the same terms with
+// no draws (the c2 and c5 terms 0) and its edges' samples counted in full: c0 the device and
+// the BVH's start, c1 the BVH a triangle, c3 a sample's ray.
 RenderCostTerms render_cost_terms(double triangles, int ss, int width, int height, int edge_ss = 0,
-                                  long long edge_pixels = 0);
-// The coefficients the chooser uses (fitted on the bench; see time_budget.cpp).
-const RenderCostTerms& render_cost_coefficients();
+                                  long long edge_pixels = 0,
+                                  FrameRenderer renderer = FrameRenderer::opengl);
+// The coefficients the chooser uses (GL's fitted on the bench; see time_budget.cpp).
+const RenderCostTerms& render_cost_coefficients(FrameRenderer renderer = FrameRenderer::opengl);
 
 // About what drawing the Gouraud view (drawn_triangles triangles) at ss × ss samples a pixel
 // takes (a headless context, the mesh, the samples, the box filter), on llvmpipe on these 2
 // cores, a little loaded: the model above with render_cost_coefficients().
-double predicted_render_seconds(double drawn_triangles, int ss, int width, int height);
+double predicted_render_seconds(double drawn_triangles, int ss, int width, int height,
+                                FrameRenderer renderer = FrameRenderer::opengl);
 
 // The same for what `render` does before the solve (the file's load, meshing, the ray queries'
 // BVH): seconds = c0 + c1·T.
@@ -88,14 +96,16 @@ double predicted_setup_seconds(const Scene& scene);
 
 // What drawing `pixels` pixels again at ss × ss samples takes (Renderer::refine: the emitters'
 // edges): what they add to the render's model.
-double predicted_refine_seconds(double drawn_triangles, int ss, long long pixels);
+double predicted_refine_seconds(double drawn_triangles, int ss, long long pixels,
+                                FrameRenderer renderer = FrameRenderer::opengl);
 
 // The samples a pixel along each axis for the emitters' rectangles (`pixels` in all) that fit
 // in `seconds` and are more than the frame's `frame_ss`: 32 or 16, else 0 (none).
 int light_edge_supersample_within(double drawn_triangles, double seconds, long long pixels,
-                                  int frame_ss);
+                                  int frame_ss, FrameRenderer renderer = FrameRenderer::opengl);
 // The most samples a pixel (up to `at_most` along each axis) whose render fits in `seconds`.
-int supersample_within(double drawn_triangles, double seconds, int width, int height, int at_most);
+int supersample_within(double drawn_triangles, double seconds, int width, int height, int at_most,
+                       FrameRenderer renderer = FrameRenderer::opengl);
 
 // The most of what is left that the emitters' edges may take under `render --time-limit`.
 constexpr double kEdgeShareOfWhatIsLeft = 0.25;
@@ -110,19 +120,21 @@ struct FramePlan {
   int edge_supersample = 0;
 };
 FramePlan plan_frame_within(double drawn_triangles, double left, int planned, long long edge_pixels,
-                            double reserved, int width, int height);
+                            double reserved, int width, int height,
+                            FrameRenderer renderer = FrameRenderer::opengl);
 
 // What a vertex gather costs before and after its rays (the ray scene's BVH, the points, the
 // noise filter), which no cut in rays saves: below this budget render skips the gather.
 double gather_overhead_seconds(const Scene& scene, std::size_t vertices);
 
 // What `render --time-limit S` keeps back for writing the file and the process's exit.
-double exit_margin_seconds(double seconds);
+double exit_margin_seconds(double seconds, FrameRenderer renderer = FrameRenderer::opengl);
 
 // `render --time-limit S`, the Gouraud view, once the solve has stopped `elapsed` seconds in:
 // what the vertex gather may take, leaving the render at ss × ss its time and a margin for the
 // file and the exit (≤ 0: no time for a gather).
 double gather_budget_for_time_limit(double drawn_triangles, double seconds, double elapsed, int ss,
-                                    int width, int height);
+                                    int width, int height,
+                                    FrameRenderer renderer = FrameRenderer::opengl);
 
 }  // namespace radlab

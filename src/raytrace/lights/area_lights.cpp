@@ -1,6 +1,7 @@
 #include "raytrace/lights/area_lights.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -113,47 +114,66 @@ std::vector<AreaLight> group_area_lights(const std::vector<EmitterTriangle>& emi
   return lights;
 }
 
+glm::vec3 polygon_irradiance(std::span<const glm::vec3> outline, const glm::vec3& light_normal,
+                             const glm::vec3& radiance, const glm::vec3& point,
+                             const glm::vec3& normal) {
+  // Step 1: the light must face the point.
+  const std::size_t n = outline.size();
+  if (n < 3 || glm::dot(point - outline[0], light_normal) <= 0.0f) return glm::vec3(0.0f);
+  // Step 2: clip the outline to the half-space in front of the point (Sutherland–Hodgman),
+  // then E = L · ½ |Σ β_i (n · γ_i)| over the clipped loop, γ_i the unit normal of the plane
+  // through the point and edge i, β_i the angle the edge subtends. Each corner's offset and
+  // height above the horizon once, shared by its two edges.
+  constexpr std::size_t kInline = 32;
+  std::array<glm::vec3, kInline / 2> inline_offset;
+  std::array<float, kInline / 2> inline_height;
+  std::array<glm::vec3, kInline> inline_clipped;
+  std::vector<glm::vec3> heap_offset, heap_clipped;
+  std::vector<float> heap_height;
+  glm::vec3* offset = inline_offset.data();
+  float* height = inline_height.data();
+  glm::vec3* clipped = inline_clipped.data();
+  if (2 * n > kInline) {
+    heap_offset.resize(n);
+    heap_height.resize(n);
+    heap_clipped.resize(2 * n);
+    offset = heap_offset.data();
+    height = heap_height.data();
+    clipped = heap_clipped.data();
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    offset[i] = outline[i] - point;
+    height[i] = glm::dot(offset[i], normal);
+  }
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = i + 1 == n ? 0 : i + 1;
+    const glm::vec3 &a = offset[i], &b = offset[j];
+    const float da = height[i], db = height[j];
+    if (da > 0.0f) clipped[m++] = glm::normalize(a);
+    if ((da > 0.0f) != (db > 0.0f)) clipped[m++] = glm::normalize(a + (da / (da - db)) * (b - a));
+  }
+  if (m < 3) return glm::vec3(0.0f);
+  float sum = 0.0f;
+  for (std::size_t i = 0; i < m; ++i) {
+    const glm::vec3& a = clipped[i];
+    const glm::vec3& b = clipped[i + 1 == m ? 0 : i + 1];
+    const glm::vec3 c = glm::cross(a, b);
+    const float len = glm::length(c);
+    if (!(len > 0.0f)) continue;
+    sum += angle(len, glm::dot(a, b)) * glm::dot(c, normal) / len;
+  }
+  return radiance * (0.5f * std::fabs(sum));
+}
+
 glm::vec3 area_light_irradiance(const AreaLight& light,
                                 const std::vector<EmitterTriangle>& emitters,
                                 const glm::vec3& point, const glm::vec3& normal) {
-  // Step 1: the light must face the point.
+  if (light.outline.size() >= 3)
+    return polygon_irradiance(light.outline, light.normal, light.radiance, point, normal);
+  // No single outline: each triangle clipped on its own.
   const EmitterTriangle& first = emitters[light.triangles.front()];
   if (glm::dot(point - first.a, light.normal) <= 0.0f) return glm::vec3(0.0f);
-  // Step 2: clip the outline to the half-space in front of the point (Sutherland–Hodgman),
-  // then E = L · ½ |Σ β_i (n · γ_i)| over the clipped loop, γ_i the unit normal of the plane
-  // through the point and edge i, β_i the angle the edge subtends.
-  const std::size_t n = light.outline.size();
-  constexpr std::size_t kInline = 32;
-  if (n >= 3 && 2 * n <= kInline) {
-    // Each corner's offset and height above the horizon once, shared by its two edges.
-    glm::vec3 offset[kInline / 2];
-    float height[kInline / 2];
-    for (std::size_t i = 0; i < n; ++i) {
-      offset[i] = light.outline[i] - point;
-      height[i] = glm::dot(offset[i], normal);
-    }
-    glm::vec3 clipped[kInline];
-    std::size_t m = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t j = i + 1 == n ? 0 : i + 1;
-      const glm::vec3 &a = offset[i], &b = offset[j];
-      const float da = height[i], db = height[j];
-      if (da > 0.0f) clipped[m++] = glm::normalize(a);
-      if ((da > 0.0f) != (db > 0.0f)) clipped[m++] = glm::normalize(a + (da / (da - db)) * (b - a));
-    }
-    if (m < 3) return glm::vec3(0.0f);
-    float sum = 0.0f;
-    for (std::size_t i = 0; i < m; ++i) {
-      const glm::vec3& a = clipped[i];
-      const glm::vec3& b = clipped[i + 1 == m ? 0 : i + 1];
-      const glm::vec3 c = glm::cross(a, b);
-      const float len = glm::length(c);
-      if (!(len > 0.0f)) continue;
-      sum += angle(len, glm::dot(a, b)) * glm::dot(c, normal) / len;
-    }
-    return light.radiance * (0.5f * std::fabs(sum));
-  }
-  // Step 3: no single outline: each triangle clipped on its own.
   glm::vec3 e(0.0f);
   for (int t : light.triangles) e += triangle_irradiance(emitters[t], point, normal);
   return e;

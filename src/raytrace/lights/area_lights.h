@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -33,6 +34,13 @@ std::vector<AreaLight> group_area_lights(const std::vector<EmitterTriangle>& emi
 glm::vec3 area_light_irradiance(const AreaLight& light,
                                 const std::vector<EmitterTriangle>& emitters,
                                 const glm::vec3& point, const glm::vec3& normal);
+
+// Lambert's formula over a planar polygon of uniform radiance that emits on light_normal's side
+// (an outline of any number of corners, convex or not), clipped to the point's horizon. Exact; no
+// occlusion. The Gouraud view's per-pixel direct light (DisplayMesh::Light) uses it too.
+glm::vec3 polygon_irradiance(std::span<const glm::vec3> outline, const glm::vec3& light_normal,
+                             const glm::vec3& radiance, const glm::vec3& point,
+                             const glm::vec3& normal);
 
 // A point on the light from (u1, u2) in the unit square, uniform by area: u1 picks the
 // triangle and is stretched back to [0, 1) within it, so a stratified pattern stays stratified.
