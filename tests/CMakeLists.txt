@@ -42,6 +42,22 @@ function(radlab_test name label)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${environment_script}")
 endfunction()
 
+# The longest of an executable's discovered tests (15-56 s each under the sanitizers) get a
+# COST, so that ctest starts them first and the other core works beside them rather than idle
+# at the end: a clean clone, as the CI's, has no timings of its own yet. Through TEST_LIST too.
+function(radlab_start_first name)
+  set(script "${CMAKE_CURRENT_BINARY_DIR}/${name}_start_first.cmake")
+  set(text "")
+  foreach(test ${ARGN})
+    string(APPEND text "list(FIND ${name}_TESTS \"${test}\" at)\n"
+                       "if(NOT at EQUAL -1)\n"
+                       "  set_tests_properties(${test} PROPERTIES COST 900)\n"
+                       "endif()\n")
+  endforeach()
+  file(WRITE "${script}" "${text}")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
+endfunction()
+
 radlab_test(core_test core
   core/display_transform_test.cpp
   core/test_environment_test.cpp
@@ -93,6 +109,10 @@ radlab_test(gl_test gl
   gl/screenshot_test.cpp
   gl/texture_render_test.cpp)
 target_link_libraries(gl_test PRIVATE radlab_gl radlab_raytrace)
+radlab_start_first(gl_test HemicubeTest.GroupedPatchesOfACurvedModelShootFromTheirSurface
+                   HemicubeTest.CoaxialDisksWithinTwoPercent
+                   HemicubeTest.ExactCoplanarCornellLightNeitherSpecklesNorLeaks
+                   HemicubeTest.AgreesWithRaycastOnTheCornellBox HemicubeTest.FurnaceWithinHalfAPercent)
 
 radlab_test(app_test app
   app/cli_test.cpp
@@ -114,7 +134,10 @@ radlab_test(app_test app
   app/time_budget_test.cpp
   app/bench_cost_model_test.cpp)
 target_link_libraries(app_test PRIVATE radlab_app_lib nlohmann_json::nlohmann_json)
-target_compile_definitions(app_test PRIVATE RADLAB_BINARY="$<TARGET_FILE:radlab>")
+radlab_start_first(app_test BenchCli.QuickRunWritesEveryTableTheReportAndThePlot
+                   CsgAgreement.TheExactSurfaceAndItsTessellationShowTheSameRadiosity)
+target_compile_definitions(app_test PRIVATE RADLAB_BINARY="$<TARGET_FILE:radlab>"
+                           RADLAB_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 add_dependencies(app_test radlab)
 
 # Soak (label soak): a hundred reloads and a long progressive solve, with flat memory and GL
@@ -156,6 +179,7 @@ radlab_test(radiosity_test radiosity
   radiosity/raycast_form_factors_test.cpp
   radiosity/sky_light_test.cpp)
 target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)
+radlab_start_first(radiosity_test Hierarchical.PhysicalBoundAndPowerBalanceOnEveryGeneratedScene)
 
 radlab_test(raytrace_test raytrace
   raytrace/low_discrepancy_test.cpp

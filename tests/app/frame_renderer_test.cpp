@@ -60,6 +60,24 @@ TEST(FrameRenderer, AScreenshotOfTheRaysPassesAgainstOneByOpenGl) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 
+// The time limit's own choice is the rays, but a textured scene's albedo at the pixel is GL's.
+TEST(FrameRenderer, TheTimeLimitDrawsByRaysAllButATexturedScene) {
+  const auto dir = testing::fresh_output_dir();
+  const std::string out =
+      " --size 32x32 --time-limit 0.3 --mode radiosity -o " + (dir / "x.exr").string();
+  const CommandRun plain = run_radlab("render " + kCornell + out);
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_NE(plain.output.find(", frame embree\n"), std::string::npos) << plain.output;
+  const CommandRun textured =
+      run_radlab("render " RADLAB_CORPUS_DIR "/texture_external.gltf" + out);
+  ASSERT_EQ(textured.exit_code, 0) << textured.output;
+  EXPECT_NE(textured.output.find(", frame opengl\n"), std::string::npos) << textured.output;
+  // Asked for by name, GL keeps the time-limited frame.
+  const CommandRun gl = run_radlab("render " + kCornell + out + " --frame-renderer opengl");
+  ASSERT_EQ(gl.exit_code, 0) << gl.output;
+  EXPECT_NE(gl.output.find(", frame opengl\n"), std::string::npos) << gl.output;
+}
+
 TEST(FrameRenderer, OnlyOpenGlOrEmbreeAreRenderers) {
   const auto dir = testing::fresh_output_dir();
   const CommandRun run =
