@@ -39,6 +39,29 @@ TEST(TimeBudget, GivesAFewLargePolygonsCoarserElementsThanAModel) {
   }
 }
 
+// The rows were measured on the Cornell box, whose few vertices always leave the gather rays
+// to spare: where a model's would be left fewer than 24 a vertex and pass, its Gouraud view
+// takes the row one coarser (the sphere box at S = 0.75: 16-20 rays at 4x4, 28 at 3x3; 2.8-2.9
+// -> 1.9-2.2 %). The Cornell box keeps its row, and the traced view (whose gather a sample
+// wants fewer rays a vertex) its own.
+TEST(TimeBudget, AModelsGouraudViewTakesACoarserRowWhereItsGatherWouldStarve) {
+  RadiosityOptions cornell, sphere, traced;
+  choice_for("cornell_box.gltf", 0.75, &cornell);
+  const std::string chosen = choice_for("sphere_box.glb", 0.75, &sphere);
+  EXPECT_EQ(cornell.meshing.elements_per_patch, 4);
+  EXPECT_EQ(sphere.meshing.elements_per_patch, 3) << chosen;
+  EXPECT_GE(sphere.vertex_gather_rays, 24) << chosen;
+  EXPECT_EQ(sphere.vertex_gather_passes, 2) << chosen;
+  const Scene scene = load_scene(std::string(RADLAB_ASSETS_DIR) + "/sphere_box.glb", nullptr);
+  TraceParams trace;
+  choose_for_time_limit(scene, RenderMode::raytrace, 2.25, &traced, &trace);
+  EXPECT_EQ(traced.meshing.elements_per_patch, 4);  // the 0.75 s solve's own row
+  // Where the row's gather has its rays, nothing moves: S = 1's 4x4 on the sphere box.
+  RadiosityOptions at_one;
+  choice_for("sphere_box.glb", 1.0, &at_one);
+  EXPECT_EQ(at_one.meshing.elements_per_patch, 4);
+}
+
 // Two gather passes from the lowest budgets, but only where each keeps 16 rays a vertex: the
 // Cornell box's 1 300 vertices at S = 0.25 get two passes of about 70, the sphere box's 4 900
 // one pass of all its rays (two of 7-9 had lost to one of 14-17 by 5.8 against 15.5 %).

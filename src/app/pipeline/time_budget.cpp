@@ -171,12 +171,11 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   };
   while (row > kRows && elements(row, row->elements_per_patch) > kMaxElements) --row;
   if (row == &kRows[3] && triangle_count(scene) <= kFewPolygonsTriangles) row = &kFewPolygons;
-  int k = row->elements_per_patch;
-  while (k > 1 && elements(row, k) > kMaxElements) --k;
-  radiosity->meshing.patch_size = row->patch_scale * patch;
-  radiosity->meshing.elements_per_patch = k;
-  radiosity->shadow_rays = row->shadow_rays;
-  radiosity->stop.tolerance = row->tolerance;
+  auto elements_a_patch = [&](const Row* r) {
+    int k = r->elements_per_patch;
+    while (k > 1 && elements(r, k) > kMaxElements) --k;
+    return k;
+  };
   // The gather's rays a vertex (4.5 M a second counts a gather ray with what it costs where it
   // lands, on the furnished room; the Cornell box does 7 M), less its own direct light:
   // light_samples shadow rays an area light. On a model with several lights and tens of thousands
@@ -185,11 +184,6 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   // all (the elements' Gouraud view).
   const double lights = std::max<double>(1.0, static_cast<double>(emitting_surfaces(scene)) +
                                                   static_cast<double>(scene.lights.size()));
-  const double per_vertex = 0.3 * solve * kGatherRaysPerSecond / std::max(1.0, elements(row, k));
-  const int light_samples = static_cast<int>(std::clamp(per_vertex / (2.0 * lights), 1.0, 64.0));
-  radiosity->vertex_gather_light_samples = light_samples;
-  // Each gather ray casts a shadow ray where it lands: two rays a gather ray, in every pass.
-  const double affordable = 0.5 * (per_vertex - lights * light_samples);
   // A second pass only where each keeps 16 rays a vertex: with fewer, one pass of twice as
   // many does better (render --time-limit S, one run each, one pass -> two at S = 0.2, 0.25,
   // 0.3: the sphere box's 14 rays -> 7, 5.75 -> 15.5 %, the teapot box's 9 a pass, 6.5 -> 8.6 %
@@ -198,11 +192,46 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   // (else one: the furnished room at S = 1, whose 5 rays a vertex in one pass would have been
   // none in two, 6.7-7.2 -> 9.0-9.8 %).
   constexpr double kFewestRaysAPass = 16.0, kFewestRaysTraced = 4.0;
-  int passes = row->gather_passes;
-  if (passes > 1 && affordable / passes < (traced ? kFewestRaysTraced : kFewestRaysAPass))
-    passes = 1;
+  struct GatherPlan {
+    int light_samples = 1, passes = 1;
+    double per_pass = 0.0;  // rays a vertex and pass
+  };
+  auto plan_gather = [&](const Row* r, int k) {
+    GatherPlan g;
+    const double per_vertex = 0.3 * solve * kGatherRaysPerSecond / std::max(1.0, elements(r, k));
+    g.light_samples = static_cast<int>(std::clamp(per_vertex / (2.0 * lights), 1.0, 64.0));
+    // Each gather ray casts a shadow ray where it lands: two rays a gather ray, in every pass.
+    const double affordable = 0.5 * (per_vertex - lights * g.light_samples);
+    g.passes = r->gather_passes;
+    if (g.passes > 1 && affordable / g.passes < (traced ? kFewestRaysTraced : kFewestRaysAPass))
+      g.passes = 1;
+    g.per_pass = affordable / g.passes;
+    return g;
+  };
+  int k = elements_a_patch(row);
+  GatherPlan gather = plan_gather(row, k);
+  // The Gouraud view's row one coarser where this one's gather is left too few rays a vertex
+  // and pass on this scene's mesh: the rows were measured on the Cornell box, whose few
+  // vertices always have rays to spare (render --time-limit S, three runs each, the row's 4x4
+  // -> the 3x3 row at S = 0.75: the sphere box's 16-20 rays -> 28, 2.83-2.90 -> 1.93-2.19 %;
+  // the teapot box 4.11 -> 3.46-4.11 %; at S = 0.5 the teapot box's 3x3 -> the coarse 4x4 row,
+  // 4.05-4.13 -> 4.16-4.55 %, the sphere box within its runs' spread).
+  constexpr double kFewestRaysGouraud = 24.0;
+  if (!traced && row > kRows && gather.per_pass < kFewestRaysGouraud) {
+    const Row* coarser = row - 1;
+    const int kc = elements_a_patch(coarser);
+    const GatherPlan g = plan_gather(coarser, kc);
+    if (g.per_pass > gather.per_pass) row = coarser, k = kc, gather = g;
+  }
+  radiosity->meshing.patch_size = row->patch_scale * patch;
+  radiosity->meshing.elements_per_patch = k;
+  radiosity->shadow_rays = row->shadow_rays;
+  radiosity->stop.tolerance = row->tolerance;
+  const int light_samples = gather.light_samples;
+  radiosity->vertex_gather_light_samples = light_samples;
+  const int passes = gather.passes;
   radiosity->vertex_gather_passes = passes;
-  const double per_pass = affordable / passes;
+  const double per_pass = gather.per_pass;
   radiosity->vertex_gather_rays =
       per_pass < 4.0 ? 0
                      : static_cast<int>(std::min(per_pass, static_cast<double>(row->gather_rays)));
