@@ -17,6 +17,7 @@
 #include "gl/headless_renderer_fixture.h"
 #include "gl/pixel_lights.h"
 #include "raytrace/lights/direct_light.h"
+#include "raytrace/square_light.h"
 
 namespace radlab {
 namespace pixel_light {  // a room of its own in the unity build
@@ -27,24 +28,13 @@ constexpr float kHalf = 2.0f;  // the floor's half-size
 const Bounds kBounds{glm::vec3(-10.0f, -10.0f, -1.0f), glm::vec3(10.0f, 10.0f, 2.0f)};
 constexpr int kSize = 40;
 
-// The light: a unit square at z = 1 facing down, radiance 5, as the renderer's polygon and as
-// the CPU's two triangles.
-const glm::vec3 kCorners[4] = {
-    {-0.5f, -0.5f, 1.0f}, {0.5f, -0.5f, 1.0f}, {0.5f, 0.5f, 1.0f}, {-0.5f, 0.5f, 1.0f}};
-const glm::vec3 kDown(0.0f, 0.0f, -1.0f);
-const glm::vec3 kRadiance(5.0f, 4.0f, 3.0f);
+// The light (tests/raytrace/square_light.h): a unit square at z = 1 facing down, as the
+// renderer's polygon and as the CPU's two triangles.
+const glm::vec3 (&kCorners)[4] = testing::kSquareLightCorners;
+const glm::vec3& kDown = testing::kSquareLightNormal;
+const glm::vec3& kRadiance = testing::kSquareLightRadiance;
 
-float exact_irradiance(glm::vec3 p, glm::vec3 n) {
-  float e = 0.0f;
-  for (int t = 0; t < 2; ++t) {
-    EmitterTriangle tri;
-    tri.a = kCorners[0], tri.b = kCorners[1 + t], tri.c = kCorners[2 + t];
-    tri.normal = kDown;
-    tri.radiance = glm::vec3(1.0f);
-    e += triangle_irradiance(tri, p, n).x;
-  }
-  return e;
-}
+float exact_irradiance(glm::vec3 p, glm::vec3 n) { return testing::square_light_irradiance(p, n); }
 
 // The floor z = 0 as one quad, every vertex with shading normal `n` and what a vertex gather
 // gives it: the light wholly seen (weight ρ/π), its direct light exact at the vertex.

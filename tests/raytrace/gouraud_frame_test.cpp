@@ -13,6 +13,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "raytrace/lights/direct_light.h"
+#include "raytrace/square_light.h"
 #include "raytrace/tracers/gouraud_frame.h"
 
 namespace radlab {
@@ -164,22 +165,11 @@ TEST(GouraudFrame, RefinedRectanglesAreDrawnAgainAtTheirSamplesAndOnlyThey) {
 // The per-pixel direct light: a floor of one quad under a unit square light at z = 1, whose
 // four vertices alone could never show the light's falloff.
 constexpr float kRho = 0.6f;
-const glm::vec3 kCorners[4] = {
-    {-0.5f, -0.5f, 1.0f}, {0.5f, -0.5f, 1.0f}, {0.5f, 0.5f, 1.0f}, {-0.5f, 0.5f, 1.0f}};
-const glm::vec3 kDown(0.0f, 0.0f, -1.0f);
-const glm::vec3 kRadiance(5.0f, 4.0f, 3.0f);
+const glm::vec3 (&kCorners)[4] = testing::kSquareLightCorners;
+const glm::vec3& kDown = testing::kSquareLightNormal;
+const glm::vec3& kRadiance = testing::kSquareLightRadiance;
 
-float exact_irradiance(glm::vec3 p, glm::vec3 n) {
-  float e = 0.0f;
-  for (int t = 0; t < 2; ++t) {
-    EmitterTriangle tri;
-    tri.a = kCorners[0], tri.b = kCorners[1 + t], tri.c = kCorners[2 + t];
-    tri.normal = kDown;
-    tri.radiance = glm::vec3(1.0f);
-    e += triangle_irradiance(tri, p, n).x;
-  }
-  return e;
-}
+float exact_irradiance(glm::vec3 p, glm::vec3 n) { return testing::square_light_irradiance(p, n); }
 
 DisplayMesh lit_floor(glm::vec3 n) {
   DisplayMesh mesh;

@@ -131,6 +131,19 @@ class FrameScene {
     }
   }
 
+  // intersect(), then visit(i, triangle, u, v, t) for each ray i that sees a triangle.
+  template <typename Visit>
+  void for_each_hit(const glm::vec3& eye, const glm::vec3* directions, int count,
+                    Visit&& visit) const {
+    std::array<int, kPacket> triangle;
+    std::array<float, kPacket> u, v, t;
+    intersect(eye, directions, count, triangle.data(), u.data(), v.data(), t.data());
+    for (int i = 0; i < count; ++i) {
+      if (triangle[i] >= 0)
+        visit(i, mesh_.triangles[static_cast<std::size_t>(triangle[i])], u[i], v[i], t[i]);
+    }
+  }
+
  private:
   RTCGeometry new_geometry(const TriangleRange& range) const {
     RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -208,15 +221,11 @@ class SampleDrawer {
     std::array<int, kPacket> slot;
     int n = 0;
     auto flush = [&] {
-      std::array<int, kPacket> triangle;
-      std::array<float, kPacket> u, v, t;
-      scene_.intersect(camera_.eye(), directions.data(), n, triangle.data(), u.data(), v.data(),
-                       t.data());
-      for (int i = 0; i < n; ++i) {
-        if (triangle[i] < 0) continue;
-        const glm::uvec3& tri = mesh_.triangles[static_cast<std::size_t>(triangle[i])];
-        sums[static_cast<std::size_t>(slot[i])] += interpolate(shown_, tri, u[i], v[i]);
-      }
+      scene_.for_each_hit(camera_.eye(), directions.data(), n,
+                          [&](int i, const glm::uvec3& tri, float u, float v, float) {
+                            sums[static_cast<std::size_t>(slot[i])] +=
+                                interpolate(shown_, tri, u, v);
+                          });
       n = 0;
     };
     for (int y = y0; y < y1; ++y) {
@@ -272,33 +281,30 @@ void add_light_correction(const DisplayMesh& mesh, const FrameScene& scene,
   std::array<glm::ivec2, kPacket> pixel;
   int n = 0;
   auto flush = [&] {
-    std::array<int, kPacket> triangle;
-    std::array<float, kPacket> u, v, t;
-    scene.intersect(camera.eye(), directions.data(), n, triangle.data(), u.data(), v.data(),
-                    t.data());
-    for (int i = 0; i < n; ++i) {
-      if (triangle[i] < 0) continue;
-      const glm::uvec3& tri = mesh.triangles[static_cast<std::size_t>(triangle[i])];
-      glm::vec3 weight = interpolate(mesh.light_weight, tri, u[i], v[i]);
-      const glm::vec3 direct = interpolate(mesh.light_direct, tri, u[i], v[i]);
-      const int x = pixel[i].x, y = pixel[i].y;
-      if (with_shares) {
-        const std::size_t k = static_cast<std::size_t>(y) * shares->width + x;
-        const float d = shares->distance[k];
-        if (d > 0.0f && std::abs(d - t[i]) <= 2e-3f * t[i])
-          weight = interpolate(mesh.light_albedo, tri, u[i], v[i]) * shares->share[k];
-      }
-      if (!(max_component(weight) > 0.0f) && !(max_component(direct) > 0.0f)) continue;
-      const glm::vec3 point = camera.eye() + t[i] * directions[i];
-      glm::vec3 normal = interpolate(mesh.normals, tri, u[i], v[i]);
-      const float length = glm::length(normal);
-      if (!(length > 0.0f)) continue;
-      normal /= length;
-      glm::vec3 e(0.0f);
-      for (const DisplayMesh::Light& light : mesh.lights)
-        e += polygon_irradiance(light.polygon, light.normal, light.radiance, point, normal);
-      image->at(x, y) += weight * e - direct;
-    }
+    scene.for_each_hit(camera.eye(), directions.data(), n,
+                       [&](int i, const glm::uvec3& tri, float u, float v, float t) {
+                         glm::vec3 weight = interpolate(mesh.light_weight, tri, u, v);
+                         const glm::vec3 direct = interpolate(mesh.light_direct, tri, u, v);
+                         const int x = pixel[i].x, y = pixel[i].y;
+                         if (with_shares) {
+                           const std::size_t k = static_cast<std::size_t>(y) * shares->width + x;
+                           const float d = shares->distance[k];
+                           if (d > 0.0f && std::abs(d - t) <= 2e-3f * t)
+                             weight = interpolate(mesh.light_albedo, tri, u, v) * shares->share[k];
+                         }
+                         if (!(max_component(weight) > 0.0f) && !(max_component(direct) > 0.0f))
+                           return;
+                         const glm::vec3 point = camera.eye() + t * directions[i];
+                         glm::vec3 normal = interpolate(mesh.normals, tri, u, v);
+                         const float length = glm::length(normal);
+                         if (!(length > 0.0f)) return;
+                         normal /= length;
+                         glm::vec3 e(0.0f);
+                         for (const DisplayMesh::Light& light : mesh.lights)
+                           e += polygon_irradiance(light.polygon, light.normal, light.radiance,
+                                                   point, normal);
+                         image->at(x, y) += weight * e - direct;
+                       });
     n = 0;
   };
   for (int y = y0; y < y1; ++y) {
