@@ -256,9 +256,12 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
         edge_samples_option->count() == 0 && render_trace.diffuse.empty() &&
         !render_trace.light_samples && !render_trace.gather_rays && !render_trace.max_depth &&
         !render_trace.min_weight && render.compare.empty();
-    if (!frame_renderer.empty())
+    if (!frame_renderer.empty()) {
+      if (!mode.empty() && render.mode != RenderMode::radiosity)
+        return usage_error("--frame-renderer is for the radiosity view (--mode radiosity)");
       render.frame_renderer =
           frame_renderer == "embree" ? FrameRenderer::embree : FrameRenderer::opengl;
+    }
     if (!(render.compare_settings.threshold >= 0.0 && render.compare_settings.threshold <= 1.0)) {
       return usage_error("--compare-threshold must be a share between 0 and 1");
     }

@@ -84,6 +84,13 @@ TEST(FrameRenderer, OnlyOpenGlOrEmbreeAreRenderers) {
       run_radlab("render " + kCornell + " --frame-renderer vulkan -o " + (dir / "x.png").string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("--frame-renderer"), std::string::npos) << run.output;
+  // Only the radiosity view has a frame to draw so.
+  for (const char* mode : {"albedo", "raytrace", "pathtrace"}) {
+    const CommandRun other = run_radlab("render " + kCornell + " --mode " + mode +
+                                        " --frame-renderer embree -o " + (dir / "x.png").string());
+    EXPECT_EQ(other.exit_code, 2) << mode;
+    EXPECT_NE(other.output.find("for the radiosity view"), std::string::npos) << other.output;
+  }
 }
 
 }  // namespace
