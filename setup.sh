@@ -67,10 +67,10 @@ case "$command" in
     cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRADLAB_SANITIZE=ON \
       "$unity"
     cmake --build build-sanitize -j "$(nproc)"
-    # Six long accuracy checks (20-30 s each there, a fifth of the sanitized run) only in the
+    # Nine long accuracy checks (15-30 s each there, a quarter of the sanitized run) only in the
     # Release run above: their code runs under the sanitizers in shorter tests too (the other
     # Hierarchical, Furnace*, HemicubeTest, coplanar-light, ViewFactors and Dispersion tests).
-    long_accuracy_checks='^(Hierarchical\.AgreesWithSouthwellOnTheTeapotBox|SolveCli\.FurnaceReportsEmissionOverOneMinusReflectance|HemicubePhysicalBound\.HoldsOnTheCornellBox|CoplanarLightStress\.AgreesWithTheLoweredLightAndStaysFinite|ViewFactors\.CoaxialParallelDisks|Dispersion\.PathTracedPrimaryBowOfTheWaterDropsIsDescartes)$'
+    long_accuracy_checks='^(Hierarchical\.AgreesWithSouthwellOnTheTeapotBox|SolveCli\.FurnaceReportsEmissionOverOneMinusReflectance|HemicubePhysicalBound\.HoldsOnTheCornellBox|CoplanarLightStress\.AgreesWithTheLoweredLightAndStaysFinite|ViewFactors\.CoaxialParallelDisks|Dispersion\.PathTracedPrimaryBowOfTheWaterDropsIsDescartes|HemicubeTest\.CoaxialDisksWithinTwoPercent|HemicubeTest\.FurnaceWithinHalfAPercent|HemicubeTest\.GroupedPatchesOfACurvedModelShootFromTheirSurface)$'
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "$long_accuracy_checks"
     # The scene loaders under libFuzzer (clang; ASan + UBSan) for a bounded time, 60 s in all
     # (glTF 40 s, OBJ 20 s), seeded with the bad-input corpus; any crash fails.
