@@ -369,7 +369,7 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
 
   const double render_start = seconds_since(started);  // any wait for the preload included
   if (refinement.supersample == 0) refinement.rects.clear();
-  const bool rays = frame_by_rays(options, options.mode, &scene) && gouraud_frame_draws(mesh);
+  const bool rays = frame_renderer == FrameRenderer::embree && gouraud_frame_draws(mesh);
   RenderedFrame frame;
   if (rays) {
     GouraudFrameParams params;

@@ -4,12 +4,9 @@
 
 #include <embree3/rtcore.h>
 
-#include <cstring>
 #include <limits>
 
 #include <glm/geometric.hpp>
-
-#include "core/error.h"
 
 namespace radlab {
 namespace {
@@ -17,27 +14,14 @@ namespace {
 class EmbreeRayQueries final : public RayQueries {
  public:
   explicit EmbreeRayQueries(const Scene& scene) : scene_(scene) {
-    device_ = rtcNewDevice(nullptr);
-    if (!device_) {
-      throw Error("Embree", "cannot create a device (error " +
-                                std::to_string(rtcGetDeviceError(nullptr)) + ")");
-    }
+    device_ = new_embree_device();
     scene_handle_ = rtcNewScene(device_);
     // Robust traversal: rays that graze edges (coplanar surfaces, corners of a closed box)
     // must not slip through cracks between triangles.
     rtcSetSceneFlags(scene_handle_, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
     for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
       const Surface& surface = scene.surfaces[s];
-      RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* vertices = static_cast<float*>(
-          rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                  sizeof(float) * 3, surface.positions.size()));
-      std::memcpy(vertices, surface.positions.data(), sizeof(float) * 3 * surface.positions.size());
-      auto* indices = static_cast<unsigned*>(
-          rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                  sizeof(unsigned) * 3, surface.triangles.size()));
-      std::memcpy(indices, surface.triangles.data(),
-                  sizeof(unsigned) * 3 * surface.triangles.size());
+      RTCGeometry geometry = new_triangle_geometry(device_, surface.positions, surface.triangles);
       rtcCommitGeometry(geometry);
       rtcAttachGeometryByID(scene_handle_, geometry, static_cast<unsigned>(s));
       rtcReleaseGeometry(geometry);

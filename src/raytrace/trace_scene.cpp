@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -45,14 +44,7 @@ glm::vec3 mean_emission_factor(const Scene& scene, const Surface& s, std::size_t
 
 RTCGeometry triangle_geometry(RTCDevice device, const std::vector<glm::vec3>& positions,
                               const std::vector<glm::uvec3>& triangles) {
-  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(float) * 3, positions.size()));
-  std::memcpy(vertices, positions.data(), sizeof(float) * 3 * positions.size());
-  auto* indices = static_cast<unsigned*>(
-      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                              sizeof(unsigned) * 3, triangles.size()));
-  std::memcpy(indices, triangles.data(), sizeof(unsigned) * 3 * triangles.size());
+  RTCGeometry geometry = new_triangle_geometry(device, positions, triangles);
   rtcCommitGeometry(geometry);
   return geometry;
 }
@@ -180,11 +172,7 @@ struct TraceScene::Embree {
 TraceScene::TraceScene(const Scene& scene, DiffuseField field)
     : scene_(scene), embree_(std::make_unique<Embree>()) {
   Embree& e = *embree_;
-  e.device = rtcNewDevice(nullptr);
-  if (!e.device) {
-    throw Error("Embree", "cannot create a device (error " +
-                              std::to_string(rtcGetDeviceError(nullptr)) + ")");
-  }
+  e.device = new_embree_device();
   const float radius = std::max(scene_bounds(scene).radius(), 1e-6f);
   epsilon_ = 1e-5f * radius;
 

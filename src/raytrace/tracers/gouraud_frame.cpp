@@ -4,16 +4,13 @@
 #include <array>
 #include <cassert>
 #include <cmath>
-#include <cstring>
 #include <limits>
-#include <string>
 
 #include <tbb/blocked_range.h>
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 #include <glm/geometric.hpp>
 
-#include "core/error.h"
 #include "raytrace/embree_ray.h"
 #include "raytrace/lights/area_lights.h"
 #include "raytrace/optics.h"
@@ -57,11 +54,7 @@ void drop_back_faces(const RTCFilterFunctionNArguments* args) {
 class FrameScene {
  public:
   explicit FrameScene(const DisplayMesh& mesh) : mesh_(mesh) {
-    device_ = rtcNewDevice(nullptr);
-    if (!device_) {
-      throw Error("Embree", "cannot create a device (error " +
-                                std::to_string(rtcGetDeviceError(nullptr)) + ")");
-    }
+    device_ = new_embree_device();
     const std::size_t n = mesh.triangles.size();
     const std::size_t recessed = std::min(mesh.recessed_triangles, n);
     const std::size_t one_sided = std::min(mesh.one_sided_triangles, n - recessed);
@@ -146,15 +139,9 @@ class FrameScene {
 
  private:
   RTCGeometry new_geometry(const TriangleRange& range) const {
-    RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    const std::vector<glm::vec3>& p = mesh_.positions;
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(float) * 3, p.size()));
-    std::memcpy(vertices, p.data(), sizeof(float) * 3 * p.size());
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, sizeof(unsigned) * 3, range.count));
-    std::memcpy(indices, mesh_.triangles.data() + range.first, sizeof(unsigned) * 3 * range.count);
-    return geometry;
+    return new_triangle_geometry(
+        device_, mesh_.positions,
+        std::span<const glm::uvec3>(mesh_.triangles.data() + range.first, range.count));
   }
 
   static void run(RTCScene scene, const glm::vec3& eye, const glm::vec3* directions, int count,
