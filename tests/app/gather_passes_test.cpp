@@ -11,6 +11,7 @@
 #include "app/pipeline/radiosity_pipeline.h"
 #include "radiosity/radiosity_result.h"
 #include "radiosity/radiosity_test_scenes.h"
+#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {
@@ -116,6 +117,37 @@ TEST(GatherPasses, AFurtherPassCarriesNoLightUnderAWall) {
   const double one = dark_room_radiance(1);
   const double two = dark_room_radiance(2);
   EXPECT_LE(two, 1.1 * one + 1e-4) << "one pass " << one << ", two " << two;
+}
+
+TEST(GatherPasses, ACurvedModelsVerticesGatherFromOutsideIt) {
+  // A coarse ball (radius 0.1, 16 segments) floating in the furnace, emitting and reflecting as
+  // its walls: every point's radiance is 2. Its vertices' gather points lie on the facets
+  // around them, not under them: moved towards the facets' centres alone they sank 1e-4 into
+  // the ball, deeper than the rays' offset, and their rays met its back faces (taken as
+  // shut in: 210 of its 242 vertices).
+  Scene scene = furnace_cube();
+  scene.surfaces.push_back(make_uv_sphere("ball", 0, {0.5f, 0.5f, 0.5f}, 0.1f, 16));
+  RadiosityOptions options;
+  options.form_factors = FormFactorMethod::raycast;
+  options.meshing.patch_size = 0.5f;
+  options.meshing.elements_per_patch = 2;
+  const RadiosityOutcome solved = solve_radiosity(scene, options, std::chrono::steady_clock::now());
+  const GatheredVertices g = gather_unfiltered(scene, options, solved, 64, 1);
+  EXPECT_EQ(g.gathered, solved.mesh.positions.size());
+  const int ball = static_cast<int>(scene.surfaces.size()) - 1;
+  std::vector<char> on_ball(solved.mesh.positions.size(), 0);
+  for (const Element& e : solved.mesh.elements) {
+    if (e.surface != ball) continue;
+    for_each_corner(solved.mesh, e,
+                    [&](std::uint32_t i, float, glm::vec3, glm::vec3) { on_ball[i] = 1; });
+  }
+  int ball_vertices = 0;
+  for (std::size_t i = 0; i < on_ball.size(); ++i) {
+    if (!on_ball[i]) continue;
+    ++ball_vertices;
+    EXPECT_NEAR(g.total[i].x, 2.0f, 0.1f) << i;
+  }
+  EXPECT_GT(ball_vertices, 100);
 }
 
 }  // namespace

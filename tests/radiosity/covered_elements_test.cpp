@@ -143,5 +143,56 @@ TEST(CoveredElements, NothingIsCoveredInARoomWhoseWallsAreModelledTwiceBackToBac
   }
 }
 
+// A plate of 10 × 10 small quads over [0, 0.2]² at z = 0.1, facing +z: at a patch size of 0.2
+// and one element a patch, one grouped element of 200 triangles.
+Surface fine_plate(int material) {
+  Surface s;
+  s.name = "plate";
+  s.material = material;
+  constexpr int kCells = 10;
+  for (int j = 0; j <= kCells; ++j) {
+    for (int i = 0; i <= kCells; ++i) {
+      s.positions.emplace_back(0.2f * i / kCells, 0.2f * j / kCells, 0.1f);
+      s.normals.emplace_back(0.0f, 0.0f, 1.0f);
+    }
+  }
+  for (int j = 0; j < kCells; ++j) {
+    for (int i = 0; i < kCells; ++i) {
+      const unsigned a = j * (kCells + 1) + i, b = a + 1, c = a + kCells + 2, d = a + kCells + 1;
+      s.triangles.emplace_back(a, b, c);
+      s.triangles.emplace_back(a, c, d);
+    }
+  }
+  return s;
+}
+
+// The plate's one element, with a solid box [lo, hi] through it.
+Element plate_through_a_box(glm::vec3 lo, glm::vec3 hi) {
+  Scene scene;
+  const int m = testing::add_material(&scene, glm::vec3(0.5f));
+  scene.surfaces.push_back(fine_plate(m));
+  scene.surfaces.push_back(make_box("box", m, lo, hi));
+  RadiosityMesh mesh = build_radiosity_mesh(scene, {0.2f, 1});
+  const auto rays = build_embree_ray_queries(scene);
+  mark_covered_elements(&mesh, *rays, scene_bounds(scene).radius());
+  std::vector<Element> plate;
+  for (const Element& e : mesh.elements)
+    if (e.surface == 0) plate.push_back(e);
+  EXPECT_EQ(plate.size(), 1u);
+  EXPECT_TRUE(!plate.empty() && plate.front().is_grouped());
+  return plate.empty() ? Element{} : plate.front();
+}
+
+TEST(CoveredElements, AGroupedElementIsCoveredWhereMostOfItsAreaIs) {
+  // A pillar through the plate's middle holds its central faces, 9 % of its area (a teapot's
+  // spout entering its body): the rest sees the sky, so the element is not covered. Probed
+  // from its centre face alone, it was.
+  EXPECT_FALSE(plate_through_a_box({0.07f, 0.07f, 0.0f}, {0.13f, 0.13f, 0.2f}).covered);
+  // A block over 72 % of it, the centre included: covered.
+  EXPECT_TRUE(plate_through_a_box({-0.01f, -0.01f, 0.0f}, {0.17f, 0.17f, 0.2f}).covered);
+  // Over a corner, 30 % of it: not.
+  EXPECT_FALSE(plate_through_a_box({-0.01f, -0.01f, 0.0f}, {0.11f, 0.11f, 0.2f}).covered);
+}
+
 }  // namespace
 }  // namespace radlab

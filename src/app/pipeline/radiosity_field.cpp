@@ -179,14 +179,22 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   out.area_albedo.assign(out.total.size(), glm::vec3(0.0f));
 
   // Step 1: a gather point per vertex that has an uncovered element: the area-weighted
-  // normal, and the position moved 1 % of the way towards the elements' centres.
+  // normal, and the position moved 1 % of the way towards the elements' centres, then lifted
+  // onto the highest of its polygons' planes. On a curved model the centres' mean lies inside
+  // the solid, under every polygon around the vertex: unlifted, a gather point on the teapot's
+  // body sat 1e-5 under its surface, deeper than the rays' offset, its rays met the teapot's
+  // own back faces, and one vertex in nine took its neighbours' values instead (the lower
+  // body flat and too bright). On a flat surface the lift is nothing.
   const std::size_t n = mesh.positions.size();
   std::vector<glm::vec3> normal(n, glm::vec3(0.0f)), centre(n, glm::vec3(0.0f));
   std::vector<float> weight(n, 0.0f);
   std::vector<int> surface(n, -1);
-  for (const Element& e : mesh.elements) {
+  auto gathering = [&](const Element& e) {
     // A translucent surface keeps its element values: the gather lights one side only.
-    if (e.covered || mesh.patches[e.patch].twin >= 0) continue;
+    return !e.covered && mesh.patches[e.patch].twin < 0;
+  };
+  for (const Element& e : mesh.elements) {
+    if (!gathering(e)) continue;
     for_each_corner(mesh, e, [&](std::uint32_t i, float area, glm::vec3 n, glm::vec3 c) {
       normal[i] += area * n;
       centre[i] += area * c;
@@ -194,14 +202,30 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
       surface[i] = e.surface;
     });
   }
-  std::vector<GatherPoint> points;
-  std::vector<std::uint32_t> vertex_of_point;
+  std::vector<glm::vec3> moved(n, glm::vec3(0.0f));
+  std::vector<float> lift(n, 0.0f);
   for (std::size_t i = 0; i < n; ++i) {
     const float len = glm::length(normal[i]);
     if (!(weight[i] > 0.0f) || !(len > 0.0f)) continue;
+    normal[i] /= len;
+    moved[i] = mesh.positions[i] + 0.01f * (centre[i] / weight[i] - mesh.positions[i]);
+  }
+  for (const Element& e : mesh.elements) {
+    if (!gathering(e)) continue;
+    for_each_corner(mesh, e, [&](std::uint32_t i, float, glm::vec3 facet, glm::vec3) {
+      // How far along the vertex normal the point must rise to reach this polygon's plane.
+      const float below = -glm::dot(facet, moved[i] - mesh.positions[i]);
+      const float facing = glm::dot(facet, normal[i]);
+      if (below > 0.0f && facing > 0.1f) lift[i] = std::max(lift[i], below / facing);
+    });
+  }
+  std::vector<GatherPoint> points;
+  std::vector<std::uint32_t> vertex_of_point;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(weight[i] > 0.0f) || surface[i] < 0 || glm::length(normal[i]) == 0.0f) continue;
     GatherPoint g;
-    g.normal = normal[i] / len;
-    g.position = mesh.positions[i] + 0.01f * (centre[i] / weight[i] - mesh.positions[i]);
+    g.normal = normal[i];
+    g.position = moved[i] + lift[i] * g.normal;
     g.surface = surface[i];
     points.push_back(g);
     vertex_of_point.push_back(static_cast<std::uint32_t>(i));

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <glm/geometric.hpp>
 
 namespace radlab {
@@ -27,16 +30,22 @@ bool translucent_surface(const RadiosityMesh& mesh, int surface) {
          mesh.surface_transmittance[surface] != glm::vec3(0.0f);
 }
 
+// Where an element is probed from: a point on it, just off its plane along its normal.
+struct Site {
+  glm::vec3 point{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};
+};
+
 // Another surface lying on the element: parallel to it and in front of it within `contact`,
 // or exactly in its plane facing the same way (the official Cornell light in the ceiling).
 // Of two coincident surfaces the emitter is on top, else the later one in the file, so that
 // exactly one of them is covered.
-bool lies_on(const Element& e, const RadiosityMesh& mesh, const RayQueries& rays, float coincident,
-             float contact, std::vector<RayHit>* hits) {
-  rays.all_hits(e.center - contact * e.normal, e.normal, 0.0f, 2.0f * contact, hits);
+bool lies_on(const Element& e, const Site& site, const RadiosityMesh& mesh, const RayQueries& rays,
+             float coincident, float contact, std::vector<RayHit>* hits) {
+  rays.all_hits(site.point - contact * site.normal, site.normal, 0.0f, 2.0f * contact, hits);
   for (const RayHit& h : *hits) {
     if (h.surface == e.surface) continue;
-    const float facing = glm::dot(h.geometric_normal, e.normal);
+    const float facing = glm::dot(h.geometric_normal, site.normal);
     if (std::fabs(facing) < 0.999f) continue;  // not parallel: it crosses, it does not cover
     const float height = h.t - contact;        // above the element's plane
     if (height > coincident) return true;
@@ -70,22 +79,22 @@ ProbeHit faces_at(const RayQueries& rays, const glm::vec3& origin, const glm::ve
   return out;
 }
 
-bool covered(const Element& e, const RadiosityMesh& mesh, const RayQueries& rays, float offset,
-             float contact, std::vector<RayHit>* hits) {
-  if (lies_on(e, mesh, rays, offset, contact, hits)) return true;
-  const glm::vec3 origin = e.center + offset * e.normal;
+bool covered_at(const Element& e, const Site& site, const RadiosityMesh& mesh,
+                const RayQueries& rays, float offset, float contact, std::vector<RayHit>* hits) {
+  if (lies_on(e, site, mesh, rays, offset, contact, hits)) return true;
+  const glm::vec3 origin = site.point + offset * site.normal;
 
   glm::vec3 t, b;
-  basis(e.normal, &t, &b);
+  basis(site.normal, &t, &b);
   // Eight directions 60° off the normal, plus the normal itself.
   constexpr int kProbes = 8;
   int clean_back_faces = 0;
   const float sin60 = 0.8660254f, cos60 = 0.5f;
   for (int i = 0; i <= kProbes; ++i) {
-    glm::vec3 dir = e.normal;
+    glm::vec3 dir = site.normal;
     if (i < kProbes) {
       const float phi = 2.0f * 3.14159265f * i / kProbes;
-      dir = glm::normalize(cos60 * e.normal + sin60 * (std::cos(phi) * t + std::sin(phi) * b));
+      dir = glm::normalize(cos60 * site.normal + sin60 * (std::cos(phi) * t + std::sin(phi) * b));
     }
     RayHit hit;
     if (!rays.intersect(origin, dir, 0.0f, 1e30f, &hit)) return false;  // sees the sky
@@ -101,18 +110,49 @@ bool covered(const Element& e, const RadiosityMesh& mesh, const RayQueries& rays
   return clean_back_faces > 0;
 }
 
+// A grouped element's small faces may lie partly inside other geometry: a teapot's spout
+// where it enters the body. Its centre (one of its faces) alone decided for all of them, and
+// shut a visible part of the spout and the body around it out of the light and the gather.
+// Instead its faces are probed each from its own centroid along its own normal (up to
+// kMostProbed of them, spread over the element), and it is covered where the covered ones
+// hold most of the probed area.
+bool covered(const Element& e, const RadiosityMesh& mesh, const RayQueries& rays, float offset,
+             float contact, std::vector<RayHit>* hits) {
+  if (!e.is_grouped())
+    return covered_at(e, {e.center, e.normal}, mesh, rays, offset, contact, hits);
+  constexpr std::uint32_t kMostProbed = 8;
+  const std::uint32_t stride = std::max(1u, (e.triangle_count + kMostProbed - 1) / kMostProbed);
+  const auto& p = mesh.positions;
+  float probed = 0.0f, shut = 0.0f;
+  for (std::uint32_t k = 0; k < e.triangle_count; k += stride) {
+    const glm::uvec3 tri = mesh.grouped_triangles[e.first_triangle + k];
+    const glm::vec3 cross = glm::cross(p[tri.y] - p[tri.x], p[tri.z] - p[tri.x]);
+    const float length = glm::length(cross);
+    if (!(length > 0.0f) || !std::isfinite(length)) continue;
+    const Site site{(p[tri.x] + p[tri.y] + p[tri.z]) / 3.0f, cross / length};
+    probed += length;
+    if (covered_at(e, site, mesh, rays, offset, contact, hits)) shut += length;
+  }
+  return probed > 0.0f && shut > 0.5f * probed;
+}
+
 }  // namespace
 
 std::size_t mark_covered_elements(RadiosityMesh* mesh, const RayQueries& rays, float scene_radius) {
   const float offset = scene_radius * 1e-5f;  // off the element's own plane
   const float contact = scene_radius * 1e-3f;
-  std::size_t count = 0;
-  std::vector<RayHit> hits;
-  for (Element& e : mesh->elements) {
-    e.covered = e.area > 0.0f && covered(e, *mesh, rays, offset, contact, &hits);
-    count += e.covered ? 1 : 0;
-  }
-  return count;
+  // In parallel: a million-triangle model's probes took a tenth of its meshing on one core.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh->elements.size(), 256),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      std::vector<RayHit> hits;
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        Element& e = mesh->elements[i];
+                        e.covered =
+                            e.area > 0.0f && covered(e, *mesh, rays, offset, contact, &hits);
+                      }
+                    });
+  return static_cast<std::size_t>(std::count_if(mesh->elements.begin(), mesh->elements.end(),
+                                                [](const Element& e) { return e.covered; }));
 }
 
 }  // namespace radlab

@@ -17,6 +17,9 @@ namespace radlab {
 //    face just before it, and counts as shut in too, as long as one probe meets a back face
 //    with no front face at it (a wall modelled twice, back to back, shows front and back faces
 //    together from the room).
+// A grouped element (small faces of a model) is probed at up to eight of its faces, each from
+// its own centroid along its own normal, and covered where the covered ones hold most of the
+// probed area: a teapot's spout enters its body, and a group there is partly inside it.
 // Returns the number of covered elements.
 std::size_t mark_covered_elements(RadiosityMesh* mesh, const RayQueries& rays, float scene_radius);
 
