@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -286,8 +287,15 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
         std::printf("vertex gather: none (the time limit leaves no time for it)\n");
       else {
         const double gather_start = seconds_since(started);
+        const bool edges_chosen = refine_pixels > 0 && options.emitter_edge_supersample == 0;
+        const double after_most =
+            limit > 0.0 && options.supersample_from_time_limit
+                ? after_gather_most_seconds(scene, drawn, supersample,
+                                            edges_chosen ? refine_pixels : 0, refine_reserve, limit,
+                                            options.width, options.height, frame_renderer)
+                : std::numeric_limits<double>::infinity();
         const GatheredVertices gathered =
-            gathered_vertices(scene, options.radiosity, solved, budget);
+            gathered_vertices(scene, options.radiosity, solved, budget, after_most);
         // The area lights' direct light per pixel where the renderer can, and, under a time
         // limit, where what it corrects is worth its pass; their shadows per pixel too where
         // those gain more than they cost besides (app/pipeline/pixel_light_choice.h).

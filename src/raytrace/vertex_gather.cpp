@@ -48,7 +48,9 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
   GatheredRadiance out;
   const SurfaceResponse response = surface_response(scene.material(g.surface));
   if (!(max_component(response.diffuse) > 0.0f)) return out;
-  Sampler sampler(params.seed, index, 0);
+  // Two streams, the direct light's and the gather's: a pass without the direct light
+  // (params.direct) gathers exactly what it would have with it.
+  Sampler light_sampler(params.seed, index, 0), sampler(params.seed, index, 1);
   ShadingPoint p;
   p.position = g.position;
   p.normal = p.offset_normal = p.to_viewer = g.normal;
@@ -56,17 +58,20 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
   lambert.phong_exponent = 0.0f;
 
   // Step 1: the direct light, stratified over each area light.
-  const DirectLight direct = whitted_direct_light(scene, p, lambert, params.light_samples, sampler);
   const glm::vec3 rho_over_pi = response.diffuse * std::numbers::inv_pi_v<float>;
-  out.direct = rho_over_pi * direct.irradiance;
-  out.area_direct = rho_over_pi * direct.area_irradiance;
-  glm::vec3 share(1.0f);
-  for (int c = 0; c < 3; ++c) {
-    if (direct.area_unoccluded[c] > 0.0f)
-      share[c] = std::min(direct.area_irradiance[c] / direct.area_unoccluded[c], 1.0f);
-  }
-  out.area_weight = rho_over_pi * share;
   out.albedo = rho_over_pi;
+  if (params.direct) {
+    const DirectLight direct =
+        whitted_direct_light(scene, p, lambert, params.light_samples, light_sampler);
+    out.direct = rho_over_pi * direct.irradiance;
+    out.area_direct = rho_over_pi * direct.area_irradiance;
+    glm::vec3 share(1.0f);
+    for (int c = 0; c < 3; ++c) {
+      if (direct.area_unoccluded[c] > 0.0f)
+        share[c] = std::min(direct.area_irradiance[c] / direct.area_unoccluded[c], 1.0f);
+    }
+    out.area_weight = rho_over_pi * share;
+  }
 
   // Step 2: the gather, stratified over a k × k grid of the cosine-weighted hemisphere.
   const int k =
@@ -90,13 +95,12 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
   return out;
 }
 
-// gather_at_points rounds the rays up to a k × k grid.
-int grid_rays(int rays) {
+}  // namespace
+
+int gather_grid_rays(int rays) {
   const int k = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(rays)))));
   return k * k;
 }
-
-}  // namespace
 
 VertexGatherParams fit_gather_to_budget(const TraceScene& scene,
                                         const std::vector<GatherPoint>& points,
@@ -115,19 +119,35 @@ VertexGatherParams fit_gather_to_budget(const TraceScene& scene,
   const double left = budget - spent;
   if (whole <= left) {
     // The time is about proportional to the rays (a light's samples a point are a fixed part
-    // besides, so this overestimates): rays for half of the time left over.
-    const double grown = grid_rays(params.gather_rays) * (whole + 0.5 * (left - whole)) / whole;
+    // besides, so this overestimates): rays for the time left over but what follows may still
+    // use, and at most half of it kept for that.
+    const double spare = left - whole;
+    const double kept = std::min(0.5 * spare, params.after_most_seconds);
+    const double grown = gather_grid_rays(params.gather_rays) * (whole + spare - kept) / whole;
     const int k =
         static_cast<int>(std::floor(std::sqrt(std::min<double>(params.most_gather_rays, grown))));
     if (k * k > params.gather_rays) params.gather_rays = k * k;
     return params;
   }
   const double f = std::max(left, 0.0) / whole;
-  const int k =
-      std::max(1, static_cast<int>(std::floor(std::sqrt(grid_rays(params.gather_rays) * f))));
+  const int k = std::max(
+      1, static_cast<int>(std::floor(std::sqrt(gather_grid_rays(params.gather_rays) * f))));
   params.gather_rays = k * k;
   params.light_samples = std::max(1, static_cast<int>(std::floor(params.light_samples * f)));
   return params;
+}
+
+int refit_gather_rays(const VertexGatherParams& params, int fitted_rays, int last_rays,
+                      double last_seconds, double left, int passes) {
+  if (!(last_seconds > 0.0) || last_rays <= 0 || passes <= 0) return fitted_rays;
+  left = std::max(left, 0.0);
+  const double spare = left - passes * last_seconds;
+  const double kept = spare > 0.0 ? std::min(0.5 * spare, params.after_most_seconds) : 0.0;
+  double rays =
+      static_cast<double>(gather_grid_rays(last_rays)) * (left - kept) / passes / last_seconds;
+  rays = std::min(rays, static_cast<double>(std::max(params.most_gather_rays, fitted_rays)));
+  const int k = std::max(1, static_cast<int>(std::floor(std::sqrt(rays))));
+  return k * k;
 }
 
 std::vector<GatheredRadiance> gather_at_points(const TraceScene& scene,

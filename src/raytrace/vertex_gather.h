@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -30,11 +31,18 @@ struct VertexGatherParams {
   // rays a point up to this many, in half of what they leave (the rest stays for what follows
   // the gather: under render --time-limit, the frame's samples).
   int most_gather_rays = 0;
+  // With most_gather_rays: the most that what follows the gather could spend beyond what was
+  // planned for it (the frame's samples up to their cap). The rays take all the time left over
+  // but that, and at least half of it (infinite: half, as before).
+  double after_most_seconds = std::numeric_limits<double>::infinity();
   // Where a gather ray lands, read the field's interpolated vertex values as its indirect
   // light (a field of an earlier gather's vertex values: a further gather over a first one)
   // instead of its element values (a solve's). The direct light there is a shadow ray's
   // either way: vertex values blur a small light's shadows, which the rays would carry.
   bool hits_read_vertices = false;
+  // false: the indirect part alone, `direct` and its shares left 0 (a further pass, which keeps
+  // the first pass's direct light: its light samples were a third of the pass).
+  bool direct = true;
 };
 
 // What a point reflects, in radiance (W·m⁻²·sr⁻¹), split as the two-pass view needs it.
@@ -64,6 +72,9 @@ std::vector<GatheredRadiance> gather_at_points(const TraceScene& scene,
                                                const std::vector<GatherPoint>& points,
                                                const VertexGatherParams& params);
 
+// The rays gather_at_points casts a point for `rays` asked: rounded up to a k × k grid.
+int gather_grid_rays(int rays);
+
 // The params a gather over these points takes to stay within params.budget_seconds (what is
 // left of it after this call): a pilot gathers at one point in 32 and times it, and where the
 // whole would take longer, the gather rays (a square count, as gather_at_points rounds up to
@@ -73,5 +84,16 @@ std::vector<GatheredRadiance> gather_at_points(const TraceScene& scene,
 VertexGatherParams fit_gather_to_budget(const TraceScene& scene,
                                         const std::vector<GatherPoint>& points,
                                         VertexGatherParams params);
+
+// A further pass's rays, from the time the pass before took at its rays (measured, where the
+// first pass's came from a pilot's estimate, which ran 1.3-1.5 times over what the pass then
+// took: the teapot box's gather at S = 1 stopped at 36 rays with a third of its time unspent).
+// `left`: what the passes still to run (`passes`, this one first) may take. As
+// fit_gather_to_budget: the time about proportional to the rays (this pass casts no direct
+// light, so it overestimates), the rays growing up to params.most_gather_rays into what is left
+// but what follows the gather may still use (params.after_most_seconds, at most half of the
+// spare time), and fewer where `left` is short.
+int refit_gather_rays(const VertexGatherParams& params, int fitted_rays, int last_rays,
+                      double last_seconds, double left, int passes);
 
 }  // namespace radlab

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/pipeline/pixel_light_choice.h"
 #include "app/pipeline/time_budget.h"
 #include "scene/scene_loader.h"
 
@@ -265,6 +266,43 @@ TEST(TimeBudget, LeavesOutTheRadiosityWhereEvenItsCoarsestMeshTakesOverAThirdOfS
   choose_for_time_limit(model, RenderMode::raytrace, 4.0 * mesh, &radiosity, &later, true);
   // (a model's traced view gathers a ray a sample over it, or reads it where the rays land)
   EXPECT_TRUE(later.diffuse == DiffuseMode::gather || later.diffuse == DiffuseMode::radiosity);
+}
+
+
+// What follows the Gouraud view's gather could still use beyond its plan: the frame from its
+// planned samples to 16 × 16, the edges from their reserve to 32 × 32, and the per-pixel light
+// (its pass, and its shadows at 64 samples but no more than their share of S).
+TEST(TimeBudget, WhatFollowsTheGatherCouldUseIsTheFramesRoomToItsCapAndThePixelLights) {
+  const Scene cornell = load_scene(std::string(RADLAB_ASSETS_DIR) + "/cornell_box.gltf", nullptr);
+  const double drawn = 2000.0;
+  const long long pixels = 128 * 128, edges = 208;
+  for (const FrameRenderer r : {FrameRenderer::embree, FrameRenderer::opengl}) {
+    const double reserved = predicted_refine_seconds(drawn, 16, edges, r);
+    const double frame = predicted_render_seconds(drawn, 16, 128, 128, r) -
+                         predicted_render_seconds(drawn, 8, 128, 128, r);
+    const double edge = predicted_refine_seconds(drawn, 32, edges, r) - reserved;
+    const double pass = r == FrameRenderer::embree
+                            ? predicted_ray_light_correction_seconds(pixels, 1)
+                            : predicted_light_correction_seconds(drawn);
+    const double shadows =
+        predicted_pixel_shadow_seconds(static_cast<double>(triangle_count(cornell)), pixels, 1, 64);
+    EXPECT_GT(frame, 0.0);
+    EXPECT_GT(edge, 0.0);
+    EXPECT_NEAR(after_gather_most_seconds(cornell, drawn, 8, edges, reserved, 1.0, 128, 128, r),
+                frame + edge + pass + shadows, 1e-12);
+    // At a short S the shadows' share of it caps them.
+    EXPECT_NEAR(after_gather_most_seconds(cornell, drawn, 8, edges, reserved, 0.1, 128, 128, r),
+                frame + edge + pass + std::min(shadows, kPixelShadowsMostShare * 0.1), 1e-12);
+    // Planned at the cap, the edges at theirs: the per-pixel light alone.
+    EXPECT_NEAR(
+        after_gather_most_seconds(cornell, drawn, 16, edges,
+                                  predicted_refine_seconds(drawn, 32, edges, r), 1.0, 128, 128, r),
+        pass + shadows, 1e-12);
+  }
+  // No emitter: no per-pixel light to keep time for.
+  Scene unlit = cornell;
+  for (Material& m : unlit.materials) m.emission = glm::vec3(0.0f);
+  EXPECT_EQ(after_gather_most_seconds(unlit, drawn, 16, 0, 0.0, 1.0, 128, 128), 0.0);
 }
 
 }  // namespace

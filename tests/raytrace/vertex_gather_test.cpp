@@ -218,6 +218,47 @@ TEST(VertexGather, ABudgetLeftOverRaisesTheRaysUpToTheMost) {
   EXPECT_LT(fitted.gather_rays, 4096);
 }
 
+TEST(VertexGather, APassWithoutTheDirectLightGathersTheSameIndirectLight) {
+  // A further pass keeps the first pass's direct light and casts none of its own: its indirect
+  // light is the same, sample for sample (the two draw from streams of their own).
+  const Scene scene = unit_room(1.0f);
+  const TraceScene trace(scene, wall_field(scene, 0.2f));
+  const std::vector<GatherPoint> floor = floor_grid();
+  VertexGatherParams params{36, 16, 3};
+  const std::vector<GatheredRadiance> with = gather_at_points(trace, floor, params);
+  params.direct = false;
+  const std::vector<GatheredRadiance> without = gather_at_points(trace, floor, params);
+  for (std::size_t i = 0; i < floor.size(); ++i) {
+    EXPECT_EQ(without[i].indirect, with[i].indirect) << i;
+    EXPECT_EQ(without[i].direct, glm::vec3(0.0f));
+    EXPECT_EQ(without[i].area_weight, glm::vec3(0.0f));
+    EXPECT_EQ(without[i].enclosed, with[i].enclosed);
+    EXPECT_GT(with[i].direct.x, 0.0f);
+  }
+}
+
+TEST(VertexGather, AFurtherPassRefitsItsRaysToWhatThePassBeforeTook) {
+  VertexGatherParams params{49, 16, 0};
+  params.most_gather_rays = 1024;
+  // The pass before: 49 rays in 0.1 s; one pass left with 0.4 s: 0.3 s spare, of which
+  // after_most_seconds (what the frame could still use) or half is kept.
+  params.after_most_seconds = 0.1;
+  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.4, 1), 144);  // 49 × 3 = 147: 12²
+  params.after_most_seconds = 1.0;
+  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.4, 1), 121);  // half kept: 49 × 2.5 → 11²
+  // Two passes left share it: 0.2 s each, 0.2 s spare in all.
+  params.after_most_seconds = 0.0;
+  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.4, 2), 81);  // 49 × 2 = 98: 9²
+  // Short of time: fewer, in proportion, at least one.
+  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.05, 1), 16);  // 24.5: 4²
+  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.0, 1), 1);
+  // No more than the most, nor than asked where there is no most; nothing measured: as fitted.
+  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 100.0, 1), 1024);
+  params.most_gather_rays = 0;
+  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 100.0, 1), 49);
+  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.0, 0.4, 1), 49);
+}
+
 // --diffuse gather looking straight down at the unlit room's floor centre (its walls 0.3):
 // 4 × 4 pixels, `passes` passes of one camera sample a pixel each.
 Image gathered_floor_centre(int gather_rays, int passes, std::uint32_t seed) {

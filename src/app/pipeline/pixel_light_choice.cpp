@@ -32,11 +32,13 @@ double predicted_pixel_shadow_seconds(double scene_triangles, long long pixels, 
 
 int pixel_shadow_samples_within(int asked, double time_limit, double most_seconds) {
   if (!(time_limit > 0.0)) return asked;
-  return most_seconds <= 0.05 * time_limit ? std::max(asked, kMostPixelShadowSamples) : asked;
+  return most_seconds <= kMostPixelShadowsShare * time_limit
+             ? std::max(asked, kMostPixelShadowSamples)
+             : asked;
 }
 
 bool pixel_shadows_pay(double seconds, double time_limit) {
-  return !(time_limit > 0.0) || seconds <= 0.15 * time_limit;
+  return !(time_limit > 0.0) || seconds <= kPixelShadowsMostShare * time_limit;
 }
 
 double light_correction_gain(double correction_share, double seconds, double time_limit) {

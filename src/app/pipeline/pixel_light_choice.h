@@ -21,8 +21,9 @@ bool light_correction_pays(double correction_share, double seconds, double time_
 // both as shares of the radiance (> 0 where it pays; with no time limit, the first alone).
 double light_correction_gain(double correction_share, double seconds, double time_limit);
 // The shadow samples a light at each pixel under --time-limit S (0: none): `asked`, or
-// kMostPixelShadowSamples where those take (`most_seconds`) 5 % of S at most.
+// kMostPixelShadowSamples where those take (`most_seconds`) kMostPixelShadowsShare of S at most.
 constexpr int kMostPixelShadowSamples = 256;
+constexpr double kMostPixelShadowsShare = 0.05;
 // And where the samples asked for do not fit, as few as this (choose_pixel_light): the Cornell
 // box at the fixed settings of S = 0.25's row (coarse elements, two gather passes), without the
 // shadows 4.58 %, with 32 samples 4.00 %, with 64 3.94 %.
@@ -31,6 +32,7 @@ int pixel_shadow_samples_within(int asked, double time_limit, double most_second
 // Whether the shadows per pixel may take `seconds` of S: 15 % at most. Below 64 samples their
 // noise costs more than they correct (the Cornell box at fixed settings: 2.05 % without them,
 // 2.43 % at 16 samples, 1.93 % at 64, 1.85 % at 256), and 64 take 20-50 ms at 128².
+constexpr double kPixelShadowsMostShare = 0.15;
 bool pixel_shadows_pay(double seconds, double time_limit);
 // What tracing the area lights' visible share at every pixel takes (render --pixel-shadows:
 // the scene's ray tracing BVH, a camera ray a pixel, a shadow ray a light and sample).

@@ -246,16 +246,22 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   // share after them (about 3 µs a point on 2 cores, measured on the furnished room), split
   // evenly between the passes (a later pass reads the field where the first casts a shadow
   // ray, at about the same cost).
+  auto filter_seconds = [&](int filtered_passes) {
+    return params.filter ? 3e-6 * static_cast<double>(points.size()) * filtered_passes : 0.0;
+  };
   VertexGatherParams for_rays = params;
   if (params.budget_seconds > 0.0) {
-    const double filter = params.filter ? 3e-6 * static_cast<double>(points.size()) * passes : 0.0;
-    for_rays.budget_seconds =
-        std::max(1e-3, (params.budget_seconds - seconds_since(start) - filter) / passes);
+    for_rays.budget_seconds = std::max(
+        1e-3, (params.budget_seconds - seconds_since(start) - filter_seconds(passes)) / passes);
+    for_rays.after_most_seconds = params.after_most_seconds / passes;
   }
   const VertexGatherParams fitted = fit_gather_to_budget(trace_scene, points, for_rays);
   out.gather_rays = fitted.gather_rays;
   out.light_samples = fitted.light_samples;
+  Clock::time_point pass_start = Clock::now();
   const std::vector<GatheredRadiance> first = gather_at_points(trace_scene, points, fitted);
+  double last_seconds = seconds_since(pass_start);
+  int last_rays = fitted.gather_rays;
   std::vector<std::uint32_t> taken, enclosed;
   for (std::size_t k = 0; k < points.size(); ++k)
     (first[k].enclosed ? enclosed : taken).push_back(vertex_of_point[k]);
@@ -310,10 +316,20 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
       trace_scene.set_field_values(std::move(field));  // the same triangles: BVHs kept
       VertexGatherParams again = fitted;
       again.hits_read_vertices = true;
+      again.direct = false;  // the first pass's direct light stays
       again.seed = fitted.seed + static_cast<std::uint32_t>(pass);
+      if (params.budget_seconds > 0.0)
+        again.gather_rays = refit_gather_rays(
+            params, fitted.gather_rays, last_rays, last_seconds,
+            params.budget_seconds - seconds_since(start) - filter_seconds(passes - pass),
+            passes - pass);
       guide = out.indirect;
+      pass_start = Clock::now();
       take(gather_at_points(trace_scene, points, again));
+      last_seconds = seconds_since(pass_start);
+      last_rays = again.gather_rays;
     }
+    out.gather_rays = last_rays;
   }
   out.passes = passes;
   return out;
@@ -331,7 +347,8 @@ std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOpti
 }
 
 GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& options,
-                                   const RadiosityOutcome& solved, double budget_seconds) {
+                                   const RadiosityOutcome& solved, double budget_seconds,
+                                   double after_most_seconds) {
   const Clock::time_point start = Clock::now();
   // One set of ray queries for the indirect part's form factors and the further passes.
   const std::unique_ptr<RayQueries> rays = build_embree_ray_queries(scene);
@@ -341,6 +358,7 @@ GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& o
   params.light_samples = options.vertex_gather_light_samples;
   params.filter = options.vertex_gather_filter;
   params.most_gather_rays = options.vertex_gather_most_rays;
+  params.after_most_seconds = after_most_seconds;
   if (budget_seconds > 0.0) {
     // What the indirect part left; a millisecond at least, so that the budget stays on.
     params.budget_seconds = std::max(1e-3, budget_seconds - seconds_since(start));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -75,8 +76,11 @@ std::vector<glm::dvec3> element_indirect(const Scene& scene, const RadiosityOpti
 // --vertex-gather for `render` and `solve --export`: gather_vertices with options'
 // vertex_gather_rays, over the solution's own indirect part; says how many vertices took it.
 // budget_seconds > 0 (render --time-limit): all of it, the indirect part included, within that
-// (VertexGatherParams::budget_seconds).
-GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& options,
-                                   const RadiosityOutcome& solved, double budget_seconds = 0.0);
+// (VertexGatherParams::budget_seconds), and after_most_seconds the most that what follows it
+// could use beyond what the budget left out for it (VertexGatherParams::after_most_seconds).
+GatheredVertices gathered_vertices(
+    const Scene& scene, const RadiosityOptions& options, const RadiosityOutcome& solved,
+    double budget_seconds = 0.0,
+    double after_most_seconds = std::numeric_limits<double>::infinity());
 
 }  // namespace radlab

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/pipeline/pixel_light_choice.h"
 #include "radiosity/meshing/radiosity_mesh.h"
 
 namespace radlab {
@@ -311,11 +312,14 @@ RenderCostTerms render_cost_terms(double triangles, int ss, int width, int heigh
 
 const RenderCostTerms& render_cost_coefficients(FrameRenderer renderer) {
   if (renderer == FrameRenderer::embree) {
-    // Measured (render --frame-renderer embree at 128², the frame alone, quiet): the Cornell box
-    // (8 000 triangles drawn) 2 ms for the device and the BVH, 8 ms at 3 × 3 samples, 55 ms at
-    // 8 × 8, the edges' 32 × 32 on 208 pixels 9–14 ms: 55 ns a sample on the two cores, 10 %
-    // added; the teapot box's 12 000 triangles 2.4 ms for the BVH.
-    static constexpr RenderCostTerms kRays = {0.0015, 1.5e-7, 0.0, 6e-8, 0.0, 0.0};
+    // Measured (render --mode radiosity --frame-renderer embree --supersample N at 128², the
+    // frame alone, quiet), since the rays went in packets of 16: a sample's ray 25 ns on the
+    // Cornell and the teapot box (4 600 and 7 800 triangles drawn), 27 ns on the furnished room
+    // (41 000), 40 ns on the 100 000-triangle object grid; the device and the BVH 6 ms, 15 ms
+    // and 22 ms. Priced here at 30 ns and 0.15 ps a sample and triangle drawn (within 1.1× of
+    // the slowest, 1.3× of the fastest at 16 × 16) and 0.3 µs a triangle: the 60 ns before,
+    // measured one pixel's samples a packet, left a third of S unspent.
+    static constexpr RenderCostTerms kRays = {0.0015, 3e-7, 0.0, 3e-8, 1.5e-13, 0.0};
     return kRays;
   }
   // Fitted as `radlab bench`'s cost-model section fits them (least squares on the relative
@@ -479,6 +483,35 @@ double gather_budget_for_time_limit(double drawn_triangles, double seconds, doub
                                     int width, int height, FrameRenderer renderer) {
   return seconds - elapsed - exit_margin_seconds(seconds, renderer) -
          predicted_render_seconds(drawn_triangles, ss, width, height, renderer);
+}
+
+double after_gather_most_seconds(const Scene& scene, double drawn_triangles, int planned,
+                                 long long edge_pixels, double reserved, double seconds, int width,
+                                 int height, FrameRenderer renderer) {
+  constexpr int kMostFrameSamples = 16, kMostEdgeSamples = 32, kShadowSamples = 64;
+  const double frame =
+      predicted_render_seconds(drawn_triangles, kMostFrameSamples, width, height, renderer) -
+      predicted_render_seconds(drawn_triangles, planned, width, height, renderer);
+  const double edges = edge_pixels > 0 ? predicted_refine_seconds(drawn_triangles, kMostEdgeSamples,
+                                                                  edge_pixels, renderer) -
+                                             reserved
+                                       : 0.0;
+  // The lights as the gather will find them: an emitting surface each, as many as the
+  // per-pixel pass takes.
+  int lights = 0;
+  for (const Surface& s : scene.surfaces) lights += scene.materials[s.material].emits() ? 1 : 0;
+  lights = std::min(lights, 16);
+  const long long pixels = static_cast<long long>(width) * height;
+  double per_pixel = 0.0;
+  if (lights > 0) {
+    per_pixel =
+        (renderer == FrameRenderer::embree ? predicted_ray_light_correction_seconds(pixels, lights)
+                                           : predicted_light_correction_seconds(drawn_triangles)) +
+        std::min(kPixelShadowsMostShare * seconds,
+                 predicted_pixel_shadow_seconds(static_cast<double>(triangle_count(scene)), pixels,
+                                                lights, kShadowSamples));
+  }
+  return std::max(frame, 0.0) + std::max(edges, 0.0) + per_pixel;
 }
 
 }  // namespace radlab

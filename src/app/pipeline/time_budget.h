@@ -137,4 +137,15 @@ double gather_budget_for_time_limit(double drawn_triangles, double seconds, doub
                                     int width, int height,
                                     FrameRenderer renderer = FrameRenderer::opengl);
 
+// What the work after the Gouraud view's gather could use beyond what
+// gather_budget_for_time_limit kept for it (the frame at `planned` samples a pixel, `reserved`
+// for the emitters' edges): the frame's samples up to 16 × 16 and the edges' up to 32 × 32,
+// the per-pixel lights' pass, and the area lights' shadows per pixel at 64 samples (at most
+// the share of S that they may take). The gather's rays take the rest of what they leave
+// (VertexGatherParams::after_most_seconds): with half of it kept back, the Cornell box at
+// S = 1 ended at 0.7 s, its frame at 12 × 12.
+double after_gather_most_seconds(const Scene& scene, double drawn_triangles, int planned,
+                                 long long edge_pixels, double reserved, double seconds, int width,
+                                 int height, FrameRenderer renderer = FrameRenderer::opengl);
+
 }  // namespace radlab
