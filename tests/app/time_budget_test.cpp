@@ -180,13 +180,13 @@ TEST(TimeBudget, TracesFromEightSecondsOrWhereNoLightShows) {
   for (double s : {0.25, 1.0, 16.0}) EXPECT_EQ(view_for_time_limit(false, s), RenderMode::raytrace);
 }
 
-// A model (over 1 000 triangles) traces from 1.2 s, where its mesh's elements, each over many
+// A model (over 1 000 triangles) traces from 1.5 s, where its mesh's elements, each over many
 // small triangles, blur more than a few samples a pixel do; and its traced view gathers a ray
 // a sample at every S, where the Cornell box's (32 triangles) waits for 3 s.
-TEST(TimeBudget, AModelTracesFromOnePointTwoSecondsWithAFinalGatherASample) {
-  for (double s : {0.25, 1.0, 1.1})
+TEST(TimeBudget, AModelTracesFromOnePointFiveSecondsWithAFinalGatherASample) {
+  for (double s : {0.25, 1.0, 1.2, 1.4})
     EXPECT_EQ(view_for_time_limit(true, s, true), RenderMode::radiosity) << s;
-  for (double s : {1.2, 4.0, 16.0})
+  for (double s : {1.5, 4.0, 16.0})
     EXPECT_EQ(view_for_time_limit(true, s, true), RenderMode::raytrace) << s;
   EXPECT_EQ(view_for_time_limit(true, 4.0, false), RenderMode::radiosity);
   const Scene cornell = load_scene(std::string(RADLAB_ASSETS_DIR) + "/cornell_box.gltf", nullptr);
@@ -267,7 +267,6 @@ TEST(TimeBudget, LeavesOutTheRadiosityWhereEvenItsCoarsestMeshTakesOverAThirdOfS
   // (a model's traced view gathers a ray a sample over it, or reads it where the rays land)
   EXPECT_TRUE(later.diffuse == DiffuseMode::gather || later.diffuse == DiffuseMode::radiosity);
 }
-
 
 // What follows the Gouraud view's gather could still use beyond its plan: the frame from its
 // planned samples to 16 × 16, the edges from their reserve to 32 × 32, and the per-pixel light

@@ -41,14 +41,16 @@ RenderMode view_for_time_limit(bool emitter_in_view, double seconds, bool model)
   // The Gouraud view's error stops where its mesh does (the Cornell box's solve converges
   // in 4–6 s, whatever S is); the tracer's keeps falling with its samples.
   if (seconds >= kTracedViewFromSeconds) return RenderMode::raytrace;
-  // A model traces better from 1.2 s, with a final gather a sample over the gathered vertices
-  // (session 14, one or two runs each, Gouraud / traced: the teapot box at S = 1.2, 1.5, 2, 4:
-  // 2.76 / 2.70, 2.22 / 1.84, 1.79 / 1.59, 1.54 / 1.24 %; the occluded box 17.8 / 10.0, 11.9 /
-  // 9.1, 11.5 / 6.4, 5.5 / 4.0 %; the sphere box 3.07 / 2.84, 2.34 / 2.01, 1.92 / 1.69 %, but
-  // 1.27 / 1.55 % at 4). Its mesh's elements, each over many small triangles, blur what its
-  // light does, and from 1.2 s its Gouraud rows (6x6 elements) are cut short. At S = 1 the
-  // sphere box still lost (2.28 / 2.96 %) and the occluded box drew (10.0 / 10.0 %), where
-  // the teapot box won (4.0 / 2.3-2.7 %).
+  // A model traces better from 1.5 s, with a final gather a sample over the gathered vertices.
+  // Since its vertices gather from outside the model (session 16), its Gouraud view wins to
+  // S = 1.2 (two runs each, Gouraud / traced: the teapot box 2.05 / 2.02-2.08 %, the sphere box
+  // 2.05-2.08 / 2.13-2.53 %, the occluded box 7.7 / 8.7-8.9 %), and at S = 1.5 it is mixed
+  // (1.91-2.04 / 1.85, 1.95-1.99 / 2.02, 7.4-9.3 / 8.2-8.5 %); from S = 2 the tracer wins
+  // again (the teapot box 1.76 / 1.47 %, the occluded box 6.4 / 5.7 %). Its mesh's elements,
+  // each over many small triangles, blur what its light does, and from there its Gouraud rows
+  // (6x6 elements) are cut short. Before, a fifth of the teapot's vertices sat under its
+  // surface and it traced from 1.2 s (session 14, Gouraud / traced at S = 1.2, 1.5, 2: 2.76 /
+  // 2.70, 2.22 / 1.84, 1.79 / 1.59 %).
   if (model && seconds >= kModelTracedViewFromSeconds) return RenderMode::raytrace;
   // Below that the Gouraud view wins where a light is in the picture: its edge, white on
   // display, is resolved at 16 × 16 samples and, where its rectangles allow

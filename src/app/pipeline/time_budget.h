@@ -37,7 +37,7 @@ bool is_model(const Scene& scene);
 // kTracedViewFromSeconds (kModelTracedViewFromSeconds on a model), or wherever no emitter shows
 // on the image (emitter_in_view); else the Gouraud view. Measured in time_budget.cpp.
 constexpr double kTracedViewFromSeconds = 8.0;
-constexpr double kModelTracedViewFromSeconds = 1.2;
+constexpr double kModelTracedViewFromSeconds = 1.5;
 RenderMode view_for_time_limit(bool emitter_in_view, double seconds, bool model = false);
 
 // What meshing the scene for radiosity takes at the coarsest setting the chooser has (its first
