@@ -142,11 +142,12 @@ int refit_gather_rays(const VertexGatherParams& params, int fitted_rays, int las
   if (!(last_seconds > 0.0) || last_rays <= 0 || passes <= 0) return fitted_rays;
   left = std::max(left, 0.0);
   const double spare = left - passes * last_seconds;
-  const double kept = spare > 0.0 ? std::min(0.5 * spare, params.after_most_seconds) : 0.0;
+  const double kept = spare > 0.0 ? std::min(spare, params.after_most_seconds) : 0.0;
   double rays =
       static_cast<double>(gather_grid_rays(last_rays)) * (left - kept) / passes / last_seconds;
   rays = std::min(rays, static_cast<double>(std::max(params.most_gather_rays, fitted_rays)));
-  const int k = std::max(1, static_cast<int>(std::floor(std::sqrt(rays))));
+  // (A hair over, so that rays that come out at exactly a square, bar rounding, keep it.)
+  const int k = std::max(1, static_cast<int>(std::floor(std::sqrt(rays) + 1e-9)));
   return k * k;
 }
 

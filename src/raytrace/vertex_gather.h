@@ -91,8 +91,10 @@ VertexGatherParams fit_gather_to_budget(const TraceScene& scene,
 // `left`: what the passes still to run (`passes`, this one first) may take. As
 // fit_gather_to_budget: the time about proportional to the rays (this pass casts no direct
 // light, so it overestimates), the rays growing up to params.most_gather_rays into what is left
-// but what follows the gather may still use (params.after_most_seconds, at most half of the
-// spare time), and fewer where `left` is short.
+// but what follows the gather may still use (params.after_most_seconds: after the first
+// pass's pilot, which kept at most half of its spare time for it, all of it where it is short:
+// at S = 0.25 the Cornell box's further pass took the time of its per-pixel shadows), and
+// fewer where `left` is short.
 int refit_gather_rays(const VertexGatherParams& params, int fitted_rays, int last_rays,
                       double last_seconds, double left, int passes);
 

@@ -257,6 +257,18 @@ TEST(PixelDirect, TheChoiceTakesTheShadowsOnlyWhereTheyGainAndLeaveTheFrameItsSa
   EXPECT_FALSE(choose_pixel_light(in).shadows);
   in.frame_samples = [](double) { return std::pair(4, 32); };
   EXPECT_TRUE(choose_pixel_light(in).shadows);
+  // ... but not where the frame keeps enough of them (kEnoughFrameSamples): from 12 × 12 to
+  // 8 × 8 the frame loses less than the shadows gain; to 6 × 6, more.
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 8 : 12, 32); };
+  EXPECT_TRUE(choose_pixel_light(in).shadows);
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 6 : 8, 32); };
+  EXPECT_FALSE(choose_pixel_light(in).shadows);
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 8 : 12, 0); };
+  EXPECT_TRUE(choose_pixel_light(in).shadows);
+  in.frame_samples = [](double reserve) {
+    return std::pair(reserve > 0.02 ? 8 : 12, reserve > 0.02 ? 16 : 32);
+  };
+  EXPECT_FALSE(choose_pixel_light(in).shadows);  // the edges' samples stay theirs
   // Where neither pays, no pass at all.
   in = choice_inputs(0.25);
   in.falloff = in.with_shadows = 0.001;

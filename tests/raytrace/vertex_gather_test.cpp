@@ -241,11 +241,11 @@ TEST(VertexGather, AFurtherPassRefitsItsRaysToWhatThePassBeforeTook) {
   VertexGatherParams params{49, 16, 0};
   params.most_gather_rays = 1024;
   // The pass before: 49 rays in 0.1 s; one pass left with 0.4 s: 0.3 s spare, of which
-  // after_most_seconds (what the frame could still use) or half is kept.
+  // after_most_seconds (what the frame could still use) is kept, all of it where it is more.
   params.after_most_seconds = 0.1;
   EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.4, 1), 144);  // 49 × 3 = 147: 12²
   params.after_most_seconds = 1.0;
-  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.4, 1), 121);  // half kept: 49 × 2.5 → 11²
+  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.4, 1), 49);  // all of the spare kept
   // Two passes left share it: 0.2 s each, 0.2 s spare in all.
   params.after_most_seconds = 0.0;
   EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.4, 2), 81);  // 49 × 2 = 98: 9²

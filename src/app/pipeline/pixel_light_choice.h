@@ -33,6 +33,14 @@ int pixel_shadow_samples_within(int asked, double time_limit, double most_second
 // noise costs more than they correct (the Cornell box at fixed settings: 2.05 % without them,
 // 2.43 % at 16 samples, 1.93 % at 64, 1.85 % at 256), and 64 take 20-50 ms at 128².
 constexpr double kPixelShadowsMostShare = 0.15;
+// The frame's samples a pixel (along each axis) past which the shadows per pixel win over more
+// of them: with the emitters' edges at 32 × 32, at fixed settings (4x4 elements, vertex gather
+// 64 rays, frame by rays), 4, 6, 8, 12, 16 samples: the Cornell box 2.82, 2.81, 2.65, 2.63,
+// 2.63 %, the sphere box 2.33, 2.30, 2.18, 2.16, 2.15 %, the teapot box 2.40, 2.35, 2.19,
+// 2.17, 2.17 %; the shadows took the Cornell box's 2.05 to 1.93 % at fixed settings, and 4.58
+// to 4.00 % on the coarse row of S = 0.25. Where their time takes the frame from 12 × 12 to
+// 8 × 8, they stay (at S = 0.15-1 they had been dropped in one run in three).
+constexpr int kEnoughFrameSamples = 8;
 bool pixel_shadows_pay(double seconds, double time_limit);
 // What tracing the area lights' visible share at every pixel takes (render --pixel-shadows:
 // the scene's ray tracing BVH, a camera ray a pixel, a shadow ray a light and sample).
