@@ -251,6 +251,8 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
                                      !r.shadow_rays && !r.vertex_gather && !r.gather_passes &&
                                      !r.split_across_geometry && !render_trace.spp;
     render.diffuse_from_time_limit = render.quality_from_time_limit && render_trace.diffuse.empty();
+    render.gather_rays_from_time_limit =
+        render.quality_from_time_limit && !render_trace.gather_rays;
     render.mode_from_time_limit =
         render.quality_from_time_limit && mode.empty() && supersample_option->count() == 0 &&
         edge_samples_option->count() == 0 && render_trace.diffuse.empty() &&

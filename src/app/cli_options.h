@@ -130,6 +130,8 @@ struct RenderOptions {
   bool supersample_from_time_limit = false;
   // Not an option: no --diffuse given, so under --time-limit raytrace's chooser picks it.
   bool diffuse_from_time_limit = false;
+  // Not an option: no --gather-rays given, so under --time-limit the chooser picks them too.
+  bool gather_rays_from_time_limit = false;
   // Not an option: quality_from_time_limit, and neither --mode nor an option only one view
   // reads (--supersample, --emitter-edge-samples, --diffuse, --light-samples, --gather-rays,
   // --max-depth, --min-weight) was given, and no --compare (a screenshot test keeps the view its

@@ -180,13 +180,13 @@ TEST(TimeBudget, TracesFromEightSecondsOrWhereNoLightShows) {
   for (double s : {0.25, 1.0, 16.0}) EXPECT_EQ(view_for_time_limit(false, s), RenderMode::raytrace);
 }
 
-// A model (over 1 000 triangles) traces from 1.5 s, where its mesh's elements, each over many
+// A model (over 1 000 triangles) traces from 1.2 s, where its mesh's elements, each over many
 // small triangles, blur more than a few samples a pixel do; and its traced view gathers a ray
 // a sample at every S, where the Cornell box's (32 triangles) waits for 3 s.
-TEST(TimeBudget, AModelTracesFromOnePointFiveSecondsWithAFinalGatherASample) {
-  for (double s : {0.25, 1.0, 1.2, 1.4})
+TEST(TimeBudget, AModelTracesFromOnePointTwoSecondsWithAFinalGatherOfFourRaysASample) {
+  for (double s : {0.25, 1.0, 1.1})
     EXPECT_EQ(view_for_time_limit(true, s, true), RenderMode::radiosity) << s;
-  for (double s : {1.5, 4.0, 16.0})
+  for (double s : {1.2, 4.0, 16.0})
     EXPECT_EQ(view_for_time_limit(true, s, true), RenderMode::raytrace) << s;
   EXPECT_EQ(view_for_time_limit(true, 4.0, false), RenderMode::radiosity);
   const Scene cornell = load_scene(std::string(RADLAB_ASSETS_DIR) + "/cornell_box.gltf", nullptr);
@@ -201,7 +201,15 @@ TEST(TimeBudget, AModelTracesFromOnePointFiveSecondsWithAFinalGatherASample) {
         choose_for_time_limit(teapot, RenderMode::raytrace, s, &radiosity, &model, true);
     EXPECT_EQ(few.diffuse, DiffuseMode::radiosity) << s;
     EXPECT_EQ(model.diffuse, DiffuseMode::gather) << s;
+    EXPECT_EQ(few.gather_rays, 1) << s;
+    EXPECT_EQ(model.gather_rays, 1) << s;  // --gather-rays given (choose_gather_rays false)
     EXPECT_NE(choice.find("with a final gather a sample"), std::string::npos) << choice;
+    TraceParams chosen;
+    const std::string rays =
+        choose_for_time_limit(teapot, RenderMode::raytrace, s, &radiosity, &chosen, true, true);
+    EXPECT_EQ(chosen.diffuse, DiffuseMode::gather) << s;
+    EXPECT_EQ(chosen.gather_rays, kModelGatherRays) << s;
+    EXPECT_NE(rays.find("with a final gather of 4 rays a sample"), std::string::npos) << rays;
     // --diffuse given: what it asked for.
     TraceParams asked;
     asked.diffuse = DiffuseMode::radiosity;
@@ -210,8 +218,9 @@ TEST(TimeBudget, AModelTracesFromOnePointFiveSecondsWithAFinalGatherASample) {
   }
   RadiosityOptions radiosity;
   TraceParams later;
-  choose_for_time_limit(cornell, RenderMode::raytrace, 3.0, &radiosity, &later, true);
+  choose_for_time_limit(cornell, RenderMode::raytrace, 3.0, &radiosity, &later, true, true);
   EXPECT_EQ(later.diffuse, DiffuseMode::gather);
+  EXPECT_EQ(later.gather_rays, 1);  // the Cornell box's light's edge wants camera samples
 }
 
 // A model of `n` small triangles scattered over a room-sized square, each its own patch.

@@ -202,7 +202,7 @@ std::string cost_model_report(const std::vector<CostSample>& samples) {
       "squares on the relative error, coefficients kept non-negative. The worst factor is the "
       "largest of measured / predicted and its inverse; the chooser's coefficients should be "
       "the fitted ones of a quiet run. Only the runs that drew the Gouraud view report their "
-      "stages: those the time limit traced (from 8 s, from 1.5 s on a model, or with no emitter "
+      "stages: those the time limit traced (from 8 s, from 1.2 s on a model, or with no emitter "
       "in view) are not in the fit.\n\n";
   const RenderCostTerms& rays = render_cost_coefficients(FrameRenderer::embree);
   md += model_section(

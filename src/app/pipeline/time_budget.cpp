@@ -41,16 +41,14 @@ RenderMode view_for_time_limit(bool emitter_in_view, double seconds, bool model)
   // The Gouraud view's error stops where its mesh does (the Cornell box's solve converges
   // in 4–6 s, whatever S is); the tracer's keeps falling with its samples.
   if (seconds >= kTracedViewFromSeconds) return RenderMode::raytrace;
-  // A model traces better from 1.5 s, with a final gather a sample over the gathered vertices.
-  // Since its vertices gather from outside the model (session 16), its Gouraud view wins to
-  // S = 1.2 (two runs each, Gouraud / traced: the teapot box 2.05 / 2.02-2.08 %, the sphere box
-  // 2.05-2.08 / 2.13-2.53 %, the occluded box 7.7 / 8.7-8.9 %), and at S = 1.5 it is mixed
-  // (1.91-2.04 / 1.85, 1.95-1.99 / 2.02, 7.4-9.3 / 8.2-8.5 %); from S = 2 the tracer wins
-  // again (the teapot box 1.76 / 1.47 %, the occluded box 6.4 / 5.7 %). Its mesh's elements,
-  // each over many small triangles, blur what its light does, and from there its Gouraud rows
-  // (6x6 elements) are cut short. Before, a fifth of the teapot's vertices sat under its
-  // surface and it traced from 1.2 s (session 14, Gouraud / traced at S = 1.2, 1.5, 2: 2.76 /
-  // 2.70, 2.22 / 1.84, 1.79 / 1.59 %).
+  // A model traces better from 1.2 s, with a final gather of kModelGatherRays a sample over the
+  // gathered vertices (session 16, two runs each, Gouraud / traced: at S = 1.2 the teapot box
+  // 2.05-2.06 / 1.69-1.88 %, the sphere box 1.94 / 1.63-1.68 %, the occluded box 7.9 /
+  // 8.1-8.2 %; at S = 1 the teapot box 2.10-2.16 / 2.06-2.07 %, the sphere box 2.04 / 1.86 %,
+  // the occluded box 7.9 / 8.4-8.7 %; at S = 0.75 the Gouraud view wins on all three: 2.75 /
+  // 2.78, 1.91 / 2.85, 9.6 / 16.3 %). Its mesh's elements, each over many small triangles,
+  // blur what its light does, and from there its Gouraud rows (6x6 elements) are cut short.
+  // With one gather ray a sample the Gouraud view had won to 1.2 s.
   if (model && seconds >= kModelTracedViewFromSeconds) return RenderMode::raytrace;
   // Below that the Gouraud view wins where a light is in the picture: its edge, white on
   // display, is resolved at 16 × 16 samples and, where its rectangles allow
@@ -78,7 +76,7 @@ bool radiosity_fits_time_limit(const Scene& scene, double seconds) {
 
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
                                   RadiosityOptions* radiosity, TraceParams* trace,
-                                  bool choose_diffuse) {
+                                  bool choose_diffuse, bool choose_gather_rays) {
   const bool traced = mode == RenderMode::raytrace || mode == RenderMode::pathtrace;
   // The passes of a traced mode take the time the solve leaves, so as many as fit.
   if (traced) trace->spp = 1 << 20;
@@ -270,7 +268,11 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
     // below 8 (S = 1: 2.25 -> 5.36 %; S = 4: 1.54 -> 2.36 %).
     if (choose_diffuse && mode == RenderMode::raytrace && (seconds >= 3.0 || is_model(scene))) {
       trace->diffuse = DiffuseMode::gather;
-      choice += ", then tracing with a final gather a sample until the time is up";
+      if (choose_gather_rays) trace->gather_rays = is_model(scene) ? kModelGatherRays : 1;
+      choice += trace->gather_rays > 1 ? ", then tracing with a final gather of " +
+                                             std::to_string(trace->gather_rays) + " rays a sample"
+                                       : ", then tracing with a final gather a sample";
+      choice += " until the time is up";
     } else {
       choice += ", then tracing until the time is up";
     }

@@ -20,10 +20,20 @@ namespace radlab {
 //   5.3 s ~ 1.9 %.
 // Traced modes give the solve a third of S (raytrace's diffuse field) and the passes the rest.
 // choose_diffuse (no --diffuse given): raytrace's diffuse term too (--diffuse gather from 3 s,
-// and on a model at every S).
+// and on a model at every S); choose_gather_rays (no --gather-rays given): that gather's rays a
+// sample too (kModelGatherRays on a model, else one).
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
                                   RadiosityOptions* radiosity, TraceParams* trace,
-                                  bool choose_diffuse = false);
+                                  bool choose_diffuse = false, bool choose_gather_rays = false);
+
+// The final gather's rays a camera sample in a model's traced view under --time-limit: its noise
+// is most of the view's error, and four rays a sample cost half its samples (`--mode raytrace
+// --time-limit S --gather-rays 1 / 4`, 128², one run each, S = 1.5 and 3: the teapot box 1.78 /
+// 1.55, 1.18 / 1.11 %; the sphere box 1.70 / 1.60, 1.47 / 1.28 %; the occluded box 8.65 / 8.06,
+// 5.35 / 4.96 %; the furnished room 4.11 / 3.93, 2.76 / 2.52 %; nine rays were worse again).
+// The Cornell box, whose light's edge in view wants the camera's samples, keeps one (S = 8:
+// 1.34 / 1.74 %, S = 16: 0.95 / 1.00 %).
+constexpr int kModelGatherRays = 4;
 
 // A scene of more triangles than this is a model (tessellated curved objects, a furnished
 // room), whose radiosity mesh is coarse beside its geometry; fewer are a few large polygons
@@ -37,7 +47,7 @@ bool is_model(const Scene& scene);
 // kTracedViewFromSeconds (kModelTracedViewFromSeconds on a model), or wherever no emitter shows
 // on the image (emitter_in_view); else the Gouraud view. Measured in time_budget.cpp.
 constexpr double kTracedViewFromSeconds = 8.0;
-constexpr double kModelTracedViewFromSeconds = 1.5;
+constexpr double kModelTracedViewFromSeconds = 1.2;
 RenderMode view_for_time_limit(bool emitter_in_view, double seconds, bool model = false);
 
 // What meshing the scene for radiosity takes at the coarsest setting the chooser has (its first
