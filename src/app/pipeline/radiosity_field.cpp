@@ -243,9 +243,10 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   TraceScene trace_scene(shaded, radiosity_field(mesh, indirect));
   out.lights = display_lights(trace_scene);
   // A time budget is the whole call's: the rays get what the set-up left, less the filter's
-  // share after them (about 3 µs a point on 2 cores, measured on the furnished room), split
-  // evenly between the passes (a later pass reads the field where the first casts a shadow
-  // ray, at about the same cost).
+  // share after them (about 3 µs a point on 2 cores, measured on the furnished room): the first
+  // pass fitted to an even share of it by its pilot, each further pass refitted to what the
+  // pass before it took (refit_gather_rays; it casts no direct light, and reads the field where
+  // the first casts a shadow ray).
   auto filter_seconds = [&](int filtered_passes) {
     return params.filter ? 3e-6 * static_cast<double>(points.size()) * filtered_passes : 0.0;
   };
