@@ -300,7 +300,7 @@ TEST(TimeBudget, WhatFollowsTheGatherCouldUseIsTheFramesRoomToItsCapAndThePixelL
                 frame + edge + pass + shadows, 1e-12);
     // At a short S the shadows' share of it caps them.
     EXPECT_NEAR(after_gather_most_seconds(cornell, drawn, 8, edges, reserved, 0.1, 128, 128, r),
-                frame + edge + pass + std::min(shadows, kPixelShadowsMostShare * 0.1), 1e-12);
+                frame + edge + pass + std::min(shadows, kLargestPixelShadowsShare * 0.1), 1e-12);
     // Planned at the cap, the edges at theirs: the per-pixel light alone.
     EXPECT_NEAR(
         after_gather_most_seconds(cornell, drawn, 16, edges,

@@ -32,13 +32,13 @@ double predicted_pixel_shadow_seconds(double scene_triangles, long long pixels, 
 
 int pixel_shadow_samples_within(int asked, double time_limit, double most_seconds) {
   if (!(time_limit > 0.0)) return asked;
-  return most_seconds <= kMostPixelShadowsShare * time_limit
+  return most_seconds <= kShareForMostPixelShadowSamples * time_limit
              ? std::max(asked, kMostPixelShadowSamples)
              : asked;
 }
 
 bool pixel_shadows_pay(double seconds, double time_limit) {
-  return !(time_limit > 0.0) || seconds <= kPixelShadowsMostShare * time_limit;
+  return !(time_limit > 0.0) || seconds <= kLargestPixelShadowsShare * time_limit;
 }
 
 double light_correction_gain(double correction_share, double seconds, double time_limit) {

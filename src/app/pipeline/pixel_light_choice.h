@@ -21,18 +21,20 @@ bool light_correction_pays(double correction_share, double seconds, double time_
 // both as shares of the radiance (> 0 where it pays; with no time limit, the first alone).
 double light_correction_gain(double correction_share, double seconds, double time_limit);
 // The shadow samples a light at each pixel under --time-limit S (0: none): `asked`, or
-// kMostPixelShadowSamples where those take (`most_seconds`) kMostPixelShadowsShare of S at most.
+// kMostPixelShadowSamples where those take (`most_seconds`) at most
+// kShareForMostPixelShadowSamples of S.
 constexpr int kMostPixelShadowSamples = 256;
-constexpr double kMostPixelShadowsShare = 0.05;
+constexpr double kShareForMostPixelShadowSamples = 0.05;
 // And where the samples asked for do not fit, as few as this (choose_pixel_light): the Cornell
 // box at the fixed settings of S = 0.25's row (coarse elements, two gather passes), without the
 // shadows 4.58 %, with 32 samples 4.00 %, with 64 3.94 %.
 constexpr int kFewestPixelShadowSamples = 32;
 int pixel_shadow_samples_within(int asked, double time_limit, double most_seconds);
-// Whether the shadows per pixel may take `seconds` of S: 15 % at most. Below 64 samples their
-// noise costs more than they correct (the Cornell box at fixed settings: 2.05 % without them,
-// 2.43 % at 16 samples, 1.93 % at 64, 1.85 % at 256), and 64 take 20-50 ms at 128².
-constexpr double kPixelShadowsMostShare = 0.15;
+// Whether the shadows per pixel may take `seconds` of S: kLargestPixelShadowsShare of it at
+// most. Below 64 samples their noise costs more than they correct (the Cornell box at fixed
+// settings: 2.05 % without them, 2.43 % at 16 samples, 1.93 % at 64, 1.85 % at 256), and 64
+// take 20-50 ms at 128².
+constexpr double kLargestPixelShadowsShare = 0.15;
 // The frame's samples a pixel (along each axis) past which the shadows per pixel win over more
 // of them: with the emitters' edges at 32 × 32, at fixed settings (4x4 elements, vertex gather
 // 64 rays, frame by rays), 4, 6, 8, 12, 16 samples: the Cornell box 2.82, 2.81, 2.65, 2.63,

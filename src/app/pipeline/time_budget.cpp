@@ -511,7 +511,7 @@ double after_gather_most_seconds(const Scene& scene, double drawn_triangles, int
     per_pixel =
         (renderer == FrameRenderer::embree ? predicted_ray_light_correction_seconds(pixels, lights)
                                            : predicted_light_correction_seconds(drawn_triangles)) +
-        std::min(kPixelShadowsMostShare * seconds,
+        std::min(kLargestPixelShadowsShare * seconds,
                  predicted_pixel_shadow_seconds(static_cast<double>(triangle_count(scene)), pixels,
                                                 lights, kShadowSamples));
   }
