@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/pipeline/pixel_light_choice.h"
+#include "gl/pixel_lights.h"
 #include "radiosity/meshing/radiosity_mesh.h"
 
 namespace radlab {
@@ -502,18 +503,19 @@ double after_gather_most_seconds(const Scene& scene, double drawn_triangles, int
                                        : 0.0;
   // The lights as the gather will find them: an emitting surface each, as many as the
   // per-pixel pass takes.
-  int lights = 0;
+  std::size_t lights = 0;
   for (const Surface& s : scene.surfaces) lights += scene.materials[s.material].emits() ? 1 : 0;
-  lights = std::min(lights, 16);
+  lights = std::min(lights, PixelLights::kMostLights);
   const long long pixels = static_cast<long long>(width) * height;
   double per_pixel = 0.0;
   if (lights > 0) {
     per_pixel =
-        (renderer == FrameRenderer::embree ? predicted_ray_light_correction_seconds(pixels, lights)
-                                           : predicted_light_correction_seconds(drawn_triangles)) +
+        (renderer == FrameRenderer::embree
+             ? predicted_ray_light_correction_seconds(pixels, static_cast<int>(lights))
+             : predicted_light_correction_seconds(drawn_triangles)) +
         std::min(kLargestPixelShadowsShare * seconds,
                  predicted_pixel_shadow_seconds(static_cast<double>(triangle_count(scene)), pixels,
-                                                lights, kShadowSamples));
+                                                static_cast<int>(lights), kShadowSamples));
   }
   return std::max(frame, 0.0) + std::max(edges, 0.0) + per_pixel;
 }
