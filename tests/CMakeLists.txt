@@ -169,6 +169,7 @@ radlab_test(radiosity_test radiosity
   radiosity/element_textures_test.cpp
   radiosity/gather_filter_test.cpp
   radiosity/hierarchical_solver_test.cpp
+  radiosity/indirect_radiosity_test.cpp
   radiosity/obj_scene_solve_test.cpp
   radiosity/patch_gauss_seidel_test.cpp
   radiosity/physical_bound_test.cpp

@@ -2,11 +2,53 @@
 
 #include "radiosity/meshing/translucent_mesh.h"
 
+#include <algorithm>
 #include <cassert>
 
 #include <glm/common.hpp>
 
 namespace radlab {
+namespace {
+
+// Step 3's estimate for a covered element: the solve lights none of them, but covered is a
+// majority verdict, and part of one may be in view (a book's spine between two others, the
+// floor along a sofa's foot), where a final gather's rays land. Read as zero there, it
+// darkened every vertex whose rays met one (5.5 % of the furnished room's gather rays). Each
+// takes the indirect irradiance its patch's uncovered elements hold (area-weighted), else its
+// surface's, else the whole scene's, times its own reflectance.
+void light_covered_elements(const RadiosityMesh& mesh, std::vector<glm::dvec3>* indirect) {
+  struct Mean {
+    glm::dvec3 sum{0.0};
+    double area = 0.0;
+    bool empty() const { return !(area > 0.0); }
+    glm::dvec3 value() const { return sum / area; }
+  };
+  std::vector<Mean> by_patch(mesh.patches.size()), by_surface(mesh.surface_reflectance.size());
+  Mean scene_wide;
+  bool any_covered = false;
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+    const Element& e = mesh.elements[i];
+    any_covered = any_covered || e.covered;
+    const glm::dvec3 rho(mesh.reflectance(e));
+    if (e.covered || !(e.area > 0.0f) || !(std::min({rho.x, rho.y, rho.z}) > 0.0)) continue;
+    const glm::dvec3 irradiance = (*indirect)[i] / rho;
+    for (Mean* m : {&by_patch[e.patch], &by_surface[e.surface], &scene_wide}) {
+      m->sum += irradiance * static_cast<double>(e.area);
+      m->area += e.area;
+    }
+  }
+  if (!any_covered || scene_wide.empty()) return;
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+    const Element& e = mesh.elements[i];
+    if (!e.covered) continue;
+    const Mean& m = !by_patch[e.patch].empty()       ? by_patch[e.patch]
+                    : !by_surface[e.surface].empty() ? by_surface[e.surface]
+                                                     : scene_wide;
+    (*indirect)[i] = glm::dvec3(mesh.reflectance(e)) * m.value();
+  }
+}
+
+}  // namespace
 
 std::vector<glm::dvec3> indirect_radiosity(const RadiosityMesh& mesh, const SolverState& state,
                                            const std::vector<glm::dvec3>& radiosity,
@@ -50,6 +92,8 @@ std::vector<glm::dvec3> indirect_radiosity(const RadiosityMesh& mesh, const Solv
                          transmitted_irradiance(mesh, i, direct);
     indirect[i] = glm::max(b, glm::dvec3(0.0));
   }
+  // Step 3: the covered elements, from what lights their surroundings.
+  light_covered_elements(mesh, &indirect);
   return indirect;
 }
 

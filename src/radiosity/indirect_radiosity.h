@@ -14,7 +14,9 @@ namespace radlab {
 // (which computes the direct part itself with shadow rays, exactly): B − E − ρ·(H_e + H_d),
 // where H_e,i = Σ over emitting patches p of F(i → p)·E_p is what the emitters' first shot
 // delivered and H_d the point and spot lights' direct irradiance. Clamped at 0 (the form
-// factors' noise must not make light negative); covered elements get 0. `radiosity` is the
+// factors' noise must not make light negative). A covered element, which the solve does not
+// light, takes its patch's (else its surface's, else the scene's) indirect irradiance times
+// its reflectance: part of it may still be in view. `radiosity` is the
 // solution as shown (ambient term included, which is indirect light too).
 std::vector<glm::dvec3> indirect_radiosity(const RadiosityMesh& mesh, const SolverState& state,
                                            const std::vector<glm::dvec3>& radiosity,

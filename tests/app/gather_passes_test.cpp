@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
 
 #include "app/pipeline/radiosity_field.h"
 #include "app/pipeline/radiosity_pipeline.h"
@@ -148,6 +149,45 @@ TEST(GatherPasses, ACurvedModelsVerticesGatherFromOutsideIt) {
     EXPECT_NEAR(g.total[i].x, 2.0f, 0.1f) << i;
   }
   EXPECT_GT(ball_vertices, 100);
+}
+
+TEST(GatherPasses, APressedBooksVisibleFacesAreGatheredThoughItIsCovered) {
+  // Three small books (boxes of the furnace's material) pressed together on its floor. The
+  // middle one is one grouped element whose side faces, most of its area, lie against its
+  // neighbours: covered, by a majority verdict, though its top, front and back show. Every
+  // vertex must still read 2 where it shows: ungathered, they kept the unlit covered element's
+  // value, and a final gather's rays read that wherever they landed on them.
+  Scene scene = furnace_cube();
+  for (int k = 0; k < 3; ++k) {
+    const float x = 0.40f + 0.02f * static_cast<float>(k);
+    scene.surfaces.push_back(
+        make_box("book_" + std::to_string(k + 1), 0, {x, 0.45f, 0.0f}, {x + 0.02f, 0.55f, 0.15f}));
+  }
+  RadiosityOptions options;
+  options.form_factors = FormFactorMethod::raycast;
+  options.meshing.patch_size = 0.5f;
+  options.meshing.elements_per_patch = 2;
+  const RadiosityOutcome solved = solve_radiosity(scene, options, std::chrono::steady_clock::now());
+  const int middle = static_cast<int>(scene.surfaces.size()) - 2;
+  bool covered = false;
+  std::vector<char> on_middle(solved.mesh.positions.size(), 0);
+  for (const Element& e : solved.mesh.elements) {
+    if (e.surface != middle) continue;
+    covered = covered || e.covered;
+    for_each_corner(solved.mesh, e, [&](std::uint32_t i, float, glm::vec3, glm::vec3 c) {
+      // Its visible faces: the top (z = 0.15) and the ends (y = 0.45, 0.55).
+      if (c.z > 0.149f || c.y < 0.451f || c.y > 0.549f) on_middle[i] = 1;
+    });
+  }
+  ASSERT_TRUE(covered) << "the scene no longer makes the middle book covered";
+  const GatheredVertices g = gather_unfiltered(scene, options, solved, 256, 1);
+  int shown = 0;
+  for (std::size_t i = 0; i < on_middle.size(); ++i) {
+    if (!on_middle[i]) continue;
+    ++shown;
+    EXPECT_NEAR(g.total[i].x, 2.0f, 0.15f) << i;
+  }
+  EXPECT_GT(shown, 0);
 }
 
 }  // namespace

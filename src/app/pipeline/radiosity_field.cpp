@@ -189,18 +189,28 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   std::vector<glm::vec3> normal(n, glm::vec3(0.0f)), centre(n, glm::vec3(0.0f));
   std::vector<float> weight(n, 0.0f);
   std::vector<int> surface(n, -1);
-  auto gathering = [&](const Element& e) {
-    // A translucent surface keeps its element values: the gather lights one side only.
-    return !e.covered && mesh.patches[e.patch].twin < 0;
-  };
-  for (const Element& e : mesh.elements) {
-    if (!gathering(e)) continue;
-    for_each_corner(mesh, e, [&](std::uint32_t i, float area, glm::vec3 n, glm::vec3 c) {
-      normal[i] += area * n;
-      centre[i] += area * c;
-      weight[i] += area;
-      surface[i] = e.surface;
-    });
+  std::vector<unsigned char> covered_only(n, 0);
+  // A translucent surface keeps its element values: the gather lights one side only.
+  auto gathering = [&](const Element& e) { return mesh.patches[e.patch].twin < 0; };
+  // The uncovered elements place a vertex's point; a vertex that only covered elements hold is
+  // gathered too, placed by them. Covered is a majority verdict: a book pressed between two
+  // others, a floor element mostly under the sofa, a pot the plant's ball dips into still
+  // show part of themselves, and a final gather's rays land there. Ungathered, those parts
+  // read nothing: 5.5 % of the furnished room's gather rays met such a zero, and its traced
+  // view was 1.5 % too dark all over. Where a vertex does lie under the geometry, its rays
+  // meet back faces, and it takes its neighbours' values (enclosed, below).
+  for (const bool covered : {false, true}) {
+    for (const Element& e : mesh.elements) {
+      if (e.covered != covered || !gathering(e)) continue;
+      for_each_corner(mesh, e, [&](std::uint32_t i, float area, glm::vec3 n, glm::vec3 c) {
+        if (covered && weight[i] > 0.0f && !covered_only[i]) return;
+        covered_only[i] = covered;
+        normal[i] += area * n;
+        centre[i] += area * c;
+        weight[i] += area;
+        surface[i] = e.surface;
+      });
+    }
   }
   std::vector<glm::vec3> moved(n, glm::vec3(0.0f));
   std::vector<float> lift(n, 0.0f);
@@ -213,6 +223,7 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   for (const Element& e : mesh.elements) {
     if (!gathering(e)) continue;
     for_each_corner(mesh, e, [&](std::uint32_t i, float, glm::vec3 facet, glm::vec3) {
+      if (e.covered != static_cast<bool>(covered_only[i])) return;  // not among its placers
       // How far along the vertex normal the point must rise to reach this polygon's plane.
       const float below = -glm::dot(facet, moved[i] - mesh.positions[i]);
       const float facing = glm::dot(facet, normal[i]);
