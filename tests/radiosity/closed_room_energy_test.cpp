@@ -39,11 +39,12 @@ TEST(ClosedRoomEnergy, OneShadowRayLosesLittleOfTheFurnishedRoomsLight) {
   const PowerBalance power = power_balance(mesh, solver->state());
   // The three channels' mean share (their reflectances differ). Until session 14, 4.0 %
   // escaped (the floor under the sofa's cushions uncovered; the patches that the seats' planes
-  // cut dropping their whole factor whenever the one ray's point fell behind); now 3.0 %.
+  // cut dropping their whole factor whenever the one ray's point fell behind); then 3.0 %;
+  // 0.66 % since the columns are kept to what their patch's own rays see land.
   const double escaped = (power.escaped.x / power.emitted.x + power.escaped.y / power.emitted.y +
                           power.escaped.z / power.emitted.z) /
                          3.0;
-  EXPECT_LT(escaped, 0.035);
+  EXPECT_LT(escaped, 0.012);
   EXPECT_GT(escaped, -0.01);
   std::printf("escaped %.4f %.4f %.4f of the emitted power\n", power.escaped.x / power.emitted.x,
               power.escaped.y / power.emitted.y, power.escaped.z / power.emitted.z);

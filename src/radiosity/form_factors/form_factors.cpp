@@ -4,6 +4,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 #include "radiosity/form_factors/polygon_form_factor.h"
 #include "radiosity/form_factors/split_mix.h"
+#include "scene/sky.h"
 
 namespace radlab {
 namespace {
@@ -114,6 +116,7 @@ class RaycastFormFactors final : public AnalyticFormFactors {
   RaycastFormFactors(const RadiosityMesh& mesh, const RayQueries& rays, const RaycastParams& params)
       : AnalyticFormFactors(mesh), rays_(rays), params_(params) {
     side_ = std::max(1, static_cast<int>(std::lround(std::sqrt(params.shadow_rays))));
+    reach_.resize(mesh.patches.size());
     // Grouped patches are sampled through their elements, picked by area.
     cumulative_area_.resize(mesh.elements.size());
     for (const Patch& p : mesh.patches) {
@@ -128,8 +131,123 @@ class RaycastFormFactors final : public AnalyticFormFactors {
   const char* name() const override { return "raycast"; }
   bool columns_include_covered_parts() const override { return false; }
 
+  // A column, then kept to the light its patch can deliver (deliver_what_arrives).
+  void from_patch(int patch, std::span<float> out) override {
+    AnalyticFormFactors::from_patch(patch, out);
+    if (params_.conserve_columns) deliver_what_arrives(patch, out);
+  }
+
  private:
   static constexpr int kCandidates = 4;
+
+  // What a patch's light meets, by rays of its own: the share that lands on a surface's front
+  // (1 less what escapes the scene or meets a back face) and that share's standard error.
+  struct Reach {
+    double area = -1.0;  // the uncovered area the solver spreads its power over; −1: not probed
+    double share = 1.0, error = 1.0;
+  };
+  static constexpr int kReachRays = 256;
+
+  // Σ F(i → p)·A_i over the column is the share of p's light that it delivers, times p's
+  // uncovered area, and all of it that does not escape should arrive somewhere. Point-sampled
+  // visibility drops some of it: a covered element is shut out of the light though part of it
+  // shows (a book's spine between two others), an element whose centre lies under an object
+  // gets none through the part beside it, and one shadow ray a pair misses more. In the
+  // furnished room (closed) 1.8 % of every shot was lost at the coarsest patches and one ray,
+  // and its traced view was 3.6 % too dark. The column is scaled to the share that the
+  // patch's own rays find a front face for, where the two differ by more than twice that
+  // share's standard error (an open scene's share is a noisy estimate: the Cornell box's
+  // front; a closed one's is exactly 1), and by at most a half up or a third down.
+  void deliver_what_arrives(int patch, std::span<float> out) {
+    const Reach& r = reach(patch);
+    if (!(r.area > 0.0)) return;
+    double arrived = 0.0;
+    for (std::size_t i = 0; i < out.size(); ++i)
+      arrived += static_cast<double>(out[i]) * static_cast<double>(mesh_.elements[i].area);
+    const double delivered = arrived / r.area;
+    if (!(delivered > 0.0)) return;
+    // Down only past what the probe could have missed: with no ray landing (a small receiver
+    // under a disk that lights mostly nothing) the share is 0 ± 0 but may be a few rays' worth;
+    // with all landing it is 1, and no column delivers more.
+    const double band_up = 2.0 * r.error,
+                 band_down = 2.0 * std::max(r.error, (1.0 - r.share) / kReachRays);
+    double wanted = delivered;
+    if (delivered < r.share - band_up) wanted = r.share - band_up;
+    if (delivered > r.share + band_down) wanted = r.share + band_down;
+    // No column delivers more than all of it: a patch's split elements beside it can sum their
+    // point-sampled factors to several times that (4 in the furnished room), light made
+    // from nothing.
+    const float k = static_cast<float>(
+        std::min(std::clamp(wanted / delivered, 2.0 / 3.0, 1.5), 1.0 / delivered));
+    if (k == 1.0f) return;
+    for (float& f : out) f *= k;
+  }
+
+  // A translucent surface is meshed on both sides: its back face receives too.
+  bool translucent(int surface) const {
+    return surface >= 0 && static_cast<std::size_t>(surface) < mesh_.surface_transmittance.size() &&
+           mesh_.surface_transmittance[surface] != glm::vec3(0.0f);
+  }
+
+  // The patch's reach, probed once: cosine-weighted rays from points spread evenly over the
+  // area of its uncovered polygons (a grouped patch's triangles each with its own normal). A
+  // ray that meets a back face is lost light, as in the solve: a one-sided panel's back takes
+  // it and shows nothing (or the ray started under a box, on an element mostly uncovered);
+  // a translucent surface's back is its other layer, which receives.
+  const Reach& reach(int patch) {
+    Reach& r = reach_[patch];
+    if (r.area >= 0.0) return r;
+    r.area = 0.0;
+    const Patch& p = mesh_.patches[patch];
+    struct Piece {
+      std::array<glm::vec3, 4> corners;
+      int count;
+      glm::vec3 normal;
+      double end;  // cumulative area
+    };
+    std::vector<Piece> pieces;
+    for (std::uint32_t i = p.first_element; i < p.first_element + p.element_count; ++i) {
+      const Element& e = mesh_.elements[i];
+      if (e.covered || !(e.area > 0.0f)) continue;
+      r.area += e.area;
+      if (!e.is_grouped()) {
+        Piece piece{{}, e.vertex_count, e.normal, r.area};
+        for (int c = 0; c < e.vertex_count; ++c) piece.corners[c] = mesh_.positions[e.vertices[c]];
+        pieces.push_back(piece);
+        continue;
+      }
+      double before = pieces.empty() ? 0.0 : pieces.back().end;
+      for_each_exact_polygon(mesh_, e, [&](std::span<const glm::dvec3> c, glm::dvec3 n) {
+        Piece piece{{}, static_cast<int>(c.size()), glm::vec3(n), 0.0};
+        for (std::size_t k = 0; k < c.size(); ++k) piece.corners[k] = glm::vec3(c[k]);
+        before += 0.5 * glm::length(glm::cross(c[1] - c[0], c[2] - c[0]));
+        piece.end = before;
+        pieces.push_back(piece);
+      });
+    }
+    if (pieces.empty() || !(pieces.back().end > 0.0)) return r;
+    SplitMix rng{0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(patch)};
+    const float offset = params_.scene_radius * 1e-5f;
+    int front = 0;
+    std::size_t at = 0;
+    for (int s = 0; s < kReachRays; ++s) {
+      // Stratified over the pieces' area: the targets rise, so one walk finds them all.
+      const double target = (s + rng.next()) / kReachRays * pieces.back().end;
+      while (at + 1 < pieces.size() && pieces[at].end < target) ++at;
+      const Piece& piece = pieces[at];
+      const float u = rng.next(), v = rng.next();
+      const glm::vec3 origin =
+          point_in_polygon(piece.corners, piece.count, u, v) + offset * piece.normal;
+      const glm::vec3 w = cosine_weighted_direction(piece.normal, rng.next(), rng.next());
+      RayHit hit;
+      if (rays_.intersect(origin, w, 0.0f, std::numeric_limits<float>::infinity(), &hit) &&
+          (glm::dot(hit.geometric_normal, w) < 0.0f || translucent(hit.surface)))
+        ++front;
+    }
+    r.share = static_cast<double>(front) / kReachRays;
+    r.error = std::sqrt(r.share * (1.0 - r.share) / kReachRays);
+    return r;
+  }
   // One shadow ray: a point source casts hard shadows.
   float point_visibility(const Element& e, const glm::vec3& position) const override {
     const glm::vec3 origin = e.center + params_.scene_radius * 1e-5f * e.normal;
@@ -256,6 +374,7 @@ class RaycastFormFactors final : public AnalyticFormFactors {
   RaycastParams params_;
   int side_ = 4;
   std::vector<float> cumulative_area_;  // per element: its patch's area up to and including it
+  std::vector<Reach> reach_;            // per patch, probed when it first shoots
 };
 
 }  // namespace

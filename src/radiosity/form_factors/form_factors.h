@@ -43,6 +43,9 @@ std::unique_ptr<FormFactors> make_analytic_form_factors(const RadiosityMesh& mes
 struct RaycastParams {
   int shadow_rays = 16;  // per element–patch pair, stratified over the patch
   float scene_radius = 1.0f;
+  // Scale each column to the share of its patch's light that the patch's own rays see land
+  // (what the point-sampled visibility drops: see the .cpp); off, the columns as sampled.
+  bool conserve_columns = true;
 };
 
 // The analytic form factor times the visible fraction of the patch, estimated with shadow rays
