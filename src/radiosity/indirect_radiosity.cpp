@@ -10,6 +10,9 @@
 namespace radlab {
 namespace {
 
+// The share of the ambient term spread like the indirect light (the rest stays uniform).
+constexpr double kShapedAmbientShare = 0.5;
+
 // Step 3's estimate for a covered element: the solve lights none of them, but covered is a
 // majority verdict, and part of one may be in view (a book's spine between two others, the
 // floor along a sofa's foot), where a final gather's rays land. Read as zero there, it
@@ -83,14 +86,36 @@ std::vector<glm::dvec3> indirect_radiosity(const RadiosityMesh& mesh, const Solv
   std::vector<glm::dvec3> direct = first_shot;
   for (std::size_t i = 0; i < n && i < state.direct_irradiance.size(); ++i)
     direct[i] += state.direct_irradiance[i];
-  std::vector<glm::dvec3> indirect(n, glm::dvec3(0.0));
+  std::vector<glm::dvec3> indirect(n, glm::dvec3(0.0)), solved(n, glm::dvec3(0.0));
+  glm::dvec3 ambient_power(0.0), solved_power(0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const Element& el = mesh.elements[i];
     if (el.covered) continue;
-    const glm::dvec3 b = radiosity[i] - glm::dvec3(mesh.emission(el)) -
-                         glm::dvec3(mesh.reflectance(el)) * direct[i] -
-                         transmitted_irradiance(mesh, i, direct);
-    indirect[i] = glm::max(b, glm::dvec3(0.0));
+    const glm::dvec3 first = glm::dvec3(mesh.emission(el)) +
+                             glm::dvec3(mesh.reflectance(el)) * direct[i] +
+                             transmitted_irradiance(mesh, i, direct);
+    indirect[i] = glm::max(radiosity[i] - first, glm::dvec3(0.0));
+    solved[i] = glm::max(state.radiosity[i] - first, glm::dvec3(0.0));
+    const double a = el.area;
+    ambient_power += (radiosity[i] - state.radiosity[i]) * a;
+    solved_power += solved[i] * a;
+  }
+  // Step 2b: the ambient term, where `radiosity` has one (the solve stopped with light
+  // unshot), half of it shaped like the indirect light the solve did carry: the same power,
+  // each element's share of that half in proportion to that light. Cohen et al.'s term is
+  // uniform, and where most of a scene lies in the dark it lights the dark alike: the occluded
+  // box's front room, which only its doorway lights, came out 1.2-3 times too bright in its far
+  // corner at 5 % unshot (the light still unshot goes, bounce after bounce, much where the light
+  // shot so far went). Wholly shaped, the term takes the solve's noise with it: render
+  // --time-limit 1, two runs each, uniform / half / wholly shaped: the occluded box 8.0 / 6.8 /
+  // 6.8 %, but the Cornell box 1.81 / 1.90 / 2.15 %.
+  for (int c = 0; c < 3; ++c) {
+    if (!(ambient_power[c] > 0.0) || !(solved_power[c] > 0.0)) continue;
+    const double scale = 1.0 + ambient_power[c] / solved_power[c];
+    for (std::size_t i = 0; i < n; ++i) {
+      indirect[i][c] =
+          kShapedAmbientShare * solved[i][c] * scale + (1.0 - kShapedAmbientShare) * indirect[i][c];
+    }
   }
   // Step 3: the covered elements, from what lights their surroundings.
   light_covered_elements(mesh, &indirect);

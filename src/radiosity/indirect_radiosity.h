@@ -17,7 +17,9 @@ namespace radlab {
 // factors' noise must not make light negative). A covered element, which the solve does not
 // light, takes its patch's (else its surface's, else the scene's) indirect irradiance times
 // its reflectance: part of it may still be in view. `radiosity` is the
-// solution as shown (ambient term included, which is indirect light too).
+// solution as shown (ambient term included, which is indirect light too); half of the ambient
+// term's power is spread in proportion to the indirect light the solve carried, half
+// uniformly, so that a dark room lit through a doorway does not get the lit room's share.
 std::vector<glm::dvec3> indirect_radiosity(const RadiosityMesh& mesh, const SolverState& state,
                                            const std::vector<glm::dvec3>& radiosity,
                                            FormFactors& form_factors);

@@ -48,5 +48,40 @@ TEST(IndirectRadiosity, ACoveredElementTakesItsPatchsIndirectIrradianceTimesItsR
   EXPECT_GT(checked, 0);
 }
 
+TEST(IndirectRadiosity, TheAmbientTermLightsADarkRoomLessThanALitOne) {
+  // testing::partitioned_box: a lit room and a dark one that no light reaches, the solve
+  // stopped at 5 % unshot. Cohen et al.'s ambient term is uniform: it lights the dark room's
+  // elements as much as the lit room's. Half of it follows the light the solve carried, none
+  // of which reached the dark room: there, the indirect part is half the uniform term. Either
+  // way the ambient term carries the same power.
+  const Scene scene = testing::partitioned_box();
+  const testing::Solved solved = testing::solve_scene(scene, {0.25f, 1}, SolverMethod::southwell,
+                                                      testing::Backend::raycast, 0.05);
+  const RadiosityMesh& mesh = solved.mesh;
+  const std::vector<glm::dvec3> shown = shown_radiosity(mesh, solved.state, true);
+  const auto rays = build_embree_ray_queries(scene);
+  auto form_factors = make_raycast_form_factors(mesh, *rays, {16, 1.0f});
+  const std::vector<glm::dvec3> with = indirect_radiosity(mesh, solved.state, shown, *form_factors);
+  const std::vector<glm::dvec3> without =
+      indirect_radiosity(mesh, solved.state, solved.state.radiosity, *form_factors);
+  double ambient_power = 0.0, added_power = 0.0;
+  int dark = 0;
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+    const Element& e = mesh.elements[i];
+    if (e.covered) continue;
+    const double uniform = shown[i].x - solved.state.radiosity[i].x;  // ρ × the ambient term
+    ambient_power += uniform * e.area;
+    added_power += (with[i].x - without[i].x) * e.area;
+    if (e.center.x < 0.5f) continue;
+    ++dark;
+    ASSERT_EQ(solved.state.radiosity[i].x, 0.0) << "light reached the dark room";
+    ASSERT_GT(uniform, 0.0);
+    EXPECT_NEAR(with[i].x, 0.5 * uniform, 1e-9 * uniform) << i;
+  }
+  EXPECT_GT(dark, 0);
+  ASSERT_GT(ambient_power, 0.0);
+  EXPECT_NEAR(added_power / ambient_power, 1.0, 1e-3);
+}
+
 }  // namespace
 }  // namespace radlab
