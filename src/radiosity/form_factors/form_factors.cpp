@@ -157,7 +157,8 @@ class RaycastFormFactors final : public AnalyticFormFactors {
   // and its traced view was 3.6 % too dark. The column is scaled to the share that the
   // patch's own rays find a front face for, where the two differ by more than twice that
   // share's standard error (an open scene's share is a noisy estimate: the Cornell box's
-  // front; a closed one's is exactly 1), and by at most a half up or a third down.
+  // front; a closed one's is exactly 1), by at most a half up or a third down on the probe's
+  // word, and down to all of the light wherever a column delivers more.
   void deliver_what_arrives(int patch, std::span<float> out) {
     const Reach& r = reach(patch);
     if (!(r.area > 0.0)) return;
