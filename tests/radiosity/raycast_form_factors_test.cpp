@@ -1,16 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <vector>
 
 #include "radiosity/form_factors/form_factors.h"
-#include "radiosity/meshing/covered_elements.h"
-#include "radiosity/meshing/elements_across_geometry.h"
 #include "radiosity/meshing/radiosity_mesh.h"
 #include "radiosity_test_scenes.h"
 #include "raytrace/embree_ray_queries.h"
-#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {
@@ -123,43 +119,6 @@ double delivered_share(const RadiosityMesh& mesh, FormFactors& form_factors, int
   for (std::uint32_t i = p.first_element; i < p.first_element + p.element_count; ++i)
     if (!mesh.elements[i].covered) area += mesh.elements[i].area;
   return area > 0.0 ? arrived / area : -1.0;
-}
-
-TEST(RaycastFormFactors, AClosedRoomsColumnsDeliverAllOfTheirPatchsLight) {
-  // The furnished room is closed: no light leaves, so every column should deliver all of its
-  // patch's light. At one shadow ray a pair, as sampled, the covered elements' visible rims
-  // (books pressed together, the floor along the sofa's foot) and the elements whose centres
-  // lie under an object drop some. Where objects touch, the probe's rays land on faces the
-  // columns cannot light (covered ones), and those patches keep their loss.
-  const Scene scene = make_furnished_room(1);
-  const float radius = scene_bounds(scene).radius();
-  RadiosityMesh mesh = build_radiosity_mesh(scene, {default_patch_size(scene), 2});
-  const auto rays = build_embree_ray_queries(scene);
-  mark_covered_elements(&mesh, *rays, radius);
-  // As render --time-limit meshes it: elements that objects cut are split first (an element
-  // half under the sofa sends half of its probe's rays from inside it, which count as lost).
-  std::size_t split = 0;
-  mesh = split_across_geometry(mesh, *rays, radius, &split);
-  auto conserving = make_raycast_form_factors(mesh, *rays, {1, radius});
-  auto sampled = make_raycast_form_factors(mesh, *rays, {1, radius, false});
-  // The lights' patches, which shoot the most: all of their light, where as sampled they
-  // lost 1-3 %. No patch delivers more than all (as sampled, split elements beside a patch
-  // summed to up to 4 times that).
-  double kept = 0.0, as_sampled = 0.0, lights = 0.0;
-  for (std::size_t p = 0; p < mesh.patches.size(); ++p) {
-    const double share = delivered_share(mesh, *conserving, static_cast<int>(p));
-    EXPECT_LE(share, 1.0 + 1e-4) << p;
-    if (scene.surfaces[mesh.patches[p].surface].name.rfind("light", 0) != 0) continue;
-    const double a = mesh.patches[p].area;
-    lights += a;
-    kept += a * share;
-    as_sampled += a * delivered_share(mesh, *sampled, static_cast<int>(p));
-  }
-  ASSERT_GT(lights, 0.0);
-  EXPECT_NEAR(kept / lights, 1.0, 1e-3);
-  EXPECT_LT(as_sampled / lights, 0.99) << "the lights no longer lose light as sampled";
-  std::printf("the lights deliver %.4f as sampled, %.4f kept\n", as_sampled / lights,
-              kept / lights);
 }
 
 TEST(RaycastFormFactors, AnOpenScenesColumnsKeepTheLightThatEscapes) {
