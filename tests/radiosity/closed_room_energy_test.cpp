@@ -14,6 +14,7 @@
 #include "radiosity/meshing/covered_elements.h"
 #include "radiosity/meshing/elements_across_geometry.h"
 #include "radiosity/solvers/solve_run.h"
+#include "radiosity_test_support.h"
 #include "raytrace/embree_ray_queries.h"
 #include "scene/procedural/procedural_scenes.h"
 
@@ -29,19 +30,6 @@ RadiosityMesh furnished_room_mesh(const Scene& scene, const RayQueries& rays, fl
   mesh = split_across_geometry(mesh, rays, radius, &split);
   EXPECT_GT(split, 0u);
   return mesh;
-}
-
-// Σ F(i → p)·A_i over p's uncovered area: the share of p's light its column delivers.
-double delivered_share(const RadiosityMesh& mesh, FormFactors& form_factors, int patch) {
-  std::vector<float> column(mesh.elements.size());
-  form_factors.from_patch(patch, column);
-  double arrived = 0.0, area = 0.0;
-  for (std::size_t i = 0; i < mesh.elements.size(); ++i)
-    arrived += static_cast<double>(column[i]) * mesh.elements[i].area;
-  const Patch& p = mesh.patches[patch];
-  for (std::uint32_t i = p.first_element; i < p.first_element + p.element_count; ++i)
-    if (!mesh.elements[i].covered) area += mesh.elements[i].area;
-  return area > 0.0 ? arrived / area : -1.0;
 }
 
 TEST(ClosedRoomEnergy, OneShadowRayLosesLittleOfTheFurnishedRoomsLight) {
@@ -91,13 +79,13 @@ TEST(ClosedRoomEnergy, TheLightsColumnsDeliverAllOfTheirLight) {
   // summed to up to 4 times that).
   double kept = 0.0, as_sampled = 0.0, lights = 0.0;
   for (std::size_t p = 0; p < mesh.patches.size(); ++p) {
-    const double share = delivered_share(mesh, *conserving, static_cast<int>(p));
+    const double share = testing::delivered_share(mesh, *conserving, static_cast<int>(p));
     EXPECT_LE(share, 1.0 + 1e-4) << p;
     if (scene.surfaces[mesh.patches[p].surface].name.rfind("light", 0) != 0) continue;
     const double a = mesh.patches[p].area;
     lights += a;
     kept += a * share;
-    as_sampled += a * delivered_share(mesh, *sampled, static_cast<int>(p));
+    as_sampled += a * testing::delivered_share(mesh, *sampled, static_cast<int>(p));
   }
   ASSERT_GT(lights, 0.0);
   EXPECT_NEAR(kept / lights, 1.0, 1e-3);

@@ -73,4 +73,17 @@ inline const SurfaceRadiosity& surface(const Solved& s, const std::string& name)
   throw std::runtime_error("no surface " + name);
 }
 
+// Σ F(i → p)·A_i over p's uncovered area: the share of p's light its column delivers.
+inline double delivered_share(const RadiosityMesh& mesh, FormFactors& form_factors, int patch) {
+  std::vector<float> column(mesh.elements.size());
+  form_factors.from_patch(patch, column);
+  double arrived = 0.0, area = 0.0;
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i)
+    arrived += static_cast<double>(column[i]) * mesh.elements[i].area;
+  const Patch& p = mesh.patches[patch];
+  for (std::uint32_t i = p.first_element; i < p.first_element + p.element_count; ++i)
+    if (!mesh.elements[i].covered) area += mesh.elements[i].area;
+  return area > 0.0 ? arrived / area : -1.0;
+}
+
 }  // namespace radlab::testing

@@ -6,6 +6,7 @@
 #include "radiosity/form_factors/form_factors.h"
 #include "radiosity/meshing/radiosity_mesh.h"
 #include "radiosity_test_scenes.h"
+#include "radiosity_test_support.h"
 #include "raytrace/embree_ray_queries.h"
 
 namespace radlab {
@@ -108,19 +109,6 @@ TEST(RaycastFormFactors, OneShadowRayKeepsTheFactorOfAPatchTheElementsPlaneCuts)
   EXPECT_GT(sum_cast, 0.95 * sum_exact);
 }
 
-// Σ F(i → p)·A_i over p's uncovered area: the share of p's light its column delivers.
-double delivered_share(const RadiosityMesh& mesh, FormFactors& form_factors, int patch) {
-  std::vector<float> column(mesh.elements.size());
-  form_factors.from_patch(patch, column);
-  double arrived = 0.0, area = 0.0;
-  for (std::size_t i = 0; i < mesh.elements.size(); ++i)
-    arrived += static_cast<double>(column[i]) * mesh.elements[i].area;
-  const Patch& p = mesh.patches[patch];
-  for (std::uint32_t i = p.first_element; i < p.first_element + p.element_count; ++i)
-    if (!mesh.elements[i].covered) area += mesh.elements[i].area;
-  return area > 0.0 ? arrived / area : -1.0;
-}
-
 TEST(RaycastFormFactors, AnOpenScenesColumnsKeepTheLightThatEscapes) {
   // Two parallel unit plates one apart: most of each plate's light escapes between them. The
   // columns as sampled are right (nothing occludes), and the probe's share agrees with them
@@ -134,10 +122,10 @@ TEST(RaycastFormFactors, AnOpenScenesColumnsKeepTheLightThatEscapes) {
   auto conserving = make_raycast_form_factors(mesh, *rays, {4, 1.0f});
   auto sampled = make_raycast_form_factors(mesh, *rays, {4, 1.0f, false});
   for (std::size_t p = 0; p < mesh.patches.size(); ++p) {
-    const double share = delivered_share(mesh, *sampled, static_cast<int>(p));
+    const double share = testing::delivered_share(mesh, *sampled, static_cast<int>(p));
     EXPECT_GT(share, 0.05);
     EXPECT_LT(share, 0.5);
-    EXPECT_DOUBLE_EQ(delivered_share(mesh, *conserving, static_cast<int>(p)), share) << p;
+    EXPECT_DOUBLE_EQ(testing::delivered_share(mesh, *conserving, static_cast<int>(p)), share) << p;
   }
 }
 
