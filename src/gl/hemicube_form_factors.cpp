@@ -22,6 +22,8 @@ namespace radlab {
 namespace {
 
 constexpr double kFixedOne = 2147483648.0;  // 2^31: a whole hemicube in fixed point
+// The share of a shooter's hemicube below which it looks from under something (from_patch).
+constexpr double kHardlySeen = 0.1;
 
 // Unit vectors completing `n` to an orthonormal basis (Duff et al. 2017).
 void basis(const glm::vec3& n, glm::vec3* t, glm::vec3* b) {
@@ -72,9 +74,33 @@ class HemicubeFormFactors final : public FormFactors {
   void from_patch(int patch, std::span<float> out) override {
     assert(out.size() == mesh_.elements.size());
     const Patch& p = mesh_.patches[patch];
-    const glm::vec3 eye = shooting_center(p);
-    const std::vector<std::uint32_t>& sums = render(eye, p.normal, kElements);
-    for (std::size_t i = 0; i < out.size(); ++i) cell_sums_[i] = sums[i] / kFixedOne;
+    glm::vec3 eye = shooting_center(p);
+    double seen = 0.0;
+    {
+      const std::vector<std::uint32_t>& sums = render(eye, p.normal, kElements);
+      for (std::size_t i = 0; i < out.size(); ++i) seen += (cell_sums_[i] = sums[i] / kFixedOne);
+    }
+    // A partly covered patch's uncovered centroid can itself lie under what covers it (the
+    // furnished room's table top under a bowl, the floor under the sideboard's edge): from
+    // there the hemicube sees next to nothing, and the patch lost all it shot, 1.6 % of the
+    // room's light. Then the cube moves to the uncovered element's centre nearest that point
+    // (each lies outside, by the covered test), where it sees more.
+    if (seen < kHardlySeen) {
+      const glm::vec3 moved = nearest_uncovered_centre(p, eye);
+      const glm::dvec3 t = t_, b = b_;  // the first cube's frame (jittered, maybe)
+      if (moved != eye) {
+        const std::vector<std::uint32_t>& sums = render(moved, p.normal, kElements);
+        double seen_moved = 0.0;
+        for (std::size_t i = 0; i < out.size(); ++i) seen_moved += sums[i] / kFixedOne;
+        if (seen_moved > seen) {
+          eye = moved;
+          for (std::size_t i = 0; i < out.size(); ++i) cell_sums_[i] = sums[i] / kFixedOne;
+        } else {
+          t_ = t;
+          b_ = b;
+        }
+      }
+    }
     column_correction_.correct(
         patch, {.eye = eye, .t = t_, .b = b_, .normal = n_axis_, .cell_sums = cell_sums_}, out);
   }
@@ -105,12 +131,17 @@ class HemicubeFormFactors final : public FormFactors {
     if (!p.is_grouped()) return centroid;
     // A grouped patch's centroid lies off its curved surface (inside a teapot), where the
     // hemicube would see the model from within: the nearest of its own element centres.
-    glm::vec3 best = centroid;
+    return nearest_uncovered_centre(p, centroid);
+  }
+
+  // The centre of the patch's uncovered element nearest `point` (`point` if it has none).
+  glm::vec3 nearest_uncovered_centre(const Patch& p, const glm::vec3& point) const {
+    glm::vec3 best = point;
     float best_distance = std::numeric_limits<float>::max();
     for (std::uint32_t i = p.first_element; i < p.first_element + p.element_count; ++i) {
       const Element& e = mesh_.elements[i];
       if (e.covered || e.area <= 0.0f) continue;
-      const float d = glm::length(e.center - centroid);
+      const float d = glm::length(e.center - point);
       if (d < best_distance) {
         best_distance = d;
         best = e.center;

@@ -19,6 +19,7 @@
 #include "radiosity/meshing/covered_elements.h"
 #include "radiosity/radiosity_result.h"
 #include "radiosity/radiosity_test_scenes.h"
+#include "radiosity/radiosity_test_support.h"
 #include "radiosity/solvers/solve_run.h"
 #include "raytrace/embree_ray_queries.h"
 #include "scene/gltf/gltf_loader.h"
@@ -317,6 +318,35 @@ TEST_F(HemicubeTest, ALightFarOutsideTheSurfacesStillReachesThem) {
     want += 0.5 * 16.0 * (to_light.z / r) / (r * r);
   }
   EXPECT_NEAR(got / want, 1.0, 0.02);
+}
+
+TEST_F(HemicubeTest, APatchWhoseUncoveredCentroidLiesUnderABoxStillShootsItsLight) {
+  // A closed unit box whose floor is one patch of 3 × 3 elements, a block standing on the
+  // floor's middle: the centre element is covered, the eight around it are not (the block
+  // covers at most 40 % of each), and their centroid, the patch's middle, lies under the
+  // block. From there the hemicube saw the block's inside and the floor's light was lost; from
+  // the nearest uncovered element's centre it reaches the room.
+  Scene scene;
+  const int white = testing::add_material(&scene, glm::vec3(0.5f));
+  testing::add_closed_box(&scene, white, 1.0f);
+  scene.surfaces.push_back(make_box("block", white, {0.2f, 0.0f, 0.2f}, {0.8f, 0.3f, 0.8f}));
+  RadiosityMesh mesh = build_radiosity_mesh(scene, {1.0f, 3});
+  const auto rays = build_embree_ray_queries(scene);
+  mark_covered_elements(&mesh, *rays, 1.0f);
+  int floor = -1;
+  for (std::size_t p = 0; p < mesh.patches.size(); ++p)
+    if (scene.surfaces[mesh.patches[p].surface].name == "floor") floor = static_cast<int>(p);
+  ASSERT_GE(floor, 0);
+  const Patch& patch = mesh.patches[floor];
+  ASSERT_EQ(patch.element_count, 9u);
+  int covered = 0;
+  for (std::uint32_t i = patch.first_element; i < patch.first_element + 9; ++i)
+    covered += mesh.elements[i].covered ? 1 : 0;
+  ASSERT_EQ(covered, 1) << "the block no longer covers the centre element alone";
+  auto ff = make_hemicube_form_factors(mesh, HemicubeParams{256, false, 1.0f});
+  // Delivered over the uncovered area: the block's sides and the walls take it all but what
+  // the hemicube's covered-area accounting keeps (the patch shoots over its whole area).
+  EXPECT_GT(testing::delivered_share(mesh, *ff, floor), 0.5);
 }
 
 }  // namespace
