@@ -132,7 +132,8 @@ radlab_test(app_test app
   app/pixel_direct_test.cpp
   app/split_across_geometry_test.cpp
   app/time_budget_test.cpp
-  app/bench_cost_model_test.cpp)
+  app/bench_cost_model_test.cpp
+  app/irradiance_cache_cli_test.cpp)
 target_link_libraries(app_test PRIVATE radlab_app_lib nlohmann_json::nlohmann_json)
 radlab_start_first(app_test BenchCli.QuickRunWritesEveryTableTheReportAndThePlot
                    CsgAgreement.TheExactSurfaceAndItsTessellationShowTheSameRadiosity)
@@ -197,7 +198,9 @@ radlab_test(raytrace_test raytrace
   raytrace/pixel_light_shares_test.cpp
   raytrace/trace_scene_test.cpp
   raytrace/vertex_gather_test.cpp
-  raytrace/whitted_tracer_test.cpp)
+  raytrace/whitted_tracer_test.cpp
+  raytrace/irradiance_cache_test.cpp
+  raytrace/first_gather_cache_test.cpp)
 target_link_libraries(raytrace_test PRIVATE radlab_raytrace)
 
 # The numerical stress suite (issue 7): extreme reflectance, scales, element sizes, degenerate

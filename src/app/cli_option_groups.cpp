@@ -294,6 +294,13 @@ void add_trace(CLI::App* app, TraceStrings* s) {
                   "raytrace: stratified shadow samples per emitting triangle (default 4)");
   app->add_option("--gather-rays", s->gather_rays,
                   "raytrace --diffuse gather: final-gather rays per camera sample (default 1)");
+  app->add_option("--irradiance-cache", s->irradiance_cache,
+                  "raytrace --diffuse gather: an irradiance cache over the camera's first hits, "
+                  "N gather rays a record (16-4096; default 0: none; --time-limit makes one of "
+                  "256 where the passes would leave few gather rays a pixel)");
+  app->add_option("--visibility-samples", s->visibility_samples,
+                  "raytrace: camera rays a pixel and sample, shaded once for each thing they show "
+                  "(1-64; default 1; --time-limit takes 4 with an irradiance cache)");
   app->add_option("--seed", s->seed, "raytrace/pathtrace: random seed (default 0)");
 }
 
@@ -324,6 +331,16 @@ std::string finish_trace(const TraceStrings& s, RenderMode mode, TraceParams* t)
     if (*s.gather_rays < 1 || *s.gather_rays > 4096)
       return "--gather-rays must be between 1 and 4096";
     t->gather_rays = *s.gather_rays;
+  }
+  if (s.irradiance_cache) {
+    if (*s.irradiance_cache != 0 && (*s.irradiance_cache < 16 || *s.irradiance_cache > 4096))
+      return "--irradiance-cache must be 0 or between 16 and 4096";
+    t->irradiance_cache_rays = *s.irradiance_cache;
+  }
+  if (s.visibility_samples) {
+    if (*s.visibility_samples < 1 || *s.visibility_samples > 64)
+      return "--visibility-samples must be between 1 and 64";
+    t->visibility_samples = *s.visibility_samples;
   }
   if (s.seed) t->seed = *s.seed;
   return "";

@@ -69,7 +69,8 @@ void add_load_limits(CLI::App* app, std::size_t* max_triangles);
 // Raw strings for the ray-tracing options (render --mode raytrace|pathtrace).
 struct TraceStrings {
   std::string diffuse;
-  std::optional<int> spp, max_depth, light_samples, gather_rays;
+  std::optional<int> spp, max_depth, light_samples, gather_rays, irradiance_cache,
+      visibility_samples;
   std::optional<float> min_weight;
   std::optional<std::uint32_t> seed;
 };

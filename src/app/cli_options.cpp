@@ -251,6 +251,9 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
                                      !r.shadow_rays && !r.vertex_gather && !r.gather_passes &&
                                      !r.split_across_geometry && !render_trace.spp;
     render.diffuse_from_time_limit = render.quality_from_time_limit && render_trace.diffuse.empty();
+    render.cache_from_time_limit = render.quality_from_time_limit &&
+                                   !render_trace.irradiance_cache &&
+                                   !render_trace.visibility_samples;
     render.gather_rays_from_time_limit =
         render.quality_from_time_limit && !render_trace.gather_rays;
     render.mode_from_time_limit =

@@ -132,6 +132,10 @@ struct RenderOptions {
   bool diffuse_from_time_limit = false;
   // Not an option: no --gather-rays given, so under --time-limit the chooser picks them too.
   bool gather_rays_from_time_limit = false;
+  // Not an option: neither --irradiance-cache nor --visibility-samples given, so under
+  // --time-limit the traced view makes a cache (and takes more camera rays a pass) where its
+  // first pass says the passes would leave few gather rays a pixel (app/render_traced.cpp).
+  bool cache_from_time_limit = false;
   // Not an option: quality_from_time_limit, and neither --mode nor an option only one view
   // reads (--supersample, --emitter-edge-samples, --diffuse, --light-samples, --gather-rays,
   // --max-depth, --min-weight) was given, and no --compare (a screenshot test keeps the view its

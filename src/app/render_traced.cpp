@@ -1,7 +1,9 @@
 #include "app/render_traced.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 
@@ -12,6 +14,7 @@
 #include "core/stopwatch.h"
 #include "raytrace/diffuse_field.h"
 #include "raytrace/trace_scene.h"
+#include "raytrace/tracers/first_gather_cache.h"
 #include "raytrace/tracers/path_tracer.h"
 #include "raytrace/tracers/tile_renderer.h"
 #include "raytrace/tracers/whitted_tracer.h"
@@ -49,29 +52,42 @@ DiffuseField diffuse_field(const Scene& scene, const RadiosityOptions& options,
   return radiosity_field(solved.mesh, element_indirect(scene, options, solved));
 }
 
-// `spp` passes averaged, as render_image() makes them, but with --time-limit no pass starts
-// after `deadline` (the first always runs, so there is an image). Returns the passes made.
-int render_passes(const Integrator& integrator, const Camera& camera, const RenderOptions& options,
-                  int spp, std::uint32_t seed,
-                  std::optional<std::chrono::steady_clock::time_point> deadline, RayCounts* counts,
-                  Image* image) {
-  const PinholeCamera pinhole(camera, options.width, options.height);
-  Image sum(options.width, options.height);
-  int passes = 0;
-  const Clock::time_point first = Clock::now();
-  for (; passes < std::max(1, spp); ++passes) {
-    // No pass starts that would end past the deadline, at the passes' mean time so far.
-    if (passes > 0 && deadline) {
+// The passes so far: their sum, and when the first began.
+struct Passes {
+  Image sum;
+  int done = 0;
+  Clock::time_point first;
+};
+
+// Adds passes (at `visibility` camera rays a pixel each, render_pass) until `until` have been
+// made, but with --time-limit no pass starts that would end past `deadline`, at the passes'
+// mean time so far (the first always runs, so there is an image).
+void add_passes(const Integrator& integrator, const PinholeCamera& camera, std::uint32_t seed,
+                int visibility, int until,
+                std::optional<std::chrono::steady_clock::time_point> deadline, RayCounts* counts,
+                Passes* passes) {
+  if (passes->done == 0) passes->first = Clock::now();
+  for (; passes->done < std::max(1, until); ++passes->done) {
+    if (passes->done > 0 && deadline) {
       const Clock::time_point now = Clock::now();
-      if (now + (now - first) / passes >= *deadline) break;
+      if (now + (now - passes->first) / passes->done >= *deadline) break;
     }
-    render_pass(integrator, pinhole, seed, passes, &sum, counts);
+    render_pass(integrator, camera, seed, passes->done, &passes->sum, counts, visibility);
   }
-  const float scale = 1.0f / static_cast<float>(passes);
-  for (glm::vec3& p : sum.pixels) p *= scale;
-  *image = std::move(sum);
-  return passes;
 }
+
+// Under --time-limit, the irradiance cache pays where the passes would leave a pixel few gather
+// rays: each sample's own few then leave grain on every flat wall, where a record's 256 rays
+// interpolated do not. The furnished room, `render --time-limit S` at 128², per-sample gathers
+// / the cache (256 rays a record, 4 camera rays a pixel a pass): S = 0.25 9.7 / 5.9 %, S = 0.5
+// 4.6 / 3.3 %, S = 1 3.4 / 2.8 %, S = 2 (about 160 gather rays a pixel) 1.9 / 2.0 %; on the
+// teapot box at S = 1.5, whose passes read the gathered vertices and leave 1 400 rays a pixel,
+// the cache's interpolation only cost accuracy (1.3 -> 2.0 %).
+constexpr double kCacheBelowGatherRays = 128.0;
+constexpr int kCacheRecordRays = 256;
+constexpr int kCachedVisibilitySamples = 4;
+// The share of the time left after the first pass that the cache may take.
+constexpr double kCacheTimeShare = 0.3;
 
 }  // namespace
 
@@ -96,10 +112,14 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
   if (whitted && params.diffuse == DiffuseMode::direct)
     params.ambient = trace_scene.default_ambient();
   std::unique_ptr<Integrator> integrator;
-  if (whitted)
-    integrator = std::make_unique<WhittedTracer>(trace_scene, params);
-  else
+  WhittedTracer* tracer = nullptr;
+  if (whitted) {
+    auto w = std::make_unique<WhittedTracer>(trace_scene, params);
+    tracer = w.get();
+    integrator = std::move(w);
+  } else {
     integrator = std::make_unique<PathTracer>(trace_scene, params);
+  }
   RayCounts counts;
   // --time-limit bounds the whole render: the passes get what the load and any solve left,
   // less the file's and the exit's share.
@@ -109,9 +129,52 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
     deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(std::max(s, 0.0)));
   }
-  Image image;
-  const int spp = render_passes(*integrator, camera, options, params.spp, params.seed, deadline,
-                                &counts, &image);
+  const PinholeCamera pinhole(camera, options.width, options.height);
+  Passes passes{Image(options.width, options.height)};
+  int visibility = params.visibility_samples;
+  IrradianceCache cache;
+  const bool gathers = tracer && params.diffuse == DiffuseMode::gather;
+  auto make_cache = [&](int rays, double budget_seconds, const char* why) {
+    IrradianceCacheParams cache_params;
+    cache_params.rays = rays;
+    cache_params.budget_seconds = budget_seconds;
+    const Clock::time_point start = Clock::now();
+    RayCounts made;
+    cache = build_irradiance_cache(*tracer, pinhole, cache_params, &made);
+    tracer->use_irradiance_cache(&cache);
+    counts.add(made);
+    std::printf("irradiance cache: %zu records of %d rays in %.3f s%s\n", cache.size(), rays,
+                seconds_since(start), why);
+  };
+  if (gathers && params.irradiance_cache_rays > 0)
+    make_cache(params.irradiance_cache_rays, 0.0, "");
+  if (gathers && options.cache_from_time_limit && deadline) {
+    // The first pass says how many the time leaves, and so how many gather rays a pixel.
+    add_passes(*integrator, pinhole, params.seed, visibility, 1, deadline, &counts, &passes);
+    const double pass_seconds = seconds_since(passes.first);
+    const double left =
+        std::chrono::duration<double>(*deadline - std::chrono::steady_clock::now()).count();
+    const int k = std::max(1, static_cast<int>(std::ceil(std::sqrt(params.gather_rays))));
+    const double rays_a_pixel =
+        (1.0 + std::max(0.0, left) / std::max(pass_seconds, 1e-6)) * static_cast<double>(k * k);
+    if (rays_a_pixel < kCacheBelowGatherRays && left > 0.0) {
+      char why[160];
+      std::snprintf(why, sizeof why,
+                    " (the passes would have left about %.0f gather rays a pixel), then %d camera "
+                    "rays a pixel a pass",
+                    rays_a_pixel, kCachedVisibilitySamples);
+      make_cache(kCacheRecordRays, kCacheTimeShare * left, why);
+      visibility = kCachedVisibilitySamples;
+      // The first pass only measured: its own few gather rays a pixel would stay in the mean
+      // as grain (the furnished room at S = 0.5, kept: 4.2 %, dropped: 3.4 %).
+      passes = Passes{Image(options.width, options.height)};
+    }
+  }
+  add_passes(*integrator, pinhole, params.seed, visibility, params.spp, deadline, &counts, &passes);
+  const int spp = passes.done;
+  Image image = std::move(passes.sum);
+  const float scale = 1.0f / static_cast<float>(spp);
+  for (glm::vec3& p : image.pixels) p *= scale;
   // Under --time-limit alone the passes run until the time is up by design: no warning then.
   if (spp < params.spp && !options.quality_from_time_limit) {
     std::fprintf(stderr, "warning: %s: --time-limit reached after %d of %d spp\n",

@@ -18,6 +18,8 @@ add_library(radlab_raytrace
   vertex_gather.cpp
   tracers/whitted_dispersion.cpp
   tracers/whitted_tracer.cpp
+  tracers/irradiance_cache.cpp
+  tracers/first_gather_cache.cpp
 )
 target_link_libraries(radlab_raytrace PUBLIC radlab_scene PRIVATE embree TBB::tbb)
 # The tracers' square roots need no errno: without it they are single instructions.

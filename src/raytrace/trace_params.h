@@ -41,6 +41,14 @@ struct TraceParams {
   // casts no shadow ray there. The field's shadows are then blurred, but a bounce away, and
   // the shadow rays' noise is gone.
   bool gather_reads_field_total = false;
+  // DiffuseMode::gather: gather rays a record of an irradiance cache over the camera's first
+  // hits (raytrace/tracers/first_gather_cache.h), made before the passes; 0: none, each camera
+  // sample gathers for itself.
+  int irradiance_cache_rays = 0;
+  // Whitted: camera rays a pixel and pass, shaded once for each thing among them the pixel
+  // shows (render_pass): a pixel's edges converge that many times as fast for the price of
+  // camera rays, where the shading is cheap (the irradiance cache's look-ups).
+  int visibility_samples = 1;
   std::uint32_t seed = 0;
   // DiffuseMode::direct: a radiance that every diffuse surface reflects times ρ, standing in
   // for the missing interreflection (TraceScene::default_ambient is a fair value).

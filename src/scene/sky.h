@@ -67,19 +67,26 @@ struct Sky {
 // that an unoccluded horizontal floor receives E = 1 W/m² under either.
 float default_zenith_radiance(SkyModel model);
 
+// Tangents t and b of the unit normal n, (t, b, n) right-handed and orthonormal: Duff et al.
+// 2017, without a branch on the pole.
+inline void tangent_frame(const glm::vec3& n, glm::vec3* t, glm::vec3* b) {
+  const float sign = std::copysign(1.0f, n.z);
+  const float a = -1.0f / (sign + n.z);
+  const float c = n.x * n.y * a;
+  *t = glm::vec3(1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x);
+  *b = glm::vec3(c, sign + n.y * n.y * a, -n.y);
+}
+
 // A cosine-weighted direction about the unit normal n from (u1, u2) in the unit square (the
-// sampling both radiosity and the ray tracer estimate the sky's visible part with).
+// sampling both radiosity and the ray tracer estimate the sky's visible part with): sin²θ = u1,
+// φ = 2π·u2 from tangent_frame's t towards its b.
 inline glm::vec3 cosine_weighted_direction(const glm::vec3& n, float u1, float u2) {
   const float r = std::sqrt(u1);
   const float phi = 2.0f * std::numbers::pi_v<float> * u2;
   const float x = r * std::cos(phi), y = r * std::sin(phi);
   const float z = std::sqrt(std::max(0.0f, 1.0f - x * x - y * y));
-  // Duff et al. 2017: an orthonormal basis without a branch on the pole.
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float b = n.x * n.y * a;
-  const glm::vec3 t(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
-  const glm::vec3 bt(b, sign + n.y * n.y * a, -n.y);
+  glm::vec3 t, bt;
+  tangent_frame(n, &t, &bt);
   return glm::normalize(x * t + y * bt + z * n);
 }
 

@@ -9,6 +9,7 @@
 
 #include "app/pipeline/pixel_light_choice.h"
 #include "app/pipeline/time_budget.h"
+#include "radiosity/meshing/radiosity_mesh.h"
 #include "scene/scene_loader.h"
 
 namespace radlab {
@@ -221,6 +222,31 @@ TEST(TimeBudget, AModelTracesFromOnePointTwoSecondsWithAFinalGatherOfFourRaysASa
   choose_for_time_limit(cornell, RenderMode::raytrace, 3.0, &radiosity, &later, true, true);
   EXPECT_EQ(later.diffuse, DiffuseMode::gather);
   EXPECT_EQ(later.gather_rays, 1);  // the Cornell box's light's edge wants camera samples
+}
+
+// The traced view reads the solve only where its gathers land: its coarsest row shoots from
+// patches of the default size, one element each, where a coarse patch's mean went to what
+// surrounds its dark part (the furnished room 2.5 % too dark at any samples); the Gouraud view
+// keeps the coarse patches' 4x4 elements. Below 1.2 s the traced view's gathers come from an
+// irradiance cache, and a vertex gather of fewer than 8 rays a vertex under it only adds noise.
+TEST(TimeBudget, TheTracedViewsCoarsestRowShootsFromDefaultPatchesOfOneElement) {
+  const Scene room = load_scene(std::string(RADLAB_ASSETS_DIR) + "/furnished_room.glb", nullptr);
+  RadiosityOptions traced, gouraud;
+  TraceParams trace;
+  const std::string choice =
+      choose_for_time_limit(room, RenderMode::raytrace, 0.5, &traced, &trace, true, true);
+  EXPECT_EQ(traced.meshing.elements_per_patch, 1) << choice;
+  EXPECT_FLOAT_EQ(traced.meshing.patch_size, default_patch_size(room)) << choice;
+  EXPECT_EQ(traced.vertex_gather_rays, 0) << choice;
+  choose_for_time_limit(room, RenderMode::radiosity, 0.25, &gouraud, &trace);
+  EXPECT_EQ(gouraud.meshing.elements_per_patch, 4);
+  EXPECT_FLOAT_EQ(gouraud.meshing.patch_size, 2.0f * default_patch_size(room));
+  for (double s : {0.75, 1.0}) {
+    RadiosityOptions cached;
+    const std::string c =
+        choose_for_time_limit(room, RenderMode::raytrace, s, &cached, &trace, true, true);
+    EXPECT_TRUE(cached.vertex_gather_rays == 0 || cached.vertex_gather_rays >= 8) << c;
+  }
 }
 
 // A model of `n` small triangles scattered over a room-sized square, each its own patch.

@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include "radiosity/radiosity_test_scenes.h"
+#include "raytrace/diffuse_field.h"
 #include "scene/scene.h"
 
 namespace radlab::testing {
@@ -68,6 +69,41 @@ inline Camera looking(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float yfov)
   c.up = up;
   c.yfov = yfov;
   return c;
+}
+
+// The unit cube seen from inside: floor z = 0, ceiling z = 1 (radiance `ceiling_radiance`, if
+// any), four walls; every face is its own surface and faces in. ρ = 0.5 but the ceiling's 0.
+inline Scene unit_room(float ceiling_radiance) {
+  Scene scene;
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  const int lamp = add_material(&scene, glm::vec3(0.0f), glm::vec3(ceiling_radiance));
+  add_quad(&scene, "floor", grey, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+  add_quad(&scene, "ceiling", lamp, {0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1});
+  add_quad(&scene, "wall_y0", grey, {0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0});
+  add_quad(&scene, "wall_y1", grey, {0, 1, 0}, {1, 1, 0}, {1, 1, 1}, {0, 1, 1});
+  add_quad(&scene, "wall_x0", grey, {0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1});
+  add_quad(&scene, "wall_x1", grey, {1, 0, 0}, {1, 0, 1}, {1, 1, 1}, {1, 1, 0});
+  return scene;
+}
+
+// A field laid over the scene's own triangles: `wall_radiance` on the four walls, 0 elsewhere.
+inline DiffuseField wall_field(const Scene& scene, float wall_radiance) {
+  DiffuseField field;
+  for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
+    const Surface& surface = scene.surfaces[s];
+    const bool wall = surface.name.rfind("wall", 0) == 0;
+    const auto base = static_cast<unsigned>(field.positions.size());
+    for (const glm::vec3& p : surface.positions) {
+      field.positions.push_back(p);
+      field.vertex_radiance.push_back(glm::vec3(wall ? wall_radiance : 0.0f));
+    }
+    for (const glm::uvec3& t : surface.triangles) {
+      field.triangles.push_back(t + base);
+      field.triangle_surface.push_back(static_cast<int>(s));
+      field.triangle_radiance.push_back(glm::vec3(wall ? wall_radiance : 0.0f));
+    }
+  }
+  return field;
 }
 
 }  // namespace radlab::testing

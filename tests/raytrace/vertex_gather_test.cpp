@@ -21,44 +21,11 @@ using testing::add_material;
 using testing::add_quad;
 using testing::add_solid_box;
 using testing::looking;
+using testing::unit_room;
+using testing::wall_field;
 
 // Four of Howell's B-3 make the centre of a unit cube's face to the opposite face.
 const double kOpposite = 4 * testing::point_under_corner(0.5, 0.5, 1.0);  // ≈ 0.2395
-
-// The unit cube seen from inside: floor z = 0, ceiling z = 1 (radiance `ceiling_radiance`, if
-// any), four walls; every face is its own surface and faces in. ρ = 0.5 but the ceiling's 0.
-Scene unit_room(float ceiling_radiance) {
-  Scene scene;
-  const int grey = add_material(&scene, glm::vec3(0.5f));
-  const int lamp = add_material(&scene, glm::vec3(0.0f), glm::vec3(ceiling_radiance));
-  add_quad(&scene, "floor", grey, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
-  add_quad(&scene, "ceiling", lamp, {0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1});
-  add_quad(&scene, "wall_y0", grey, {0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0});
-  add_quad(&scene, "wall_y1", grey, {0, 1, 0}, {1, 1, 0}, {1, 1, 1}, {0, 1, 1});
-  add_quad(&scene, "wall_x0", grey, {0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1});
-  add_quad(&scene, "wall_x1", grey, {1, 0, 0}, {1, 0, 1}, {1, 1, 1}, {1, 1, 0});
-  return scene;
-}
-
-// A field laid over the scene's own triangles: `wall_radiance` on the four walls, 0 elsewhere.
-DiffuseField wall_field(const Scene& scene, float wall_radiance) {
-  DiffuseField field;
-  for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
-    const Surface& surface = scene.surfaces[s];
-    const bool wall = surface.name.rfind("wall", 0) == 0;
-    const auto base = static_cast<unsigned>(field.positions.size());
-    for (const glm::vec3& p : surface.positions) {
-      field.positions.push_back(p);
-      field.vertex_radiance.push_back(glm::vec3(wall ? wall_radiance : 0.0f));
-    }
-    for (const glm::uvec3& t : surface.triangles) {
-      field.triangles.push_back(t + base);
-      field.triangle_surface.push_back(static_cast<int>(s));
-      field.triangle_radiance.push_back(glm::vec3(wall ? wall_radiance : 0.0f));
-    }
-  }
-  return field;
-}
 
 GatherPoint floor_centre() {
   GatherPoint g;

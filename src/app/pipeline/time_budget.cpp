@@ -173,6 +173,21 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   };
   while (row > kRows && elements(row, row->elements_per_patch) > kMaxElements) --row;
   if (row == &kRows[3] && triangle_count(scene) <= kFewPolygonsTriangles) row = &kFewPolygons;
+  // The traced view reads the solve only where its gathers land, and there a coarse patch's
+  // shot spreads its mean over the whole patch, dark parts (the floor under a table) alike: its
+  // light goes to what surrounds the dark part (the table's underside, a sofa's base) and not
+  // to the ceiling and walls (the furnished room's ceiling 5 % dark, the sofa's base 17 % too
+  // bright). Patches of the default size, one element each, cost the same solve and keep it:
+  // `render --time-limit 0.5` traced at 256 spp, 3.54 -> 2.06 % (mean ratio 0.974 -> 0.995);
+  // one run each under the time limit, S = 0.25 11.9 -> 9.7 %, S = 0.5 5.9 -> 4.75 %. The
+  // Gouraud view shows its elements, and there this row lost (the teapot box at S = 0.5 2.5 ->
+  // 4.1 %, the sphere box at S = 0.25 3.7 -> 6.5 %).
+  static constexpr Row kTracedCoarsest = {
+      0.3,  1.0f, 1, 1,
+      0.05, 128,  2, "one element a patch, to 5 %, vertex gather 128 rays, 2 passes"};
+  if (traced && row == kRows && elements(&kTracedCoarsest, 1) <= kMaxElements)
+    row = &kTracedCoarsest;
+
   auto elements_a_patch = [&](const Row* r) {
     int k = r->elements_per_patch;
     while (k > 1 && elements(r, k) > kMaxElements) --k;
@@ -234,9 +249,18 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   const int passes = gather.passes;
   radiosity->vertex_gather_passes = passes;
   const double per_pass = gather.per_pass;
+  // Under kModelTracedViewFromSeconds the traced view has few passes, and they take their
+  // gathers from an irradiance cache (app/render_traced.cpp), whose records gather 256 rays
+  // each over the solve's field with a shadow ray where each lands: a vertex gather of a few
+  // rays a vertex only puts its own noise and bias under them. The furnished room, `render
+  // --time-limit S`, two runs each, its 5 rays a vertex in one pass / no vertex gather: S = 0.75
+  // 3.47-3.53 / 2.65-3.02 %, S = 1 2.85-2.86 / 2.84-2.89 % (8 rays and more: as before). Later,
+  // with the passes' own gathers, the 4-7 rays a vertex still paid (S = 2: 1.8-2.0 % / 2.2-2.3).
+  const double fewest_vertex_rays = traced && seconds < kModelTracedViewFromSeconds ? 8.0 : 4.0;
   radiosity->vertex_gather_rays =
-      per_pass < 4.0 ? 0
-                     : static_cast<int>(std::min(per_pass, static_cast<double>(row->gather_rays)));
+      per_pass < fewest_vertex_rays
+          ? 0
+          : static_cast<int>(std::min(per_pass, static_cast<double>(row->gather_rays)));
   // The estimate above is made before the solve, which may converge early (the Cornell box at
   // S = 1: done in 0.26 s of its 0.55, the gather's 143 rays then left 0.29 s of S unused): the
   // gather's pilot, timed, raises the rays back towards the row's where they fit.

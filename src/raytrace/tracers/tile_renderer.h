@@ -28,11 +28,14 @@ class PinholeCamera {
 };
 
 // Adds one sample per pixel, number `sample` (the centre for sample 0, else jittered within
-// the pixel; seeded by seed, pixel
-// and sample), to `sum`, in 8×8 tiles spread over TBB's threads. NaN or infinite samples count
-// as 0 (and in counts->non_finite): they never reach the image.
+// the pixel; seeded by seed, pixel and sample), to `sum`, in 8×8 tiles spread over TBB's
+// threads. NaN or infinite samples count as 0 (and in counts->non_finite): they never reach the
+// image. With `visibility_samples` V > 1 and an integrator that shades from hits, the sample
+// is V camera rays (the pixel's samples sample·V … sample·V + V − 1), shaded once for each
+// thing among them the pixel shows, each weighted by its share of the V: the edges within a
+// pixel converge V times as fast for the price of camera rays. Elsewhere V is ignored.
 void render_pass(const Integrator& integrator, const PinholeCamera& camera, std::uint32_t seed,
-                 int sample, Image* sum, RayCounts* counts);
+                 int sample, Image* sum, RayCounts* counts, int visibility_samples = 1);
 
 // A whole image at `spp` samples per pixel, averaged.
 Image render_image(const Integrator& integrator, const Camera& camera, int width, int height,

@@ -111,54 +111,100 @@ glm::vec3 WhittedTracer::transmitted_radiance(const ShadingPoint& point,
 
 glm::vec3 WhittedTracer::gathered_radiance(const ShadingPoint& point, Sampler& sampler,
                                            RayCounts* counts) const {
+  const int k =
+      std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(params_.gather_rays)))));
+  return gather(point, k, sampler.sample_index() * static_cast<std::uint32_t>(k * k), sampler,
+                counts, nullptr);
+}
+
+glm::vec3 WhittedTracer::gather(const ShadingPoint& point, int k, std::uint32_t first_index,
+                                Sampler& sampler, RayCounts* counts,
+                                std::vector<GatherSample>* samples) const {
   // With cosine-weighted directions, ρ/π ∫ L cos θ dω is ρ times the mean incoming radiance;
   // the caller multiplies by ρ. What arrives from a point y is what y reflects: its direct
   // light, computed here with a shadow ray so that shadows are exact wherever the gather
   // lands, plus the field's indirect radiance, which the mesh resolves well because indirect
   // light varies slowly. Emission is left out: the shadow rays at `point` counted it.
-  const int k =
-      std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(params_.gather_rays)))));
   const glm::vec3 origin = point.position + scene_.epsilon() * point.offset_normal;
   glm::vec3 sum(0.0f);
   for (int i = 0; i < k; ++i) {
     for (int j = 0; j < k; ++j) {
-      const auto index = sampler.sample_index() * static_cast<std::uint32_t>(k * k) +
-                         static_cast<std::uint32_t>(i * k + j);
+      const auto index = first_index + static_cast<std::uint32_t>(i * k + j);
       const glm::vec2 u = sobol_2d(index, sampler.pixel_scramble(0), sampler.pixel_scramble(1));
-      const glm::vec3 w = cosine_direction(point.normal, u.x, u.y);
-      if (glm::dot(w, point.offset_normal) <= 0.0f) continue;  // under a bent normal
-      ++counts->secondary;
-      TraceHit hit;
-      if (!scene_.intersect(origin, w, std::numeric_limits<float>::infinity(), &hit)) continue;
-      SurfaceResponse response = responses_[hit.surface];
-      response.diffuse = scene_.diffuse_at(hit, response.diffuse);
-      const bool translucent = max_component(response.translucent) > 0.0f;
-      if (!(max_component(response.diffuse) > 0.0f) && !translucent) continue;
-      bool front = false;
-      const ShadingPoint y = shading_point(hit, w, &front);
-      // Inside a solid, or behind a one-sided wall: no light comes out (a translucent
-      // surface has light on both sides).
-      if (!front && !translucent) continue;
-      if (params_.gather_reads_field_total) {
-        sum += scene_.field_radiance(hit, false, !front);
-        continue;
-      }
-      SurfaceResponse lambert = response;
-      lambert.phong_exponent = 0.0f;  // the diffuse part only: glossy paths are the tracer's
-      const DirectLight direct = whitted_direct_light(scene_, y, lambert, 1, sampler);
-      counts->shadow += static_cast<std::uint64_t>(direct.shadow_rays);
-      sum += response.diffuse * direct.irradiance * std::numbers::inv_pi_v<float> +
-             scene_.field_radiance(hit, false, !front);
-      if (translucent) {
-        // What y lets through from its far side's direct light, one more shadow ray.
-        const DirectLight through =
-            whitted_direct_light(scene_, turned_over(y), lambert, 1, sampler);
-        counts->shadow += static_cast<std::uint64_t>(through.shadow_rays);
-        sum += response.translucent * through.irradiance * std::numbers::inv_pi_v<float>;
-      }
+      float distance = std::numeric_limits<float>::infinity();
+      const glm::vec3 l = gather_ray(point, origin, u, sampler, counts, &distance);
+      sum += l;
+      if (samples) samples->push_back({u.x, u.y, l, distance});
     }
   }
   return sum / static_cast<float>(k * k);
+}
+
+glm::vec3 WhittedTracer::gather_ray(const ShadingPoint& point, const glm::vec3& origin,
+                                    const glm::vec2& u, Sampler& sampler, RayCounts* counts,
+                                    float* distance) const {
+  const glm::vec3 w = cosine_direction(point.normal, u.x, u.y);
+  if (glm::dot(w, point.offset_normal) <= 0.0f) return glm::vec3(0.0f);  // under a bent normal
+  ++counts->secondary;
+  TraceHit hit;
+  if (!scene_.intersect(origin, w, std::numeric_limits<float>::infinity(), &hit))
+    return glm::vec3(0.0f);
+  *distance = hit.t;
+  SurfaceResponse response = responses_[hit.surface];
+  response.diffuse = scene_.diffuse_at(hit, response.diffuse);
+  const bool translucent = max_component(response.translucent) > 0.0f;
+  if (!(max_component(response.diffuse) > 0.0f) && !translucent) return glm::vec3(0.0f);
+  bool front = false;
+  const ShadingPoint y = shading_point(hit, w, &front);
+  // Inside a solid, or behind a one-sided wall: no light comes out (a translucent surface has
+  // light on both sides).
+  if (!front && !translucent) return glm::vec3(0.0f);
+  if (params_.gather_reads_field_total) return scene_.field_radiance(hit, false, !front);
+  SurfaceResponse lambert = response;
+  lambert.phong_exponent = 0.0f;  // the diffuse part only: glossy paths are the tracer's
+  const DirectLight direct = whitted_direct_light(scene_, y, lambert, 1, sampler);
+  counts->shadow += static_cast<std::uint64_t>(direct.shadow_rays);
+  glm::vec3 l = response.diffuse * direct.irradiance * std::numbers::inv_pi_v<float> +
+                scene_.field_radiance(hit, false, !front);
+  if (translucent) {
+    // What y lets through from its far side's direct light, one more shadow ray.
+    const DirectLight through = whitted_direct_light(scene_, turned_over(y), lambert, 1, sampler);
+    counts->shadow += static_cast<std::uint64_t>(through.shadow_rays);
+    l += response.translucent * through.irradiance * std::numbers::inv_pi_v<float>;
+  }
+  return l;
+}
+
+glm::vec3 WhittedTracer::first_gather(const TraceHit& hit, const ShadingPoint& point, int depth,
+                                      Sampler& sampler, RayCounts* counts) const {
+  glm::vec3 cached;
+  if (depth == 0 && cache_ && cache_->lookup(point.position, point.normal, hit.surface, &cached))
+    return cached;
+  return gathered_radiance(point, sampler, counts);
+}
+
+bool WhittedTracer::gathers_at(int surface) const {
+  return params_.diffuse == DiffuseMode::gather &&
+         max_component(responses_[surface].diffuse) > 0.0f;
+}
+
+glm::vec3 WhittedTracer::record_radiance(const ShadingPoint& point, int rays, std::uint32_t stream,
+                                         RayCounts* counts, float* radius,
+                                         std::vector<GatherSample>* rays_out) const {
+  const int k = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(rays)))));
+  Sampler sampler(params_.seed, stream, 0);
+  std::vector<GatherSample> samples;
+  samples.reserve(static_cast<std::size_t>(k * k));
+  const glm::vec3 l = gather(point, k, 0, sampler, counts, &samples);
+  // Ward's R, the harmonic mean of the rays' lengths (a ray that meets nothing counts as
+  // infinitely long).
+  double inverse = 0.0;
+  for (const GatherSample& s : samples)
+    if (std::isfinite(s.distance) && s.distance > 0.0f) inverse += 1.0 / s.distance;
+  *radius = inverse > 0.0 ? static_cast<float>(static_cast<double>(k * k) / inverse)
+                          : std::numeric_limits<float>::infinity();
+  if (rays_out) *rays_out = std::move(samples);
+  return l;
 }
 
 glm::vec3 WhittedTracer::shade(const TraceHit& hit, const glm::vec3& direction, float weight,
@@ -202,7 +248,7 @@ glm::vec3 WhittedTracer::shade_point(const TraceHit& hit, const ShadingPoint& po
     if (params_.diffuse == DiffuseMode::radiosity)
       l += scene_.field_radiance(hit, false, !front);
     else if (params_.diffuse == DiffuseMode::gather)
-      l += response.diffuse * gathered_radiance(point, sampler, counts);
+      l += response.diffuse * first_gather(hit, point, depth, sampler, counts);
     else
       l += response.diffuse * params_.ambient;
     // Step 2b: diffuse transmission: light arriving on the far side, scattered evenly.

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <cstdint>
+
+#include "raytrace/tracers/irradiance_cache.h"
+#include "raytrace/tracers/tile_renderer.h"
+#include "raytrace/tracers/whitted_tracer.h"
+
+namespace radlab {
+
+struct IrradianceCacheParams {
+  int rays = 256;          // gather rays a record (a k × k Sobol net, k = ceil(√rays))
+  float accuracy = 0.25f;  // Ward's a: how far a record reaches, in its R
+  // Candidate records at pixel centres every `coarsest_spacing` pixels, then every half of
+  // that where none reaches yet, down to `finest_spacing`; where none reaches then, the camera
+  // samples gather for themselves.
+  int coarsest_spacing = 32, finest_spacing = 4;
+  // A record reaches (a·R) at least this many pixels and at most that many, where its point
+  // lies: R alone is 0 in a corner and unbounded on an open plane.
+  float min_reach_pixels = 1.0f, max_reach_pixels = 48.0f;
+  bool gradients = true;  // Ward & Heckbert's, to extrapolate each record over its reach
+  // Seconds the cache may take (0: no bound): no finer grid starts that would, by the last
+  // one's time, end past it.
+  double budget_seconds = 0.0;
+};
+
+// The irradiance cache of the camera's view for the Whitted tracer's final gather at its
+// first hits (DiffuseMode::gather): camera rays through pixel centres on ever finer grids,
+// and a record made with `rays` gather rays wherever the hit takes a gather and no record
+// made before reaches it (Ward, Rubinstein & Clear 1988). Records of one grid are made in
+// parallel. Indirect light on flat walls is then the mean of a few hundred rays, where each
+// camera sample's own few rays left visible noise; near other geometry (R small) records are
+// close together, and where even the finest grid leaves a gap the samples gather as before.
+IrradianceCache build_irradiance_cache(const WhittedTracer& tracer, const PinholeCamera& camera,
+                                       const IrradianceCacheParams& params, RayCounts* counts);
+
+}  // namespace radlab
