@@ -241,6 +241,14 @@ TEST(TimeBudget, TheTracedViewsCoarsestRowShootsFromDefaultPatchesOfOneElement) 
   choose_for_time_limit(room, RenderMode::radiosity, 0.25, &gouraud, &trace);
   EXPECT_EQ(gouraud.meshing.elements_per_patch, 4);
   EXPECT_FLOAT_EQ(gouraud.meshing.patch_size, 2.0f * default_patch_size(room));
+  // Where a vertex gather fits on it (the occluded box's 2 038 triangles), the gathered field
+  // would have only the one element a patch: the coarse row's 4x4 instead.
+  const Scene box = load_scene(std::string(RADLAB_ASSETS_DIR) + "/occluded_box.glb", nullptr);
+  RadiosityOptions gathered;
+  const std::string c =
+      choose_for_time_limit(box, RenderMode::raytrace, 0.75, &gathered, &trace, true, true);
+  EXPECT_GT(gathered.vertex_gather_rays, 0) << c;
+  EXPECT_EQ(gathered.meshing.elements_per_patch, 4) << c;
   for (double s : {0.75, 1.0}) {
     RadiosityOptions cached;
     const std::string c =

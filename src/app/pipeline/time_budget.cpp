@@ -225,8 +225,25 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
     g.per_pass = affordable / g.passes;
     return g;
   };
+  // Under kModelTracedViewFromSeconds the traced view has few passes, and they take their
+  // gathers from an irradiance cache (app/render_traced.cpp), whose records gather 256 rays
+  // each over the solve's field with a shadow ray where each lands: a vertex gather of a few
+  // rays a vertex only puts its own noise and bias under them. The furnished room, `render
+  // --time-limit S`, two runs each, its 5 rays a vertex in one pass / no vertex gather: S = 0.75
+  // 3.47-3.53 / 2.65-3.02 %, S = 1 2.85-2.86 / 2.84-2.89 % (8 rays and more: as before). Later,
+  // with the passes' own gathers, the 4-7 rays a vertex still paid (S = 2: 1.8-2.0 % / 2.2-2.3).
+  const double fewest_vertex_rays = traced && seconds < kModelTracedViewFromSeconds ? 8.0 : 4.0;
   int k = elements_a_patch(row);
   GatherPlan gather = plan_gather(row, k);
+  // The traced coarsest row is for a solve that the passes read directly: where a vertex gather
+  // fits on it, its one element a patch is all the gathered field has, and the doorway light of
+  // the occluded box (`--mode raytrace --time-limit 0.75`) smeared over it made 24 % where the
+  // coarse patches' 4x4 elements make 16 %.
+  if (row == &kTracedCoarsest && gather.per_pass >= fewest_vertex_rays) {
+    row = kRows;
+    k = elements_a_patch(row);
+    gather = plan_gather(row, k);
+  }
   // The Gouraud view's row one coarser where this one's gather is left too few rays a vertex
   // and pass on this scene's mesh: the rows were measured on the Cornell box, whose few
   // vertices always have rays to spare (render --time-limit S, three runs each, the row's 4x4
@@ -249,14 +266,6 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   const int passes = gather.passes;
   radiosity->vertex_gather_passes = passes;
   const double per_pass = gather.per_pass;
-  // Under kModelTracedViewFromSeconds the traced view has few passes, and they take their
-  // gathers from an irradiance cache (app/render_traced.cpp), whose records gather 256 rays
-  // each over the solve's field with a shadow ray where each lands: a vertex gather of a few
-  // rays a vertex only puts its own noise and bias under them. The furnished room, `render
-  // --time-limit S`, two runs each, its 5 rays a vertex in one pass / no vertex gather: S = 0.75
-  // 3.47-3.53 / 2.65-3.02 %, S = 1 2.85-2.86 / 2.84-2.89 % (8 rays and more: as before). Later,
-  // with the passes' own gathers, the 4-7 rays a vertex still paid (S = 2: 1.8-2.0 % / 2.2-2.3).
-  const double fewest_vertex_rays = traced && seconds < kModelTracedViewFromSeconds ? 8.0 : 4.0;
   radiosity->vertex_gather_rays =
       per_pass < fewest_vertex_rays
           ? 0
