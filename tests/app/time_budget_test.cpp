@@ -231,13 +231,16 @@ TEST(TimeBudget, AModelTracesFromOnePointTwoSecondsWithAFinalGatherOfFourRaysASa
 // irradiance cache, and a vertex gather of fewer than 8 rays a vertex under it only adds noise.
 TEST(TimeBudget, TheTracedViewsCoarsestRowShootsFromDefaultPatchesOfOneElement) {
   const Scene room = load_scene(std::string(RADLAB_ASSETS_DIR) + "/furnished_room.glb", nullptr);
-  RadiosityOptions traced, gouraud;
+  RadiosityOptions gouraud;
   TraceParams trace;
-  const std::string choice =
-      choose_for_time_limit(room, RenderMode::raytrace, 0.5, &traced, &trace, true, true);
-  EXPECT_EQ(traced.meshing.elements_per_patch, 1) << choice;
-  EXPECT_FLOAT_EQ(traced.meshing.patch_size, default_patch_size(room)) << choice;
-  EXPECT_EQ(traced.vertex_gather_rays, 0) << choice;
+  for (double s : {0.5, 1.0}) {
+    RadiosityOptions traced;
+    const std::string choice =
+        choose_for_time_limit(room, RenderMode::raytrace, s, &traced, &trace, true, true);
+    EXPECT_EQ(traced.meshing.elements_per_patch, 1) << choice;
+    EXPECT_FLOAT_EQ(traced.meshing.patch_size, default_patch_size(room)) << choice;
+    EXPECT_EQ(traced.vertex_gather_rays, 0) << choice;
+  }
   choose_for_time_limit(room, RenderMode::radiosity, 0.25, &gouraud, &trace);
   EXPECT_EQ(gouraud.meshing.elements_per_patch, 4);
   EXPECT_FLOAT_EQ(gouraud.meshing.patch_size, 2.0f * default_patch_size(room));

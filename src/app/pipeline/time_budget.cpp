@@ -179,13 +179,16 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   // to the ceiling and walls (the furnished room's ceiling 5 % dark, the sofa's base 17 % too
   // bright). Patches of the default size, one element each, cost the same solve and keep it:
   // `render --time-limit 0.5` traced at 256 spp, 3.54 -> 2.06 % (mean ratio 0.974 -> 0.995);
-  // one run each under the time limit, S = 0.25 11.9 -> 9.7 %, S = 0.5 5.9 -> 4.75 %. The
+  // one run each under the time limit, S = 0.25 11.9 -> 9.7 %, S = 0.5 5.9 -> 4.75 %; in place
+  // of the next row's 3x3 too (with the irradiance cache, three runs each: S = 0.9 3.0-3.5 ->
+  // 2.6-2.9 %, S = 1 2.9-3.3 -> 2.6-2.7 %), where no vertex gather fits (below). The
   // Gouraud view shows its elements, and there this row lost (the teapot box at S = 0.5 2.5 ->
   // 4.1 %, the sphere box at S = 0.25 3.7 -> 6.5 %).
   static constexpr Row kTracedCoarsest = {
       0.3,  1.0f, 1, 1,
       0.05, 128,  2, "one element a patch, to 5 %, vertex gather 128 rays, 2 passes"};
-  if (traced && row == kRows && elements(&kTracedCoarsest, 1) <= kMaxElements)
+  const Row* untraced_row = row;
+  if (traced && row <= &kRows[1] && elements(&kTracedCoarsest, 1) <= kMaxElements)
     row = &kTracedCoarsest;
 
   auto elements_a_patch = [&](const Row* r) {
@@ -240,7 +243,7 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   // the occluded box (`--mode raytrace --time-limit 0.75`) smeared over it made 24 % where the
   // coarse patches' 4x4 elements make 16 %.
   if (row == &kTracedCoarsest && gather.per_pass >= fewest_vertex_rays) {
-    row = kRows;
+    row = untraced_row;
     k = elements_a_patch(row);
     gather = plan_gather(row, k);
   }
