@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "radiosity/howell_view_factors.h"
@@ -86,6 +87,33 @@ TEST(FirstGatherCache, ItsImageIsTheSamplesOwnGatherWithoutTheirGrain) {
   };
   EXPECT_LT(rms(smooth), 0.015);
   EXPECT_LT(rms(smooth), 0.5 * rms(grainy));
+}
+
+TEST(FirstGatherCache, WhereTheViewChangesWithinAFewPixelsTheFinestGridMakesRecordsAnyway) {
+  // A low slab on the floor: a record a few pixels off its outline, whose rays find the walls
+  // far away and the slab's foot in only a sliver of their hemisphere, reaches over the strip
+  // along it; with records at the view's edges the finest grid makes its own there.
+  Scene scene = unit_room(1.0f);
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  testing::add_solid_box(&scene, "slab", grey, {0.35f, 0.35f, 0.0f}, {0.65f, 0.65f, 0.05f});
+  const TraceScene trace(scene, wall_field(scene, 0.05f));
+  WhittedTracer tracer(trace, gather_params(4));
+  const PinholeCamera camera(floor_camera(0.9f), 64, 64);
+  auto along_the_slab = [&](bool at_edges) {
+    IrradianceCacheParams params;
+    params.records_at_edges = at_edges;
+    RayCounts made;
+    const IrradianceCache cache = build_irradiance_cache(tracer, camera, params, &made);
+    int near = 0;
+    for (const IrradianceRecord& r : cache.records()) {
+      const glm::vec2 p(r.position.x - 0.5f, r.position.y - 0.5f);
+      // Within three pixels (0.045) of the slab's outline, on the floor or on its top.
+      const float off = std::fabs(std::max(std::fabs(p.x), std::fabs(p.y)) - 0.15f);
+      if (off < 0.045f) ++near;
+    }
+    return near;
+  };
+  EXPECT_GT(along_the_slab(true), along_the_slab(false) + 4);
 }
 
 TEST(FirstGatherCache, NoRecordIsMadeWhereTheHitTakesNoGather) {

@@ -16,6 +16,30 @@
 
 namespace radlab {
 
+namespace {
+
+// Whether the view changes within `pixels` of `centre` (another surface, another facing, a
+// jump in depth): where a wall meets a television hung on it, the wall's light changes within
+// a few centimetres that a record a few pixels off, whose rays find the set far away, reaches
+// over all the same.
+bool near_an_edge(const TraceScene& scene, const PinholeCamera& camera, glm::vec2 centre,
+                  const TraceHit& hit, float pixels) {
+  const glm::vec2 offsets[4] = {{pixels, 0}, {-pixels, 0}, {0, pixels}, {0, -pixels}};
+  for (const glm::vec2& o : offsets) {
+    TraceHit other;
+    const bool found =
+        scene.intersect(camera.eye(), camera.direction(centre.x + o.x, centre.y + o.y),
+                        std::numeric_limits<float>::infinity(), &other, true);
+    if (!found || other.surface != hit.surface ||
+        glm::dot(other.geometric_normal, hit.geometric_normal) < 0.9f ||
+        std::fabs(other.t - hit.t) > 0.1f * std::max(other.t, hit.t))
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 IrradianceCache build_irradiance_cache(const WhittedTracer& tracer, const PinholeCamera& camera,
                                        const IrradianceCacheParams& params, RayCounts* counts) {
   IrradianceCache cache(params.accuracy);
@@ -56,7 +80,9 @@ IrradianceCache build_irradiance_cache(const WhittedTracer& tracer, const Pinhol
       bool front = false;
       face_the_ray(hit, direction, &point, &front);
       glm::vec3 cached;
-      if (cache.lookup(point.position, point.normal, hit.surface, &cached)) return;
+      const bool edge = spacing == finest && params.records_at_edges &&
+                        near_an_edge(scene, camera, centre, hit, params.edge_pixels);
+      if (!edge && cache.lookup(point.position, point.normal, hit.surface, &cached)) return;
       RayCounts local;
       ++local.camera;
       IrradianceRecord r;

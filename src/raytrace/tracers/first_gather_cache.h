@@ -19,6 +19,12 @@ struct IrradianceCacheParams {
   // lies: R alone is 0 in a corner and unbounded on an open plane.
   float min_reach_pixels = 1.0f, max_reach_pixels = 48.0f;
   bool gradients = true;  // Ward & Heckbert's, to extrapolate each record over its reach
+  // On the finest grid, a record wherever the view changes within `edge_pixels` (another
+  // surface, facing or depth), reached by others or not: the furnished room, `render
+  // --time-limit S`, two runs each, without / with (3 pixels): S = 0.5 3.41-3.43 / 3.11-3.26 %,
+  // S = 0.75 2.71-2.76 / 2.51-2.53 %, S = 1 2.51-2.79 / 2.30 %, for 822 records where 615 were.
+  bool records_at_edges = true;
+  float edge_pixels = 3.0f;
   // Seconds the cache may take (0: no bound): no finer grid starts that would, by the last
   // one's time, end past it.
   double budget_seconds = 0.0;
