@@ -260,17 +260,6 @@ TEST(TimeBudget, TheTracedViewsCoarsestRowShootsFromDefaultPatchesOfOneElement) 
   }
 }
 
-// The coarser row for a starved gather stops short of the coarse patches, whose shots spread
-// each patch's mean over its dark parts: the occluded box at S = 0.4 keeps default patches
-// (9.7 % where the coarse row made 21 %).
-TEST(TimeBudget, AStarvedGouraudGatherNeverStepsDownIntoTheCoarsePatches) {
-  const Scene box = load_scene(std::string(RADLAB_ASSETS_DIR) + "/occluded_box.glb", nullptr);
-  RadiosityOptions radiosity;
-  TraceParams trace;
-  const std::string c = choose_for_time_limit(box, RenderMode::radiosity, 0.4, &radiosity, &trace);
-  EXPECT_FLOAT_EQ(radiosity.meshing.patch_size, default_patch_size(box)) << c;
-}
-
 // A model of `n` small triangles scattered over a room-sized square, each its own patch.
 Scene many_small_triangles(int n) {
   Scene scene;

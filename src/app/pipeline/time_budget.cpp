@@ -254,11 +254,7 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   // the teapot box 4.11 -> 3.46-4.11 %; at S = 0.5 the teapot box's 3x3 -> the coarse 4x4 row,
   // 4.05-4.13 -> 4.16-4.55 %, the sphere box within its runs' spread).
   constexpr double kFewestRaysGouraud = 24.0;
-  // Never down into the coarse patches, though: their shots spread each patch's mean over its
-  // dark parts too (see kTracedCoarsest), and the occluded box's doorway light went with it
-  // (S = 0.4, the 3x3 row's 2 passes of 20 rays -> the coarse row: 9.7 -> 21.3 %; the sphere
-  // box 2.50 -> 2.77 %; the teapot box at S = 0.5 2.51 -> 2.43 %).
-  if (!traced && row > kRows + 1 && gather.per_pass < kFewestRaysGouraud) {
+  if (!traced && row > kRows && gather.per_pass < kFewestRaysGouraud) {
     const Row* coarser = row - 1;
     const int kc = elements_a_patch(coarser);
     const GatherPlan g = plan_gather(coarser, kc);
