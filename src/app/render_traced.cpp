@@ -75,19 +75,6 @@ void add_passes(const Integrator& integrator, const PinholeCamera& camera, std::
   }
 }
 
-// Under --time-limit, the irradiance cache pays where the passes would leave a pixel few gather
-// rays: each sample's own few then leave grain on every flat wall, where a record's 256 rays
-// interpolated do not. The furnished room, `render --time-limit S` at 128², per-sample gathers
-// / the cache (256 rays a record, 4 camera rays a pixel a pass): S = 0.25 9.7 / 5.9 %, S = 0.5
-// 4.6 / 3.3 %, S = 1 3.4 / 2.8 %, S = 2 (about 160 gather rays a pixel) 1.9 / 2.0 %; on the
-// teapot box at S = 1.5, whose passes read the gathered vertices and leave 1 400 rays a pixel,
-// the cache's interpolation only cost accuracy (1.3 -> 2.0 %).
-constexpr double kCacheBelowGatherRays = 128.0;
-constexpr int kCacheRecordRays = 256;
-constexpr int kCachedVisibilitySamples = 4;
-// The share of the time left after the first pass that the cache may take.
-constexpr double kCacheTimeShare = 0.3;
-
 }  // namespace
 
 // --mode raytrace (Whitted, with the diffuse term --diffuse asks for) or pathtrace.
@@ -153,10 +140,9 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
     const double pass_seconds = seconds_since(passes.first);
     const double left =
         std::chrono::duration<double>(*deadline - std::chrono::steady_clock::now()).count();
-    const int k = std::max(1, static_cast<int>(std::ceil(std::sqrt(params.gather_rays))));
-    const double rays_a_pixel =
-        (1.0 + std::max(0.0, left) / std::max(pass_seconds, 1e-6)) * static_cast<double>(k * k);
-    if (rays_a_pixel < kCacheBelowGatherRays && left > 0.0) {
+    if (irradiance_cache_pays(pass_seconds, left, params.gather_rays)) {
+      const double rays_a_pixel =
+          predicted_gather_rays_a_pixel(pass_seconds, left, params.gather_rays);
       char why[160];
       std::snprintf(why, sizeof why,
                     " (the passes would have left about %.0f gather rays a pixel), then %d camera "

@@ -41,15 +41,19 @@ TEST(IrradianceCacheCli, AskedForItIsMadeBeforeThePasses) {
 
 TEST(IrradianceCacheCli, TheTimeLimitMakesOneOnlyWhereThePassesWouldLeaveFewGatherRays) {
   // The furnished room at 128² in half a second: a few passes of 4 gather rays a pixel; at 16²
-  // the same time makes passes 64 times as cheap, and the samples' own gathers are many.
+  // the same time makes passes 64 times as cheap, and the samples' own gathers are many. (A
+  // build slow enough that its first pass takes all the time left makes none either: the pass
+  // is the image; the decision itself is TimeBudget.AnIrradianceCachePays….)
   const auto dir = testing::fresh_output_dir();
   const std::string out = " --time-limit 0.5 -o " + (dir / "x.exr").string();
   const auto few = run_radlab("render " + kFurnished + " --size 128x128" + out);
   ASSERT_EQ(few.exit_code, 0) << few.output;
-  EXPECT_NE(few.output.find("irradiance cache: "), std::string::npos) << few.output;
-  EXPECT_NE(few.output.find("gather rays a pixel), then 4 camera rays a pixel a pass"),
-            std::string::npos)
-      << few.output;
+  if (few.output.find("traced 1 spp") == std::string::npos) {
+    EXPECT_NE(few.output.find("irradiance cache: "), std::string::npos) << few.output;
+    EXPECT_NE(few.output.find("gather rays a pixel), then 4 camera rays a pixel a pass"),
+              std::string::npos)
+        << few.output;
+  }
   const auto many = run_radlab("render " + kFurnished + " --size 16x16" + out);
   ASSERT_EQ(many.exit_code, 0) << many.output;
   EXPECT_EQ(many.output.find("irradiance cache: "), std::string::npos) << many.output;

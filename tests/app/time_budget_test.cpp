@@ -260,6 +260,18 @@ TEST(TimeBudget, TheTracedViewsCoarsestRowShootsFromDefaultPatchesOfOneElement) 
   }
 }
 
+// The traced view's first pass decides on an irradiance cache: the gather rays a pixel that the
+// passes the time leaves would come to (gather rays a sample rounded up to a square), under 128.
+TEST(TimeBudget, AnIrradianceCachePaysWhereThePassesWouldLeaveAPixelFewGatherRays) {
+  // 0.03 s a pass, 0.27 s left: 10 passes of 4 rays.
+  EXPECT_DOUBLE_EQ(predicted_gather_rays_a_pixel(0.03, 0.27, 4), 40.0);
+  EXPECT_DOUBLE_EQ(predicted_gather_rays_a_pixel(0.03, 0.27, 3), 40.0);  // 3 rays are 2 x 2
+  EXPECT_TRUE(irradiance_cache_pays(0.03, 0.27, 4));
+  EXPECT_FALSE(irradiance_cache_pays(0.003, 0.27, 4));  // 364 rays a pixel
+  EXPECT_FALSE(irradiance_cache_pays(0.03, 0.0, 4));    // the first pass is the image
+  EXPECT_FALSE(irradiance_cache_pays(0.03, -0.1, 4));
+}
+
 // A model of `n` small triangles scattered over a room-sized square, each its own patch.
 Scene many_small_triangles(int n) {
   Scene scene;

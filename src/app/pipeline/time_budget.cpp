@@ -520,6 +520,18 @@ double exit_margin_seconds(double seconds, FrameRenderer renderer) {
   return 0.03 + 0.03 * seconds;
 }
 
+double predicted_gather_rays_a_pixel(double pass_seconds, double left_seconds, int gather_rays) {
+  // Gather rays a sample are a square (WhittedTracer::gathered_radiance).
+  const double k = std::max(1.0, std::ceil(std::sqrt(static_cast<double>(gather_rays))));
+  return (1.0 + std::max(0.0, left_seconds) / std::max(pass_seconds, 1e-6)) * k * k;
+}
+
+bool irradiance_cache_pays(double pass_seconds, double left_seconds, int gather_rays) {
+  // With no time left the first pass is the image: nothing to make a cache for.
+  return left_seconds > 0.0 && predicted_gather_rays_a_pixel(pass_seconds, left_seconds,
+                                                             gather_rays) < kCacheBelowGatherRays;
+}
+
 double gather_budget_for_time_limit(double drawn_triangles, double seconds, double elapsed, int ss,
                                     int width, int height, FrameRenderer renderer) {
   return seconds - elapsed - exit_margin_seconds(seconds, renderer) -

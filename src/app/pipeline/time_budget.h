@@ -140,6 +140,23 @@ double gather_overhead_seconds(const Scene& scene, std::size_t vertices);
 // What `render --time-limit S` keeps back for writing the file and the process's exit.
 double exit_margin_seconds(double seconds, FrameRenderer renderer = FrameRenderer::opengl);
 
+// The traced view under --time-limit, after its first pass (`pass_seconds`, with `left_seconds`
+// still to go, `gather_rays` a sample): the gather rays a pixel its passes would come to, and
+// whether an irradiance cache over the camera's first hits pays (app/render_traced.cpp): where
+// they would be few, each sample's own leave grain on every flat wall that a record's 256 rays
+// interpolated do not. The furnished room, `render --time-limit S` at 128², per-sample gathers /
+// the cache (256 rays a record, 4 camera rays a pixel a pass): S = 0.25 9.7 / 5.9 %, S = 0.5
+// 4.6 / 3.3 %, S = 1 3.4 / 2.8 %, S = 2 (about 160 gather rays a pixel) 1.9 / 2.0 %; on the
+// teapot box at S = 1.5, whose passes read the gathered vertices and leave 1 400 rays a pixel,
+// the cache's interpolation only cost accuracy (1.3 -> 2.0 %).
+double predicted_gather_rays_a_pixel(double pass_seconds, double left_seconds, int gather_rays);
+bool irradiance_cache_pays(double pass_seconds, double left_seconds, int gather_rays);
+constexpr double kCacheBelowGatherRays = 128.0;
+constexpr int kCacheRecordRays = 256;
+constexpr int kCachedVisibilitySamples = 4;
+// The share of the time left after the first pass that the cache may take.
+constexpr double kCacheTimeShare = 0.3;
+
 // `render --time-limit S`, the Gouraud view, once the solve has stopped `elapsed` seconds in:
 // what the vertex gather may take, leaving the render at ss × ss its time and a margin for the
 // file and the exit (≤ 0: no time for a gather).
