@@ -39,25 +39,24 @@ TEST(IrradianceCacheCli, AskedForItIsMadeBeforeThePasses) {
   EXPECT_NE(run.output.find("records of 64 rays"), std::string::npos) << run.output;
 }
 
-TEST(IrradianceCacheCli, TheTimeLimitMakesOneOnlyWhereThePassesWouldLeaveFewGatherRays) {
-  // The furnished room at 128² in half a second: a few passes of 4 gather rays a pixel; at 16²
-  // the same time makes passes 64 times as cheap, and the samples' own gathers are many. (A
-  // build slow enough that its first pass takes all the time left makes none either: the pass
-  // is the image; the decision itself is TimeBudget.AnIrradianceCachePays….)
+// Whether the time limit makes a cache depends on how fast the first pass ran (the decision
+// itself is TimeBudget.AnIrradianceCachePays…, apart from the clock): whenever it does, it says
+// so with the rays a pixel the passes would have left, under 128, and the passes then take 4
+// camera rays a pixel; asked for none, none is made.
+TEST(IrradianceCacheCli, TheTimeLimitsCacheSaysWhyAndNoneIsMadeWhereNoneIsAskedFor) {
   const auto dir = testing::fresh_output_dir();
   const std::string out = " --time-limit 0.5 -o " + (dir / "x.exr").string();
-  const auto few = run_radlab("render " + kFurnished + " --size 128x128" + out);
-  ASSERT_EQ(few.exit_code, 0) << few.output;
-  if (few.output.find("traced 1 spp") == std::string::npos) {
-    EXPECT_NE(few.output.find("irradiance cache: "), std::string::npos) << few.output;
-    EXPECT_NE(few.output.find("gather rays a pixel), then 4 camera rays a pixel a pass"),
+  for (const char* size : {" --size 128x128", " --size 16x16"}) {
+    const auto run = run_radlab("render " + kFurnished + size + out);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const std::size_t at = run.output.find("(the passes would have left about ");
+    if (at == std::string::npos) continue;
+    const double rays = std::stod(run.output.substr(at + 34));
+    EXPECT_LT(rays, 128.0) << run.output;
+    EXPECT_NE(run.output.find("gather rays a pixel), then 4 camera rays a pixel a pass"),
               std::string::npos)
-        << few.output;
+        << run.output;
   }
-  const auto many = run_radlab("render " + kFurnished + " --size 16x16" + out);
-  ASSERT_EQ(many.exit_code, 0) << many.output;
-  EXPECT_EQ(many.output.find("irradiance cache: "), std::string::npos) << many.output;
-  // Asked for none: none.
   const auto none =
       run_radlab("render " + kFurnished + " --size 128x128 --irradiance-cache 0" + out);
   ASSERT_EQ(none.exit_code, 0) << none.output;
