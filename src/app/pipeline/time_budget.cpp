@@ -7,6 +7,7 @@
 #include "app/pipeline/pixel_light_choice.h"
 #include "gl/pixel_lights.h"
 #include "radiosity/meshing/radiosity_mesh.h"
+#include "raytrace/vertex_gather.h"
 
 namespace radlab {
 namespace {
@@ -522,8 +523,8 @@ double exit_margin_seconds(double seconds, FrameRenderer renderer) {
 
 double predicted_gather_rays_a_pixel(double pass_seconds, double left_seconds, int gather_rays) {
   // Gather rays a sample are a square (WhittedTracer::gathered_radiance).
-  const double k = std::max(1.0, std::ceil(std::sqrt(static_cast<double>(gather_rays))));
-  return (1.0 + std::max(0.0, left_seconds) / std::max(pass_seconds, 1e-6)) * k * k;
+  return (1.0 + std::max(0.0, left_seconds) / std::max(pass_seconds, 1e-6)) *
+         static_cast<double>(gather_grid_rays(gather_rays));
 }
 
 bool irradiance_cache_pays(double pass_seconds, double left_seconds, int gather_rays) {

@@ -18,10 +18,10 @@ namespace radlab {
 
 namespace {
 
-// Whether the view changes within `pixels` of `centre` (another surface, another facing, a
-// jump in depth): where a wall meets a television hung on it, the wall's light changes within
-// a few centimetres that a record a few pixels off, whose rays find the set far away, reaches
-// over all the same.
+// Whether the view changes within `pixels` of `centre` (same_thing_seen: another surface,
+// another facing, a jump in depth): where a wall meets a television hung on it, the wall's light
+// changes within a few centimetres that a record a few pixels off, whose rays find the set far
+// away, reaches over all the same.
 bool near_an_edge(const TraceScene& scene, const PinholeCamera& camera, glm::vec2 centre,
                   const TraceHit& hit, float pixels) {
   const glm::vec2 offsets[4] = {{pixels, 0}, {-pixels, 0}, {0, pixels}, {0, -pixels}};
@@ -30,10 +30,7 @@ bool near_an_edge(const TraceScene& scene, const PinholeCamera& camera, glm::vec
     const bool found =
         scene.intersect(camera.eye(), camera.direction(centre.x + o.x, centre.y + o.y),
                         std::numeric_limits<float>::infinity(), &other, true);
-    if (!found || other.surface != hit.surface ||
-        glm::dot(other.geometric_normal, hit.geometric_normal) < 0.9f ||
-        std::fabs(other.t - hit.t) > 0.1f * std::max(other.t, hit.t))
-      return true;
+    if (!same_thing_seen(true, hit, found, other)) return true;
   }
   return false;
 }

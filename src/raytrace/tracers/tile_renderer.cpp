@@ -49,16 +49,6 @@ glm::vec2 pixel_offset(std::uint32_t seed, std::uint32_t pixel, std::uint64_t k)
   return glm::vec2(jx, jy);
 }
 
-// Two camera rays of one pixel see the same thing, for shading once for both: both missed, or
-// both met the same surface facing about the same way at about the same distance (a box's two
-// faces, or a chair in front of a wall of its own surface, are two things).
-bool same_shading(bool found_a, const TraceHit& a, bool found_b, const TraceHit& b) {
-  if (found_a != found_b) return false;
-  if (!found_a) return true;
-  return a.surface == b.surface && glm::dot(a.geometric_normal, b.geometric_normal) > 0.9f &&
-         std::fabs(a.t - b.t) <= 0.1f * std::max(a.t, b.t);
-}
-
 void add_sample(const glm::vec3& radiance, float weight, glm::vec3* pixel, RayCounts* counts) {
   if (!finite_rgb(radiance)) {
     ++counts->non_finite;
@@ -117,7 +107,7 @@ void render_tile(const Integrator& integrator, const PinholeCamera& camera, std:
 
 // As render_tile, with `visibility` camera rays a pixel (its samples sample·V … sample·V + V − 1),
 // traced in packets and shaded once for each group of them that sees the same thing
-// (same_shading): at the group's first ray, weighted by its share of the V. A pixel's edges (a
+// (same_thing_seen): at the group's first ray, weighted by its share of the V. A pixel's edges (a
 // book's spine against the next, a chair's leg against the floor) then converge with the camera
 // rays, where the shading (shadow rays, a gather or a cache look-up) is paid once a pass for
 // each thing the pixel shows. Decoupled shading, as MSAA does it: a group's value is one
@@ -181,7 +171,7 @@ void render_tile_decoupled(const Integrator& integrator, const PinholeCamera& ca
           const int ray = r + v;
           std::size_t g = 0;
           while (g < first_ray.size() &&
-                 !same_shading(found[first_ray[g]], hits[first_ray[g]], found[ray], hits[ray]))
+                 !same_thing_seen(found[first_ray[g]], hits[first_ray[g]], found[ray], hits[ray]))
             ++g;
           if (g == first_ray.size()) first_ray.push_back(ray), members.push_back(0);
           ++members[g];
@@ -224,6 +214,13 @@ void render_tile_decoupled(const Integrator& integrator, const PinholeCamera& ca
 }
 
 }  // namespace
+
+bool same_thing_seen(bool found_a, const TraceHit& a, bool found_b, const TraceHit& b) {
+  if (found_a != found_b) return false;
+  if (!found_a) return true;
+  return a.surface == b.surface && glm::dot(a.geometric_normal, b.geometric_normal) > 0.9f &&
+         std::fabs(a.t - b.t) <= 0.1f * std::max(a.t, b.t);
+}
 
 void render_pass(const Integrator& integrator, const PinholeCamera& camera, std::uint32_t seed,
                  int sample, Image* sum, RayCounts* counts, int visibility_samples) {

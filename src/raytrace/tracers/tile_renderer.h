@@ -27,6 +27,11 @@ class PinholeCamera {
   int width_ = 1, height_ = 1;
 };
 
+// Two camera rays see the same thing, to be shaded once for both: both missed, or both met the
+// same surface facing about the same way (within 25°) at about the same distance (within a
+// tenth): a box's two faces, or a chair in front of a wall of its own surface, are two things.
+bool same_thing_seen(bool found_a, const TraceHit& a, bool found_b, const TraceHit& b);
+
 // Adds one sample per pixel, number `sample` (the centre for sample 0, else jittered within
 // the pixel; seeded by seed, pixel and sample), to `sum`, in 8×8 tiles spread over TBB's
 // threads. NaN or infinite samples count as 0 (and in counts->non_finite): they never reach the
