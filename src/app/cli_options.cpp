@@ -256,6 +256,7 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv) {
                                    !render_trace.visibility_samples;
     render.gather_rays_from_time_limit =
         render.quality_from_time_limit && !render_trace.gather_rays;
+    render.overshooting_from_time_limit = render.quality_from_time_limit && r.overshooting.empty();
     render.mode_from_time_limit =
         render.quality_from_time_limit && mode.empty() && supersample_option->count() == 0 &&
         edge_samples_option->count() == 0 && render_trace.diffuse.empty() &&

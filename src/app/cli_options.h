@@ -58,6 +58,10 @@ struct RadiosityOptions {
   // Not an option: under render --time-limit, as many more rays a vertex as the time left
   // allows, up to this many (VertexGatherParams::most_gather_rays; 0: none more).
   int vertex_gather_most_rays = 0;
+  // Not an option either: under render --time-limit, where the planned rays were too few for
+  // the row's passes, the passes that the gather's pilot may still find rays for (0: none
+  // more; app/pipeline/radiosity_field.h).
+  int vertex_gather_most_passes = 0;
   bool vertex_gather_filter = true;  // --gather-filter (radiosity/gather_filter.h)
   // --pixel-direct: render's Gouraud view of a vertex gather works the area lights' direct
   // light out per pixel, their visible share interpolated (DisplayMesh::light_weight).
@@ -132,6 +136,8 @@ struct RenderOptions {
   bool diffuse_from_time_limit = false;
   // Not an option: no --gather-rays given, so under --time-limit the chooser picks them too.
   bool gather_rays_from_time_limit = false;
+  // Not an option: no --overshooting given, so under --time-limit the chooser may turn it on.
+  bool overshooting_from_time_limit = false;
   // Not an option: neither --irradiance-cache nor --visibility-samples given, so under
   // --time-limit the traced view makes a cache (and takes more camera rays a pass) where its
   // first pass says the passes would leave few gather rays a pixel (app/render_traced.cpp).

@@ -169,7 +169,8 @@ int run_render(const RenderOptions& options) {
   if (chosen.quality_from_time_limit && chosen.mode != RenderMode::albedo) {
     const std::string choice =
         choose_for_time_limit(scene, chosen.mode, limit, &chosen.radiosity, &chosen.trace,
-                              options.diffuse_from_time_limit, options.gather_rays_from_time_limit);
+                              options.diffuse_from_time_limit, options.gather_rays_from_time_limit,
+                              options.overshooting_from_time_limit);
     // The Gouraud view antialiased as the references are (16 × 16 box-filtered samples, as
     // large as GL allows), which costs a little of the budget and is worth most of the error.
     if (chosen.mode == RenderMode::radiosity && options.supersample == 1) {

@@ -55,7 +55,7 @@ DiffuseField diffuse_field(const Scene& scene, const RadiosityOptions& options,
 struct Passes {
   Image sum;
   int done = 0;
-  Clock::time_point first;
+  Clock::time_point first{};
 };
 
 // Adds passes (at `visibility` camera rays a pixel each, render_pass) until `until` have been
@@ -116,7 +116,7 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
                              std::chrono::duration<double>(std::max(s, 0.0)));
   }
   const PinholeCamera pinhole(camera, options.width, options.height);
-  Passes passes{Image(options.width, options.height)};
+  Passes passes{Image(options.width, options.height), 0, {}};
   int visibility = params.visibility_samples;
   IrradianceCache cache;
   const bool gathers = tracer && params.diffuse == DiffuseMode::gather;
@@ -152,7 +152,7 @@ Image render_traced(const Scene& scene, const Camera& camera, const RenderOption
       visibility = kCachedVisibilitySamples;
       // The first pass only measured: its own few gather rays a pixel would stay in the mean
       // as grain (the furnished room at S = 0.5, kept: 4.2 %, dropped: 3.4 %).
-      passes = Passes{Image(options.width, options.height)};
+      passes = Passes{Image(options.width, options.height), 0, {}};
     }
   }
   add_passes(*integrator, pinhole, params.seed, visibility, params.spp, deadline, &counts, &passes);

@@ -110,6 +110,51 @@ double dark_room_radiance(int passes) {
   return sum / std::max(count, 1);
 }
 
+// The furnace's solve of two shots, gathered under a budget (as render --time-limit does)
+// with one pass planned and up to `most_passes`, from 16 rays up to `most_rays` where the
+// budget's pilot finds time for them.
+GatheredVertices furnace_under_budget(int most_passes, int most_rays, double* error) {
+  const Scene scene = furnace_cube();
+  RadiosityOptions options;
+  options.form_factors = FormFactorMethod::raycast;
+  options.meshing.patch_size = 0.5f;
+  options.meshing.elements_per_patch = 2;
+  options.stop.max_steps = 2;
+  options.ambient = false;
+  const RadiosityOutcome solved = solve_radiosity(scene, options, std::chrono::steady_clock::now());
+  VertexGatherParams params;
+  params.gather_rays = 16;
+  params.most_gather_rays = most_rays;
+  params.light_samples = 16;
+  params.filter = false;
+  params.budget_seconds = 5.0;  // far more than 150 vertices' rays take, sanitized or not
+  const GatheredVertices g =
+      gather_vertices(scene, solved.mesh, solved.shown, element_indirect(scene, options, solved),
+                      params, 1, nullptr, most_passes);
+  double sum = 0.0;
+  for (const glm::vec3& l : g.total) sum += std::abs(l.x - 2.0);
+  *error = sum / static_cast<double>(g.total.size());
+  return g;
+}
+
+TEST(GatherPasses, ASecondPassComesBackWhereTheBudgetHasRaysForBoth) {
+  // The pilot finds time for the most rays, 256, in one pass: two passes of the nearest
+  // square to half of them (121) take it instead, and the solve's error is halved again
+  // (1/8, as two passes planned give: EachPassShrinksTheSolvesErrorByRho).
+  double error = 0.0;
+  const GatheredVertices two = furnace_under_budget(2, 256, &error);
+  EXPECT_EQ(two.passes, 2);
+  EXPECT_EQ(two.gather_rays, 121);
+  EXPECT_NEAR(error, 0.125, 0.01);
+  // Not where that would leave a pass fewer than 25 rays (at most 36 in all: 16 a pass), nor
+  // where no further pass was allowed.
+  const GatheredVertices few = furnace_under_budget(2, 36, &error);
+  EXPECT_EQ(few.passes, 1);
+  EXPECT_NEAR(error, 0.25, 0.01);
+  EXPECT_EQ(furnace_under_budget(0, 256, &error).passes, 1);
+  EXPECT_NEAR(error, 0.25, 0.01);
+}
+
 TEST(GatherPasses, AFurtherPassCarriesNoLightUnderAWall) {
   // The first pass's rays read the elements that straddle the partition at their solved
   // value (whatever of the lit side their samples saw); a further pass's rays read vertex

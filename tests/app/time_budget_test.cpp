@@ -81,6 +81,51 @@ TEST(TimeBudget, SplitsTheGatherInTwoPassesOnlyWhereEachKeepsSixteenRays) {
   }
 }
 
+TEST(TimeBudget, TheCoarseRowsSecondPassMayComeBackWhereThePilotFindsRaysForIt) {
+  // The sphere box's coarse row plans one pass (too few rays for two): its gather may still
+  // take the second. The Cornell box plans both; the next row (default patches) keeps one;
+  // the traced view plans its own.
+  RadiosityOptions sphere, cornell, next, traced;
+  choice_for("sphere_box.glb", 0.25, &sphere);
+  EXPECT_EQ(sphere.vertex_gather_passes, 1);
+  EXPECT_EQ(sphere.vertex_gather_most_passes, 2);
+  choice_for("cornell_box.gltf", 0.25, &cornell);
+  EXPECT_EQ(cornell.vertex_gather_passes, 2);
+  EXPECT_EQ(cornell.vertex_gather_most_passes, 0);
+  EXPECT_EQ(choice_for("sphere_box.glb", 0.5, &next).rfind("3x3 elements", 0), 0u);
+  EXPECT_EQ(next.vertex_gather_most_passes, 0);
+  const Scene sphere_box = load_scene(std::string(RADLAB_ASSETS_DIR) + "/sphere_box.glb", nullptr);
+  TraceParams trace;
+  choose_for_time_limit(sphere_box, RenderMode::raytrace, 0.25, &traced, &trace, true, true);
+  EXPECT_EQ(traced.vertex_gather_most_passes, 0);
+}
+
+TEST(TimeBudget, TheGouraudViewOvershootsOnTheDefaultPatchesRowsToFivePercentWhereAllowed) {
+  const Scene teapot = load_scene(std::string(RADLAB_ASSETS_DIR) + "/teapot_box.glb", nullptr);
+  auto overshoots = [&](double seconds, RenderMode mode, bool allowed, std::string* choice) {
+    RadiosityOptions radiosity;
+    TraceParams trace;
+    *choice =
+        choose_for_time_limit(teapot, mode, seconds, &radiosity, &trace, false, false, allowed);
+    return radiosity.solver.overshooting;
+  };
+  std::string choice;
+  for (double seconds : {0.75, 1.0}) {
+    EXPECT_TRUE(overshoots(seconds, RenderMode::radiosity, true, &choice)) << seconds;
+    EXPECT_NE(choice.find("to 5 %"), std::string::npos) << choice;
+    EXPECT_NE(choice.find(", overshooting"), std::string::npos) << choice;
+    // Not where --overshooting was given (off), nor in the traced view.
+    EXPECT_FALSE(overshoots(seconds, RenderMode::radiosity, false, &choice)) << seconds;
+    EXPECT_EQ(choice.find("overshooting"), std::string::npos) << choice;
+    EXPECT_FALSE(overshoots(seconds, RenderMode::raytrace, true, &choice)) << seconds;
+  }
+  // Nor on the coarse patches' row, nor on the rows to 1 %.
+  EXPECT_FALSE(overshoots(0.25, RenderMode::radiosity, true, &choice));
+  EXPECT_NE(choice.find("coarse patches"), std::string::npos) << choice;
+  EXPECT_FALSE(overshoots(2.0, RenderMode::radiosity, true, &choice));
+  EXPECT_NE(choice.find("to 1 %"), std::string::npos) << choice;
+}
+
 // After the gather: the frame's samples and the emitters' edges, over budgets from 10 ms to 2 s
 // (the Cornell box's 2 000 triangles drawn, and a model's 30 000; a light's 208 pixels). The
 // edges always come finer than the frame, never at the price of a frame of 3 × 3 or more taken

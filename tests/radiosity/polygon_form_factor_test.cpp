@@ -2,6 +2,7 @@
 
 #include "radiosity/form_factors/polygon_form_factor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -108,6 +109,26 @@ TEST(PointToPolygon, AnInfinitePlaneJustAboveIsAlmostOne) {
   EXPECT_NEAR(f, 4 * corner_rectangle(L, L, 1e-3), 1e-12);
   EXPECT_GT(f, 0.999999);
   EXPECT_LE(f, 1.0);
+}
+
+TEST(PolygonEdgeAngle, AgreesWithAtan2OverEveryOctantAndScale) {
+  // Angles across [0, π] (both sides of each folding point: π/8, π/4, π/2, 3π/4) at lengths
+  // from 1e-6 to 1e3, and the grazing ends (an edge seen nearly end-on, nearly opposite).
+  double worst = 0.0;
+  for (int i = 1; i < 20000; ++i) {
+    const double angle = std::numbers::pi * i / 20000.0;
+    for (double length : {1e-6, 1e-2, 1.0, 1e3}) {
+      const double s = length * std::sin(angle), c = length * std::cos(angle);
+      const double exact = std::atan2(s, c);
+      worst = std::max(worst, std::fabs(polygon_edge_angle(s, c) - exact) / exact);
+    }
+  }
+  for (double tiny : {1e-300, 1e-12, 1e-7}) {
+    worst = std::max(worst, std::fabs(polygon_edge_angle(tiny, 1.0) - tiny) / tiny);
+    worst = std::max(worst, std::fabs(polygon_edge_angle(tiny, -1.0) - std::atan2(tiny, -1.0)) /
+                                std::numbers::pi);
+  }
+  EXPECT_LT(worst, 1e-13);
 }
 
 }  // namespace

@@ -169,7 +169,7 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
                                  const std::vector<glm::dvec3>& shown,
                                  const std::vector<glm::dvec3>& indirect,
                                  const VertexGatherParams& params, int passes,
-                                 const RayQueries* rays) {
+                                 const RayQueries* rays, int most_passes) {
   const Clock::time_point start = Clock::now();
   GatheredVertices out;
   out.total = vertex_radiance(mesh, shown);
@@ -267,7 +267,24 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
         1e-3, (params.budget_seconds - seconds_since(start) - filter_seconds(passes)) / passes);
     for_rays.after_most_seconds = params.after_most_seconds / passes;
   }
-  const VertexGatherParams fitted = fit_gather_to_budget(trace_scene, points, for_rays);
+  VertexGatherParams fitted = fit_gather_to_budget(trace_scene, points, for_rays);
+  // Where the pilot found rays for more passes than were planned (most_passes, under render
+  // --time-limit), the passes take them, each of at least kFewestRaysAPass: a further pass
+  // reads the first's vertex values where its rays land, not the solve's elements, whose
+  // coarse patches shoot their mean over their dark parts too. With that bias gone, half the
+  // rays a pass did better (render at fixed settings, coarse patches of 4x4 elements, 1 pass
+  // of 81 rays / 2 of 49: the teapot box 3.26 / 2.72 %, the sphere box 2.92 / 2.42 %;
+  // 2 of 25: 3.03 and 2.91 %).
+  constexpr int kFewestRaysAPass = 25;
+  if (most_passes > passes && params.budget_seconds > 0.0 && !mesh.translucent()) {
+    // The nearest square (the further passes are refitted to the time the first one took).
+    const int k = static_cast<int>(
+        std::lround(std::sqrt(static_cast<double>(fitted.gather_rays) / most_passes)));
+    if (k * k >= kFewestRaysAPass) {
+      passes = most_passes;
+      fitted.gather_rays = k * k;
+    }
+  }
   out.gather_rays = fitted.gather_rays;
   out.light_samples = fitted.light_samples;
   Clock::time_point pass_start = Clock::now();
@@ -375,8 +392,9 @@ GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& o
     // What the indirect part left; a millisecond at least, so that the budget stays on.
     params.budget_seconds = std::max(1e-3, budget_seconds - seconds_since(start));
   }
-  GatheredVertices g = gather_vertices(scene, solved.mesh, solved.shown, indirect, params,
-                                       options.vertex_gather_passes, rays.get());
+  GatheredVertices g =
+      gather_vertices(scene, solved.mesh, solved.shown, indirect, params,
+                      options.vertex_gather_passes, rays.get(), options.vertex_gather_most_passes);
   std::printf("vertex gather: %zu of %zu vertices, %d rays each", g.gathered,
               solved.mesh.positions.size(), g.gather_rays);
   if (g.gather_rays < params.gather_rays || g.light_samples < params.light_samples)
@@ -385,6 +403,8 @@ GatheredVertices gathered_vertices(const Scene& scene, const RadiosityOptions& o
   else if (g.gather_rays > params.gather_rays)
     std::printf(" (%d asked for, up to %d where they fit: the time limit left more)",
                 params.gather_rays, params.most_gather_rays);
+  if (g.passes > options.vertex_gather_passes)
+    std::printf(", %d passes (the time limit left rays enough for each)", g.passes);
   std::printf("\n");
   return g;
 }

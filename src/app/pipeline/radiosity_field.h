@@ -60,12 +60,13 @@ bool show_gathered_vertices(const GatheredVertices& gathered, bool pixel_direct,
 // `shown` and `indirect` are per element, as shown_radiosity and indirect_radiosity give them.
 // `passes` > 1: gather the indirect light again over the last pass's vertex totals, so many
 // times (step 4 in radiosity_field.cpp). `rays`: the scene's ray queries where the caller has
-// them (else built here, where a further pass needs them).
+// them (else built here, where a further pass needs them). most_passes > passes, with a
+// budget: up to that many passes where the budget's pilot finds rays enough for each.
 GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
                                  const std::vector<glm::dvec3>& shown,
                                  const std::vector<glm::dvec3>& indirect,
                                  const VertexGatherParams& params, int passes = 1,
-                                 const RayQueries* rays = nullptr);
+                                 const RayQueries* rays = nullptr, int most_passes = 0);
 
 // The solution's indirect part per element (the two-pass split), with form factors of its own
 // over `rays` (the scene's ray queries; built here where null).

@@ -78,7 +78,8 @@ bool radiosity_fits_time_limit(const Scene& scene, double seconds) {
 
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
                                   RadiosityOptions* radiosity, TraceParams* trace,
-                                  bool choose_diffuse, bool choose_gather_rays) {
+                                  bool choose_diffuse, bool choose_gather_rays,
+                                  bool choose_overshooting) {
   const bool traced = mode == RenderMode::raytrace || mode == RenderMode::pathtrace;
   // The passes of a traced mode take the time the solve leaves, so as many as fit.
   if (traced) trace->spp = 1 << 20;
@@ -269,6 +270,32 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   radiosity->vertex_gather_light_samples = light_samples;
   const int passes = gather.passes;
   radiosity->vertex_gather_passes = passes;
+  // The coarse patches' passes come back where the gather's pilot finds rays for them
+  // (app/pipeline/radiosity_field.h): a second pass reads the first's vertex values instead
+  // of the field their shots spread evenly over dark parts and lit alike. At fixed settings
+  // (coarse patches of 4x4 and 6x6 elements, 1 024 rays a vertex) one pass / two: the teapot
+  // box 3.23 / 2.49 % and - / 2.17 %, the sphere box - / 1.65 %, which the default patches'
+  // 3x3 elements reach too (2.21 and 1.65 %) at a solve four times dearer. Under
+  // render --time-limit S, three runs each, without / with: the sphere box at S = 0.4
+  // 2.69 % thrice / 2.38-2.78 %, the teapot box at S = 0.35 3.10-3.11 / 2.88-3.11 %, the
+  // occluded box at S = 0.3 18-30 / 13-19 %, the Cornell box unchanged. On the default
+  // patches of the next row one pass of more rays did better (the sphere box at S = 0.5 2.05
+  // / 2.59 %).
+  if (!traced && row == &kRows[0] && passes < row->gather_passes)
+    radiosity->vertex_gather_most_passes = row->gather_passes;
+  // Southwell with overshooting (Feda & Purgathofer 1992) shoots each patch's unshot light
+  // and an estimate of what it will receive back: on the default patches' rows to 5 % it
+  // took 30 % fewer shots (the sphere box's 3x3 elements 363 -> 250, the teapot box's 379 ->
+  // 254, the furnished room's 1 204 -> 798), and the Gouraud view's solve there is often cut
+  // by its time (the sphere box at S = 0.45: 2.3-3.7 % from one run to the next). Under
+  // render --time-limit S, three runs each, off / on: at S = 0.45 the sphere box 2.05-2.07 /
+  // 1.96 %, the teapot box 2.75-2.79 / 2.47-2.56 %, the occluded box 9.67-10.13 / 9.13-9.65 %;
+  // at S = 0.6 2.49-2.64 / 2.27-2.33 %, 2.62-2.70 / 2.31-2.57 %, 8.54-9.33 / 8.41-8.46 %; the
+  // Cornell box within its spread (S = 0.5 2.05-2.35 / 2.04-2.16 %). Not on the coarse row
+  // (S = 0.25: the Cornell box 3.08 -> 3.28 %) nor the rows to 1 % (S = 1.5 1.78 -> 1.96 %),
+  // and the traced views saw no change.
+  if (choose_overshooting && !traced && (row == &kRows[1] || row == &kRows[2]))
+    radiosity->solver.overshooting = true;
   const double per_pass = gather.per_pass;
   radiosity->vertex_gather_rays =
       per_pass < fewest_vertex_rays
@@ -289,6 +316,7 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
               std::to_string(light_samples) + " light samples, " + std::to_string(passes) +
               (passes == 1 ? " pass)" : " passes)");
   }
+  if (radiosity->solver.overshooting && choose_overshooting) choice += ", overshooting";
   if (traced) {
     // The solve's own stop: a third of S counted from the start, so the passes get the rest.
     radiosity->stop.time_limit_s = solve;

@@ -21,10 +21,12 @@ namespace radlab {
 // Traced modes give the solve a third of S (raytrace's diffuse field) and the passes the rest.
 // choose_diffuse (no --diffuse given): raytrace's diffuse term too (--diffuse gather from 3 s,
 // and on a model at every S); choose_gather_rays (no --gather-rays given): that gather's rays a
-// sample too (kModelGatherRays on a model, else one).
+// sample too (kModelGatherRays on a model, else one). choose_overshooting (no --overshooting
+// given): the Gouraud view's solve overshoots on the default patches' rows to 5 %.
 std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double seconds,
                                   RadiosityOptions* radiosity, TraceParams* trace,
-                                  bool choose_diffuse = false, bool choose_gather_rays = false);
+                                  bool choose_diffuse = false, bool choose_gather_rays = false,
+                                  bool choose_overshooting = false);
 
 // The final gather's rays a camera sample in a model's traced view under --time-limit: its noise
 // is most of the view's error, and four rays a sample cost half its samples (`--mode raytrace

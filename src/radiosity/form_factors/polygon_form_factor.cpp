@@ -32,7 +32,39 @@ int clip_to_hemisphere(const glm::dvec3& point, const glm::dvec3& normal,
   return count;
 }
 
+// atan2(s, c) for s > 0, in [0, π], to about 3e-14 of itself: the contour's edge angles are
+// most of a ray-cast solve's arithmetic (std::atan2 was a sixth of the sphere box's whole
+// solve), and a column is stored in floats anyway. The angle is folded onto [0, π/8] (the
+// octant's symmetries and atan t = π/4 + atan((t − 1)/(t + 1))), where atan(t)/t is a
+// polynomial in t² fitted by least squares on Chebyshev nodes (checked against std::atan2 in
+// polygon_form_factor_test.cpp).
+double edge_angle(double s, double c) {
+  assert(s > 0.0);
+  const double ac = std::fabs(c);
+  const bool steep = s > ac;
+  double t = steep ? ac / s : s / ac;
+  double angle = 0.0;
+  constexpr double kTanEighthPi = 0.41421356237309503;
+  if (t > kTanEighthPi) {
+    t = (t - 1.0) / (t + 1.0);
+    angle = std::numbers::pi / 4.0;
+  }
+  const double z = t * t;
+  constexpr double kC[] = {0.9999999999999741,   -0.33333333330872117, 0.1999999961323502,
+                           -0.14285690810610158, 0.11110393860116777,  -0.09078501223855569,
+                           0.07564452789794528,  -0.05877184834511281, 0.030701376584336037};
+  double p = kC[8];
+  for (int k = 7; k >= 0; --k) p = p * z + kC[k];
+  angle += t * p;
+  if (steep) angle = std::numbers::pi / 2.0 - angle;
+  return c < 0.0 ? std::numbers::pi - angle : angle;
+}
+
 }  // namespace
+
+double polygon_edge_angle(double sin_length, double cosine) {
+  return edge_angle(sin_length, cosine);
+}
 
 double point_to_polygon_form_factor(const glm::dvec3& point, const glm::dvec3& normal,
                                     std::span<const glm::dvec3> polygon,
@@ -53,7 +85,7 @@ double point_to_polygon_form_factor(const glm::dvec3& point, const glm::dvec3& n
     const double sin_length = glm::length(cross);
     // An edge seen end-on (or a vertex at the point itself) spans no solid angle.
     if (sin_length <= 1e-300) continue;
-    const double angle = std::atan2(sin_length, glm::dot(r0, r1));
+    const double angle = edge_angle(sin_length, glm::dot(r0, r1));
     sum += angle * glm::dot(normal, cross) / sin_length;
   }
   // The sign only says which way the contour winds as seen from the point.

@@ -17,4 +17,9 @@ double point_to_polygon_form_factor(const glm::dvec3& point, const glm::dvec3& n
                                     std::span<const glm::dvec3> polygon,
                                     const glm::dvec3& polygon_normal);
 
+// The angle between two edge vectors from their cross product's length (> 0) and their dot
+// product: std::atan2(sin_length, cosine) to about 3e-14 of itself, faster (the contour's sum
+// above uses it).
+double polygon_edge_angle(double sin_length, double cosine);
+
 }  // namespace radlab
