@@ -42,30 +42,44 @@ void filter_gathered_indirect(const RadiosityMesh& mesh, const std::vector<std::
       }
     });
   }
-  std::vector<float> radius(n, 0.0f), radii;
+  std::vector<float> radius(n, 0.0f);
+  int surfaces = 0;
   for (std::uint32_t k : vertices) {
     const float len = glm::length(normal[k]);
     normal[k] = len > 0.0f ? normal[k] / len : glm::vec3(0.0f);
     radius[k] = count[k] > 0.0f ? params.radius_in_elements * std::sqrt(area[k] / count[k]) : 0.0f;
     if (!std::isfinite(radius[k])) radius[k] = 0.0f;
-    if (radius[k] > 0.0f) radii.push_back(radius[k]);
+    surfaces = std::max(surfaces, surface[k] + 1);
   }
-  if (radii.empty()) return;
-  // Cells as wide as the median radius: a model's dense vertices must not share a few cells
-  // sized for the walls' large elements. A vertex with a larger radius searches more cells.
-  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-  const float reach = radii[radii.size() / 2];
+  // Cells as wide as the median radius of the vertex's surface: a model's dense vertices
+  // must not share a few cells sized for the walls' large elements, nor the walls' vertices
+  // search thousands of cells sized for the model's (the teapot box's walls searched up to
+  // 17³, a tenth of its whole render under --time-limit 0.35). A vertex with a larger radius
+  // than its surface's median searches more cells.
+  std::vector<std::vector<float>> radii(static_cast<std::size_t>(surfaces));
+  for (std::uint32_t k : vertices)
+    if (surface[k] >= 0 && radius[k] > 0.0f) radii[surface[k]].push_back(radius[k]);
+  std::vector<float> reach(radii.size(), 0.0f);
+  bool any = false;
+  for (std::size_t s = 0; s < radii.size(); ++s) {
+    std::vector<float>& r = radii[s];
+    if (r.empty()) continue;
+    std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+    reach[s] = r[r.size() / 2];
+    any = true;
+  }
+  if (!any) return;
 
   // Step 2: the residuals in a grid of cells.
   std::vector<glm::vec3> residual(n, glm::vec3(0.0f));
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
-  auto cell_of = [&](const glm::vec3& p) {
-    return glm::ivec3(glm::clamp(glm::floor(p / reach), glm::vec3(-1e9f), glm::vec3(1e9f)));
+  auto cell_of = [&](const glm::vec3& p, int s) {
+    return glm::ivec3(glm::clamp(glm::floor(p / reach[s]), glm::vec3(-1e9f), glm::vec3(1e9f)));
   };
   for (std::uint32_t k : vertices) {
-    if (surface[k] < 0) continue;
+    if (surface[k] < 0 || !(reach[surface[k]] > 0.0f)) continue;
     residual[k] = (*gathered)[k] - guide[k];
-    cells[cell_key(surface[k], cell_of(mesh.positions[k]))].push_back(k);
+    cells[cell_key(surface[k], cell_of(mesh.positions[k], surface[k]))].push_back(k);
   }
 
   // Step 3: each vertex takes the weighted mean residual of its neighbourhood; the vertices
@@ -75,10 +89,10 @@ void filter_gathered_indirect(const RadiosityMesh& mesh, const std::vector<std::
   auto filter_one = [&](std::size_t v) {
     const std::uint32_t k = vertices[v];
     out[v] = (*gathered)[k];
-    if (surface[k] < 0 || !(radius[k] > 0.0f)) return;
+    if (surface[k] < 0 || !(radius[k] > 0.0f) || !(reach[surface[k]] > 0.0f)) return;
     const glm::vec3 x = mesh.positions[k];
-    const glm::ivec3 c = cell_of(x);
-    const int m = std::min(8, static_cast<int>(std::ceil(radius[k] / reach)));
+    const glm::ivec3 c = cell_of(x, surface[k]);
+    const int m = std::min(8, static_cast<int>(std::ceil(radius[k] / reach[surface[k]])));
     glm::vec3 sum(0.0f);
     float weight = 0.0f;
     for (int dx = -m; dx <= m; ++dx) {
