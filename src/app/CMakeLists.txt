@@ -15,6 +15,7 @@ add_library(radlab_app_lib
   pipeline/radiosity_field.cpp
   pipeline/radiosity_pipeline.cpp
   pipeline/scene_setup.cpp
+  pipeline/stage_costs.cpp
   pipeline/time_budget.cpp
   # The interactive viewer: its frame loop, session, controls and panels (ImGui only in
   # viewer_panels.cpp).

@@ -9,23 +9,16 @@
 
 #include <Eigen/Dense>
 
+#include "app/bench/bench_report.h"
 #include "app/pipeline/time_budget.h"
 
 namespace radlab {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string fmt(const char* format, double v) {
-  if (std::isnan(v)) return "-";
-  char s[64];
-  std::snprintf(s, sizeof s, format, v);
-  return s;
-}
-
 std::string coefficients_text(const std::vector<double>& c) {
   std::string text;
-  for (std::size_t i = 0; i < c.size(); ++i) text += (i ? ", " : "") + fmt("%.3g", c[i]);
+  for (std::size_t i = 0; i < c.size(); ++i)
+    text += (i ? ", " : "") + formatted_or_dash("%.3g", c[i]);
   return text;
 }
 
@@ -88,7 +81,7 @@ std::map<std::string, std::pair<double, double>> ratios_by_scene(const ModelData
 
 // The worst factor either way: max(measured / predicted, predicted / measured).
 double worst_factor(const ModelData& d, const std::vector<double>& c) {
-  double worst = kNaN;
+  double worst = kNotMeasured;
   for (std::size_t i = 0; i < d.measured.size(); ++i) {
     const double r = d.measured[i] / predict(d, i, c);
     const double f = std::max(r, 1.0 / r);
@@ -107,16 +100,17 @@ std::string model_section(const char* name, const char* formula, const ModelData
   md += "| coefficients | values | worst factor over " + std::to_string(d.measured.size()) +
         " runs |\n|---|---|---|\n";
   md += "| in the code (time_budget.cpp) | " + coefficients_text(code) + " | " +
-        fmt("%.2f", worst_factor(d, code)) + " |\n";
+        formatted_or_dash("%.2f", worst_factor(d, code)) + " |\n";
   md += "| fitted on this run | " + coefficients_text(fitted) + " | " +
-        fmt("%.2f", worst_factor(d, fitted)) + " |\n\n";
+        formatted_or_dash("%.2f", worst_factor(d, fitted)) + " |\n\n";
   md += "| scene | measured / predicted, code | fitted |\n|---|---|---|\n";
   const auto by_code = ratios_by_scene(d, code), by_fit = ratios_by_scene(d, fitted);
   for (const auto& [scene, range] : by_code) {
     const auto& fit = by_fit.at(scene);
     md += "| " + std::filesystem::path(scene).filename().string() + " | " +
-          fmt("%.2f", range.first) + "–" + fmt("%.2f", range.second) + " | " +
-          fmt("%.2f", fit.first) + "–" + fmt("%.2f", fit.second) + " |\n";
+          formatted_or_dash("%.2f", range.first) + "–" + formatted_or_dash("%.2f", range.second) +
+          " | " + formatted_or_dash("%.2f", fit.first) + "–" +
+          formatted_or_dash("%.2f", fit.second) + " |\n";
   }
   return md + "\n";
 }

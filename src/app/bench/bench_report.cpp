@@ -86,6 +86,13 @@ std::string adaptive_report(const std::vector<BenchPoint>& points) {
 
 }  // namespace
 
+std::string formatted_or_dash(const char* format, double v) {
+  if (std::isnan(v)) return "-";
+  char s[64];
+  std::snprintf(s, sizeof s, format, v);
+  return s;
+}
+
 double headline_error(const BenchPoint& p) {
   return std::isnan(p.display_error) ? p.surface_error : p.display_error;
 }

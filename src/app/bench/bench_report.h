@@ -1,11 +1,17 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "app/bench/bench_runs.h"
 
 namespace radlab {
+
+// What a table shows where nothing was measured.
+inline constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
+// `v` in printf's `format`, or "-" where it was not measured (NaN).
+std::string formatted_or_dash(const char* format, double v);
 
 // What `radlab bench` writes of its error-against-time suite.
 

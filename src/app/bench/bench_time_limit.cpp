@@ -22,8 +22,6 @@
 namespace radlab {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 // `radlab render SCENE -o OUTPUT --size NxN --time-limit S` as its own process: its wall time,
 // its stdout in `log`.
 double run_render(const std::string& scene, const std::string& output, int size, double limit,
@@ -42,19 +40,12 @@ std::string read_text(const std::string& path) {
 }
 
 double front_at(const std::vector<BenchPoint>& points, const std::string& scene, double limit) {
-  double best = kNaN;
+  double best = kNotMeasured;
   for (const BenchPoint& p : points) {
     if (p.scene != scene || p.seconds > limit || std::isnan(p.display_error)) continue;
     if (std::isnan(best) || p.display_error < best) best = p.display_error;
   }
   return best;
-}
-
-std::string fmt(const char* format, double v) {
-  if (std::isnan(v)) return "-";
-  char s[64];
-  std::snprintf(s, sizeof s, format, v);
-  return s;
 }
 
 }  // namespace
@@ -82,7 +73,7 @@ std::vector<TimeLimitRow> run_time_limit_suite(const BenchOptions& options,
       row.wall_seconds = run_render(path, image, options.size, limit, log);
       row.ok = row.wall_seconds >= 0.0;
       if (row.ok) row.stages = parse_render_stages(read_text(log));
-      row.error = kNaN;
+      row.error = kNotMeasured;
       if (row.ok) {
         const Image rendered = read_linear_image(image);
         if (rendered.width == truth.reference.width && rendered.height == truth.reference.height)
@@ -108,24 +99,26 @@ std::string time_limit_report(const std::vector<TimeLimitRow>& rows) {
   std::string worst_ratio_at, worst_time_at;
   for (const TimeLimitRow& r : rows) {
     const std::string name = std::filesystem::path(r.scene).filename().string();
-    const double over = r.ok ? r.wall_seconds / r.limit : kNaN;
+    const double over = r.ok ? r.wall_seconds / r.limit : kNotMeasured;
     const double ratio = r.error / r.front_error;
-    md += "| " + name + " | " + fmt("%g", r.limit) + " | " +
-          fmt("%.2f", r.ok ? r.wall_seconds : kNaN) + " | " + fmt("%.2f", over) + " | " +
-          fmt("%.2f %%", 100.0 * r.error) + " | " + fmt("%.2f %%", 100.0 * r.front_error) + " | " +
-          fmt("%.2f", ratio) + " |\n";
+    md += "| " + name + " | " + formatted_or_dash("%g", r.limit) + " | " +
+          formatted_or_dash("%.2f", r.ok ? r.wall_seconds : kNotMeasured) + " | " +
+          formatted_or_dash("%.2f", over) + " | " + formatted_or_dash("%.2f %%", 100.0 * r.error) +
+          " | " + formatted_or_dash("%.2f %%", 100.0 * r.front_error) + " | " +
+          formatted_or_dash("%.2f", ratio) + " |\n";
     if (!std::isnan(ratio) && ratio > worst_ratio) {
       worst_ratio = ratio;
-      worst_ratio_at = name + " at " + fmt("%g", r.limit) + " s";
+      worst_ratio_at = name + " at " + formatted_or_dash("%g", r.limit) + " s";
     }
     if (!std::isnan(over) && over > worst_time) {
       worst_time = over;
-      worst_time_at = name + " at " + fmt("%g", r.limit) + " s";
+      worst_time_at = name + " at " + formatted_or_dash("%g", r.limit) + " s";
     }
   }
   if (!rows.empty()) {
-    md += "\nWorst across scenes: error ratio " + fmt("%.2f", worst_ratio) + " (" + worst_ratio_at +
-          "), wall time " + fmt("%.2f", worst_time) + " x S (" + worst_time_at + ").\n\n";
+    md += "\nWorst across scenes: error ratio " + formatted_or_dash("%.2f", worst_ratio) + " (" +
+          worst_ratio_at + "), wall time " + formatted_or_dash("%.2f", worst_time) + " x S (" +
+          worst_time_at + ").\n\n";
   }
   return md;
 }
