@@ -99,7 +99,7 @@ std::string model_section(const char* name, const char* formula, const ModelData
   const std::vector<double> fitted = fit_relative_nonnegative(d.terms, d.measured, d.columns);
   md += "| coefficients | values | worst factor over " + std::to_string(d.measured.size()) +
         " runs |\n|---|---|---|\n";
-  md += "| in the code (time_budget.cpp) | " + coefficients_text(code) + " | " +
+  md += "| in the code (stage_costs.cpp) | " + coefficients_text(code) + " | " +
         formatted_or_dash("%.2f", worst_factor(d, code)) + " |\n";
   md += "| fitted on this run | " + coefficients_text(fitted) + " | " +
         formatted_or_dash("%.2f", worst_factor(d, fitted)) + " |\n\n";
@@ -191,7 +191,7 @@ std::vector<double> fit_relative_nonnegative(const std::vector<double>& a,
 std::string cost_model_report(const std::vector<CostSample>& samples) {
   std::string md =
       "# Cost model\n\n"
-      "What `render --time-limit` decides from predicted costs (time_budget.cpp), fitted to the "
+      "What `render --time-limit` decides from predicted costs (stage_costs.cpp), fitted to the "
       "stages its runs above reported (`stages:` on stdout), over every scene at once: least "
       "squares on the relative error, coefficients kept non-negative. The worst factor is the "
       "largest of measured / predicted and its inverse; the chooser's coefficients should be "
