@@ -77,6 +77,9 @@ struct RadiosityOptions {
   // floor, a partition under the ceiling) before solving
   // (radiosity/meshing/elements_across_geometry.h).
   bool split_across_geometry = false;
+  // Not an option: with it, the patches those elements belong to shoot from each of their
+  // elements (under render --time-limit, the coarse patches' row; time_budget.cpp).
+  bool crossed_patches_by_element = false;
 };
 
 const char* form_factor_method_name(FormFactorMethod method);

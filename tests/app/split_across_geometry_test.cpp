@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "app/pipeline/radiosity_pipeline.h"
@@ -13,11 +14,13 @@
 namespace radlab {
 namespace {
 
-RadiosityOutcome solve_partitioned_box(bool split) {
+RadiosityOutcome solve_partitioned_box(bool split, float patch = 0.25f, int elements = 1,
+                                       bool by_element = false) {
   RadiosityOptions options;
   options.form_factors = FormFactorMethod::raycast;
-  options.meshing.patch_size = 0.25f;
-  options.meshing.elements_per_patch = 1;
+  options.meshing.patch_size = patch;
+  options.meshing.elements_per_patch = elements;
+  options.crossed_patches_by_element = by_element;
   options.stop.tolerance = 1e-4;
   options.ambient = false;
   options.split_across_geometry = split;
@@ -42,6 +45,33 @@ TEST(SplitAcrossGeometry, SplitsTheCutElementsAndKeepsThePhysics) {
       EXPECT_LT(split.shown[k].x, 1e-6) << e.center.x;
     }
   }
+}
+
+// The dark room's far part's brightest element (x > 0.4, uncovered).
+double darkest_rooms_most(const RadiosityOutcome& o) {
+  double most = 0.0;
+  for (std::size_t k = 0; k < o.mesh.elements.size(); ++k) {
+    const Element& e = o.mesh.elements[k];
+    if (e.center.x > 0.4f && !e.covered) most = std::max(most, o.shown[k].x);
+  }
+  return most;
+}
+
+TEST(SplitAcrossGeometry, CoarsePatchesItCutsShootFromEachElementAndCarryNoLightThrough) {
+  // Patches of 0.5 m over 2 × 2 elements: the floor's, the ceiling's and two walls' patches
+  // over x = 0 … 0.5 hold lit elements and dark ones. Shooting their mean from their whole
+  // area sends the lit room's light into the dark room; from each element, none.
+  const RadiosityOutcome whole = solve_partitioned_box(true, 0.5f, 2, false);
+  const RadiosityOutcome by_element = solve_partitioned_box(true, 0.5f, 2, true);
+  EXPECT_GT(by_element.mesh.patches.size(), whole.mesh.patches.size());
+  EXPECT_EQ(by_element.mesh.elements.size(), whole.mesh.elements.size());
+  for (const RadiosityOutcome* o : {&whole, &by_element}) {
+    const PowerBalance& p = o->power;
+    EXPECT_NEAR(p.absorbed.x + p.escaped.x + p.unshot.x, p.emitted.x, 1e-9 * p.emitted.x);
+    testing::expect_physical_bound(o->mesh, o->state, o == &whole ? "whole" : "by element");
+  }
+  EXPECT_GT(darkest_rooms_most(whole), 1e-3);
+  EXPECT_LT(darkest_rooms_most(by_element), 1e-6);
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ TEST(TimeBudget, SplitsTheGatherInTwoPassesOnlyWhereEachKeepsSixteenRays) {
   }
 }
 
-TEST(TimeBudget, TheCoarseRowsSecondPassMayComeBackWhereThePilotFindsRaysForIt) {
+TEST(TimeBudget, TheCoarseRowsSecondPassMayComeBackAndItsCutPatchesShootByElement) {
   // The sphere box's coarse row plans one pass (too few rays for two): its gather may still
   // take the second. The Cornell box plans both; the next row (default patches) keeps one;
   // the traced view plans its own.
@@ -94,6 +94,11 @@ TEST(TimeBudget, TheCoarseRowsSecondPassMayComeBackWhereThePilotFindsRaysForIt) 
   EXPECT_EQ(cornell.vertex_gather_most_passes, 0);
   EXPECT_EQ(choice_for("sphere_box.glb", 0.5, &next).rfind("3x3 elements", 0), 0u);
   EXPECT_EQ(next.vertex_gather_most_passes, 0);
+  // The coarse row's patches that other geometry cuts shoot from each element; the default
+  // patches' do not.
+  EXPECT_TRUE(sphere.crossed_patches_by_element);
+  EXPECT_TRUE(cornell.crossed_patches_by_element);
+  EXPECT_FALSE(next.crossed_patches_by_element);
   const Scene sphere_box = load_scene(std::string(RADLAB_ASSETS_DIR) + "/sphere_box.glb", nullptr);
   TraceParams trace;
   choose_for_time_limit(sphere_box, RenderMode::raytrace, 0.25, &traced, &trace, true, true);

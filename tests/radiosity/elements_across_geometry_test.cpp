@@ -71,5 +71,38 @@ TEST(ElementsAcrossGeometry, SplittingThemHalvesWhatStraddles) {
   EXPECT_EQ(still, 16 * 2);
 }
 
+TEST(ElementsAcrossGeometry, TheirPatchesMayShootFromEachElement) {
+  // Patches of 0.5 m, 2 × 2 elements: those of the floor, ceiling and walls z = 0 and 1 that
+  // span x = 0 … 0.5 straddle the partition (2 each: 8), and become 4 patches each.
+  const Scene scene = testing::partitioned_box();
+  RadiosityMesh mesh = build_radiosity_mesh(scene, {0.5f, 2});
+  const auto rays = build_embree_ray_queries(scene);
+  mark_covered_elements(&mesh, *rays, scene_bounds(scene).radius());
+  const std::vector<bool> crossed = elements_across_geometry(mesh, *rays);
+  const RadiosityMesh by_element = shoot_crossed_patches_by_element(mesh, crossed);
+  EXPECT_EQ(by_element.patches.size(), mesh.patches.size() + 8 * 3);
+  ASSERT_EQ(by_element.elements.size(), mesh.elements.size());
+  double area = 0.0, patch_area = 0.0;
+  for (const Patch& p : mesh.patches) area += p.area;
+  for (const Patch& p : by_element.patches) patch_area += p.area;
+  EXPECT_NEAR(patch_area, area, 1e-5 * area);
+  for (std::size_t k = 0; k < mesh.elements.size(); ++k) {
+    const Element& e = by_element.elements[k];
+    EXPECT_EQ(e.center, mesh.elements[k].center);  // the elements keep their order
+    const Patch& p = by_element.patches[e.patch];
+    ASSERT_GE(k, p.first_element);
+    ASSERT_LT(k, p.first_element + p.element_count);
+    if (p.element_count == 1) {
+      // Its own polygon shoots.
+      EXPECT_EQ(p.corner_count, e.vertex_count);
+      EXPECT_FLOAT_EQ(p.area, e.area);
+      for (int c = 0; c < e.vertex_count; ++c)
+        EXPECT_EQ(p.corners[c], by_element.positions[e.vertices[c]]);
+    } else {
+      EXPECT_EQ(p.element_count, 4u);  // a patch the partition does not cut stays whole
+    }
+  }
+}
+
 }  // namespace
 }  // namespace radlab

@@ -41,7 +41,8 @@ PreparedRadiosity prepare_radiosity(const Scene& scene, const RadiosityOptions& 
   out.covered_elements = mark_covered_elements(&out.mesh, *out.rays, out.scene_radius);
   if (options.split_across_geometry) {
     std::size_t split = 0;
-    RadiosityMesh fine = split_across_geometry(out.mesh, *out.rays, out.scene_radius, &split);
+    RadiosityMesh fine = split_across_geometry(out.mesh, *out.rays, out.scene_radius, &split,
+                                               options.crossed_patches_by_element);
     if (fine.elements.size() > options.max_elements) {
       throw Error(scene.source, "splitting the elements across other geometry would make " +
                                     std::to_string(fine.elements.size()) +

@@ -283,6 +283,15 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   // / 2.59 %).
   if (!traced && row == &kRows[0] && passes < row->gather_passes)
     radiosity->vertex_gather_most_passes = row->gather_passes;
+  // A coarse patch that other geometry cuts (the occluded box's floor and ceiling under its
+  // partition, 23 % of its patches' area; the Cornell box's floor under its blocks, 12 %)
+  // shoots its mean over both sides, and light goes through the partition: such patches shoot
+  // from each of their elements instead (radiosity/meshing/elements_across_geometry.h). The
+  // sphere and teapot boxes (2 % and 1 %) are within their runs' spread either way.
+  // `render --time-limit S`, two runs each, without / with: the occluded box at S = 0.2
+  // 26.6 / 21.7-22.7 %, S = 0.25 21.9 / 15.4 %, S = 0.4 (the coarser-row rule) 21.3 / 14.8-14.9 %;
+  // the Cornell box at S = 0.2 and 0.25 3.08 / 2.87 %.
+  if (row == &kRows[0]) radiosity->crossed_patches_by_element = true;
   // Southwell with overshooting (Feda & Purgathofer 1992) shoots each patch's unshot light
   // and an estimate of what it will receive back: on the default patches' rows to 5 % it
   // took 30 % fewer shots (the sphere box's 3x3 elements 363 -> 250, the teapot box's 379 ->

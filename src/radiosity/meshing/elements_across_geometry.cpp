@@ -33,15 +33,62 @@ std::vector<bool> elements_across_geometry(const RadiosityMesh& mesh, const RayQ
   return crossed;
 }
 
+RadiosityMesh shoot_crossed_patches_by_element(const RadiosityMesh& mesh,
+                                               const std::vector<bool>& crossed) {
+  if (mesh.translucent()) return mesh;
+  std::vector<char> split(mesh.patches.size(), 0);
+  bool any = false;
+  for (std::size_t k = 0; k < crossed.size(); ++k) {
+    const Element& e = mesh.elements[k];
+    const Patch& p = mesh.patches[e.patch];
+    if (crossed[k] && !p.is_grouped() && p.element_count > 1) split[e.patch] = 1, any = true;
+  }
+  if (!any) return mesh;
+  RadiosityMesh out = mesh;
+  out.shading_stencil.reset();
+  out.patches.clear();
+  for (std::size_t p = 0; p < mesh.patches.size(); ++p) {
+    const Patch& old = mesh.patches[p];
+    if (!split[p]) {
+      const int index = static_cast<int>(out.patches.size());
+      out.patches.push_back(old);
+      for (std::uint32_t i = old.first_element; i < old.first_element + old.element_count; ++i)
+        out.elements[i].patch = index;
+      continue;
+    }
+    // Each element its own patch, its polygon the shooter.
+    for (std::uint32_t i = old.first_element; i < old.first_element + old.element_count; ++i) {
+      Element& e = out.elements[i];
+      Patch q = old;
+      q.corner_count = e.vertex_count;
+      q.radius = 0.0f;
+      for (int c = 0; c < e.vertex_count; ++c) {
+        q.corners[c] = mesh.positions[e.vertices[c]];
+        q.radius = std::max(q.radius, glm::length(q.corners[c] - e.center));
+      }
+      q.center = e.center;
+      q.normal = e.normal;
+      q.area = e.area;
+      q.first_element = i;
+      q.element_count = 1;
+      e.patch = static_cast<int>(out.patches.size());
+      out.patches.push_back(q);
+    }
+  }
+  return out;
+}
+
 RadiosityMesh split_across_geometry(const RadiosityMesh& mesh, const RayQueries& rays,
-                                    float scene_radius, std::size_t* split_count) {
+                                    float scene_radius, std::size_t* split_count,
+                                    bool crossed_by_element) {
   std::vector<bool> split = elements_across_geometry(mesh, rays);
   // Translucent and grouped elements stay whole, as refine_mesh's other callers keep them.
   for (std::size_t k = 0; k < split.size(); ++k)
     split[k] = split[k] && !mesh.elements[k].is_grouped() && !mesh.translucent();
   *split_count = static_cast<std::size_t>(std::count(split.begin(), split.end(), true));
   if (*split_count == 0) return mesh;
-  RadiosityMesh fine = refine_mesh(mesh, split);
+  RadiosityMesh fine =
+      refine_mesh(crossed_by_element ? shoot_crossed_patches_by_element(mesh, split) : mesh, split);
   mark_covered_elements(&fine, rays, scene_radius);
   return fine;
 }

@@ -17,9 +17,17 @@ namespace radlab {
 // found by rays instead of by intersecting the geometry. Covered elements are never marked.
 std::vector<bool> elements_across_geometry(const RadiosityMesh& mesh, const RayQueries& rays);
 
+// The mesh with every patch that holds an element other geometry cuts (`crossed`, per element)
+// replaced by one patch per element, the element's polygon its shooter; the elements keep
+// their order. Grouped and translucent patches stay whole.
+RadiosityMesh shoot_crossed_patches_by_element(const RadiosityMesh& mesh,
+                                               const std::vector<bool>& crossed);
+
 // The mesh with the elements that other geometry cuts split in four (refine_mesh), covered
-// ones marked anew; counts the split elements in *split_count.
+// ones marked anew; counts the split elements in *split_count. crossed_by_element: their
+// patches first shoot from each element (shoot_crossed_patches_by_element).
 RadiosityMesh split_across_geometry(const RadiosityMesh& mesh, const RayQueries& rays,
-                                    float scene_radius, std::size_t* split_count);
+                                    float scene_radius, std::size_t* split_count,
+                                    bool crossed_by_element = false);
 
 }  // namespace radlab
