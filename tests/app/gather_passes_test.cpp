@@ -46,25 +46,35 @@ Scene furnace_cube() {
   return scene;
 }
 
-// Mean |L − 2| over the gathered vertices after `passes` passes, over a solve stopped after
-// two shots (no ambient term): element values far too dark.
-double furnace_vertex_error(int passes, std::size_t* gathered = nullptr) {
-  const Scene scene = furnace_cube();
+// The furnace's solve stopped after two shots (no ambient term): element values far too dark.
+RadiosityOptions two_shot_furnace_options() {
   RadiosityOptions options;
   options.form_factors = FormFactorMethod::raycast;
   options.meshing.patch_size = 0.5f;
   options.meshing.elements_per_patch = 2;
   options.stop.max_steps = 2;
   options.ambient = false;
+  return options;
+}
+
+// Mean |L − 2| over the vertices.
+double mean_error_from_two(const GatheredVertices& g) {
+  double sum = 0.0;
+  for (const glm::vec3& l : g.total) sum += std::abs(l.x - 2.0);
+  return sum / static_cast<double>(g.total.size());
+}
+
+// Mean |L − 2| over the gathered vertices after `passes` passes, over the two-shot solve.
+double furnace_vertex_error(int passes, std::size_t* gathered = nullptr) {
+  const Scene scene = furnace_cube();
+  const RadiosityOptions options = two_shot_furnace_options();
   const RadiosityOutcome solved = solve_radiosity(scene, options, std::chrono::steady_clock::now());
   const GatheredVertices g = gather_unfiltered(scene, options, solved, 1024, passes);
   EXPECT_EQ(g.passes, passes);
   if (gathered) *gathered = g.gathered;
-  double sum = 0.0;
-  for (const glm::vec3& l : g.total) sum += std::abs(l.x - 2.0);
   // Nothing is ever brighter than the answer: every pass only adds light that is there.
   for (const glm::vec3& l : g.total) EXPECT_LT(l.x, 2.0 + 0.05);
-  return sum / static_cast<double>(g.total.size());
+  return mean_error_from_two(g);
 }
 
 TEST(GatherPasses, EachPassShrinksTheSolvesErrorByRho) {
@@ -115,12 +125,7 @@ double dark_room_radiance(int passes) {
 // budget's pilot finds time for them.
 GatheredVertices furnace_under_budget(int most_passes, int most_rays, double* error) {
   const Scene scene = furnace_cube();
-  RadiosityOptions options;
-  options.form_factors = FormFactorMethod::raycast;
-  options.meshing.patch_size = 0.5f;
-  options.meshing.elements_per_patch = 2;
-  options.stop.max_steps = 2;
-  options.ambient = false;
+  const RadiosityOptions options = two_shot_furnace_options();
   const RadiosityOutcome solved = solve_radiosity(scene, options, std::chrono::steady_clock::now());
   VertexGatherParams params;
   params.gather_rays = 16;
@@ -131,9 +136,7 @@ GatheredVertices furnace_under_budget(int most_passes, int most_rays, double* er
   const GatheredVertices g =
       gather_vertices(scene, solved.mesh, solved.shown, element_indirect(scene, options, solved),
                       params, 1, nullptr, most_passes);
-  double sum = 0.0;
-  for (const glm::vec3& l : g.total) sum += std::abs(l.x - 2.0);
-  *error = sum / static_cast<double>(g.total.size());
+  *error = mean_error_from_two(g);
   return g;
 }
 
