@@ -1,11 +1,27 @@
 #include "app/cli_option_groups.h"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
 
 namespace radlab {
+namespace {
+
+// An integer option within [lo, hi] into *out where it was given; else the one-line complaint.
+template <typename T>
+std::string take_in_range(const std::optional<int>& given, const char* option, long long lo,
+                          long long hi, T* out) {
+  if (!given) return "";
+  if (*given < lo || *given > hi)
+    return std::string(option) + " must be between " + std::to_string(lo) + " and " +
+           std::to_string(hi);
+  *out = static_cast<T>(*given);
+  return "";
+}
+
+}  // namespace
 
 bool parse_vec3(const std::string& text, glm::vec3* out) {
   std::istringstream in(text);
@@ -167,14 +183,12 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
       return "--hierarchical-threshold must be > 0 and < 1";
     o->solver.hierarchical_threshold = *s.hierarchical_threshold;
   }
-  if (s.link_rays) {
-    if (*s.link_rays < 1 || *s.link_rays > 1024) return "--link-rays must be between 1 and 1024";
-    o->solver.link_rays = *s.link_rays;
-  }
-  if (s.sky_rays) {
-    if (*s.sky_rays < 1 || *s.sky_rays > 4096) return "--sky-rays must be between 1 and 4096";
-    o->solver.sky_rays = *s.sky_rays;
-  }
+  if (std::string e = take_in_range(s.link_rays, "--link-rays", 1, 1024, &o->solver.link_rays);
+      !e.empty())
+    return e;
+  if (std::string e = take_in_range(s.sky_rays, "--sky-rays", 1, 4096, &o->solver.sky_rays);
+      !e.empty())
+    return e;
   if (s.form_factors == "hemicube") {
     o->form_factors = FormFactorMethod::hemicube;
   } else if (s.form_factors == "analytic") {
@@ -191,12 +205,10 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     if (!(*s.patch_size > 0.0f && std::isfinite(*s.patch_size))) return "--patch-size must be > 0";
     o->meshing.patch_size = *s.patch_size;
   }
-  if (s.elements_per_patch) {
-    if (*s.elements_per_patch < 1 || *s.elements_per_patch > 64) {
-      return "--elements-per-patch must be between 1 and 64";
-    }
-    o->meshing.elements_per_patch = *s.elements_per_patch;
-  }
+  if (std::string e = take_in_range(s.elements_per_patch, "--elements-per-patch", 1, 64,
+                                    &o->meshing.elements_per_patch);
+      !e.empty())
+    return e;
   if (s.hemicube_res) {
     if (*s.hemicube_res < 16 || *s.hemicube_res > 1024 || *s.hemicube_res % 2 != 0) {
       return "--hemicube-res must be an even number from 16 to 1024";
@@ -204,11 +216,9 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
     o->hemicube_resolution = *s.hemicube_res;
   }
   o->hemicube_jitter = s.hemicube_jitter;
-  if (s.shadow_rays) {
-    if (*s.shadow_rays < 1 || *s.shadow_rays > 4096)
-      return "--shadow-rays must be between 1 and 4096";
-    o->shadow_rays = *s.shadow_rays;
-  }
+  if (std::string e = take_in_range(s.shadow_rays, "--shadow-rays", 1, 4096, &o->shadow_rays);
+      !e.empty())
+    return e;
   if (s.steps) {
     if (*s.steps < 1) return "--steps must be at least 1";
     o->stop.max_steps = *s.steps;
@@ -247,16 +257,14 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
       return "--adaptive-threshold must be > 0";
     o->refinement.threshold = *s.adaptive_threshold;
   }
-  if (s.vertex_gather) {
-    if (*s.vertex_gather < 0 || *s.vertex_gather > 65536)
-      return "--vertex-gather must be between 0 and 65536";
-    o->vertex_gather_rays = *s.vertex_gather;
-  }
-  if (s.gather_passes) {
-    if (*s.gather_passes < 1 || *s.gather_passes > 8)
-      return "--gather-passes must be between 1 and 8";
-    o->vertex_gather_passes = *s.gather_passes;
-  }
+  if (std::string e =
+          take_in_range(s.vertex_gather, "--vertex-gather", 0, 65536, &o->vertex_gather_rays);
+      !e.empty())
+    return e;
+  if (std::string e =
+          take_in_range(s.gather_passes, "--gather-passes", 1, 8, &o->vertex_gather_passes);
+      !e.empty())
+    return e;
   if (!s.gather_filter.empty() && !parse_on_off(s.gather_filter, &o->vertex_gather_filter)) {
     return "--gather-filter must be on or off";
   }
@@ -266,11 +274,10 @@ std::string finish_radiosity(const RadiosityStrings& s, RadiosityOptions* o) {
   if (!s.pixel_shadows.empty() && !parse_on_off(s.pixel_shadows, &o->vertex_gather_pixel_shadows)) {
     return "--pixel-shadows must be on or off";
   }
-  if (s.pixel_shadow_samples) {
-    if (*s.pixel_shadow_samples < 1 || *s.pixel_shadow_samples > 1024)
-      return "--pixel-shadow-samples must be between 1 and 1024";
-    o->pixel_shadow_samples = *s.pixel_shadow_samples;
-  }
+  if (std::string e = take_in_range(s.pixel_shadow_samples, "--pixel-shadow-samples", 1, 1024,
+                                    &o->pixel_shadow_samples);
+      !e.empty())
+    return e;
   // Jacobi and Gauss–Seidel never finish by themselves: a zero tolerance needs another stop.
   const bool gathering =
       o->solver.method == SolverMethod::jacobi || o->solver.method == SolverMethod::gauss_seidel;
@@ -305,10 +312,7 @@ void add_trace(CLI::App* app, TraceStrings* s) {
 }
 
 std::string finish_trace(const TraceStrings& s, RenderMode mode, TraceParams* t) {
-  if (s.spp) {
-    if (*s.spp < 1 || *s.spp > 1 << 20) return "--spp must be between 1 and 1048576";
-    t->spp = *s.spp;
-  }
+  if (std::string e = take_in_range(s.spp, "--spp", 1, 1 << 20, &t->spp); !e.empty()) return e;
   if (s.max_depth) {
     if (*s.max_depth < 1 || *s.max_depth > 1 << 16)
       return "--max-depth must be between 1 and 65536";
@@ -322,26 +326,21 @@ std::string finish_trace(const TraceStrings& s, RenderMode mode, TraceParams* t)
   }
   if (!s.diffuse.empty() && !parse_diffuse_mode(s.diffuse, &t->diffuse))
     return "--diffuse must be radiosity, gouraud, direct or gather";
-  if (s.light_samples) {
-    if (*s.light_samples < 1 || *s.light_samples > 4096)
-      return "--light-samples must be between 1 and 4096";
-    t->light_samples = *s.light_samples;
-  }
-  if (s.gather_rays) {
-    if (*s.gather_rays < 1 || *s.gather_rays > 4096)
-      return "--gather-rays must be between 1 and 4096";
-    t->gather_rays = *s.gather_rays;
-  }
+  if (std::string e = take_in_range(s.light_samples, "--light-samples", 1, 4096, &t->light_samples);
+      !e.empty())
+    return e;
+  if (std::string e = take_in_range(s.gather_rays, "--gather-rays", 1, 4096, &t->gather_rays);
+      !e.empty())
+    return e;
   if (s.irradiance_cache) {
     if (*s.irradiance_cache != 0 && (*s.irradiance_cache < 16 || *s.irradiance_cache > 4096))
       return "--irradiance-cache must be 0 or between 16 and 4096";
     t->irradiance_cache_rays = *s.irradiance_cache;
   }
-  if (s.visibility_samples) {
-    if (*s.visibility_samples < 1 || *s.visibility_samples > 64)
-      return "--visibility-samples must be between 1 and 64";
-    t->visibility_samples = *s.visibility_samples;
-  }
+  if (std::string e = take_in_range(s.visibility_samples, "--visibility-samples", 1, 64,
+                                    &t->visibility_samples);
+      !e.empty())
+    return e;
   if (s.seed) t->seed = *s.seed;
   return "";
 }
