@@ -312,11 +312,30 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
                                           static_cast<long long>(options.width) * options.height,
                                           static_cast<int>(gathered.lights.size()))
                                     : predicted_light_correction_seconds(drawn);
+        // Under the time limit, the shadows' cost on this scene and view by a pilot of theirs
+        // at a quarter of the pixels (on the BVH they would take).
+        const long long pixels = static_cast<long long>(options.width) * options.height;
+        const int lights = static_cast<int>(gathered.lights.size());
+        std::optional<TraceScene> rays;
+        constexpr int kPilotSamples = 16;
+        const PinholeCamera pilot_camera(camera, std::max(1, options.width / 2),
+                                         std::max(1, options.height / 2));
+        double pilot_seconds = 0.0;
+        if (in.direct && in.shadows && in.time_limit > 0.0 && lights > 0) {
+          rays.emplace(scene);
+          const double pilot_start = seconds_since(started);
+          PixelShareParams pilot;
+          pilot.light_samples = kPilotSamples;
+          pixel_light_shares(*rays, pilot_camera, pilot);
+          pilot_seconds = seconds_since(started) - pilot_start;
+        }
         in.shadow_seconds = [&](int samples) {
-          return predicted_pixel_shadow_seconds(
-              static_cast<double>(triangle_count(scene)),
-              static_cast<long long>(options.width) * options.height,
-              static_cast<int>(gathered.lights.size()), samples);
+          if (rays)
+            return pixel_shadow_seconds_from_pilot(
+                pilot_seconds, static_cast<long long>(pilot_camera.width()) * pilot_camera.height(),
+                kPilotSamples, pixels, lights, samples);
+          return predicted_pixel_shadow_seconds(static_cast<double>(triangle_count(scene)), pixels,
+                                                lights, samples);
         };
         if (options.supersample_from_time_limit) {
           in.frame_samples = [&](double reserve) {
@@ -334,10 +353,10 @@ int render_loaded(const Scene& scene, const Camera& camera, const RenderOptions&
           if (chosen.shadows) {
             // The visible share at each pixel's centre, traced.
             const double shares_start = seconds_since(started);
-            const TraceScene rays(scene);
+            if (!rays) rays.emplace(scene);
             PixelShareParams params;
             params.light_samples = chosen.shadow_samples;
-            shares = pixel_light_shares(rays, PinholeCamera(camera, options.width, options.height),
+            shares = pixel_light_shares(*rays, PinholeCamera(camera, options.width, options.height),
                                         params);
             std::printf(
                 "render: the area lights' shadows per pixel (%d samples a light, %.1f ms, "

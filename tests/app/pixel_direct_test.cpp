@@ -203,6 +203,20 @@ TEST(PixelDirect, ShadowsPerPixelTakeTheirSamplesAndTimeOnlyWhereTheyFit) {
             light_correction_pays(0.009, 0.010, 0.25));
 }
 
+// Under a time limit the shadows' cost comes from a pilot of them on the scene and view (the
+// occluded box's rays cost a third of the Cornell box's): its time scaled by the pixels and by
+// the rays a pixel, a camera ray counted as kCameraRayInShadowRays shadow rays.
+TEST(PixelDirect, ThePilotsTimeScalesByThePixelsAndTheRaysAPixel) {
+  const long long quarter = 64 * 64, pixels = 128 * 128;
+  const double c = kCameraRayInShadowRays;
+  EXPECT_DOUBLE_EQ(pixel_shadow_seconds_from_pilot(0.001, quarter, 16, pixels, 1, 16), 0.004);
+  EXPECT_DOUBLE_EQ(pixel_shadow_seconds_from_pilot(0.001, quarter, 16, pixels, 1, 64),
+                   0.004 * (c + 64) / (c + 16));
+  EXPECT_DOUBLE_EQ(pixel_shadow_seconds_from_pilot(0.001, quarter, 16, pixels, 2, 64),
+                   0.004 * (c + 128) / (c + 32));
+  EXPECT_DOUBLE_EQ(pixel_shadow_seconds_from_pilot(0.0, quarter, 16, pixels, 1, 64), 0.0);
+}
+
 PixelLightInputs choice_inputs(double time_limit) {
   PixelLightInputs in;
   in.falloff = 0.01;

@@ -64,6 +64,23 @@ TEST(TimeBudget, AModelsGouraudViewTakesACoarserRowWhereItsGatherWouldStarve) {
   EXPECT_EQ(at_one.meshing.elements_per_patch, 4);
 }
 
+// Before the default patches' first row (3x3) steps to the coarse patches for want of rays,
+// it gives up its second pass where one keeps 24: the occluded box at S = 0.4 had gone to
+// the coarse row (14.8 %) past S = 0.35's 3x3 row (9.4 %). At S = 0.25 one pass would not
+// have them either, and the coarse row it takes.
+TEST(TimeBudget, TheFirstDefaultRowGivesUpItsSecondPassBeforeTheCoarsePatches) {
+  for (double seconds : {0.35, 0.4}) {
+    RadiosityOptions occluded;
+    const std::string chosen = choice_for("occluded_box.glb", seconds, &occluded);
+    EXPECT_EQ(chosen.rfind("3x3 elements", 0), 0u) << seconds << ": " << chosen;
+    EXPECT_EQ(occluded.vertex_gather_passes, 1) << chosen;
+    EXPECT_GE(occluded.vertex_gather_rays, 24) << chosen;
+  }
+  RadiosityOptions lowest;
+  const std::string chosen = choice_for("occluded_box.glb", 0.25, &lowest);
+  EXPECT_EQ(chosen.rfind("coarse patches", 0), 0u) << chosen;
+}
+
 // Two gather passes from the lowest budgets, but only where each keeps 16 rays a vertex: the
 // Cornell box's 1 300 vertices at S = 0.25 get two passes of about 70, the sphere box's 4 900
 // one pass of all its rays (two of 7-9 had lost to one of 14-17 by 5.8 against 15.5 %).

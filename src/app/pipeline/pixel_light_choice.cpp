@@ -30,6 +30,20 @@ double predicted_pixel_shadow_seconds(double scene_triangles, long long pixels, 
          35e-9 * static_cast<double>(pixels) * std::max(lights, 1) * std::max(samples, 1);
 }
 
+double pixel_shadow_seconds_from_pilot(double pilot_seconds, long long pilot_pixels,
+                                       int pilot_samples, long long pixels, int lights,
+                                       int samples) {
+  // A scene's rays may cost a third of a typical one's: the occluded box's 64 samples took
+  // 11-14 ms where 40 were predicted, its dark room's shadow rays ending on the partition at
+  // once; the teapot box's 22 ms where 52 were.
+  const auto per_pixel = [&](int n) {
+    return kCameraRayInShadowRays + static_cast<double>(std::max(lights, 1)) * std::max(n, 1);
+  };
+  return std::max(pilot_seconds, 0.0) * static_cast<double>(pixels) /
+         static_cast<double>(std::max<long long>(pilot_pixels, 1)) * per_pixel(samples) /
+         per_pixel(pilot_samples);
+}
+
 int pixel_shadow_samples_within(int asked, double time_limit, double most_seconds) {
   if (!(time_limit > 0.0)) return asked;
   return most_seconds <= kShareForMostPixelShadowSamples * time_limit

@@ -45,9 +45,17 @@ constexpr double kLargestPixelShadowsShare = 0.15;
 constexpr int kEnoughFrameSamples = 8;
 bool pixel_shadows_pay(double seconds, double time_limit);
 // What tracing the area lights' visible share at every pixel takes (render --pixel-shadows:
-// the scene's ray tracing BVH, a camera ray a pixel, a shadow ray a light and sample).
+// the scene's ray tracing BVH, a camera ray a pixel, a shadow ray a light and sample), at a
+// typical scene's cost of a ray.
 double predicted_pixel_shadow_seconds(double scene_triangles, long long pixels, int lights,
                                       int samples);
+// The same, the BVH built, from a pilot's time on this scene and view: `pilot_seconds` for
+// `pilot_pixels` at `pilot_samples`, scaled to `pixels` at `samples` (a camera ray taken as
+// kCameraRayInShadowRays shadow rays).
+constexpr double kCameraRayInShadowRays = 2.0;
+double pixel_shadow_seconds_from_pilot(double pilot_seconds, long long pilot_pixels,
+                                       int pilot_samples, long long pixels, int lights,
+                                       int samples);
 // The probe's two answers (GatheredVertices::light_correction, light_correction_shadows), what
 // was asked for, and what the passes would cost.
 struct PixelLightInputs {

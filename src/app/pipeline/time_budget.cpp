@@ -255,7 +255,18 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   // -> the 3x3 row at S = 0.75: the sphere box's 16-20 rays -> 28, 2.83-2.90 -> 1.93-2.19 %;
   // the teapot box 4.11 -> 3.46-4.11 %; at S = 0.5 the teapot box's 3x3 -> the coarse 4x4 row,
   // 4.05-4.13 -> 4.16-4.55 %, the sphere box within its runs' spread).
+  // Before the default patches' first row steps to the coarse patches, it gives up its second
+  // pass where one pass keeps that many: two passes of 16-24 rays had sent the occluded box at
+  // S = 0.4 to the coarse row (14.8 %) past S = 0.35's one pass of 31 (9.4 %); one pass of 39
+  // made 9.65 %, and the teapot box at S = 0.5 2.43-2.47 -> 2.48 %. Not on the finer rows,
+  // whose step coarser loses only elements (the sphere box at S = 0.75 stays on the 3x3 row,
+  // 1.57 %, where the 4x4 row's one pass made 2.10 %).
   constexpr double kFewestRaysGouraud = 24.0;
+  if (!traced && row == &kRows[1] && gather.passes > 1 && gather.per_pass < kFewestRaysGouraud &&
+      gather.per_pass * gather.passes >= kFewestRaysGouraud) {
+    gather.per_pass *= gather.passes;
+    gather.passes = 1;
+  }
   if (!traced && row > kRows && gather.per_pass < kFewestRaysGouraud) {
     const Row* coarser = row - 1;
     const int kc = elements_a_patch(coarser);
