@@ -163,6 +163,7 @@ radlab_test(radiosity_test radiosity
   radiosity/adaptive_mesh_test.cpp
   radiosity/analytic_solutions_test.cpp
   radiosity/closed_room_energy_test.cpp
+  radiosity/contact_cuts_test.cpp
   radiosity/covered_elements_test.cpp
   radiosity/solve_run_test.cpp
   radiosity/diffuse_transmission_test.cpp

@@ -119,8 +119,9 @@ void add_radiosity(CLI::App* app, RadiosityStrings* s) {
   app->add_option("--ambient", s->ambient, "on (default) or off: Cohen et al.'s ambient term");
   app->add_option("--overshooting", s->overshooting, "on or off (default): Southwell overshooting");
   app->add_flag("--split-across-geometry", s->split_across_geometry,
-                "Before solving, split in four the elements that other geometry cuts (a box on "
-                "the floor, a wall under the ceiling): contact lines get elements of their own");
+                "Before solving, cut the elements that other geometry cuts (a box on the floor, "
+                "a wall under the ceiling) along its faces (in four where none is found): "
+                "contact lines get elements of their own");
   app->add_flag("--adaptive", s->adaptive,
                 "Adaptive meshing: solve, split the elements where the radiosity varies most, "
                 "solve again");

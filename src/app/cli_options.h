@@ -73,12 +73,13 @@ struct RadiosityOptions {
   // --gather-passes: the vertex gather's passes; each after the first gathers the indirect
   // light again over the last one's vertex values (app/pipeline/radiosity_field.h).
   int vertex_gather_passes = 2;
-  // --split-across-geometry: split in four the elements that other geometry cuts (a box on the
-  // floor, a partition under the ceiling) before solving
+  // --split-across-geometry: cut the elements that other geometry cuts (a box on the floor, a
+  // partition under the ceiling) along its faces before solving, in four where none is found
   // (radiosity/meshing/elements_across_geometry.h).
   bool split_across_geometry = false;
   // Not an option: with it, the patches those elements belong to shoot from each of their
-  // elements (under render --time-limit, the coarse patches' row; time_budget.cpp).
+  // elements, the uncut ones' too (under render --time-limit, the coarse patches' row;
+  // time_budget.cpp).
   bool crossed_patches_by_element = false;
 };
 

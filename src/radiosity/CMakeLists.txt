@@ -4,6 +4,7 @@
 # scene/ray_queries.h, the GPU hemicube plugs in through radiosity/form_factors/form_factors.h.
 add_library(radlab_radiosity
   meshing/adaptive_mesh.cpp
+  meshing/contact_cuts.cpp
   meshing/element_geometry.cpp
   meshing/elements_across_geometry.cpp
   meshing/element_textures.cpp

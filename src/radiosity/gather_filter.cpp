@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <unordered_map>
 
 #include <tbb/blocked_range.h>
@@ -16,6 +17,12 @@ std::uint64_t cell_key(int surface, const glm::ivec3& c) {
   const auto h = [](int v) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)); };
   return h(c.x) * 0x9E3779B97F4A7C15ull ^ h(c.y) * 0xC2B2AE3D27D4EB4Full ^ h(c.z) ^
          h(surface) * 0x165667B19E3779F9ull;
+}
+
+// Union-find over the mesh positions.
+std::uint32_t root_of(std::vector<std::uint32_t>& parent, std::uint32_t k) {
+  while (parent[k] != k) k = parent[k] = parent[parent[k]];
+  return k;
 }
 
 }  // namespace
@@ -42,6 +49,20 @@ void filter_gathered_indirect(const RadiosityMesh& mesh, const std::vector<std::
       }
     });
   }
+  // Each vertex's region: the vertices its uncovered elements join. A partition's contact
+  // lines, cut into the ceiling and walls it meets (radiosity/meshing/contact_cuts.h), leave
+  // covered elements under it, and the rooms on its two sides are two regions: one's
+  // residuals, drawn across, had turned the dark room's vertices along the contact black.
+  std::vector<std::uint32_t> region(n);
+  for (std::uint32_t k = 0; k < n; ++k) region[k] = k;
+  for (const Element& e : mesh.elements) {
+    if (e.covered) continue;
+    for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
+      for (std::size_t c = 1; c < v.size(); ++c)
+        region[root_of(region, v[c])] = root_of(region, v[0]);
+    });
+  }
+  for (std::uint32_t k = 0; k < n; ++k) region[k] = root_of(region, k);
   std::vector<float> radius(n, 0.0f);
   int surfaces = 0;
   for (std::uint32_t k : vertices) {
@@ -101,7 +122,8 @@ void filter_gathered_indirect(const RadiosityMesh& mesh, const std::vector<std::
           const auto it = cells.find(cell_key(surface[k], c + glm::ivec3(dx, dy, dz)));
           if (it == cells.end()) continue;
           for (std::uint32_t j : it->second) {
-            if (glm::dot(normal[j], normal[k]) < params.min_facing) continue;
+            if (region[j] != region[k] || glm::dot(normal[j], normal[k]) < params.min_facing)
+              continue;
             const float t = 1.0f - glm::length(mesh.positions[j] - x) / radius[k];
             if (t <= 0.0f) continue;
             sum += t * t * residual[j];

@@ -9,13 +9,16 @@
 
 #include "app/pipeline/radiosity_pipeline.h"
 #include "radiosity/physical_bound.h"
+#include "radiosity/radiosity_result.h"
 #include "radiosity/radiosity_test_scenes.h"
+#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {
 
 RadiosityOutcome solve_partitioned_box(bool split, float patch = 0.25f, int elements = 1,
-                                       bool by_element = false) {
+                                       bool by_element = false,
+                                       const Scene& scene = testing::partitioned_box()) {
   RadiosityOptions options;
   options.form_factors = FormFactorMethod::raycast;
   options.meshing.patch_size = patch;
@@ -24,14 +27,15 @@ RadiosityOutcome solve_partitioned_box(bool split, float patch = 0.25f, int elem
   options.stop.tolerance = 1e-4;
   options.ambient = false;
   options.split_across_geometry = split;
-  return solve_radiosity(testing::partitioned_box(), options, std::chrono::steady_clock::now());
+  return solve_radiosity(scene, options, std::chrono::steady_clock::now());
 }
 
 TEST(SplitAcrossGeometry, SplitsTheCutElementsAndKeepsThePhysics) {
   const RadiosityOutcome whole = solve_partitioned_box(false);
   const RadiosityOutcome split = solve_partitioned_box(true);
-  // testing::partitioned_box's 16 cut elements, each in four.
-  EXPECT_EQ(split.mesh.elements.size(), whole.mesh.elements.size() + 3 * 16);
+  // testing::partitioned_box's 16 cut elements, each cut along the partition's two faces into
+  // three (radiosity/meshing/contact_cuts.h).
+  EXPECT_EQ(split.mesh.elements.size(), whole.mesh.elements.size() + 2 * 16);
   for (const RadiosityOutcome* o : {&whole, &split}) {
     const PowerBalance& p = o->power;
     EXPECT_NEAR(p.absorbed.x + p.escaped.x + p.unshot.x, p.emitted.x, 1e-9 * p.emitted.x);
@@ -47,6 +51,41 @@ TEST(SplitAcrossGeometry, SplitsTheCutElementsAndKeepsThePhysics) {
   }
 }
 
+// testing::partitioned_box with its partition at x = x0 … x0 + 0.02.
+Scene partition_at(float x0) {
+  Scene scene = testing::partitioned_box();
+  scene.surfaces.pop_back();
+  scene.surfaces.push_back(make_box("partition", scene.surfaces[0].material, glm::vec3(x0, 0, 0),
+                                    glm::vec3(x0 + 0.02f, 1, 1), false));
+  return scene;
+}
+
+// The partition at x = 0.46 … 0.48 shuts the dark room (x > 0.48) off from the light: its
+// vertices, those along the partition's foot included, show none. Unsplit, the elements over
+// x = 0.25 … 0.5 have their centres on the lit side, and their light reaches the dark room's
+// vertices they share.
+TEST(SplitAcrossGeometry, TheDarkRoomIsDarkAtEveryVertexUpToThePartition) {
+  for (const bool split : {false, true}) {
+    const RadiosityOutcome o = solve_partitioned_box(split, 0.25f, 1, false, partition_at(0.46f));
+    const std::vector<glm::vec3> vertex = vertex_radiosity(o.mesh, o.shown);
+    double most = 0.0;
+    for (const Element& e : o.mesh.elements) {
+      if (e.covered) continue;
+      for (int c = 0; c < e.vertex_count; ++c) {
+        const std::uint32_t v = e.vertices[c];
+        if (o.mesh.positions[v].x >= 0.48f - 1e-5f) most = std::max(most, double(vertex[v].x));
+      }
+    }
+    if (split)
+      EXPECT_LT(most, 1e-6);
+    else
+      EXPECT_GT(most, 1e-3);
+    const PowerBalance& p = o.power;
+    EXPECT_NEAR(p.absorbed.x + p.escaped.x + p.unshot.x, p.emitted.x, 1e-9 * p.emitted.x);
+    testing::expect_physical_bound(o.mesh, o.state, split ? "split" : "whole");
+  }
+}
+
 // The dark room's far part's brightest element (x > 0.4, uncovered).
 double darkest_rooms_most(const RadiosityOutcome& o) {
   double most = 0.0;
@@ -57,20 +96,25 @@ double darkest_rooms_most(const RadiosityOutcome& o) {
   return most;
 }
 
-TEST(SplitAcrossGeometry, CoarsePatchesItCutsShootFromEachElementAndCarryNoLightThrough) {
+TEST(SplitAcrossGeometry, CoarsePatchesItCutsShootFromEachPieceAndCarryNoLightThrough) {
   // Patches of 0.5 m over 2 × 2 elements: the floor's, the ceiling's and two walls' patches
   // over x = 0 … 0.5 hold lit elements and dark ones. Shooting their mean from their whole
-  // area sends the lit room's light into the dark room; from each element, none.
-  const RadiosityOutcome whole = solve_partitioned_box(true, 0.5f, 2, false);
+  // area sends the lit room's light into the dark room; the patches the cuts make, one a
+  // piece (and with crossed_patches_by_element, one an element of any patch it crosses),
+  // send none.
+  const RadiosityOutcome whole = solve_partitioned_box(false, 0.5f, 2, false);
+  const RadiosityOutcome cut = solve_partitioned_box(true, 0.5f, 2, false);
   const RadiosityOutcome by_element = solve_partitioned_box(true, 0.5f, 2, true);
-  EXPECT_GT(by_element.mesh.patches.size(), whole.mesh.patches.size());
-  EXPECT_EQ(by_element.mesh.elements.size(), whole.mesh.elements.size());
-  for (const RadiosityOutcome* o : {&whole, &by_element}) {
+  EXPECT_GT(cut.mesh.patches.size(), whole.mesh.patches.size());
+  EXPECT_GE(by_element.mesh.patches.size(), cut.mesh.patches.size());
+  EXPECT_EQ(by_element.mesh.elements.size(), cut.mesh.elements.size());
+  for (const RadiosityOutcome* o : {&whole, &cut, &by_element}) {
     const PowerBalance& p = o->power;
     EXPECT_NEAR(p.absorbed.x + p.escaped.x + p.unshot.x, p.emitted.x, 1e-9 * p.emitted.x);
-    testing::expect_physical_bound(o->mesh, o->state, o == &whole ? "whole" : "by element");
+    testing::expect_physical_bound(o->mesh, o->state, o == &whole ? "whole" : "cut");
   }
   EXPECT_GT(darkest_rooms_most(whole), 1e-3);
+  EXPECT_LT(darkest_rooms_most(cut), 1e-6);
   EXPECT_LT(darkest_rooms_most(by_element), 1e-6);
 }
 

@@ -43,7 +43,7 @@ TEST(ElementsAcrossGeometry, AreThoseAWallCuts) {
   EXPECT_EQ(found, 4 * 4);  // a row of 4 on each of the four surfaces the partition meets
 }
 
-TEST(ElementsAcrossGeometry, SplittingThemHalvesWhatStraddles) {
+TEST(ElementsAcrossGeometry, SplittingThemAcrossTheWallLeavesNoneThatStraddles) {
   const Scene scene = testing::partitioned_box();
   RadiosityMesh mesh = build_radiosity_mesh(scene, {0.25f, 1});
   const auto rays = build_embree_ray_queries(scene);
@@ -52,23 +52,25 @@ TEST(ElementsAcrossGeometry, SplittingThemHalvesWhatStraddles) {
   std::size_t split = 0;
   const RadiosityMesh fine = split_across_geometry(mesh, *rays, radius, &split);
   EXPECT_EQ(split, 16u);
-  EXPECT_EQ(fine.elements.size(), mesh.elements.size() + 3 * 16);
+  // Each cut along the partition's two faces (radiosity/meshing/contact_cuts.h) into three.
+  EXPECT_EQ(fine.elements.size(), mesh.elements.size() + 2 * 16);
   double area = 0.0, fine_area = 0.0;
   for (const Element& e : mesh.elements) area += e.area;
   for (const Element& e : fine.elements) fine_area += e.area;
   EXPECT_NEAR(fine_area, area, 1e-5 * area);
-  // Of each split element's four, the two on the partition's side still straddle it: the
-  // strip where the two rooms' light is blended is half as wide.
+  // No element straddles it any more, and the pieces inside it are covered.
   const std::vector<bool> crossed = elements_across_geometry(fine, *rays);
-  int still = 0;
+  int covered_inside = 0;
   for (std::size_t k = 0; k < crossed.size(); ++k) {
-    if (scene.surfaces[fine.elements[k].surface].name == "partition") continue;
-    EXPECT_EQ(crossed[k],
-              cut_by_the_partition(scene, fine.elements[k], std::sqrt(fine.elements[k].area)))
-        << fine.elements[k].center.x;
-    still += crossed[k] ? 1 : 0;
+    const Element& e = fine.elements[k];
+    if (scene.surfaces[e.surface].name == "partition") continue;
+    EXPECT_FALSE(crossed[k]) << e.center.x;
+    if (e.center.x > 0.26f && e.center.x < 0.28f) {
+      EXPECT_TRUE(e.covered) << scene.surfaces[e.surface].name << " " << e.center.z;
+      covered_inside += 1;
+    }
   }
-  EXPECT_EQ(still, 16 * 2);
+  EXPECT_EQ(covered_inside, 16);
 }
 
 TEST(ElementsAcrossGeometry, TheirPatchesMayShootFromEachElement) {

@@ -54,6 +54,26 @@ TEST(GatherFilter, NoiseAroundTheGuideShrinks) {
   EXPECT_LT(spread(gathered, guide), 0.5 * before);
 }
 
+// A strip of covered elements across the floor (the foot of a partition, cut into the mesh
+// by radiosity/meshing/contact_cuts.h) parts it into two rooms: one room's correction never
+// reaches the other's vertices, however near.
+TEST(GatherFilter, NeverMixesTheTwoSidesOfACoveredStrip) {
+  RadiosityMesh mesh = floor_and_wall();
+  for (Element& e : mesh.elements)
+    if (e.surface == 0 && e.center.x > 0.5f && e.center.x < 0.55f) e.covered = true;
+  const std::vector<glm::vec3> guide(mesh.positions.size(), glm::vec3(1.0f));
+  std::vector<glm::vec3> gathered(guide.size());
+  for (std::size_t i = 0; i < gathered.size(); ++i)
+    gathered[i] = glm::vec3(mesh.positions[i].x <= 0.5f + 1e-6f ? 2.0f : 1.0f);
+  filter_gathered_indirect(mesh, all_vertices(mesh), guide, &gathered);
+  for (std::size_t i = 0; i < gathered.size(); ++i) {
+    const glm::vec3 p = mesh.positions[i];
+    if (p.y != 0.0f) continue;  // the floor's
+    if (p.x >= 0.55f - 1e-6f) EXPECT_FLOAT_EQ(gathered[i].x, 1.0f) << p.x;
+    if (p.x <= 0.5f + 1e-6f && p.x > 0.0f) EXPECT_FLOAT_EQ(gathered[i].x, 2.0f) << p.x;
+  }
+}
+
 TEST(GatherFilter, AConsistentCorrectionAndTheGuidesShapeSurviveExactly) {
   const RadiosityMesh mesh = floor_and_wall();
   // The guide varies (a gradient across the floor); the gather says 10 % more everywhere.

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "radiosity/meshing/adaptive_mesh.h"
+#include "radiosity/meshing/contact_cuts.h"
 #include "radiosity/meshing/covered_elements.h"
 #include "radiosity/radiosity_result.h"
 
@@ -87,9 +88,27 @@ RadiosityMesh split_across_geometry(const RadiosityMesh& mesh, const RayQueries&
     split[k] = split[k] && !mesh.elements[k].is_grouped() && !mesh.translucent();
   *split_count = static_cast<std::size_t>(std::count(split.begin(), split.end(), true));
   if (*split_count == 0) return mesh;
-  RadiosityMesh fine =
-      refine_mesh(crossed_by_element ? shoot_crossed_patches_by_element(mesh, split) : mesh, split);
+  // Cut along the planes of what cuts them (contact_cuts.h); the patches that hold a piece
+  // shoot from each of their elements, so that no patch shoots its lit pieces' light from its
+  // dark side (testing::partitioned_box's dark room got 2 % of the light through patches that
+  // span the partition); where no plane was found, split in four.
+  const ContactCuts cuts = cut_along_contacts(mesh, rays, split);
+  std::vector<bool> by_element = cuts.crossed;
+  if (!crossed_by_element)
+    for (std::size_t k = 0; k < by_element.size(); ++k)
+      by_element[k] = by_element[k] && !cuts.uncut[k];
+  const RadiosityMesh shooting = shoot_crossed_patches_by_element(cuts.mesh, by_element);
+  RadiosityMesh fine = refine_mesh(shooting, cuts.uncut);
   mark_covered_elements(&fine, rays, scene_radius);
+  // The pieces inside a solid are covered: refine_mesh keeps the elements patch by patch, four
+  // children for each it splits.
+  std::size_t j = 0;
+  for (const Patch& p : shooting.patches) {
+    for (std::uint32_t i = p.first_element; i < p.first_element + p.element_count; ++i) {
+      for (int c = 0; c < (cuts.uncut[i] ? 4 : 1); ++c, ++j)
+        if (cuts.inside[i]) fine.elements[j].covered = true;
+    }
+  }
   return fine;
 }
 
