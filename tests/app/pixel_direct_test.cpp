@@ -283,6 +283,15 @@ TEST(PixelDirect, TheChoiceTakesTheShadowsOnlyWhereTheyGainAndLeaveTheFrameItsSa
     return std::pair(reserve > 0.02 ? 8 : 12, reserve > 0.02 ? 16 : 32);
   };
   EXPECT_FALSE(choose_pixel_light(in).shadows);  // the edges' samples stay theirs
+  // Where the shadows correct far more than the falloff (kShadowsOutweighSamples: the teapot
+  // box's 6.8 against 1.6 %), the frame may go down to 4 × 4 for them, not below.
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 4 : 8, 32); };
+  in.with_shadows = in.falloff + 0.75 * kShadowsOutweighSamples;
+  EXPECT_FALSE(choose_pixel_light(in).shadows);  // not far enough
+  in.with_shadows = in.falloff + 1.25 * kShadowsOutweighSamples;
+  EXPECT_TRUE(choose_pixel_light(in).shadows);
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 3 : 8, 32); };
+  EXPECT_FALSE(choose_pixel_light(in).shadows);
   // Where neither pays, no pass at all.
   in = choice_inputs(0.25);
   in.falloff = in.with_shadows = 0.001;

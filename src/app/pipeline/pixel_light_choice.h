@@ -43,6 +43,14 @@ constexpr double kLargestPixelShadowsShare = 0.15;
 // to 4.00 % on the coarse row of S = 0.25. Where their time takes the frame from 12 × 12 to
 // 8 × 8, they stay (at S = 0.15-1 they had been dropped in one run in three).
 constexpr int kEnoughFrameSamples = 8;
+// Unless the shadows correct at least kShadowsOutweighSamples more of the radiance than the
+// falloff alone: then down to 4 × 4. The teapot box's shadows correct 6.8 % where the falloff
+// corrects 1.6 %; at S = 0.35 its frame would go from 8 × 8 to 4 × 4 with them (2.19 -> 2.40 %
+// at fixed settings, above), and it went without them to 4.8-5.0 % where with them it makes
+// 2.4-3.2 %. The Cornell box's 2.2-2.5 against 0.5-1.1 %, the sphere box's 1.7-2.7 against
+// 0.6-1.0 % keep kEnoughFrameSamples.
+constexpr double kShadowsOutweighSamples = 0.02;
+constexpr int kFewestFrameSamplesUnderShadows = 4;
 bool pixel_shadows_pay(double seconds, double time_limit);
 // What tracing the area lights' visible share at every pixel takes (render --pixel-shadows:
 // the scene's ray tracing BVH, a camera ray a pixel, a shadow ray a light and sample), at a
