@@ -99,9 +99,9 @@ double darkest_rooms_most(const RadiosityOutcome& o) {
 TEST(SplitAcrossGeometry, CoarsePatchesItCutsShootFromEachPieceAndCarryNoLightThrough) {
   // Patches of 0.5 m over 2 × 2 elements: the floor's, the ceiling's and two walls' patches
   // over x = 0 … 0.5 hold lit elements and dark ones. Shooting their mean from their whole
-  // area sends the lit room's light into the dark room; the patches the cuts make, one a
-  // piece (and with crossed_patches_by_element, one an element of any patch it crosses),
-  // send none.
+  // area sends the lit room's light into the dark room; cut, they shoot from each element,
+  // as the cuts part them into two sides (and with crossed_patches_by_element, any patch an
+  // element of which other geometry crosses does), and send none.
   const RadiosityOutcome whole = solve_partitioned_box(false, 0.5f, 2, false);
   const RadiosityOutcome cut = solve_partitioned_box(true, 0.5f, 2, false);
   const RadiosityOutcome by_element = solve_partitioned_box(true, 0.5f, 2, true);

@@ -10,6 +10,7 @@
 #include "radiosity/meshing/covered_elements.h"
 #include "radiosity_test_scenes.h"
 #include "raytrace/embree_ray_queries.h"
+#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {
@@ -71,6 +72,33 @@ TEST(ElementsAcrossGeometry, SplittingThemAcrossTheWallLeavesNoneThatStraddles) 
     }
   }
   EXPECT_EQ(covered_inside, 16);
+}
+
+// A patch the cuts part into two sides (the partition's: 0.26 … 0.28 inside the patches over
+// x = 0 … 0.5) shoots from each of its elements; one a box on the floor cuts keeps one side
+// around the box, and shoots whole.
+TEST(ElementsAcrossGeometry, OnlyPatchesTheCutsPartShootFromEachElement) {
+  Scene boxed;
+  const int white = testing::add_material(&boxed, glm::vec3(0.7f));
+  const int light = testing::add_material(&boxed, glm::vec3(0.0f), glm::vec3(1.0f));
+  testing::add_closed_box(&boxed, white, 1.0f);
+  boxed.surfaces[2].material = light;
+  boxed.surfaces.push_back(
+      make_box("block", white, glm::vec3(0.2f, 0, 0.2f), glm::vec3(0.3f, 0.1f, 0.3f), false));
+  for (const bool partition : {true, false}) {
+    const Scene scene = partition ? testing::partitioned_box() : boxed;
+    RadiosityMesh mesh = build_radiosity_mesh(scene, {0.5f, 2});
+    const auto rays = build_embree_ray_queries(scene);
+    const float radius = scene_bounds(scene).radius();
+    mark_covered_elements(&mesh, *rays, radius);
+    std::size_t split = 0;
+    const RadiosityMesh fine = split_across_geometry(mesh, *rays, radius, &split);
+    EXPECT_GT(split, 0u);
+    if (partition)
+      EXPECT_GT(fine.patches.size(), mesh.patches.size());
+    else
+      EXPECT_EQ(fine.patches.size(), mesh.patches.size());
+  }
 }
 
 TEST(ElementsAcrossGeometry, TheirPatchesMayShootFromEachElement) {

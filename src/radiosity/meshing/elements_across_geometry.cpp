@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <numeric>
 #include <span>
 
 #include <glm/geometric.hpp>
@@ -79,6 +80,49 @@ RadiosityMesh shoot_crossed_patches_by_element(const RadiosityMesh& mesh,
   return out;
 }
 
+namespace {
+
+// Per element, whether its patch falls apart into two sides or more: its elements outside any
+// solid (ContactCuts::inside), joined where they share a vertex, make more than one piece.
+std::vector<bool> parted_patches(const ContactCuts& cuts) {
+  const RadiosityMesh& mesh = cuts.mesh;
+  std::vector<bool> parted(mesh.elements.size(), false);
+  std::vector<std::uint32_t> root(mesh.positions.size());
+  std::iota(root.begin(), root.end(), 0u);
+  auto find = [&](std::uint32_t k) {
+    while (root[k] != k) k = root[k] = root[root[k]];
+    return k;
+  };
+  for (const Patch& p : mesh.patches) {
+    const std::uint32_t first = p.first_element, last = first + p.element_count;
+    bool cut = false;
+    for (std::uint32_t i = first; i < last; ++i) cut = cut || (cuts.crossed[i] && !cuts.uncut[i]);
+    if (!cut) continue;
+    for (std::uint32_t i = first; i < last; ++i) {
+      const Element& e = mesh.elements[i];
+      if (cuts.inside[i] || e.is_grouped()) continue;
+      for (int c = 1; c < e.vertex_count; ++c) root[find(e.vertices[c])] = find(e.vertices[0]);
+    }
+    std::uint32_t side = Element::kNoVertex;
+    bool apart = false;
+    for (std::uint32_t i = first; i < last && !apart; ++i) {
+      const Element& e = mesh.elements[i];
+      if (cuts.inside[i] || e.is_grouped()) continue;
+      const std::uint32_t r = find(e.vertices[0]);
+      if (side == Element::kNoVertex) side = r;
+      apart = r != side;
+    }
+    for (std::uint32_t i = first; i < last; ++i) {
+      parted[i] = apart;
+      const Element& e = mesh.elements[i];
+      for (int c = 0; c < e.vertex_count; ++c) root[e.vertices[c]] = e.vertices[c];  // next patch
+    }
+  }
+  return parted;
+}
+
+}  // namespace
+
 RadiosityMesh split_across_geometry(const RadiosityMesh& mesh, const RayQueries& rays,
                                     float scene_radius, std::size_t* split_count,
                                     bool crossed_by_element) {
@@ -88,15 +132,17 @@ RadiosityMesh split_across_geometry(const RadiosityMesh& mesh, const RayQueries&
     split[k] = split[k] && !mesh.elements[k].is_grouped() && !mesh.translucent();
   *split_count = static_cast<std::size_t>(std::count(split.begin(), split.end(), true));
   if (*split_count == 0) return mesh;
-  // Cut along the planes of what cuts them (contact_cuts.h); the patches that hold a piece
-  // shoot from each of their elements, so that no patch shoots its lit pieces' light from its
-  // dark side (testing::partitioned_box's dark room got 2 % of the light through patches that
-  // span the partition); where no plane was found, split in four.
+  // Cut along the planes of what cuts them (contact_cuts.h); where no plane was found, split
+  // in four.
   const ContactCuts cuts = cut_along_contacts(mesh, rays, split);
-  std::vector<bool> by_element = cuts.crossed;
-  if (!crossed_by_element)
-    for (std::size_t k = 0; k < by_element.size(); ++k)
-      by_element[k] = by_element[k] && !cuts.uncut[k];
+  // A patch the cuts part into two sides (its elements outside any solid fall apart into
+  // pieces that share no vertex: the rooms on the two sides of a partition) shoots from each
+  // of its elements, so that it does not shoot its lit side's light from its dark side
+  // (testing::partitioned_box's dark room got 2 % of the light through patches that span the
+  // partition). A patch a box on the floor or a chair's leg cuts keeps one side around it, and
+  // shoots whole: by element, the furnished room's small patches had slowed its solve (at
+  // S = 4, 2.1 -> 2.4 %).
+  std::vector<bool> by_element = crossed_by_element ? cuts.crossed : parted_patches(cuts);
   const RadiosityMesh shooting = shoot_crossed_patches_by_element(cuts.mesh, by_element);
   RadiosityMesh fine = refine_mesh(shooting, cuts.uncut);
   mark_covered_elements(&fine, rays, scene_radius);

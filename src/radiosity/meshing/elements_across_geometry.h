@@ -24,11 +24,11 @@ RadiosityMesh shoot_crossed_patches_by_element(const RadiosityMesh& mesh,
                                                const std::vector<bool>& crossed);
 
 // The mesh with the elements that other geometry cuts cut along the planes of the faces that
-// cut them (cut_along_contacts), the pieces inside a solid covered and the patches holding
-// pieces shooting from each element; those no plane cuts are split in four (refine_mesh).
-// Covered ones are marked anew; counts the elements other geometry cuts in *split_count.
-// crossed_by_element: every patch holding such an element shoots from each element
-// (shoot_crossed_patches_by_element), the uncut ones' too.
+// cut them (cut_along_contacts), the pieces inside a solid covered, and the patches the cuts
+// part into two sides (a partition's) shooting from each element; those no plane cuts are
+// split in four (refine_mesh). Covered ones are marked anew; counts the elements other
+// geometry cuts in *split_count. crossed_by_element: every patch holding such an element
+// shoots from each element (shoot_crossed_patches_by_element).
 RadiosityMesh split_across_geometry(const RadiosityMesh& mesh, const RayQueries& rays,
                                     float scene_radius, std::size_t* split_count,
                                     bool crossed_by_element = false);
