@@ -11,7 +11,6 @@
 #include "radiosity/physical_bound.h"
 #include "radiosity/radiosity_result.h"
 #include "radiosity/radiosity_test_scenes.h"
-#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {
@@ -53,11 +52,7 @@ TEST(SplitAcrossGeometry, SplitsTheCutElementsAndKeepsThePhysics) {
 
 // testing::partitioned_box with its partition at x = x0 … x0 + 0.02.
 Scene partition_at(float x0) {
-  Scene scene = testing::partitioned_box();
-  scene.surfaces.pop_back();
-  scene.surfaces.push_back(make_box("partition", scene.surfaces[0].material, glm::vec3(x0, 0, 0),
-                                    glm::vec3(x0 + 0.02f, 1, 1), false));
-  return scene;
+  return testing::lit_box_holding("partition", glm::vec3(x0, 0, 0), glm::vec3(x0 + 0.02f, 1, 1));
 }
 
 // The partition at x = 0.46 … 0.48 shuts the dark room (x > 0.48) off from the light: its

@@ -14,7 +14,6 @@
 #include "radiosity/meshing/elements_across_geometry.h"
 #include "radiosity_test_scenes.h"
 #include "raytrace/embree_ray_queries.h"
-#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {
@@ -103,13 +102,8 @@ TEST(ContactCuts, NeighboursTheCutLineReachesTakeItsVerticesIntoTheirOutlines) {
   // A partition over z = 0 … 0.6 only: the floor's element at z = 0.5 … 0.75 is cut along the
   // whole of x = 0.26 and 0.28, and its neighbour at z = 0.75 … 1, which the partition does
   // not reach, takes the two new vertices on the edge they share (as triangles).
-  Scene scene;
-  const int white = testing::add_material(&scene, glm::vec3(0.7f));
-  const int light = testing::add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));
-  testing::add_closed_box(&scene, white, 1.0f);
-  scene.surfaces[2].material = light;
-  scene.surfaces.push_back(
-      make_box("partition", white, glm::vec3(0.26f, 0, 0), glm::vec3(0.28f, 1, 0.6f), false));
+  const Scene scene =
+      testing::lit_box_holding("partition", glm::vec3(0.26f, 0, 0), glm::vec3(0.28f, 1, 0.6f));
   const Prepared p = prepare(scene, 0.25f);
   const ContactCuts cuts = cut_along_contacts(p.mesh, *p.rays, p.crossed);
   EXPECT_GT(cuts.cut, 0u);

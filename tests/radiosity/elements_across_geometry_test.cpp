@@ -10,7 +10,6 @@
 #include "radiosity/meshing/covered_elements.h"
 #include "radiosity_test_scenes.h"
 #include "raytrace/embree_ray_queries.h"
-#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {
@@ -44,15 +43,29 @@ TEST(ElementsAcrossGeometry, AreThoseAWallCuts) {
   EXPECT_EQ(found, 4 * 4);  // a row of 4 on each of the four surfaces the partition meets
 }
 
+// The scene's mesh (covered elements marked), and the same split across geometry.
+struct Split {
+  RadiosityMesh mesh, fine;
+  std::unique_ptr<RayQueries> rays;
+  std::size_t split = 0;
+};
+Split split_mesh(const Scene& scene, const MeshingParams& params) {
+  Split s;
+  s.mesh = build_radiosity_mesh(scene, params);
+  s.rays = build_embree_ray_queries(scene);
+  const float radius = scene_bounds(scene).radius();
+  mark_covered_elements(&s.mesh, *s.rays, radius);
+  s.fine = split_across_geometry(s.mesh, *s.rays, radius, &s.split);
+  return s;
+}
+
 TEST(ElementsAcrossGeometry, SplittingThemAcrossTheWallLeavesNoneThatStraddles) {
   const Scene scene = testing::partitioned_box();
-  RadiosityMesh mesh = build_radiosity_mesh(scene, {0.25f, 1});
-  const auto rays = build_embree_ray_queries(scene);
-  const float radius = scene_bounds(scene).radius();
-  mark_covered_elements(&mesh, *rays, radius);
-  std::size_t split = 0;
-  const RadiosityMesh fine = split_across_geometry(mesh, *rays, radius, &split);
-  EXPECT_EQ(split, 16u);
+  const Split s = split_mesh(scene, {0.25f, 1});
+  const RadiosityMesh& mesh = s.mesh;
+  const RadiosityMesh& fine = s.fine;
+  const RayQueries* rays = s.rays.get();
+  EXPECT_EQ(s.split, 16u);
   // Each cut along the partition's two faces (radiosity/meshing/contact_cuts.h) into three.
   EXPECT_EQ(fine.elements.size(), mesh.elements.size() + 2 * 16);
   double area = 0.0, fine_area = 0.0;
@@ -78,22 +91,13 @@ TEST(ElementsAcrossGeometry, SplittingThemAcrossTheWallLeavesNoneThatStraddles) 
 // x = 0 … 0.5) shoots from each of its elements; one a box on the floor cuts keeps one side
 // around the box, and shoots whole.
 TEST(ElementsAcrossGeometry, OnlyPatchesTheCutsPartShootFromEachElement) {
-  Scene boxed;
-  const int white = testing::add_material(&boxed, glm::vec3(0.7f));
-  const int light = testing::add_material(&boxed, glm::vec3(0.0f), glm::vec3(1.0f));
-  testing::add_closed_box(&boxed, white, 1.0f);
-  boxed.surfaces[2].material = light;
-  boxed.surfaces.push_back(
-      make_box("block", white, glm::vec3(0.2f, 0, 0.2f), glm::vec3(0.3f, 0.1f, 0.3f), false));
+  const Scene boxed =
+      testing::lit_box_holding("block", glm::vec3(0.2f, 0, 0.2f), glm::vec3(0.3f, 0.1f, 0.3f));
   for (const bool partition : {true, false}) {
-    const Scene scene = partition ? testing::partitioned_box() : boxed;
-    RadiosityMesh mesh = build_radiosity_mesh(scene, {0.5f, 2});
-    const auto rays = build_embree_ray_queries(scene);
-    const float radius = scene_bounds(scene).radius();
-    mark_covered_elements(&mesh, *rays, radius);
-    std::size_t split = 0;
-    const RadiosityMesh fine = split_across_geometry(mesh, *rays, radius, &split);
-    EXPECT_GT(split, 0u);
+    const Split s = split_mesh(partition ? testing::partitioned_box() : boxed, {0.5f, 2});
+    const RadiosityMesh& mesh = s.mesh;
+    const RadiosityMesh& fine = s.fine;
+    EXPECT_GT(s.split, 0u);
     if (partition)
       EXPECT_GT(fine.patches.size(), mesh.patches.size());
     else

@@ -93,19 +93,23 @@ inline Scene stacked_shelves() {
   return scene;
 }
 
-// Two rooms: the closed unit box, its wall x = 0 emitting L_e = 1, cut by a partition 2 cm
-// thick at x = 0.26 … 0.28 that closes the lit room off from the dark one. On 0.25 m
-// elements, those of the floor, the ceiling and the walls z = 0 and z = 1 between x = 0.25
-// and 0.5 straddle it.
-inline Scene partitioned_box() {
+// The closed unit box, its wall x = 0 emitting L_e = 1, with a white box `name` from `lo` to
+// `hi` standing on its floor (no bottom face).
+inline Scene lit_box_holding(const std::string& name, glm::vec3 lo, glm::vec3 hi) {
   Scene scene;
   const int white = add_material(&scene, glm::vec3(0.7f));
   const int light = add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));
   add_closed_box(&scene, white, 1.0f);
   scene.surfaces[2].material = light;  // x0
-  scene.surfaces.push_back(
-      make_box("partition", white, glm::vec3(0.26f, 0, 0), glm::vec3(0.28f, 1, 1), false));
+  scene.surfaces.push_back(make_box(name, white, lo, hi, false));
   return scene;
+}
+
+// Two rooms: lit_box_holding a partition 2 cm thick at x = 0.26 … 0.28 that closes the lit
+// room off from the dark one. On 0.25 m elements, those of the floor, the ceiling and the
+// walls z = 0 and z = 1 between x = 0.25 and 0.5 straddle it.
+inline Scene partitioned_box() {
+  return lit_box_holding("partition", glm::vec3(0.26f, 0, 0), glm::vec3(0.28f, 1, 1));
 }
 
 }  // namespace radlab::testing
