@@ -10,6 +10,7 @@
 
 #include "radiosity/meshing/radiosity_mesh.h"
 #include "radiosity_test_scenes.h"
+#include "scene/procedural/procedural_scenes.h"
 
 namespace radlab {
 namespace {
@@ -72,6 +73,36 @@ TEST(GatherFilter, NeverMixesTheTwoSidesOfACoveredStrip) {
     if (p.x >= 0.55f - 1e-6f) EXPECT_FLOAT_EQ(gathered[i].x, 1.0f) << p.x;
     if (p.x <= 0.5f + 1e-6f && p.x > 0.0f) EXPECT_FLOAT_EQ(gathered[i].x, 2.0f) << p.x;
   }
+}
+
+// A model's vertices are spaced by its triangles, not by the elements that group them: the
+// filter reaches three of its triangles' sizes around a vertex of the sphere (its triangles
+// about 1.6 cm across, its grouped elements 10 cm), so a correction at one vertex leaves every
+// vertex 10 cm away as it was.
+TEST(GatherFilter, AModelsVerticesReachAsFarAsTheirTrianglesNotTheirGroups) {
+  const Scene scene = make_sphere_box(96);
+  const RadiosityMesh mesh = build_radiosity_mesh(scene, {0.2f, 2});
+  std::uint32_t middle = 0;
+  bool found = false;
+  for (const Element& e : mesh.elements) {
+    if (!e.is_grouped()) continue;
+    middle = mesh.grouped_triangles[e.first_triangle].x;
+    found = true;
+    break;
+  }
+  ASSERT_TRUE(found);
+  const std::vector<glm::vec3> guide(mesh.positions.size(), glm::vec3(0.0f));
+  std::vector<glm::vec3> gathered(guide.size(), glm::vec3(0.0f));
+  gathered[middle] = glm::vec3(1.0f);
+  filter_gathered_indirect(mesh, all_vertices(mesh), guide, &gathered);
+  int far = 0;
+  for (std::size_t i = 0; i < gathered.size(); ++i) {
+    if (glm::length(mesh.positions[i] - mesh.positions[middle]) < 0.1f) continue;
+    ++far;
+    EXPECT_EQ(gathered[i].x, 0.0f) << i;
+  }
+  EXPECT_GT(far, 0);
+  EXPECT_GT(gathered[middle].x, 0.0f);
 }
 
 TEST(GatherFilter, AConsistentCorrectionAndTheGuidesShapeSurviveExactly) {
