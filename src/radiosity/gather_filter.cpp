@@ -44,9 +44,9 @@ void filter_gathered_indirect(const RadiosityMesh& mesh, const std::vector<std::
     // The element's own area, once per vertex it touches, for the radius; a grouped element's
     // triangle's own, which is what spaces a model's vertices. With the group's, a vertex of the
     // teapot searched a radius three elements wide among vertices a few millimetres apart: its
-    // body's shading was blurred (its dark lower rim lit; render --time-limit 0.75 2.08 ->
-    // 1.83-1.88 %), and a furnished room of 350 000 triangles spent 3.4 s filtering under
-    // --time-limit 4 (6.7 s in all; now 0.3 s, 3.5 s).
+    // body's shading was blurred over them (render --time-limit 0.75 2.08 -> 1.83-1.88 %), and
+    // a furnished room of 350 000 triangles spent 3.4 s filtering under --time-limit 4 (6.7 s
+    // in all; now 0.3 s, 3.5 s).
     for_each_polygon(mesh, e, [&](std::span<const std::uint32_t> v) {
       float a = e.area;
       if (e.is_grouped()) {
