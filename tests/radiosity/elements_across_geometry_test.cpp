@@ -22,12 +22,27 @@ bool cut_by_the_partition(const Scene& scene, const Element& e, float width) {
   return meets && e.center.x - 0.5f * width < 0.26f && e.center.x + 0.5f * width > 0.26f;
 }
 
+// The scene's mesh (covered elements marked), its ray queries, and the elements other
+// geometry cuts.
+struct Crossed {
+  RadiosityMesh mesh;
+  std::unique_ptr<RayQueries> rays;
+  std::vector<bool> crossed;
+};
+Crossed crossed_mesh(const Scene& scene, const MeshingParams& params) {
+  Crossed c;
+  c.mesh = build_radiosity_mesh(scene, params);
+  c.rays = build_embree_ray_queries(scene);
+  mark_covered_elements(&c.mesh, *c.rays, scene_bounds(scene).radius());
+  c.crossed = elements_across_geometry(c.mesh, *c.rays);
+  return c;
+}
+
 TEST(ElementsAcrossGeometry, AreThoseAWallCuts) {
   const Scene scene = testing::partitioned_box();
-  RadiosityMesh mesh = build_radiosity_mesh(scene, {0.25f, 1});
-  const auto rays = build_embree_ray_queries(scene);
-  mark_covered_elements(&mesh, *rays, scene_bounds(scene).radius());
-  const std::vector<bool> crossed = elements_across_geometry(mesh, *rays);
+  const Crossed c = crossed_mesh(scene, {0.25f, 1});
+  const RadiosityMesh& mesh = c.mesh;
+  const std::vector<bool>& crossed = c.crossed;
   ASSERT_EQ(crossed.size(), mesh.elements.size());
   int room_elements = 0, found = 0;
   for (std::size_t k = 0; k < crossed.size(); ++k) {
@@ -108,12 +123,9 @@ TEST(ElementsAcrossGeometry, OnlyPatchesTheCutsPartShootFromEachElement) {
 TEST(ElementsAcrossGeometry, TheirPatchesMayShootFromEachElement) {
   // Patches of 0.5 m, 2 × 2 elements: those of the floor, ceiling and walls z = 0 and 1 that
   // span x = 0 … 0.5 straddle the partition (2 each: 8), and become 4 patches each.
-  const Scene scene = testing::partitioned_box();
-  RadiosityMesh mesh = build_radiosity_mesh(scene, {0.5f, 2});
-  const auto rays = build_embree_ray_queries(scene);
-  mark_covered_elements(&mesh, *rays, scene_bounds(scene).radius());
-  const std::vector<bool> crossed = elements_across_geometry(mesh, *rays);
-  const RadiosityMesh by_element = shoot_crossed_patches_by_element(mesh, crossed);
+  const Crossed c = crossed_mesh(testing::partitioned_box(), {0.5f, 2});
+  const RadiosityMesh& mesh = c.mesh;
+  const RadiosityMesh by_element = shoot_crossed_patches_by_element(mesh, c.crossed);
   EXPECT_EQ(by_element.patches.size(), mesh.patches.size() + 8 * 3);
   ASSERT_EQ(by_element.elements.size(), mesh.elements.size());
   double area = 0.0, patch_area = 0.0;

@@ -41,18 +41,26 @@ class PlaneSet {
     for (int i = 1; i < 3; ++i)
       if (std::fabs(normal[i]) > std::fabs(normal[axis])) axis = i;
     if (normal[axis] < 0.0) normal = -normal, offset = -offset;
-    for (std::size_t i = 0; i < planes_.size(); ++i) {
-      if (glm::dot(planes_[i].normal, normal) > 1.0 - 1e-6 &&
-          std::fabs(planes_[i].offset - offset) <= tolerance)
-        return static_cast<int>(i);
+    // The earliest plane found that matches, among those of about this offset (a model's
+    // thousands of crossed elements would otherwise each search every plane).
+    int found = -1;
+    for (auto it = by_offset_.lower_bound(offset - tolerance);
+         it != by_offset_.end() && it->first <= offset + tolerance; ++it) {
+      if (glm::dot(planes_[static_cast<std::size_t>(it->second)].normal, normal) > 1.0 - 1e-6 &&
+          (found < 0 || it->second < found))
+        found = it->second;
     }
+    if (found >= 0) return found;
     planes_.push_back({normal, offset});
-    return static_cast<int>(planes_.size()) - 1;
+    const int added = static_cast<int>(planes_.size()) - 1;
+    by_offset_.emplace(offset, added);
+    return added;
   }
   const Plane& operator[](int i) const { return planes_[static_cast<std::size_t>(i)]; }
 
  private:
   std::vector<Plane> planes_;
+  std::multimap<double, int> by_offset_;  // each plane's index by its offset
 };
 
 // Step 1: the planes of the faces that an element's edge rays meet (each edge both ways, as
