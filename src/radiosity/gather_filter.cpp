@@ -117,6 +117,20 @@ void filter_gathered_indirect(const RadiosityMesh& mesh, const std::vector<std::
   // apart, on the thread pool (the teapot box's 3 700 vertices: 28 ms on one thread, what its
   // gather's rays took under render --time-limit 0.25).
   std::vector<glm::vec3> out(vertices.size());
+  // The bilateral part (GatherFilterParams::noise): 1 without it, and for the vertex itself.
+  const std::vector<float>* noise =
+      params.noise && params.noise->size() == n && params.range_sigmas > 0.0f ? params.noise
+                                                                              : nullptr;
+  const float two_kappa2 = 2.0f * params.range_sigmas * params.range_sigmas;
+  auto range_weight = [&](std::uint32_t k, std::uint32_t j) {
+    if (!noise || j == k) return 1.0f;
+    const glm::vec3 d = residual[j] - residual[k];
+    const float differ = glm::dot(d, d) / 3.0f;
+    const float sigma2 = (*noise)[j] * (*noise)[j] + (*noise)[k] * (*noise)[k];
+    // Two noiseless values (every ray of both brought the same light) that differ: structure.
+    if (!(sigma2 > 0.0f)) return differ > 0.0f ? 0.0f : 1.0f;
+    return std::exp(-differ / (two_kappa2 * sigma2));
+  };
   auto filter_one = [&](std::size_t v) {
     const std::uint32_t k = vertices[v];
     out[v] = (*gathered)[k];
@@ -136,8 +150,9 @@ void filter_gathered_indirect(const RadiosityMesh& mesh, const std::vector<std::
               continue;
             const float t = 1.0f - glm::length(mesh.positions[j] - x) / radius[k];
             if (t <= 0.0f) continue;
-            sum += t * t * residual[j];
-            weight += t * t;
+            const float w = t * t * range_weight(k, j);
+            sum += w * residual[j];
+            weight += w;
           }
         }
       }

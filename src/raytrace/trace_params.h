@@ -31,6 +31,12 @@ struct TraceParams {
   // Stratified shadow samples per emissive triangle and camera sample (Whitted): a k × k grid,
   // k = ceil(sqrt(n)), over the triangle, jittered and rotated per pixel sample.
   int light_samples = 4;
+  // Whitted: at a camera ray's own hit, those points are instead the pixel's next k² of a Sobol
+  // (0, 2)-sequence that runs on through its passes (whitted_direct_light's across_passes):
+  // a penumbra's pixel then converges as one grid of k² × passes points would. The furnished
+  // room traced at fixed settings (5 passes of 4 camera rays, two seeds): the noise 3.56 ->
+  // 3.44 %, at 20 passes 1.95 -> 1.84 %. false: jittered anew each pass, as before.
+  bool light_samples_across_passes = true;
   // DiffuseMode::gather: final-gather rays per camera sample, n points of a Sobol (0, 2)
   // sequence over the cosine-weighted hemisphere that runs on through the pixel's passes, so
   // that a pixel's gather directions are stratified however many passes it takes (n is

@@ -78,6 +78,7 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
       std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(params.gather_rays)))));
   const glm::vec3 origin = g.position + scene.epsilon() * g.normal;
   glm::vec3 sum(0.0f);
+  double ray_sum = 0.0, ray_squares = 0.0;  // of what each ray adds, its channels' mean
   int back_faces = 0;
   for (int i = 0; i < k; ++i) {
     for (int j = 0; j < k; ++j) {
@@ -88,10 +89,20 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
                              params.hits_read_vertices, sampler, &l))
         ++back_faces;
       sum += l;
+      const glm::vec3 reflected = response.diffuse * l;
+      const double y = (reflected.x + reflected.y + reflected.z) / 3.0;
+      ray_sum += y;
+      ray_squares += y * y;
     }
   }
-  out.indirect = response.diffuse * sum / static_cast<float>(k * k);
-  out.enclosed = 2 * back_faces > k * k;
+  const int n = k * k;
+  out.indirect = response.diffuse * sum / static_cast<float>(n);
+  out.enclosed = 2 * back_faces > n;
+  if (n > 1) {
+    const double mean = ray_sum / n;
+    const double variance = std::max(0.0, (ray_squares - n * mean * mean) / (n - 1));
+    out.indirect_noise = static_cast<float>(std::sqrt(variance / n));
+  }
   return out;
 }
 

@@ -57,6 +57,11 @@ struct GatheredRadiance {
   glm::vec3 area_direct{0.0f};
   glm::vec3 area_weight{0.0f};
   glm::vec3 albedo{0.0f};  // ρ/π alone, which a share found elsewhere multiplies (per pixel)
+  // The standard error of `indirect` (of its channels' mean), from the spread of its rays:
+  // σ/√n over the n rays, which overstates a stratified gather's (each ray varies less within
+  // its cell than over the hemisphere). What the gather filter takes for noise
+  // (radiosity/gather_filter.h).
+  float indirect_noise = 0.0f;
   // Most gather rays met back faces: the point lies under or inside other geometry (a floor
   // vertex beneath a box), where a point value means nothing to the surface around it.
   bool enclosed = false;

@@ -55,6 +55,47 @@ TEST(GatherFilter, NoiseAroundTheGuideShrinks) {
   EXPECT_LT(spread(gathered, guide), 0.5 * before);
 }
 
+// With each value's noise known (GatherFilterParams::noise), a step in the correction ten
+// times the noise (a floor darkening towards what stands on it) stays a step, where the plain
+// filter spreads it over its radius; the noise on either side still shrinks, by more.
+TEST(GatherFilter, KnownNoiseKeepsAStepTheRaysResolvedAndStillShrinksTheNoise) {
+  const RadiosityMesh mesh = floor_and_wall();
+  const std::vector<glm::vec3> guide(mesh.positions.size(), glm::vec3(1.0f));
+  std::vector<glm::vec3> truth(guide.size()), gathered(guide.size());
+  std::mt19937 rng(11);
+  constexpr float kNoise = 0.02f;
+  std::normal_distribution<float> noise(0.0f, kNoise);
+  for (std::size_t i = 0; i < gathered.size(); ++i) {
+    truth[i] = glm::vec3(mesh.positions[i].x < 0.5f - 1e-6f ? 1.2f : 1.0f);
+    gathered[i] = truth[i] + glm::vec3(noise(rng));
+  }
+  const std::vector<float> sigma(guide.size(), kNoise);
+  GatherFilterParams bilateral;
+  bilateral.noise = &sigma;
+  bilateral.radius_in_elements = kBilateralRadiusInElements;
+  std::vector<glm::vec3> plain = gathered, kept = gathered;
+  filter_gathered_indirect(mesh, all_vertices(mesh), guide, &plain);
+  filter_gathered_indirect(mesh, all_vertices(mesh), guide, &kept, bilateral);
+  // Over the floor, and over its vertices within 10 cm of the step.
+  auto floor_error = [&](const std::vector<glm::vec3>& values, float within) {
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const glm::vec3 p = mesh.positions[i];
+      if (p.y != 0.0f || std::fabs(p.x - 0.5f) > within) continue;
+      const double d = values[i].x - truth[i].x;
+      sum += d * d;
+      ++count;
+    }
+    return std::sqrt(sum / count);
+  };
+  // (0.020 unfiltered, 0.006 and 0.008 with the noise known, 0.019 and 0.047 without.)
+  EXPECT_LT(floor_error(kept, 1.0f), 0.5 * floor_error(gathered, 1.0f));
+  EXPECT_LT(floor_error(kept, 0.1f), 0.5 * floor_error(gathered, 0.1f));
+  // The plain filter's blur of the step costs it far more there than all the noise it removed.
+  EXPECT_GT(floor_error(plain, 0.1f), 2.0 * floor_error(gathered, 0.1f));
+}
+
 // A strip of covered elements across the floor (the foot of a partition, cut into the mesh
 // by radiosity/meshing/contact_cuts.h) parts it into two rooms: one room's correction never
 // reaches the other's vertices, however near.

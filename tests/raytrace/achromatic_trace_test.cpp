@@ -60,6 +60,7 @@ TEST(Achromatic, WhittedImageIsThePreDispersionOne) {
   TraceParams params;
   params.diffuse = DiffuseMode::direct;
   params.ambient = box.trace.default_ambient();
+  params.light_samples_across_passes = false;  // the golden's sampling (it predates them)
   const WhittedTracer tracer(box.trace, params);
   const Image image = render_image(tracer, box.scene.cameras.at(0), 32, 32, 2, 7);
   expect_same_as_golden(image, "achromatic_whitted_32.exr");

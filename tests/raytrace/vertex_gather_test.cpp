@@ -55,6 +55,28 @@ TEST(VertexGather, IndirectLightIsCosineWeightedOverTheField) {
   EXPECT_NEAR(g[0].direct.x, 0.0, 1e-9);
 }
 
+// The indirect light's standard error from the spread of its rays: each ray brings ρ·w from
+// a wall or 0 from the ceiling, so n rays whose mean is m spread by m(ρw − m) n/(n − 1), and
+// the mean's error is √(m(ρw − m)/(n − 1)); a field the same everywhere leaves no noise.
+TEST(VertexGather, TheIndirectNoiseIsTheRaysSpreadOverTheirCount) {
+  const Scene scene = unit_room(0.0f);
+  const TraceScene trace(scene, wall_field(scene, 0.2f));
+  const VertexGatherParams params{64, 1, 5};
+  const GatheredRadiance g = gather_at_points(trace, {floor_centre()}, params)[0];
+  const double rho_w = 0.5 * 0.2, m = g.indirect.x;
+  ASSERT_GT(m, 0.1 * rho_w);
+  ASSERT_LT(m, 0.9 * rho_w);
+  EXPECT_NEAR(g.indirect_noise, std::sqrt(m * (rho_w - m) / 63.0), 1e-5);
+  // Every face grey and at 0.2: every ray the same.
+  Scene closed = unit_room(0.0f);
+  closed.materials[closed.surfaces[1].material].reflectance = glm::vec3(0.5f);
+  for (Surface& s : closed.surfaces) s.name = "wall_" + s.name;
+  const TraceScene uniform(closed, wall_field(closed, 0.2f));
+  const GatheredRadiance flat = gather_at_points(uniform, {floor_centre()}, params)[0];
+  EXPECT_NEAR(flat.indirect.x, 0.1f, 1e-6f);
+  EXPECT_NEAR(flat.indirect_noise, 0.0f, 1e-6f);
+}
+
 TEST(VertexGather, ThePointsOwnShadowRaysLightWhatTheGatherLandsOn) {
   // The ceiling lights the walls, and each gather ray adds the direct light where it lands:
   // the field is empty, yet the floor's indirect light is no longer 0 (and the ceiling, which

@@ -8,7 +8,9 @@
 
 #include <glm/geometric.hpp>
 
+#include "raytrace/lights/direct_light.h"
 #include "raytrace/optics.h"
+#include "raytrace/sampler.h"
 #include "raytrace/trace_scene.h"
 #include "raytrace/trace_test_scenes.h"
 #include "raytrace/tracers/tile_renderer.h"
@@ -190,6 +192,52 @@ TEST(Whitted, AreaLightDirectLightMatchesLambertsFormulaWhereUnoccluded) {
   const double x = 0.5, s = x / std::sqrt(1 + x * x);
   const double e = 4.0 * s * std::atan(s);
   for (const glm::vec3& p : image.pixels) EXPECT_NEAR(p.x, 0.5 * e / std::numbers::pi, 1e-4);
+}
+
+// A point in a penumbra, its light's visible share estimated over 8 passes of 4 samples: with
+// the samples across passes the 8 passes' 32 points are one (0, 2)-net over the light, where
+// jittered anew each pass they are 8 independent grids of 2 × 2. Over 256 pixels (their own
+// scrambles and jitter), the 8 passes' mean is off the exact share by far less.
+TEST(Whitted, LightSamplesAcrossPassesConvergeAPenumbraFasterThanJitteredOnes) {
+  Scene scene;
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  const int emitter = add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));
+  add_quad(&scene, "floor", grey, {-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0});
+  add_quad(&scene, "emitter", emitter, {-0.5f, -0.5f, 1}, {-0.5f, 0.5f, 1}, {0.5f, 0.5f, 1},
+           {0.5f, -0.5f, 1});
+  // An occluder halfway up whose edge, at x = 0.07, leaves the point about 40 % of the light.
+  add_quad(&scene, "occluder", grey, {-3, -3, 0.5f}, {0.07f, -3, 0.5f}, {0.07f, 3, 0.5f},
+           {-3, 3, 0.5f});
+  const TraceScene trace(scene);
+  ShadingPoint p;  // on the floor under the light's centre, facing up
+  SurfaceResponse lambert;
+  lambert.diffuse = glm::vec3(0.5f);
+  Sampler reference_sampler(3, 0, 0);
+  const float exact =
+      whitted_direct_light(trace, p, lambert, 256 * 256, reference_sampler).irradiance.x;
+  const float unoccluded =
+      whitted_direct_light(trace, p, lambert, 4, reference_sampler).area_unoccluded.x;
+  ASSERT_GT(exact, 0.3f * unoccluded);
+  ASSERT_LT(exact, 0.7f * unoccluded);
+  constexpr int kPixels = 256, kPasses = 8;
+  double squared[2] = {0.0, 0.0}, mean[2] = {0.0, 0.0};
+  for (int across = 0; across < 2; ++across) {
+    for (std::uint32_t pixel = 0; pixel < kPixels; ++pixel) {
+      double sum = 0.0;
+      for (std::uint32_t pass = 0; pass < kPasses; ++pass) {
+        Sampler sampler(1, pixel, pass);
+        sum += whitted_direct_light(trace, p, lambert, 4, sampler, across == 1).irradiance.x;
+      }
+      const double error = sum / kPasses - exact;
+      squared[across] += error * error / kPixels;
+      mean[across] += error / kPixels;
+    }
+  }
+  // (0.0006 against 0.0031 here.) Each pass's share is a ratio of 4 samples' sums, biased by
+  // some 2 % either way (0.0049 and 0.0057 of 0.257): alike.
+  EXPECT_LT(squared[1], 0.3 * squared[0]);
+  EXPECT_LT(std::fabs(mean[1]), 0.03 * exact);
+  EXPECT_LT(std::fabs(mean[0]), 0.03 * exact);
 }
 
 // The plane under a point light and under a spot light (with a range), closed form: the

@@ -300,10 +300,18 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   // values before (no blotches on flat walls); the direct part stays exact; vertices under
   // geometry take their neighbours'.
   std::vector<glm::vec3> guide = out.indirect;
+  // Each pass's noise, by which the filter tells it from what the rays resolved.
+  std::vector<float> noise(n, 0.0f);
+  GatherFilterParams filter_params;
+  filter_params.noise = &noise;
+  filter_params.radius_in_elements = kBilateralRadiusInElements;
   auto take = [&](const std::vector<GatheredRadiance>& gathered) {
-    for (std::size_t k = 0; k < points.size(); ++k)
-      if (!first[k].enclosed) out.indirect[vertex_of_point[k]] = gathered[k].indirect;
-    if (params.filter) filter_gathered_indirect(mesh, taken, guide, &out.indirect);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      if (first[k].enclosed) continue;
+      out.indirect[vertex_of_point[k]] = gathered[k].indirect;
+      noise[vertex_of_point[k]] = gathered[k].indirect_noise;
+    }
+    if (params.filter) filter_gathered_indirect(mesh, taken, guide, &out.indirect, filter_params);
     std::vector<unsigned char> known(n, 0);
     for (std::size_t k = 0; k < points.size(); ++k) {
       if (first[k].enclosed) continue;

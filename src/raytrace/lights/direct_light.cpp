@@ -9,6 +9,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "raytrace/low_discrepancy.h"
+
 namespace radlab {
 namespace {
 
@@ -132,15 +134,39 @@ glm::vec3 triangle_irradiance(const EmitterTriangle& emitter, const glm::vec3& p
   return emitter.radiance * static_cast<float>(0.5 * std::fabs(sum));
 }
 
+namespace {
+
+// Where point (a, b) of an area light's k × k grid falls in the unit square: jittered in its
+// cell (two draws of the sampler), or across the passes (whitted_direct_light): the pixel's
+// Sobol point of this pass, shifted per light.
+glm::vec2 area_light_sample(int a, int b, int k, std::uint32_t light, bool across_passes,
+                            Sampler& sampler) {
+  if (across_passes) {
+    const auto cells = static_cast<std::uint32_t>(k * k);
+    const std::uint32_t index =
+        sampler.sample_index() * cells + static_cast<std::uint32_t>(a * k + b);
+    const std::uint32_t shift = light * 0x9e3779b9u;
+    return sobol_2d(index, sampler.pixel_scramble(0) ^ shift,
+                    sampler.pixel_scramble(1) ^ (shift * 0x85ebca6bu));
+  }
+  const float u1 = (a + sampler.uniform()) / k;  // named: argument order is unspecified
+  const float u2 = (b + sampler.uniform()) / k;
+  return glm::vec2(u1, u2);
+}
+
+}  // namespace
+
 DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& p,
                                  const SurfaceResponse& response, int light_samples,
-                                 Sampler& sampler) {
+                                 Sampler& sampler, bool across_passes) {
   DirectLight out;
   add_punctual_lights(scene, p, &response, &out);
   const int k = area_light_grid(light_samples);
   const bool highlights = response.phong_exponent > 0.0f;
   const glm::vec3 origin = spawn_origin(p, scene);
+  std::uint32_t light = 0;
   for (const AreaLight& e : scene.area_lights()) {
+    ++light;
     const glm::vec3 exact = area_light_irradiance(e, scene.emitters(), p.position, p.normal);
     if (max_component(exact) <= 0.0f && !highlights) continue;
     // Stratified over a k × k grid, one jittered point a cell.
@@ -148,9 +174,8 @@ DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& p,
     glm::vec3 highlight(0.0f);
     for (int i = 0; i < k; ++i) {
       for (int j = 0; j < k; ++j) {
-        const float u1 = (i + sampler.uniform()) / k;  // named: argument order is unspecified
-        const float u2 = (j + sampler.uniform()) / k;
-        const glm::vec3 q = area_light_point(e, scene.emitters(), u1, u2);
+        const glm::vec2 u = area_light_sample(i, j, k, light, across_passes, sampler);
+        const glm::vec3 q = area_light_point(e, scene.emitters(), u.x, u.y);
         // From the offset origin, so the shadow ray stops short of the emitter itself.
         const glm::vec3 d = q - origin;
         const float r2 = glm::dot(d, d);
@@ -224,14 +249,16 @@ void punctual_lights_packet(const TraceScene& scene, const ShadingPoint* points,
 // jitter from its own sampler in the order whitted_direct_light() does.
 void area_lights_packet(const TraceScene& scene, const ShadingPoint* points,
                         const SurfaceResponse* const* responses, const bool* active, int count,
-                        int light_samples, Sampler* samplers, ShadowPacket& rays,
-                        DirectLight* out) {
+                        int light_samples, Sampler* samplers, ShadowPacket& rays, DirectLight* out,
+                        bool across_passes) {
   const int k = area_light_grid(light_samples);
   std::array<glm::vec3, kN> exact, highlight;
   std::array<double, kN> weight, visible;
   std::array<float, kN> f;
   std::array<bool, kN> on;
+  std::uint32_t light = 0;
   for (const AreaLight& e : scene.area_lights()) {
+    ++light;
     bool any_on = false;
     for (int i = 0; i < count; ++i) {
       on[i] = false;
@@ -250,9 +277,8 @@ void area_lights_packet(const TraceScene& scene, const ShadingPoint* points,
           rays.traced[i] = false;
           if (!on[i]) continue;
           const ShadingPoint& p = points[i];
-          const float u1 = (a + samplers[i].uniform()) / k;  // named: argument order is unspecified
-          const float u2 = (b + samplers[i].uniform()) / k;
-          const glm::vec3 q = area_light_point(e, scene.emitters(), u1, u2);
+          const glm::vec2 u = area_light_sample(a, b, k, light, across_passes, samplers[i]);
+          const glm::vec3 q = area_light_point(e, scene.emitters(), u.x, u.y);
           const glm::vec3 d = q - rays.origins[i];
           const float r2 = glm::dot(d, d);
           if (!(r2 > 0.0f)) continue;
@@ -333,7 +359,7 @@ void sky_packet(const TraceScene& scene, const ShadingPoint* points, const bool*
 void direct_light_packet(const TraceScene& scene, const ShadingPoint* points,
                          const SurfaceResponse* const* responses, const bool* active, int count,
                          int light_samples, Sampler* samplers, bool area_lights_only,
-                         DirectLight* out) {
+                         bool across_passes, DirectLight* out) {
   assert(count >= 1 && count <= kN);
   ShadowPacket rays;
   for (int i = 0; i < count; ++i) {
@@ -341,7 +367,8 @@ void direct_light_packet(const TraceScene& scene, const ShadingPoint* points,
     if (active[i]) rays.origins[i] = spawn_origin(points[i], scene);
   }
   if (!area_lights_only) punctual_lights_packet(scene, points, responses, active, count, rays, out);
-  area_lights_packet(scene, points, responses, active, count, light_samples, samplers, rays, out);
+  area_lights_packet(scene, points, responses, active, count, light_samples, samplers, rays, out,
+                     across_passes);
   if (!area_lights_only)
     sky_packet(scene, points, active, count, light_samples, samplers, rays, out);
 }
@@ -350,15 +377,17 @@ void direct_light_packet(const TraceScene& scene, const ShadingPoint* points,
 
 void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* points,
                                  const SurfaceResponse* const* responses, const bool* active,
-                                 int count, int light_samples, Sampler* samplers,
-                                 DirectLight* out) {
-  direct_light_packet(scene, points, responses, active, count, light_samples, samplers, false, out);
+                                 int count, int light_samples, Sampler* samplers, DirectLight* out,
+                                 bool across_passes) {
+  direct_light_packet(scene, points, responses, active, count, light_samples, samplers, false,
+                      across_passes, out);
 }
 
 void area_light_packet(const TraceScene& scene, const ShadingPoint* points,
                        const SurfaceResponse* const* responses, const bool* active, int count,
                        int light_samples, Sampler* samplers, DirectLight* out) {
-  direct_light_packet(scene, points, responses, active, count, light_samples, samplers, true, out);
+  direct_light_packet(scene, points, responses, active, count, light_samples, samplers, true, false,
+                      out);
 }
 
 glm::vec3 sampled_irradiance(const TraceScene& scene, const ShadingPoint& p, Sampler& sampler,

@@ -72,9 +72,16 @@ glm::vec3 triangle_irradiance(const EmitterTriangle& emitter, const glm::vec3& p
 // Lights behind the point cost no ray. The scene's sky counts as one more area light, its
 // `light_samples` directions cosine-weighted about the normal (its exact unoccluded irradiance
 // times the visible share); its sun is one of the punctual lights.
+//
+// `across_passes`: an area light's k × k points are instead points sample_index·k² … of Sobol's
+// (0, 2)-sequence (raytrace/low_discrepancy.h), digitally shifted per pixel and light, so that a
+// pixel's passes together stratify the light as one grid of k² times their number would (each
+// pass's own points one a cell as well, k² a power of two), where independent jitter leaves a
+// penumbra's noise at 1/√passes. Only for a camera hit's own sampler: a sampler shared by
+// several shading points (a gather's landings) would give them all the same points.
 DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& point,
                                  const SurfaceResponse& response, int light_samples,
-                                 Sampler& sampler);
+                                 Sampler& sampler, bool across_passes = false);
 
 // whitted_direct_light() for a packet of up to TraceScene::kPacketSize points (neighbouring
 // camera hits), where active[i]: the shadow rays towards each light, and towards each cell of
@@ -84,7 +91,8 @@ DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& po
 // operation); out[i] is zero where the point is inactive.
 void whitted_direct_light_packet(const TraceScene& scene, const ShadingPoint* points,
                                  const SurfaceResponse* const* responses, const bool* active,
-                                 int count, int light_samples, Sampler* samplers, DirectLight* out);
+                                 int count, int light_samples, Sampler* samplers, DirectLight* out,
+                                 bool across_passes = false);
 
 // The area lights' part of whitted_direct_light_packet alone (no punctual light, no sky):
 // irradiance, area_irradiance and area_unoccluded of the emissive triangles, each sampler

@@ -70,7 +70,8 @@ void WhittedTracer::radiance_from_hits(const glm::vec3& origin, const glm::vec3*
   std::array<DirectLight, kN> direct;
   if (any) {
     whitted_direct_light_packet(scene_, points.data(), responses.data(), lit.data(), count,
-                                params_.light_samples, samplers, direct.data());
+                                params_.light_samples, samplers, direct.data(),
+                                params_.light_samples_across_passes);
   }
   // Step 3: the rest of each one's shading (gathers, reflections) one by one.
   for (int i = 0; i < count; ++i) {
@@ -242,7 +243,8 @@ glm::vec3 WhittedTracer::shade_point(const TraceHit& hit, const ShadingPoint& po
   } else if (wants_direct_light(response)) {
     const DirectLight direct =
         precomputed ? *precomputed
-                    : whitted_direct_light(scene_, point, response, params_.light_samples, sampler);
+                    : whitted_direct_light(scene_, point, response, params_.light_samples, sampler,
+                                           depth == 0 && params_.light_samples_across_passes);
     counts->shadow += static_cast<std::uint64_t>(direct.shadow_rays);
     l += response.diffuse * direct.irradiance * std::numbers::inv_pi_v<float> + direct.highlight;
     if (params_.diffuse == DiffuseMode::radiosity)
