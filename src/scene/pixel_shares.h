@@ -6,8 +6,9 @@
 
 namespace radlab {
 
-// The area lights' visible share at each pixel centre of one view (per channel, in [0, 1]),
-// ray-traced (raytrace/pixel_light_shares.h), for the Gouraud view's per-pixel direct light
+// The area lights' visible share at each pixel of one view (per channel, in [0, 1]; at its
+// centre, and over the pixel where a shadow's edge passes), ray-traced
+// (raytrace/pixel_light_shares.h), for the Gouraud view's per-pixel direct light
 // (DisplayMesh::light_albedo): there the shadows' edges come out per pixel too, where the
 // vertices' interpolated share blurs them over an element. `distance` says which surface a
 // share is of: the eye's distance to the point the pixel's centre ray hit; the renderer takes

@@ -98,6 +98,37 @@ TEST(PixelLightShares, AStraightShadowEdgeGivesEachPixelItsShareInClosedForm) {
   EXPECT_GT(penumbra, 50);
 }
 
+// A small light's sharp shadow edge crossing a column of pixels 30 % of the way into it: those
+// pixels take about their lit part, 70 %, from the points spread over them, where their centres
+// alone (lit) would give them all of it; the columns on either side stay exactly lit or dark.
+TEST(PixelLightShares, APixelAShadowsEdgeCrossesTakesItsPartOfEachSide) {
+  Scene scene;
+  const int grey = add_material(&scene, glm::vec3(0.5f));
+  const int lamp = add_material(&scene, glm::vec3(0.0f), glm::vec3(10.0f));
+  add_quad(&scene, "floor", grey, {-3, -3, 0}, {3, -3, 0}, {3, 3, 0}, {-3, 3, 0});
+  const float h = 0.01f, z = kLightHeight;  // a penumbra 2 cm wide on the floor, about x = 0
+  add_quad(&scene, "light", lamp, {-h, -h, z}, {-h, h, z}, {h, h, z}, {h, -h, z});
+  add_quad(&scene, "board", grey, {-4, -4, kBoardHeight}, {-4, 4, kBoardHeight},
+           {0, 4, kBoardHeight}, {0, -4, kBoardHeight});
+  const TraceScene traced(scene);
+  // Straight down over 0.8 m of floor in 8 columns of 10 cm: column 4 spans x in [-0.03, 0.07].
+  const Camera camera = looking({-0.03f, 0.0f, 0.8f}, {-0.03f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f},
+                                2.0f * std::atan(0.5f));
+  constexpr int kSize = 8;
+  const PinholeCamera pinhole(camera, kSize, kSize);
+  PixelShareParams params;
+  params.light_samples = 256;
+  const PixelShares shares = pixel_light_shares(traced, pinhole, params);
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      const float share = shares.share[static_cast<std::size_t>(y) * kSize + x].x;
+      if (x < 4) EXPECT_EQ(share, 0.0f) << x << ", " << y;
+      if (x == 4) EXPECT_NEAR(share, 0.7f, 0.12f) << y;
+      if (x > 4) EXPECT_EQ(share, 1.0f) << x << ", " << y;
+    }
+  }
+}
+
 TEST(PixelLightShares, PixelsWithoutALightFacingThemHaveNone) {
   // The same floor seen from below it: its back faces, which no light faces; and pixels that
   // see nothing at all.
