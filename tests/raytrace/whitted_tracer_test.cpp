@@ -174,14 +174,20 @@ TEST(Whitted, NonFiniteRadianceNeverReachesTheImage) {
   EXPECT_GT(counts.non_finite, 0u);
 }
 
-TEST(Whitted, AreaLightDirectLightMatchesLambertsFormulaWhereUnoccluded) {
-  // A square emitter of radiance 1 above a floor: unoccluded, the ratio estimator is exact.
+// A grey floor z = 0 (material 0, ρ = 0.5) under a unit square emitter of radiance 1 at z = 1.
+Scene floor_under_square_emitter() {
   Scene scene;
   const int grey = add_material(&scene, glm::vec3(0.5f));
   const int emitter = add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));
   add_quad(&scene, "floor", grey, {-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0});
   add_quad(&scene, "emitter", emitter, {-0.5f, -0.5f, 1}, {-0.5f, 0.5f, 1}, {0.5f, 0.5f, 1},
            {0.5f, -0.5f, 1});
+  return scene;
+}
+
+TEST(Whitted, AreaLightDirectLightMatchesLambertsFormulaWhereUnoccluded) {
+  // Unoccluded, the ratio estimator is exact.
+  const Scene scene = floor_under_square_emitter();
   const TraceScene trace(scene);
   const WhittedTracer tracer(trace, direct_params());
   // Straight under the centre, a narrow view down from below the emitter.
@@ -199,14 +205,9 @@ TEST(Whitted, AreaLightDirectLightMatchesLambertsFormulaWhereUnoccluded) {
 // jittered anew each pass they are 8 independent grids of 2 × 2. Over 256 pixels (their own
 // scrambles and jitter), the 8 passes' mean is off the exact share by far less.
 TEST(Whitted, LightSamplesAcrossPassesConvergeAPenumbraFasterThanJitteredOnes) {
-  Scene scene;
-  const int grey = add_material(&scene, glm::vec3(0.5f));
-  const int emitter = add_material(&scene, glm::vec3(0.0f), glm::vec3(1.0f));
-  add_quad(&scene, "floor", grey, {-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0});
-  add_quad(&scene, "emitter", emitter, {-0.5f, -0.5f, 1}, {-0.5f, 0.5f, 1}, {0.5f, 0.5f, 1},
-           {0.5f, -0.5f, 1});
+  Scene scene = floor_under_square_emitter();
   // An occluder halfway up whose edge, at x = 0.07, leaves the point about 40 % of the light.
-  add_quad(&scene, "occluder", grey, {-3, -3, 0.5f}, {0.07f, -3, 0.5f}, {0.07f, 3, 0.5f},
+  add_quad(&scene, "occluder", 0, {-3, -3, 0.5f}, {0.07f, -3, 0.5f}, {0.07f, 3, 0.5f},
            {-3, 3, 0.5f});
   const TraceScene trace(scene);
   ShadingPoint p;  // on the floor under the light's centre, facing up
