@@ -271,11 +271,13 @@ TEST(PixelDirect, TheChoiceTakesTheShadowsOnlyWhereTheyGainAndLeaveTheFrameItsSa
   EXPECT_FALSE(choose_pixel_light(in).shadows);
   in.frame_samples = [](double) { return std::pair(4, 32); };
   EXPECT_TRUE(choose_pixel_light(in).shadows);
-  // ... but not where the frame keeps enough of them (kEnoughFrameSamples): from 12 × 12 to
-  // 8 × 8 the frame loses less than the shadows gain; to 6 × 6, more.
+  // ... but not where the frame keeps enough of them (kEnoughFrameSamples, 4 × 4): down to
+  // there the shadows gain more than the frame loses; below, less.
   in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 8 : 12, 32); };
   EXPECT_TRUE(choose_pixel_light(in).shadows);
-  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 6 : 8, 32); };
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 4 : 8, 32); };
+  EXPECT_TRUE(choose_pixel_light(in).shadows);
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 3 : 8, 32); };
   EXPECT_FALSE(choose_pixel_light(in).shadows);
   in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 8 : 12, 0); };
   EXPECT_TRUE(choose_pixel_light(in).shadows);
@@ -283,15 +285,6 @@ TEST(PixelDirect, TheChoiceTakesTheShadowsOnlyWhereTheyGainAndLeaveTheFrameItsSa
     return std::pair(reserve > 0.02 ? 8 : 12, reserve > 0.02 ? 16 : 32);
   };
   EXPECT_FALSE(choose_pixel_light(in).shadows);  // the edges' samples stay theirs
-  // Where the shadows correct far more than the falloff (kShadowsOutweighSamples: the teapot
-  // box's 6.8 against 1.6 %), the frame may go down to 4 × 4 for them, not below.
-  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 4 : 8, 32); };
-  in.with_shadows = in.falloff + 0.75 * kShadowsOutweighSamples;
-  EXPECT_FALSE(choose_pixel_light(in).shadows);  // not far enough
-  in.with_shadows = in.falloff + 1.25 * kShadowsOutweighSamples;
-  EXPECT_TRUE(choose_pixel_light(in).shadows);
-  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 3 : 8, 32); };
-  EXPECT_FALSE(choose_pixel_light(in).shadows);
   // Where neither pays, no pass at all.
   in = choice_inputs(0.25);
   in.falloff = in.with_shadows = 0.001;

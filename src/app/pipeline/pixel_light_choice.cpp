@@ -91,18 +91,14 @@ PixelLightChoice choose_pixel_light(const PixelLightInputs& in) {
   if (shadows && s > 0.0) {
     // Nor where their time would cost the frame samples a pixel below kEnoughFrameSamples (the
     // Cornell box at S = 0.5: 4 × 4 became 3 × 3, 3.1 -> 3.9 %), or its emitters' edges theirs
-    // (the teapot box at S = 0.25 lost its 32 × 32: 9.6 -> 18.7 %); where the shadows correct
-    // far more than the falloff alone, below kFewestFrameSamplesUnderShadows.
+    // (the teapot box at S = 0.25 lost its 32 × 32: 9.6 -> 18.7 %).
     auto fit = [&](double seconds) {
       bool keeps_samples = true;
       if (in.frame_samples) {
         const std::pair<int, int> with = in.frame_samples(in.correction_seconds + seconds);
         const std::pair<int, int> without = in.frame_samples(in.correction_seconds);
-        const int enough = in.with_shadows - in.falloff >= kShadowsOutweighSamples
-                               ? kFewestFrameSamplesUnderShadows
-                               : kEnoughFrameSamples;
-        keeps_samples =
-            with.second == without.second && (with.first == without.first || with.first >= enough);
+        keeps_samples = with.second == without.second &&
+                        (with.first == without.first || with.first >= kEnoughFrameSamples);
       }
       return pixel_shadows_pay(seconds, s) && keeps_samples &&
              light_correction_gain(in.with_shadows, in.correction_seconds + seconds, s) >

@@ -35,22 +35,16 @@ int pixel_shadow_samples_within(int asked, double time_limit, double most_second
 // settings: 2.05 % without them, 2.43 % at 16 samples, 1.93 % at 64, 1.85 % at 256), and 64
 // take 20-50 ms at 128².
 constexpr double kLargestPixelShadowsShare = 0.15;
-// The frame's samples a pixel (along each axis) past which the shadows per pixel win over more
-// of them: with the emitters' edges at 32 × 32, at fixed settings (4x4 elements, vertex gather
-// 64 rays, frame by rays), 4, 6, 8, 12, 16 samples: the Cornell box 2.82, 2.81, 2.65, 2.63,
-// 2.63 %, the sphere box 2.33, 2.30, 2.18, 2.16, 2.15 %, the teapot box 2.40, 2.35, 2.19,
-// 2.17, 2.17 %; the shadows took the Cornell box's 2.05 to 1.93 % at fixed settings, and 4.58
-// to 4.00 % on the coarse row of S = 0.25. Where their time takes the frame from 12 × 12 to
-// 8 × 8, they stay (at S = 0.15-1 they had been dropped in one run in three).
-constexpr int kEnoughFrameSamples = 8;
-// Unless the shadows correct at least kShadowsOutweighSamples more of the radiance than the
-// falloff alone: then down to 4 × 4. The teapot box's shadows correct 6.8 % where the falloff
-// corrects 1.6 %; at S = 0.35 its frame would go from 8 × 8 to 4 × 4 with them (2.19 -> 2.40 %
-// at fixed settings, above), and it went without them to 4.8-5.0 % where with them it makes
-// 2.4-3.2 %. The Cornell box's 2.2-2.5 against 0.5-1.1 %, the sphere box's 1.7-2.7 against
-// 0.6-1.0 % keep kEnoughFrameSamples.
-constexpr double kShadowsOutweighSamples = 0.02;
-constexpr int kFewestFrameSamplesUnderShadows = 4;
+// The frame's samples a pixel (along each axis) that the shadows per pixel may take it down to.
+// Since they are taken over the pixel where a shadow's edge passes (raytrace/pixel_light_shares.h)
+// they win over more frame samples wherever measured: at fixed settings (coarse patches of 4 × 4
+// elements, two passes of 25 rays a vertex), the shadows with a 4 × 4 frame / none with 8 × 8:
+// the sphere box 2.76 / 3.46 %, the teapot box 2.56 / 4.56 %, the Cornell box 4.97 / 5.65 %.
+// Under render --time-limit S, two runs each, 8 × 8 kept (as before, unless the shadows
+// corrected 2 % more of the radiance than the falloff alone) / 4 × 4: the Cornell box at S = 0.2
+// 3.84 / 2.85 %, at 0.3 3.07 / 2.70-2.87 %; the occluded box at 0.3 10.5-11.0 / 7.3-7.4 %, at
+// 0.35 6.38 / 6.61 %; the sphere and teapot boxes within their runs' spread.
+constexpr int kEnoughFrameSamples = 4;
 bool pixel_shadows_pay(double seconds, double time_limit);
 // What tracing the area lights' visible share at every pixel takes (render --pixel-shadows:
 // the scene's ray tracing BVH, a camera ray a pixel, a shadow ray a light and sample), at a

@@ -169,7 +169,7 @@ DirectLight whitted_direct_light(const TraceScene& scene, const ShadingPoint& p,
     ++light;
     const glm::vec3 exact = area_light_irradiance(e, scene.emitters(), p.position, p.normal);
     if (max_component(exact) <= 0.0f && !highlights) continue;
-    // Stratified over a k × k grid, one jittered point a cell.
+    // Stratified over a k × k grid: one jittered point a cell, or the pixel's Sobol points.
     double weight = 0.0, visible = 0.0;
     glm::vec3 highlight(0.0f);
     for (int i = 0; i < k; ++i) {
