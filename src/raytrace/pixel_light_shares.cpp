@@ -28,12 +28,12 @@ struct LitPoint {
 };
 
 // The points up to kSharePacket camera rays through pixel positions see, each ray's sampler of its
-// own stream (`stream`) at sample number `sample`: the rays, then the area lights' shadow rays
-// at what they hit, in packets.
+// own stream (`stream`): the rays, then the area lights' shadow rays at what they hit, in
+// packets.
 void light_points(const TraceScene& scene, const PinholeCamera& camera,
                   const std::vector<SurfaceResponse>& responses, const PixelShareParams& params,
-                  const glm::vec2* positions, const std::uint32_t* stream, std::uint32_t sample,
-                  int count, LitPoint* out) {
+                  const glm::vec2* positions, const std::uint32_t* stream, int count,
+                  LitPoint* out) {
   std::array<glm::vec3, kSharePacket> origins, directions;
   origins.fill(camera.eye());
   for (int i = 0; i < count; ++i) directions[i] = camera.direction(positions[i].x, positions[i].y);
@@ -47,7 +47,7 @@ void light_points(const TraceScene& scene, const PinholeCamera& camera,
   bool any = false;
   for (int i = 0; i < count; ++i) {
     out[i] = LitPoint{};
-    samplers[i] = Sampler(params.seed, stream[i], sample);
+    samplers[i] = Sampler(params.seed, stream[i], 0);
     if (!found[i]) continue;
     out[i].surface = hits[i].surface;
     out[i].distance = hits[i].t;
@@ -118,17 +118,16 @@ PixelShares pixel_light_shares(const TraceScene& scene, const PinholeCamera& cam
         std::array<LitPoint, kSharePacket> lit;
         for (int first = 0; first < n; first += kSharePacket) {
           const int count = std::min(kSharePacket, n - first);
-          light_points(scene, camera, responses, params, &positions[first], &index[first], 0, count,
+          light_points(scene, camera, responses, params, &positions[first], &index[first], count,
                        lit.data());
           for (int i = 0; i < count; ++i) centre[index[first + i]] = lit[i];
         }
       }
     }
   });
-  std::vector<glm::vec3> shares(pixels, glm::vec3(-1.0f));  // < 0: none
   for (std::size_t k = 0; k < pixels; ++k) {
-    glm::vec3 s;
-    if (share_of(centre[k].irradiance, centre[k].unoccluded, &s)) shares[k] = s;
+    if (share_of(centre[k].irradiance, centre[k].unoccluded, &out.share[k]))
+      out.distance[k] = centre[k].distance;
   }
 
   // Step 2: where a shadow's edge passes (the share steps by more than kEdgeStep to a
@@ -144,15 +143,15 @@ PixelShares pixel_light_shares(const TraceScene& scene, const PinholeCamera& cam
   for (int y = 0; y < out.height; ++y) {
     for (int x = 0; x < out.width; ++x) {
       const std::size_t k = static_cast<std::size_t>(y) * out.width + x;
-      if (shares[k].x < 0.0f) continue;
+      if (out.distance[k] < 0.0f) continue;
       bool edge = false;
       for (const glm::ivec2 d :
            {glm::ivec2(1, 0), glm::ivec2(-1, 0), glm::ivec2(0, 1), glm::ivec2(0, -1)}) {
         const int u = x + d.x, v = y + d.y;
         if (u < 0 || v < 0 || u >= out.width || v >= out.height) continue;
-        const glm::vec3& other = shares[static_cast<std::size_t>(v) * out.width + u];
-        if (other.x < 0.0f) continue;
-        const glm::vec3 step = glm::abs(other - shares[k]);
+        const std::size_t other = static_cast<std::size_t>(v) * out.width + u;
+        if (out.distance[other] < 0.0f) continue;
+        const glm::vec3 step = glm::abs(out.share[other] - out.share[k]);
         edge = edge || std::max({step.x, step.y, step.z}) > kEdgeStep;
       }
       if (edge) edges.push_back(static_cast<std::uint32_t>(k));
@@ -178,7 +177,7 @@ PixelShares pixel_light_shares(const TraceScene& scene, const PinholeCamera& cam
         }
       }
       std::array<LitPoint, kSharePacket> lit;
-      light_points(scene, camera, responses, params, positions.data(), index.data(), 0,
+      light_points(scene, camera, responses, params, positions.data(), index.data(),
                    count * kShareCorners, lit.data());
       for (int p = 0; p < count; ++p) {
         const std::uint32_t k = edges[first + p];
@@ -189,17 +188,10 @@ PixelShares pixel_light_shares(const TraceScene& scene, const PinholeCamera& cam
           irradiance += q.irradiance;
           unoccluded += q.unoccluded;
         }
-        glm::vec3 s;
-        if (share_of(irradiance, unoccluded, &s)) shares[k] = s;
+        share_of(irradiance, unoccluded, &out.share[k]);  // the centre's light is in the pool
       }
     }
   });
-
-  for (std::size_t k = 0; k < pixels; ++k) {
-    if (shares[k].x < 0.0f) continue;
-    out.share[k] = shares[k];
-    out.distance[k] = centre[k].distance;
-  }
   return out;
 }
 
