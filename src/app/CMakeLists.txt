@@ -7,6 +7,8 @@ add_library(radlab_app_lib
   sky_options.cpp
   generate_command.cpp
   render_command.cpp
+  render_compare.cpp
+  render_gouraud.cpp
   render_traced.cpp
   solve_command.cpp
   # The scene -> solve -> field -> image pipeline that commands, viewer and bench share.
