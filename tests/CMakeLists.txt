@@ -180,7 +180,8 @@ radlab_test(radiosity_test radiosity
   radiosity/radiosity_mesh_test.cpp
   radiosity/model_meshing_test.cpp
   radiosity/raycast_form_factors_test.cpp
-  radiosity/sky_light_test.cpp)
+  radiosity/sky_light_test.cpp
+  radiosity/vertex_welder_test.cpp)
 target_link_libraries(radiosity_test PRIVATE radlab_radiosity radlab_raytrace)
 radlab_start_first(radiosity_test Hierarchical.PhysicalBoundAndPowerBalanceOnEveryGeneratedScene)
 

@@ -1,6 +1,9 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
@@ -24,9 +27,23 @@ class VertexWelder {
 
   std::uint32_t add(const glm::vec3& p, const glm::vec3& face_normal) {
     const glm::ivec3 c = cell_of(p);
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dz = -1; dz <= 1; ++dz) {
+    // A cell is 4 tolerances wide: a neighbour cell can hold a match only where p lies within
+    // a tolerance of the face between them, so on each axis the search spans the cell and at
+    // most one neighbour (about 3 cells of the 27 on average; the meshing of a 350 000-triangle
+    // room welds a million corners). The cells keep their order, and so the first match.
+    // The offset into the cell carries float error where the coordinates are large against
+    // the tolerance: a slack of a few of their ulps (all 27 cells where that is most of one).
+    const glm::vec3 offset = p - glm::vec3(c) * cell_;
+    const float scale = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+    const float slack = tolerance_ + 8.0f * std::numeric_limits<float>::epsilon() * scale;
+    glm::ivec3 lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = offset[a] <= slack ? -1 : 0;
+      hi[a] = offset[a] >= cell_ - slack ? 1 : 0;
+    }
+    for (int dx = lo.x; dx <= hi.x; ++dx) {
+      for (int dy = lo.y; dy <= hi.y; ++dy) {
+        for (int dz = lo.z; dz <= hi.z; ++dz) {
           auto it = cells_.find(key(c + glm::ivec3(dx, dy, dz)));
           if (it == cells_.end()) continue;
           for (const Entry& e : it->second) {
