@@ -81,6 +81,21 @@ TEST(TimeBudget, TheFirstDefaultRowGivesUpItsSecondPassBeforeTheCoarsePatches) {
   EXPECT_EQ(chosen.rfind("coarse patches", 0), 0u) << chosen;
 }
 
+// The Gouraud view's vertices keep 16 light samples a light however many the time would buy
+// (their direct light is drawn per pixel instead; the time goes to the gather's rays), where
+// the traced view, whose field their direct light is, keeps the plan's: the Cornell box's
+// 1 300 vertices at S = 1 are planned 64.
+TEST(TimeBudget, TheGouraudViewsVerticesKeepSixteenLightSamplesTheTracedViewsThePlans) {
+  RadiosityOptions gouraud, traced;
+  const std::string chosen = choice_for("cornell_box.gltf", 1.0, &gouraud);
+  EXPECT_EQ(gouraud.vertex_gather_light_samples, 16) << chosen;
+  const Scene scene = load_scene(std::string(RADLAB_ASSETS_DIR) + "/cornell_box.gltf", nullptr);
+  TraceParams trace;
+  const std::string traced_choice =
+      choose_for_time_limit(scene, RenderMode::raytrace, 3.0, &traced, &trace);
+  EXPECT_GT(traced.vertex_gather_light_samples, 16) << traced_choice;
+}
+
 // Two gather passes from the lowest budgets, but only where each keeps 16 rays a vertex: the
 // Cornell box's 1 300 vertices at S = 0.25 get two passes of about 70, the sphere box's 4 900
 // one pass of all its rays (two of 7-9 had lost to one of 14-17 by 5.8 against 15.5 %).

@@ -277,7 +277,21 @@ std::string choose_for_time_limit(const Scene& scene, RenderMode mode, double se
   radiosity->meshing.elements_per_patch = k;
   radiosity->shadow_rays = row->shadow_rays;
   radiosity->stop.tolerance = row->tolerance;
-  const int light_samples = gather.light_samples;
+  // The Gouraud view draws the area lights' direct light per pixel wherever that pays (app/
+  // pipeline/pixel_light_choice.h), which under the time limit is every area-lit bench scene:
+  // there the vertices' own direct light is replaced, and its samples past 16 a light only
+  // take the gather's time, which the gather's pilot gives to its rays instead. render
+  // --time-limit S, the mean over three gather seeds (two at S = 0.2), interleaved, the
+  // planned samples (up to 64) -> 16: the teapot box at S = 0.3 3.28 -> 3.19 %, 0.4 2.47 ->
+  // 2.26 %; the Cornell box at 0.2 3.00 -> 2.67 %, 0.3 3.26 -> 3.03 %, 0.35 2.51 -> 2.42 %,
+  // 0.5 2.06 -> 1.98 %; the sphere box at 0.25 2.99 -> 2.76 %, 0.35 2.20 -> 2.12 %; the
+  // occluded box at 0.25 7.95 -> 7.63 %, 0.5 5.50 -> 5.20 %, but at 0.2 8.55 -> 8.68 %, and at
+  // 0.3, whose runs flip between two modes (6.9-12.0 % in both), 9.47 -> 11.15 %; the other
+  // cells from 0.2 to 1 within 0.05 %. The traced view's gathered vertices are its field, their
+  // direct light included: they keep theirs.
+  constexpr int kGouraudVertexLightSamples = 16;
+  const int light_samples =
+      traced ? gather.light_samples : std::min(gather.light_samples, kGouraudVertexLightSamples);
   radiosity->vertex_gather_light_samples = light_samples;
   const int passes = gather.passes;
   radiosity->vertex_gather_passes = passes;
