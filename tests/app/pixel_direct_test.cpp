@@ -291,6 +291,30 @@ TEST(PixelDirect, TheChoiceTakesTheShadowsOnlyWhereTheyGainAndLeaveTheFrameItsSa
   EXPECT_FALSE(choose_pixel_light(in).direct);
 }
 
+// Where the shadows correct far more than the falloff alone (kShadowsOutweighTheirNoise), fewer
+// samples than kFewestPixelShadowSamples rather than none: here 32 (18 ms) and 16 (10 ms) would
+// take the frame below 4 x 4, 8 (6 ms) keep it.
+TEST(PixelDirect, ShadowsThatOutweighTheirNoiseTakeFewerSamplesRatherThanNone) {
+  PixelLightInputs in = choice_inputs(1.0);
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.017 ? 3 : 4, 32); };
+  in.falloff = 0.01;
+  in.with_shadows = 0.01 + kShadowsOutweighTheirNoise;
+  PixelLightChoice c = choose_pixel_light(in);
+  EXPECT_TRUE(c.direct && c.shadows);
+  EXPECT_EQ(c.shadow_samples, 8);
+  EXPECT_DOUBLE_EQ(c.shadow_seconds, 0.006);
+  // Less than that more: left out, as before.
+  in.with_shadows = 0.01 + 0.9 * kShadowsOutweighTheirNoise;
+  c = choose_pixel_light(in);
+  EXPECT_TRUE(c.direct && !c.shadows);
+  // Not below kFewestOutweighingShadowSamples: 4 samples (4 ms) would fit, 2 are never tried.
+  in.with_shadows = 0.01 + kShadowsOutweighTheirNoise;
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.0141 ? 3 : 4, 32); };
+  EXPECT_EQ(choose_pixel_light(in).shadow_samples, 4);
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.0135 ? 3 : 4, 32); };
+  EXPECT_FALSE(choose_pixel_light(in).shadows);
+}
+
 TEST(PixelDirect, TheMeshCarriesTheSplitOnlyWhereAskedAndTheRendererCanDrawIt) {
   const Gathered g = gather(lit_floor(false), 0.5f);
   DisplayMesh mesh = radiosity_display_mesh(g.solved.mesh, g.solved.shown);

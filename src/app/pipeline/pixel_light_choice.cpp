@@ -113,6 +113,18 @@ PixelLightChoice choose_pixel_light(const PixelLightInputs& in) {
       samples = kFewestPixelShadowSamples;
       shadow_seconds = in.shadow_seconds(samples);
     }
+    // Where the shadows correct far more than the falloff alone, fewer still: halved while
+    // they do not fit, down to kFewestOutweighingShadowSamples.
+    if (!shadows && in.with_shadows - in.falloff >= kShadowsOutweighTheirNoise) {
+      for (int fewer = std::min(samples, kFewestPixelShadowSamples) / 2;
+           fewer >= kFewestOutweighingShadowSamples && !shadows; fewer /= 2) {
+        if (fit(in.shadow_seconds(fewer))) {
+          shadows = true;
+          samples = fewer;
+          shadow_seconds = in.shadow_seconds(samples);
+        }
+      }
+    }
   }
   out.direct =
       shadows ? light_correction_pays(in.with_shadows, in.correction_seconds + shadow_seconds, s)

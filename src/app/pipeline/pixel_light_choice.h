@@ -29,6 +29,14 @@ constexpr double kShareForMostPixelShadowSamples = 0.05;
 // box at the fixed settings of S = 0.25's row (coarse elements, two gather passes), without the
 // shadows 4.58 %, with 32 samples 4.00 %, with 64 3.94 %.
 constexpr int kFewestPixelShadowSamples = 32;
+// Fewer samples' noise costs less than the shadows correct where they correct at least this
+// much more of the radiance than the falloff alone: the teapot box's contact shadows (6.9
+// against 1.6 %) at fixed settings (coarse patches of 4 × 4 elements, two passes of 25 rays, a
+// 4 × 4 frame): 64 / 16 / 8 / 4 samples 2.56 / 2.59 / 2.64 / 2.75 %, none 4.66 %; the Cornell
+// box's (2.6 against 1.1 %) do not (2.05 % without them, 2.43 % at 16). There the shadows may
+// take as few as kFewestOutweighingShadowSamples rather than be left out.
+constexpr double kShadowsOutweighTheirNoise = 0.03;
+constexpr int kFewestOutweighingShadowSamples = 4;
 int pixel_shadow_samples_within(int asked, double time_limit, double most_seconds);
 // Whether the shadows per pixel may take `seconds` of S: kLargestPixelShadowsShare of it at
 // most. Below 64 samples their noise costs more than they correct (the Cornell box at fixed
