@@ -149,9 +149,14 @@ TEST(GatherPasses, ASecondPassComesBackWhereTheBudgetHasRaysForBoth) {
   EXPECT_EQ(two.passes, 2);
   EXPECT_EQ(two.gather_rays, 121);
   EXPECT_NEAR(error, 0.125, 0.01);
-  // Not where that would leave a pass fewer than 25 rays (at most 36 in all: 16 a pass), nor
-  // where no further pass was allowed.
-  const GatheredVertices few = furnace_under_budget(2, 36, &error);
+  // Where 36 are found, two passes of 16 (the nearest square to 18, the fewest a pass);
+  // not where that would leave a pass fewer (at most 16 in all: 9 a pass), nor where no
+  // further pass was allowed.
+  const GatheredVertices some = furnace_under_budget(2, 36, &error);
+  EXPECT_EQ(some.passes, 2);
+  EXPECT_EQ(some.gather_rays, 16);
+  EXPECT_NEAR(error, 0.125, 0.01);
+  const GatheredVertices few = furnace_under_budget(2, 16, &error);
   EXPECT_EQ(few.passes, 1);
   EXPECT_NEAR(error, 0.25, 0.01);
   EXPECT_EQ(furnace_under_budget(0, 256, &error).passes, 1);

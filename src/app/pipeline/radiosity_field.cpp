@@ -274,8 +274,13 @@ GatheredVertices gather_vertices(const Scene& scene, const RadiosityMesh& mesh,
   // coarse patches shoot their mean over their dark parts too. With that bias gone, half the
   // rays a pass did better (render at fixed settings, coarse patches of 4x4 elements, 1 pass
   // of 81 rays / 2 of 49: the teapot box 3.26 / 2.72 %, the sphere box 2.92 / 2.42 %;
-  // 2 of 25: 3.03 and 2.91 %).
-  constexpr int kFewestRaysAPass = 25;
+  // 2 of 25: 3.03 and 2.91 %). Down to 16 a pass, as time_budget plans them: at those
+  // settings, the mean of three gather seeds, the teapot box's 1 pass of 36 / 2 of 16 3.00 /
+  // 2.80 % (2 of 9 3.67 % against 1 of 16 3.38 %); under render --time-limit S, two gather
+  // seeds, 25 -> 16 a pass: the teapot box at S = 0.25 1 pass of 36 3.31-3.37 % -> 2 of 16
+  // 2.82-2.83 %, the sphere box at S = 0.2 1 of 25 4.12-4.24 % -> 2 of 16 3.49-3.77 %, at 0.25
+  // 1 of 36 2.97 / 3.81 % -> 3.06 / 2.64 %.
+  constexpr int kFewestRaysAPass = 16;
   if (most_passes > passes && params.budget_seconds > 0.0 && !mesh.translucent()) {
     // The nearest square (the further passes are refitted to the time the first one took).
     const int k = static_cast<int>(
