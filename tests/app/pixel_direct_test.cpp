@@ -291,28 +291,36 @@ TEST(PixelDirect, TheChoiceTakesTheShadowsOnlyWhereTheyGainAndLeaveTheFrameItsSa
   EXPECT_FALSE(choose_pixel_light(in).direct);
 }
 
-// Where the shadows correct far more than the falloff alone (kShadowsOutweighTheirNoise), fewer
-// samples than kFewestPixelShadowSamples rather than none: here 32 (18 ms) and 16 (10 ms) would
-// take the frame below 4 x 4, 8 (6 ms) keep it.
-TEST(PixelDirect, ShadowsThatOutweighTheirNoiseTakeFewerSamplesRatherThanNone) {
+// Where the shadows correct far more than the falloff alone (kShadowsOutweighTheirNoise), they
+// may take the frame down to 2 x 2 (kFramesSamplesForOutweighingShadows), and take fewer samples
+// than kFewestPixelShadowSamples rather than none.
+TEST(PixelDirect, ShadowsThatOutweighTheirNoiseTakeFewerSamplesAndFrameSamplesRatherThanNone) {
   PixelLightInputs in = choice_inputs(1.0);
-  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.017 ? 3 : 4, 32); };
   in.falloff = 0.01;
   in.with_shadows = 0.01 + kShadowsOutweighTheirNoise;
+  // 64 samples (34 ms) take a 3 x 3 frame to 2 x 2: that much they may.
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 2 : 3, 32); };
   PixelLightChoice c = choose_pixel_light(in);
+  EXPECT_TRUE(c.direct && c.shadows);
+  EXPECT_EQ(c.shadow_samples, 64);
+  // Not to 1 x 1: 32 (18 ms) and 16 (10 ms) would, 8 (6 ms) keep 2 x 2.
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.017 ? 1 : 2, 32); };
+  c = choose_pixel_light(in);
   EXPECT_TRUE(c.direct && c.shadows);
   EXPECT_EQ(c.shadow_samples, 8);
   EXPECT_DOUBLE_EQ(c.shadow_seconds, 0.006);
-  // Less than that more: left out, as before.
+  // Not below kFewestOutweighingShadowSamples: 4 samples (4 ms) would fit, 2 are never tried.
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.0141 ? 1 : 2, 32); };
+  EXPECT_EQ(choose_pixel_light(in).shadow_samples, 4);
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.0135 ? 1 : 2, 32); };
+  EXPECT_FALSE(choose_pixel_light(in).shadows);
+  // Less than that much more: neither, as before (the frame not under 4 x 4, no fewer than 32).
   in.with_shadows = 0.01 + 0.9 * kShadowsOutweighTheirNoise;
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.02 ? 2 : 3, 32); };
+  EXPECT_FALSE(choose_pixel_light(in).shadows);
+  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.017 ? 3 : 4, 32); };
   c = choose_pixel_light(in);
   EXPECT_TRUE(c.direct && !c.shadows);
-  // Not below kFewestOutweighingShadowSamples: 4 samples (4 ms) would fit, 2 are never tried.
-  in.with_shadows = 0.01 + kShadowsOutweighTheirNoise;
-  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.0141 ? 3 : 4, 32); };
-  EXPECT_EQ(choose_pixel_light(in).shadow_samples, 4);
-  in.frame_samples = [](double reserve) { return std::pair(reserve > 0.0135 ? 3 : 4, 32); };
-  EXPECT_FALSE(choose_pixel_light(in).shadows);
 }
 
 TEST(PixelDirect, TheMeshCarriesTheSplitOnlyWhereAskedAndTheRendererCanDrawIt) {

@@ -97,8 +97,11 @@ PixelLightChoice choose_pixel_light(const PixelLightInputs& in) {
       if (in.frame_samples) {
         const std::pair<int, int> with = in.frame_samples(in.correction_seconds + seconds);
         const std::pair<int, int> without = in.frame_samples(in.correction_seconds);
-        keeps_samples = with.second == without.second &&
-                        (with.first == without.first || with.first >= kEnoughFrameSamples);
+        const int floor = in.with_shadows - in.falloff >= kShadowsOutweighTheirNoise
+                              ? kFramesSamplesForOutweighingShadows
+                              : kEnoughFrameSamples;
+        keeps_samples =
+            with.second == without.second && (with.first == without.first || with.first >= floor);
       }
       return pixel_shadows_pay(seconds, s) && keeps_samples &&
              light_correction_gain(in.with_shadows, in.correction_seconds + seconds, s) >

@@ -37,6 +37,10 @@ constexpr int kFewestPixelShadowSamples = 32;
 // take as few as kFewestOutweighingShadowSamples rather than be left out.
 constexpr double kShadowsOutweighTheirNoise = 0.03;
 constexpr int kFewestOutweighingShadowSamples = 4;
+// And they may take the frame down to 2 × 2 samples a pixel (kEnoughFrameSamples elsewhere):
+// the teapot box at those settings, 2 × 2 with 16 samples 4.19 %, 3 × 3 without 5.02 % (but
+// 1 × 1 with them 6.31 %).
+constexpr int kFramesSamplesForOutweighingShadows = 2;
 int pixel_shadow_samples_within(int asked, double time_limit, double most_seconds);
 // Whether the shadows per pixel may take `seconds` of S: kLargestPixelShadowsShare of it at
 // most. Below 64 samples their noise costs more than they correct (the Cornell box at fixed
