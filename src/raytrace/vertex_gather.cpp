@@ -74,16 +74,15 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
   }
 
   // Step 2: the gather, stratified over a k × k grid of the cosine-weighted hemisphere.
-  const int k =
-      std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(params.gather_rays)))));
+  const GatherGrid grid = gather_grid(params.gather_rays);
   const glm::vec3 origin = g.position + scene.epsilon() * g.normal;
   glm::vec3 sum(0.0f);
   double ray_sum = 0.0, ray_squares = 0.0;  // of what each ray adds, its channels' mean
   int back_faces = 0;
-  for (int i = 0; i < k; ++i) {
-    for (int j = 0; j < k; ++j) {
-      const float u1 = (i + sampler.uniform()) / k;
-      const float u2 = (j + sampler.uniform()) / k;
+  for (int i = 0; i < grid.rows; ++i) {
+    for (int j = 0; j < grid.columns; ++j) {
+      const float u1 = (i + sampler.uniform()) / grid.rows;
+      const float u2 = (j + sampler.uniform()) / grid.columns;
       glm::vec3 l;
       if (!incoming_radiance(scene, origin, cosine_direction(g.normal, u1, u2),
                              params.hits_read_vertices, sampler, &l))
@@ -95,7 +94,7 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
       ray_squares += y * y;
     }
   }
-  const int n = k * k;
+  const int n = grid.rows * grid.columns;
   out.indirect = response.diffuse * sum / static_cast<float>(n);
   out.enclosed = 2 * back_faces > n;
   if (n > 1) {
@@ -108,9 +107,24 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
 
 }  // namespace
 
-int gather_grid_rays(int rays) {
+GatherGrid gather_grid(int rays) {
   const int k = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(rays)))));
-  return k * k;
+  if (k > 1 && (k - 1) * k >= rays) return {k - 1, k};
+  return {k, k};
+}
+
+int gather_grid_rays(int rays) { return gather_grid(rays).rays(); }
+
+int grid_rays_within(double rays) {
+  // (A hair over, so that rays that come out at exactly a grid's count, bar rounding, keep it.)
+  const int k = std::max(1, static_cast<int>(std::floor(std::sqrt(rays) + 1e-9)));
+  return static_cast<double>(k) * (k + 1) <= rays + 1e-9 ? k * (k + 1) : k * k;
+}
+
+int nearest_grid_rays(double rays) {
+  const int below = grid_rays_within(rays);
+  const int above = gather_grid_rays(below + 1);
+  return rays - below <= above - rays ? below : above;
 }
 
 VertexGatherParams fit_gather_to_budget(const TraceScene& scene,
@@ -135,15 +149,12 @@ VertexGatherParams fit_gather_to_budget(const TraceScene& scene,
     const double spare = left - whole;
     const double kept = std::min(0.5 * spare, params.after_most_seconds);
     const double grown = gather_grid_rays(params.gather_rays) * (whole + spare - kept) / whole;
-    const int k =
-        static_cast<int>(std::floor(std::sqrt(std::min<double>(params.most_gather_rays, grown))));
-    if (k * k > params.gather_rays) params.gather_rays = k * k;
+    const int rays = grid_rays_within(std::min<double>(params.most_gather_rays, grown));
+    if (rays > params.gather_rays) params.gather_rays = rays;
     return params;
   }
   const double f = std::max(left, 0.0) / whole;
-  const int k = std::max(
-      1, static_cast<int>(std::floor(std::sqrt(gather_grid_rays(params.gather_rays) * f))));
-  params.gather_rays = k * k;
+  params.gather_rays = grid_rays_within(gather_grid_rays(params.gather_rays) * f);
   params.light_samples = std::max(1, static_cast<int>(std::floor(params.light_samples * f)));
   return params;
 }
@@ -157,9 +168,7 @@ int refit_gather_rays(const VertexGatherParams& params, int fitted_rays, int las
   double rays =
       static_cast<double>(gather_grid_rays(last_rays)) * (left - kept) / passes / last_seconds;
   rays = std::min(rays, static_cast<double>(std::max(params.most_gather_rays, fitted_rays)));
-  // (A hair over, so that rays that come out at exactly a square, bar rounding, keep it.)
-  const int k = std::max(1, static_cast<int>(std::floor(std::sqrt(rays) + 1e-9)));
-  return k * k;
+  return grid_rays_within(rays);
 }
 
 std::vector<GatheredRadiance> gather_at_points(const TraceScene& scene,

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -146,7 +145,7 @@ TEST(VertexGather, ABudgetCutsTheRaysToWhatFits) {
   fitted = fit_gather_to_budget(trace, floor, asked);
   EXPECT_EQ(fitted.gather_rays, 400);
   EXPECT_EQ(fitted.light_samples, 16);
-  // A budget between: the cut keeps a square count (the stratified grid's) and fits.
+  // A budget between: the cut keeps a grid's count (the stratified grid's) and fits.
   asked.budget_seconds = 1e-9;
   const std::vector<GatherPoint> few(floor.begin(), floor.begin() + 8);
   EXPECT_EQ(fit_gather_to_budget(trace, few, asked).gather_rays, 400);  // too few to time
@@ -157,14 +156,13 @@ TEST(VertexGather, ABudgetCutsTheRaysToWhatFits) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   asked.budget_seconds = whole / 8;  // far from both ends: timing noise cannot reach them
   fitted = fit_gather_to_budget(trace, floor, asked);
-  const int k = static_cast<int>(std::lround(std::sqrt(fitted.gather_rays)));
-  EXPECT_EQ(k * k, fitted.gather_rays);
+  EXPECT_EQ(gather_grid_rays(fitted.gather_rays), fitted.gather_rays);
   EXPECT_LT(fitted.gather_rays, 400);
   EXPECT_LT(fitted.light_samples, 16);
 }
 
 // Where the rays asked for leave most of the budget, most_gather_rays lets the pilot raise them
-// (a square count, in half of what is left), never past it; without it, or without a budget,
+// (a grid's count, in half of what is left), never past it; without it, or without a budget,
 // they stay as asked.
 TEST(VertexGather, ABudgetLeftOverRaisesTheRaysUpToTheMost) {
   const Scene scene = unit_room(1.0f);
@@ -178,7 +176,9 @@ TEST(VertexGather, ABudgetLeftOverRaisesTheRaysUpToTheMost) {
   EXPECT_EQ(fitted.gather_rays, 100);  // an hour: all of them
   EXPECT_EQ(fitted.light_samples, 4);
   asked.most_gather_rays = 90;
-  EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 81);  // the square below 90
+  EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 90);  // 9 x 10
+  asked.most_gather_rays = 89;
+  EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 81);  // the grid below 89
   asked.budget_seconds = 0.0;
   EXPECT_EQ(fit_gather_to_budget(trace, floor, asked).gather_rays, 16);  // no budget
   // A budget 64 times what the pilot (every 32nd point, timed as fit_gather_to_budget times
@@ -201,10 +201,27 @@ TEST(VertexGather, ABudgetLeftOverRaisesTheRaysUpToTheMost) {
   asked.budget_seconds = 64.0 * estimate;
   asked.most_gather_rays = 4096;
   fitted = fit_gather_to_budget(trace, floor, asked);
-  const int k = static_cast<int>(std::lround(std::sqrt(fitted.gather_rays)));
-  EXPECT_EQ(k * k, fitted.gather_rays);
+  EXPECT_EQ(gather_grid_rays(fitted.gather_rays), fitted.gather_rays);
   EXPECT_GT(fitted.gather_rays, 16);
   EXPECT_LT(fitted.gather_rays, 4096);
+}
+
+// The grids: k x k and k x (k + 1), the smallest that holds the rays asked; within a count,
+// the largest; and the nearest.
+TEST(VertexGather, TheRaysStratifyASquareOrARectangleOneLonger) {
+  const int grids[] = {1, 2, 4, 6, 9, 12, 16, 20, 25, 30, 36, 42, 49};
+  for (int rays = 1; rays <= 49; ++rays) {
+    const int* above = std::lower_bound(std::begin(grids), std::end(grids), rays);
+    EXPECT_EQ(gather_grid_rays(rays), *above) << rays;
+    const GatherGrid g = gather_grid(rays);
+    EXPECT_TRUE(g.columns == g.rows || g.columns == g.rows + 1) << rays;
+    const int* below = std::upper_bound(std::begin(grids), std::end(grids), rays) - 1;
+    EXPECT_EQ(grid_rays_within(rays + 0.5), *below) << rays;
+  }
+  EXPECT_EQ(grid_rays_within(0.3), 1);
+  EXPECT_EQ(nearest_grid_rays(17.9), 16);
+  EXPECT_EQ(nearest_grid_rays(18.1), 20);
+  EXPECT_EQ(nearest_grid_rays(33.5), 36);
 }
 
 TEST(VertexGather, APassWithoutTheDirectLightGathersTheSameIndirectLight) {
@@ -237,9 +254,9 @@ TEST(VertexGather, AFurtherPassRefitsItsRaysToWhatThePassBeforeTook) {
   EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.4, 1), 49);  // all of the spare kept
   // Two passes left share it: 0.2 s each, 0.2 s spare in all.
   params.after_most_seconds = 0.0;
-  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.4, 2), 81);  // 49 × 2 = 98: 9²
+  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.4, 2), 90);  // 49 × 2 = 98: 9 × 10
   // Short of time: fewer, in proportion, at least one.
-  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.05, 1), 16);  // 24.5: 4²
+  EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.05, 1), 20);  // 24.5: 4 × 5
   EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 0.0, 1), 1);
   // No more than the most, nor than asked where there is no most; nothing measured: as fitted.
   EXPECT_EQ(refit_gather_rays(params, 49, 49, 0.1, 100.0, 1), 1024);
