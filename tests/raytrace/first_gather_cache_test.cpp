@@ -116,6 +116,31 @@ TEST(FirstGatherCache, WhereTheViewChangesWithinAFewPixelsTheFinestGridMakesReco
   EXPECT_GT(along_the_slab(true), along_the_slab(false) + 4);
 }
 
+// A grid that does not fit whole is made a quarter at a time: the four quarters are the grid,
+// each once, and each holds one pixel of every 2 x 2 block of it.
+TEST(FirstGatherCache, AGridsQuartersEachSpreadOverTheWholeView) {
+  const int spacing = 4;
+  std::vector<glm::ivec2> pixels;
+  for (int y = spacing / 2; y < 32; y += spacing)
+    for (int x = spacing / 2; x < 32; x += spacing) pixels.emplace_back(x, y);
+  std::vector<int> seen(pixels.size(), 0);
+  for (int q = 0; q < 4; ++q) {
+    const std::vector<glm::ivec2> part = grid_quarter(pixels, spacing, q);
+    EXPECT_EQ(part.size(), pixels.size() / 4) << q;
+    for (const glm::ivec2& p : part)
+      ++seen[static_cast<std::size_t>((p.y / spacing) * 8 + p.x / spacing)];
+    for (int by = 0; by < 8; by += 2) {
+      for (int bx = 0; bx < 8; bx += 2) {
+        int inside = 0;
+        for (const glm::ivec2& p : part)
+          inside += p.x / spacing / 2 == bx / 2 && p.y / spacing / 2 == by / 2 ? 1 : 0;
+        EXPECT_EQ(inside, 1) << q << " " << bx << " " << by;
+      }
+    }
+  }
+  for (int n : seen) EXPECT_EQ(n, 1);
+}
+
 TEST(FirstGatherCache, NoRecordIsMadeWhereTheHitTakesNoGather) {
   // A view of nothing but a black emitter-less plane (ρ = 0): no hit gathers.
   Scene scene;

@@ -37,6 +37,15 @@ bool near_an_edge(const TraceScene& scene, const PinholeCamera& camera, glm::vec
 
 }  // namespace
 
+std::vector<glm::ivec2> grid_quarter(const std::vector<glm::ivec2>& pixels, int spacing,
+                                     int quarter) {
+  const int qx = quarter == 1 || quarter == 2 ? 1 : 0, qy = quarter == 1 || quarter == 3 ? 1 : 0;
+  std::vector<glm::ivec2> part;
+  for (const glm::ivec2& p : pixels)
+    if (((p.x / spacing) & 1) == qx && ((p.y / spacing) & 1) == qy) part.push_back(p);
+  return part;
+}
+
 IrradianceCache build_irradiance_cache(const WhittedTracer& tracer, const PinholeCamera& camera,
                                        const IrradianceCacheParams& params, RayCounts* counts) {
   IrradianceCache cache(params.accuracy);
@@ -48,17 +57,8 @@ IrradianceCache build_irradiance_cache(const WhittedTracer& tracer, const Pinhol
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
   double last_grid = 0.0;  // seconds
-  for (int spacing = std::max(finest, params.coarsest_spacing); spacing >= finest; spacing /= 2) {
-    // A finer grid has four times the pixels (fewer of them need a record): it is let start
-    // only where twice the last one's time still fits.
-    const double spent = std::chrono::duration<double>(Clock::now() - start).count();
-    if (params.budget_seconds > 0.0 && spent + 2.0 * last_grid > params.budget_seconds) break;
-    const Clock::time_point grid_start = Clock::now();
-    // Step 1: this grid's pixels.
-    std::vector<glm::ivec2> pixels;
-    for (int y = spacing / 2; y < height; y += spacing)
-      for (int x = spacing / 2; x < width; x += spacing) pixels.emplace_back(x, y);
-    // Step 2: at each, a record where the hit gathers and none made so far reaches.
+  // Records at `pixels` of the grid `spacing` wide where none made so far reaches.
+  auto make_records = [&](int spacing, const std::vector<glm::ivec2>& pixels) {
     std::vector<std::optional<IrradianceRecord>> made(pixels.size());
     tbb::parallel_for(std::size_t{0}, pixels.size(), [&](std::size_t i) {
       // A random point of the pixel, not its centre: in a view square to a room, pixel centres
@@ -108,6 +108,30 @@ IrradianceCache build_irradiance_cache(const WhittedTracer& tracer, const Pinhol
     for (const auto& r : made)
       if (r) cache.add(*r);
     cache.rebuild();
+  };
+  for (int spacing = std::max(finest, params.coarsest_spacing); spacing >= finest; spacing /= 2) {
+    // Step 1: this grid's pixels.
+    std::vector<glm::ivec2> pixels;
+    for (int y = spacing / 2; y < height; y += spacing)
+      for (int x = spacing / 2; x < width; x += spacing) pixels.emplace_back(x, y);
+    // Step 2: at each, a record where the hit gathers and none made so far reaches. A finer
+    // grid has four times the pixels (fewer of them need a record): it is let start only where
+    // twice the last one's time still fits; where it does not, a quarter of it at a time (each
+    // a grid twice as wide, offset, so that they spread over the view), while half the last
+    // one's time still fits, and no finer grid after it. Whole grids only, the furnished room
+    // had 210 or 822 records under --time-limit 0.5, as the clock fell.
+    const double spent = std::chrono::duration<double>(Clock::now() - start).count();
+    const Clock::time_point grid_start = Clock::now();
+    if (params.budget_seconds > 0.0 && spent + 2.0 * last_grid > params.budget_seconds) {
+      const double quarter = 0.5 * last_grid;
+      for (int q = 0; q < 4; ++q) {
+        const double now = std::chrono::duration<double>(Clock::now() - start).count();
+        if (now + quarter > params.budget_seconds) break;
+        make_records(spacing, grid_quarter(pixels, spacing, q));
+      }
+      break;
+    }
+    make_records(spacing, pixels);
     last_grid = std::chrono::duration<double>(Clock::now() - grid_start).count();
   }
   return cache;

@@ -1,6 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
 
 #include "raytrace/tracers/irradiance_cache.h"
 #include "raytrace/tracers/tile_renderer.h"
@@ -26,9 +29,15 @@ struct IrradianceCacheParams {
   bool records_at_edges = true;
   float edge_pixels = 3.0f;
   // Seconds the cache may take (0: no bound): no finer grid starts that would, by the last
-  // one's time, end past it.
+  // one's time, end past it, but as many of its quarters (grid_quarter) as would not.
   double budget_seconds = 0.0;
 };
+
+// Quarter q (0-3) of a grid's pixels, `spacing` apart: those of one parity of their grid
+// coordinates, (0, 0), (1, 1), (1, 0), (0, 1) in turn, a grid twice as wide; each 2 × 2 block of
+// the grid holds one of each, so that any of them spreads over the whole view.
+std::vector<glm::ivec2> grid_quarter(const std::vector<glm::ivec2>& pixels, int spacing,
+                                     int quarter);
 
 // The irradiance cache of the camera's view for the Whitted tracer's final gather at its
 // first hits (DiffuseMode::gather): camera rays through pixel centres on ever finer grids,
