@@ -73,7 +73,8 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
     out.area_weight = rho_over_pi * share;
   }
 
-  // Step 2: the gather, stratified over a k × k grid of the cosine-weighted hemisphere.
+  // Step 2: the gather, stratified over a k × k or k × (k + 1) grid of the cosine-weighted
+  // hemisphere.
   const GatherGrid grid = gather_grid(params.gather_rays);
   const glm::vec3 origin = g.position + scene.epsilon() * g.normal;
   glm::vec3 sum(0.0f);
@@ -119,12 +120,6 @@ int grid_rays_within(double rays) {
   // (A hair over, so that rays that come out at exactly a grid's count, bar rounding, keep it.)
   const int k = std::max(1, static_cast<int>(std::floor(std::sqrt(rays) + 1e-9)));
   return static_cast<double>(k) * (k + 1) <= rays + 1e-9 ? k * (k + 1) : k * k;
-}
-
-int nearest_grid_rays(double rays) {
-  const int below = grid_rays_within(rays);
-  const int above = gather_grid_rays(below + 1);
-  return rays - below <= above - rays ? below : above;
 }
 
 VertexGatherParams fit_gather_to_budget(const TraceScene& scene,

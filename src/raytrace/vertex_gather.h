@@ -89,9 +89,8 @@ struct GatherGrid {
 // The grid gather_at_points casts for `rays` asked: the smallest that holds them.
 GatherGrid gather_grid(int rays);
 int gather_grid_rays(int rays);
-// The most rays a grid has within `rays` (at least 1), and the grid count nearest to it.
+// The most rays a grid has within `rays` (at least 1).
 int grid_rays_within(double rays);
-int nearest_grid_rays(double rays);
 
 // The params a gather over these points takes to stay within params.budget_seconds (what is
 // left of it after this call): a pilot gathers at one point in 32 and times it, and where the

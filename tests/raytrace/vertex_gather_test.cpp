@@ -207,7 +207,7 @@ TEST(VertexGather, ABudgetLeftOverRaisesTheRaysUpToTheMost) {
 }
 
 // The grids: k x k and k x (k + 1), the smallest that holds the rays asked; within a count,
-// the largest; and the nearest.
+// the largest.
 TEST(VertexGather, TheRaysStratifyASquareOrARectangleOneLonger) {
   const int grids[] = {1, 2, 4, 6, 9, 12, 16, 20, 25, 30, 36, 42, 49};
   for (int rays = 1; rays <= 49; ++rays) {
@@ -219,9 +219,6 @@ TEST(VertexGather, TheRaysStratifyASquareOrARectangleOneLonger) {
     EXPECT_EQ(grid_rays_within(rays + 0.5), *below) << rays;
   }
   EXPECT_EQ(grid_rays_within(0.3), 1);
-  EXPECT_EQ(nearest_grid_rays(17.9), 16);
-  EXPECT_EQ(nearest_grid_rays(18.1), 20);
-  EXPECT_EQ(nearest_grid_rays(33.5), 36);
 }
 
 TEST(VertexGather, APassWithoutTheDirectLightGathersTheSameIndirectLight) {

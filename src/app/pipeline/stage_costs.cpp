@@ -5,7 +5,6 @@
 
 #include "app/pipeline/pixel_light_choice.h"
 #include "gl/pixel_lights.h"
-#include "raytrace/vertex_gather.h"
 
 namespace radlab {
 
@@ -208,9 +207,10 @@ double exit_margin_seconds(double seconds, FrameRenderer renderer) {
 }
 
 double predicted_gather_rays_a_pixel(double pass_seconds, double left_seconds, int gather_rays) {
-  // Gather rays a sample are a square (WhittedTracer::gathered_radiance).
-  return (1.0 + std::max(0.0, left_seconds) / std::max(pass_seconds, 1e-6)) *
-         static_cast<double>(gather_grid_rays(gather_rays));
+  // Gather rays a sample are a square (WhittedTracer::gathered_radiance), the vertices' a
+  // square or a rectangle (gather_grid).
+  const double k = std::ceil(std::sqrt(static_cast<double>(std::max(gather_rays, 1))));
+  return (1.0 + std::max(0.0, left_seconds) / std::max(pass_seconds, 1e-6)) * k * k;
 }
 
 bool irradiance_cache_pays(double pass_seconds, double left_seconds, int gather_rays) {
