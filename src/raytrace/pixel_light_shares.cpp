@@ -75,9 +75,7 @@ void light_points(const TraceScene& scene, const PinholeCamera& camera,
 // The visible share of what a point receives, per channel; false where no light faces it.
 bool share_of(const glm::vec3& irradiance, const glm::vec3& unoccluded, glm::vec3* share) {
   if (!(max_component(unoccluded) > 0.0f)) return false;
-  *share = glm::vec3(1.0f);
-  for (int c = 0; c < 3; ++c)
-    if (unoccluded[c] > 0.0f) (*share)[c] = std::min(irradiance[c] / unoccluded[c], 1.0f);
+  *share = visible_share(irradiance, unoccluded);
   return true;
 }
 

@@ -65,12 +65,7 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
         whitted_direct_light(scene, p, lambert, params.light_samples, light_sampler);
     out.direct = rho_over_pi * direct.irradiance;
     out.area_direct = rho_over_pi * direct.area_irradiance;
-    glm::vec3 share(1.0f);
-    for (int c = 0; c < 3; ++c) {
-      if (direct.area_unoccluded[c] > 0.0f)
-        share[c] = std::min(direct.area_irradiance[c] / direct.area_unoccluded[c], 1.0f);
-    }
-    out.area_weight = rho_over_pi * share;
+    out.area_weight = rho_over_pi * visible_share(direct);
   }
 
   // Step 2: the gather, stratified over a k × k or k × (k + 1) grid of the cosine-weighted
@@ -95,7 +90,7 @@ GatheredRadiance gather_one(const TraceScene& scene, const GatherPoint& g,
       ray_squares += y * y;
     }
   }
-  const int n = grid.rows * grid.columns;
+  const int n = grid.rays();
   out.indirect = response.diffuse * sum / static_cast<float>(n);
   out.enclosed = 2 * back_faces > n;
   if (n > 1) {

@@ -113,13 +113,7 @@ LightCorrectionProbe probe_light_correction(const RadiosityMesh& mesh, const Tra
       std::array<DirectLight, kN> direct;
       area_light_packet(scene, points.data(), responses.data(), active.data(), count, light_samples,
                         samplers.data(), direct.data());
-      for (int i = 0; i < count; ++i) {
-        for (int c = 0; c < 3; ++c) {
-          if (direct[i].area_unoccluded[c] > 0.0f)
-            probes[first + i].share[c] =
-                std::min(direct[i].area_irradiance[c] / direct[i].area_unoccluded[c], 1.0f);
-        }
-      }
+      for (int i = 0; i < count; ++i) probes[first + i].share = visible_share(direct[i]);
     }
   });
   // Step 3: the two corrections' RMS over the shown radiance's.

@@ -134,6 +134,13 @@ glm::vec3 triangle_irradiance(const EmitterTriangle& emitter, const glm::vec3& p
   return emitter.radiance * static_cast<float>(0.5 * std::fabs(sum));
 }
 
+glm::vec3 visible_share(const glm::vec3& irradiance, const glm::vec3& unoccluded) {
+  glm::vec3 share(1.0f);
+  for (int c = 0; c < 3; ++c)
+    if (unoccluded[c] > 0.0f) share[c] = std::min(irradiance[c] / unoccluded[c], 1.0f);
+  return share;
+}
+
 namespace {
 
 // Where point (a, b) of an area light's k × k grid falls in the unit square: jittered in its

@@ -59,6 +59,13 @@ struct DirectLight {
   glm::vec3 area_unoccluded{0.0f};
 };
 
+// The visible share of the area lights' light, per channel: `irradiance` (shadowed) over
+// `unoccluded`, at most 1; 1 in a channel no light reaches.
+glm::vec3 visible_share(const glm::vec3& irradiance, const glm::vec3& unoccluded);
+inline glm::vec3 visible_share(const DirectLight& d) {
+  return visible_share(d.area_irradiance, d.area_unoccluded);
+}
+
 // Lambert's formula: the irradiance at `point` (normal `normal`) from a uniform Lambertian
 // triangle of radiance `radiance` that emits on its normal's side, clipped to the half-space in
 // front of the point. Exact; no occlusion.
